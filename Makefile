@@ -1,0 +1,87 @@
+# Ballard & Brown, executable. The two commands of the README:
+#   make lab    set up .venv (first time) and open the book in JupyterLab
+#   make test   set up .venv (first time) and run the whole test suite
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.environment-installed
+EDIT   := $(VENV)/.cvlib-installed
+CACHE  := $(CURDIR)/.cache
+
+# Tests keep every cache inside the project, never in the user's home.
+TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
+            JUPYTER_CONFIG_DIR=$(CACHE)/jupyter/config JUPYTER_DATA_DIR=$(CACHE)/jupyter/data \
+            JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
+            PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
+NBVAL  := --nbval --sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
+
+LAB_FLAGS := --ServerApp.root_dir=$(CURDIR) \
+             $(if $(filter 0,$(shell id -u)),--allow-root) \
+             $(if $(DISPLAY)$(WAYLAND_DISPLAY),,--no-browser)
+
+.PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean
+
+help:
+	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
+	@echo "make test   run the whole test suite (creates .venv on first use)"
+	@echo "make bench  benchmarks against scikit-image/scipy/OpenCV"
+	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
+	@echo "make exercises   regenerate exercises/ from solutions/"
+
+# The environment: rebuilt from scratch whenever environment.txt is newer than it.
+$(STAMP): environment.txt
+	@test -n "$(PYTHON)" || { echo "Python 3.11 is needed (python3.11 not found)"; exit 1; }
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' || \
+	  { echo "Python 3.11 is needed; $(PYTHON) is $$($(PYTHON) --version)"; exit 1; }
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check "$$(grep '^pip==' environment.txt)"
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r environment.txt
+	mkdir -p $(VENV)/share/jupyter/lab/settings
+	cp tools/lab-overrides.json $(VENV)/share/jupyter/lab/settings/overrides.json
+	touch $@
+
+# cvlib itself, editable, without touching the pinned dependencies.
+$(EDIT): $(STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps \
+	  --no-build-isolation -e .
+	touch $@
+
+venv: $(EDIT)
+
+lab: venv
+	@echo "Opening the book: JupyterLab prints its URL below (book/index.ipynb). Ctrl-C stops it."
+	$(BIN)/jupyter lab book/index.ipynb $(LAB_FLAGS)
+
+test: venv
+	@mkdir -p $(CACHE)
+	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+
+test-lib: venv
+	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
+
+test-book: venv
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+
+doctor: venv
+	$(BIN)/cvlib doctor
+
+coverage: venv
+	$(BIN)/cvlib coverage
+
+exercises: venv
+	$(BIN)/cvlib generate
+
+NB ?= book/*.ipynb solutions/*.ipynb
+notebooks: venv
+	$(TEST_ENV) $(BIN)/cvlib run-notebooks $(NB)
+
+bench: venv
+	$(TEST_ENV) $(BIN)/python -m bench
+
+clean:
+	rm -rf $(CACHE) .pytest_cache .hypothesis build *.egg-info

@@ -1,0 +1,95 @@
+"""The ``cvlib`` command (also ``python -m cvlib``).
+
+Subcommands::
+
+    cvlib doctor              compare the installed environment with environment.txt
+    cvlib coverage            which numbered items of the book the project covers, per chapter
+    cvlib where ID            where an item (fig-3.22, alg-4.1, ex-2.1 ...) is covered
+    cvlib generate [--check]  write exercises/ from solutions/ (or check it is up to date)
+    cvlib run-notebooks NB..  execute notebooks in place, storing their outputs
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+
+def _coverage(args) -> int:
+    from . import book
+    table = book.coverage(args.chapter)
+    kinds = book.KINDS
+    header = f"{'chapter':<8}" + "".join(f"{book.KIND_NAMES[k]:>13}" for k in kinds)
+    print(header)
+    print("-" * len(header))
+    totals = {k: [0, 0] for k in kinds}
+    for chapter in sorted(table):
+        row = f"{chapter:<8}"
+        for k in kinds:
+            c, t = table[chapter].get(k, (0, 0))
+            totals[k][0] += c
+            totals[k][1] += t
+            row += f"{(f'{c}/{t}' if t else '-'):>13}"
+        print(row)
+    print("-" * len(header))
+    print(f"{'all':<8}" + "".join(f"{f'{c}/{t}':>13}" for c, t in totals.values()))
+    if args.missing:
+        print()
+        for iid, reason in book.missing(args.chapter):
+            print(f"{iid:<12} {reason}")
+    covered = sum(c for c, _ in totals.values())
+    wanted = sum(t for _, t in totals.values())
+    return 1 if args.strict and covered < wanted else 0
+
+
+def _where(args) -> int:
+    from . import book
+    try:
+        print(book.where(args.id))
+    except ValueError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="cvlib", description="Ballard & Brown, executable.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("doctor", help="compare the installed environment with environment.txt")
+    p.add_argument("--environment", help="a requirements file other than environment.txt")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.doctor").main(a))
+
+    p = sub.add_parser("coverage", help="the registry's per-chapter coverage table")
+    p.add_argument("--chapter", type=int, choices=range(1, 7), metavar="N")
+    p.add_argument("--missing", action="store_true", help="also list what is not covered")
+    p.add_argument("--strict", action="store_true", help="exit 1 if anything is missing")
+    p.set_defaults(run=_coverage)
+
+    p = sub.add_parser("where", help="where the project covers a numbered item")
+    p.add_argument("id", help="an item id: sec-2.2.4, fig-3.22, table-4.2, alg-4.1, ex-2.1")
+    p.set_defaults(run=_where)
+
+    p = sub.add_parser("generate", help="write exercises/ (stubs, notebooks) from solutions/")
+    p.add_argument("--check", action="store_true",
+                   help="regenerate into a temporary folder and fail on any difference")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.exercises").main(a))
+
+    p = sub.add_parser("run-notebooks", help="execute notebooks in place, storing outputs")
+    p.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
+    p.add_argument("--timeout", type=int, default=600, help="seconds per cell (default 600)")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.notebooks").main(a))
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help()
+        return 2
+    return int(args.run(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

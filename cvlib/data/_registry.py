@@ -1,0 +1,30 @@
+"""The registry of seeded synthetic scenes (see :mod:`cvlib.data`)."""
+from __future__ import annotations
+
+import importlib
+import pkgutil
+
+_SYNTHETIC: dict = {}
+_SCANNED = False
+
+
+def synthetic(func):
+    """Register `func` as a synthetic scene generator, reachable as ``cvlib.data.<name>()``.
+
+    The generator must be deterministic for a given ``seed`` (use ``np.random.default_rng(seed)``)
+    and say in its docstring which book figure it stands in for.
+    """
+    _SYNTHETIC[func.__name__] = func
+    return func
+
+
+def generators() -> dict:
+    """All registered generators, importing every public module of ``cvlib.data`` once."""
+    global _SCANNED
+    if not _SCANNED:
+        from cvlib import data
+        for mod in pkgutil.iter_modules(data.__path__):
+            if not mod.name.startswith("_"):
+                importlib.import_module(f"cvlib.data.{mod.name}")
+        _SCANNED = True
+    return _SYNTHETIC

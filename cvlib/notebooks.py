@@ -1,0 +1,142 @@
+"""Execute the book's notebooks in place and check that they follow the house rules.
+
+``cvlib run-notebooks book/ch03_*.ipynb`` re-executes notebooks with the pinned environment and
+stores their outputs (after a change to cvlib, this is how the stored outputs are regenerated);
+nbval then verifies them in ``make test``. :func:`lint` lists what breaks the book's rules
+(the tests run it on every notebook): kernelspec present, executed top to bottom in one run, no
+error outputs, the first code cell imports cvlib, no ``def``/``class`` or ``plt.show`` in cells,
+short cells, and a text output right after every figure that pins what it shows.
+"""
+from __future__ import annotations
+
+import re
+import statistics
+import sys
+import time
+from pathlib import Path
+
+KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+MAX_MEDIAN_LINES = 4
+
+
+def _source(cell) -> str:
+    src = cell.get("source", "")
+    return "".join(src) if isinstance(src, list) else src
+
+
+def _tags(cell) -> list[str]:
+    return list(cell.get("metadata", {}).get("tags") or [])
+
+
+def _has_image(cell) -> bool:
+    return any("image/png" in o.get("data", {}) or "image/svg+xml" in o.get("data", {})
+               for o in cell.get("outputs", []))
+
+
+def _has_text(cell) -> bool:
+    for o in cell.get("outputs", []):
+        if o.get("output_type") == "stream" and o.get("name") == "stdout":
+            return True
+        data = o.get("data", {})
+        if any(k in data for k in ("text/markdown", "text/html")):
+            return True
+        text = data.get("text/plain", "")
+        text = "".join(text) if isinstance(text, list) else text
+        if text and not text.startswith("<Figure"):
+            return True
+    return False
+
+
+def execute(path, timeout: int = 600, kernel_name: str = "python3") -> float:
+    """Execute the notebook at `path` in place (working directory: its folder); return seconds."""
+    import nbformat
+    from nbclient import NotebookClient
+    path = Path(path)
+    nb = nbformat.read(path, as_version=4)
+    nb.metadata["kernelspec"] = dict(KERNELSPEC)
+    start = time.perf_counter()
+    client = NotebookClient(nb, timeout=timeout, kernel_name=kernel_name,
+                            resources={"metadata": {"path": str(path.parent)}})
+    client.execute()
+    seconds = time.perf_counter() - start
+    for cell in nb.cells:
+        cell.get("metadata", {}).pop("execution", None)
+    nb.metadata.pop("widgets", None)
+    nbformat.write(nb, path)
+    return seconds
+
+
+def lint(path, *, book: bool = True) -> list[str]:
+    """The ways notebook `path` breaks the book's rules (empty when it follows them all).
+
+    With ``book=False`` (exercise notebooks) the style rules for book cells are not applied.
+    """
+    import nbformat
+    nb = nbformat.read(path, as_version=4)
+    out = []
+    if nb.metadata.get("kernelspec", {}).get("name") != "python3":
+        out.append("no python3 kernelspec in the notebook metadata (Lab would ask for a kernel)")
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    if not code:
+        return out + ["no code cells"]
+    counts = [c.execution_count for c in code]
+    if not any(c.outputs for c in code):
+        out.append("no stored outputs: execute it with `cvlib run-notebooks`")
+    if counts != list(range(1, len(code) + 1)):
+        out.append(f"not executed top to bottom in one fresh run (execution counts {counts[:8]}...)")
+    for k, cell in enumerate(code):
+        for o in cell.outputs:
+            if o.get("output_type") == "error":
+                out.append(f"code cell {k + 1} stored an error: {o.get('ename')}: {o.get('evalue')}")
+            if o.get("output_type") == "stream" and o.get("name") == "stderr":
+                text = "".join(o.get("text", ""))
+                if "Traceback" in text or "Warning" in text:
+                    out.append(f"code cell {k + 1} printed a warning or traceback to stderr: "
+                               f"{text.strip().splitlines()[-1][:120]}")
+    if not book:
+        return out
+    if "import cvlib" not in _source(code[0]):
+        out.append("the first code cell does not import cvlib")
+    for k, cell in enumerate(code):
+        src = _source(cell)
+        if re.search(r"^\s*(def|class)\s", src, re.M):
+            out.append(f"code cell {k + 1} defines a function or class (put it in cvlib)")
+        if "plt.show" in src or "plt.subplots" in src:
+            out.append(f"code cell {k + 1} uses pyplot directly (use cvlib.plot)")
+    lengths = [len(_source(c).strip().splitlines()) for c in code]
+    if statistics.median(lengths) > MAX_MEDIAN_LINES:
+        out.append(f"median code cell is {statistics.median(lengths)} lines (at most "
+                   f"{MAX_MEDIAN_LINES})")
+    for k, cell in enumerate(code):
+        fig_tags = [t for t in _tags(cell) if t.startswith("fig-")]
+        if fig_tags and _has_image(cell):
+            nxt = code[k + 1] if k + 1 < len(code) else None
+            if nxt is None or not (_has_text(nxt) or _has_text(cell)):
+                out.append(f"{fig_tags[0]}: no numeric output after the figure (nbval cannot "
+                           "compare images; print what the figure shows)")
+    return out
+
+
+def main(args) -> int:
+    paths = [Path(p) for p in args.notebooks]
+    missing = [p for p in paths if not p.exists()]
+    if missing:
+        print(f"no such notebook: {', '.join(map(str, missing))}", file=sys.stderr)
+        return 2
+    total, failed = 0.0, []
+    for k, path in enumerate(paths, 1):
+        print(f"[{k}/{len(paths)}] {path} ...", end=" ", flush=True)
+        try:
+            seconds = execute(path, timeout=args.timeout)
+        except Exception as exc:  # noqa: BLE001 - report and go on with the next notebook
+            print(f"FAILED: {type(exc).__name__}: {str(exc).strip().splitlines()[-1][:200]}")
+            failed.append(path)
+            continue
+        total += seconds
+        problems = lint(path, book=path.parts[0] == "book" if not path.is_absolute()
+                        else "book" in path.parts)
+        print(f"{seconds:.1f} s" + (f"; {len(problems)} lint problem(s)" if problems else ""))
+        for p in problems:
+            print(f"    {p}")
+    print(f"{len(paths) - len(failed)} executed in {total:.1f} s; {len(failed)} failed")
+    return 1 if failed else 0

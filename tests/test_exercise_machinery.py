@@ -1,0 +1,85 @@
+"""Single source: stubs are generated from solutions; hidden tests pass on one, fail on the other."""
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from cvlib import exercises
+
+ROOT = Path(__file__).resolve().parent.parent
+
+SOLUTION = '''"""Chapter 9 exercises."""
+import numpy as np
+
+
+def area(r):
+    """Exercise 9.1: the area of a disc of radius `r`."""
+    ### BEGIN SOLUTION
+    return np.pi * r ** 2
+    ### END SOLUTION
+
+
+def helper(x):
+    return x
+'''
+
+
+def test_stub_replaces_each_solution_block_with_a_named_raise():
+    stub = exercises.stub_source(SOLUTION, "ch09.py")
+    assert "np.pi * r" not in stub
+    assert "raise NotImplementedError('Exercise 9.1: the area of a disc of radius `r`.')" in stub
+    assert "GENERATED from solutions/ch09.py" in stub
+    assert "def helper(x):\n    return x" in stub
+    namespace = {}
+    exec(compile(stub, "ch09.py", "exec"), namespace)
+    with pytest.raises(NotImplementedError, match="Exercise 9.1"):
+        namespace["area"](1.0)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("def f():\n    '''Exercise 1.1'''\n    ### BEGIN SOLUTION\n    return 1\n", "never closed"),
+    ("def f():\n    '''Exercise 1.1'''\n    return 1\n    ### END SOLUTION\n", "without"),
+    ("def f():\n    '''No number.'''\n    ### BEGIN SOLUTION\n    return 1\n    ### END SOLUTION\n",
+     "does not cite 'Exercise N.M'"),
+])
+def test_stub_generation_rejects_malformed_sources(text, message):
+    with pytest.raises(ValueError, match=message):
+        exercises.stub_source(text, "ch01.py")
+
+
+def test_committed_exercises_are_up_to_date_with_solutions():
+    assert exercises.differences() == []
+
+
+def test_no_solution_text_leaks_into_the_stubs():
+    for src in sorted((ROOT / "solutions").glob("ch*.py")):
+        text = src.read_text()
+        stub = (ROOT / "exercises" / src.name).read_text()
+        for block in text.split(exercises.BEGIN)[1:]:
+            body = block.split(exercises.END)[0].strip()
+            for line in body.splitlines():
+                line = line.strip()
+                if len(line) > 25 and not line.startswith("#"):
+                    assert line not in stub, f"{src.name}: solution line leaked: {line}"
+
+
+def _run_hidden_tests(impl: str, tmp_path: Path) -> ET.Element:
+    report = tmp_path / f"{impl}.xml"
+    subprocess.run([sys.executable, "-m", "pytest", "tests/exercises", f"--impl={impl}", "-q",
+                    "-p", "no:cacheprovider", f"--junitxml={report}"],
+                   cwd=ROOT, capture_output=True, text=True, timeout=900)
+    return ET.parse(report).getroot()
+
+
+def test_hidden_tests_fail_one_by_one_on_the_stubs(tmp_path):
+    cases = _run_hidden_tests("exercises", tmp_path).iter("testcase")
+    outcomes = {}
+    for case in cases:
+        failed = case.find("failure") is not None or case.find("error") is not None
+        outcomes[f"{case.get('classname')}::{case.get('name')}"] = failed
+    if not outcomes:
+        pytest.skip("no hidden exercise tests yet")
+    passed_on_stub = [name for name, failed in outcomes.items() if not failed]
+    assert passed_on_stub == [], "these hidden tests do not call the student's code"

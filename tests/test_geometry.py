@@ -1,0 +1,40 @@
+"""cvlib.geometry: angle arithmetic and coordinate frames."""
+import numpy as np
+import pytest
+from hypothesis import given, strategies as st
+
+from cvlib import geometry as g
+
+
+@given(st.floats(-20, 20), st.floats(-20, 20))
+def test_angdiff_is_the_wrapped_difference(a, b):
+    d = g.angdiff(a, b)
+    assert -np.pi <= d < np.pi
+    assert np.isclose(np.cos(d), np.cos(a - b)) and np.isclose(np.sin(d), np.sin(a - b), atol=1e-9)
+
+
+def test_round_half_away_matches_skimage_hough_rounding():
+    x = np.array([-1.5, -0.5, 0.49, 0.5, 2.5])
+    assert g.round_half_away(x).tolist() == [-2, -1, 0, 1, 3]
+
+
+@given(st.integers(1, 50), st.integers(1, 50))
+def test_rc_xy_round_trip(rows, cols):
+    rc = np.array([[0, 0], [rows - 1, cols - 1], [rows / 2, 1]])
+    for origin in ("center", "topleft"):
+        xy = g.rc_to_xy(rc, (rows, cols), origin)
+        assert np.allclose(g.xy_to_rc(xy, (rows, cols), origin), rc)
+
+
+def test_y_is_up_in_camera_frame():
+    xy = g.rc_to_xy([[0, 2], [4, 2]], shape=(5, 5))
+    assert xy[0, 1] > xy[1, 1]  # the top row has the larger y
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="`shape` is needed"):
+        g.rc_to_xy([[0, 0]])
+    with pytest.raises(ValueError, match="`origin` must be one of"):
+        g.rc_to_xy([[0, 0]], (3, 3), origin="corner")
+    with pytest.raises(ValueError, match="`period` must be > 0"):
+        g.wrap_angle(1.0, period=0)
