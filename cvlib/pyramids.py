@@ -7,8 +7,9 @@ along each axis. The book's Algorithm 3.7 counts the other way (its level 0 is t
 level k has ``2**k x 2**k`` pixels); :func:`book_order` converts a cvlib pyramid to that order.
 Images are ``f[row, col]`` (the book's x is the column); nothing is rescaled.
 
-Two coarse-to-fine algorithms use the pyramids: binary-search correlation (Algorithm 3.6) and
-hierarchical edge detection (Algorithm 3.7).
+The coarse-to-fine algorithms that use these pyramids, binary-search correlation
+(Algorithm 3.6) and hierarchical edge detection (Algorithm 3.7), are in
+:mod:`cvlib.pyramid_search`.
 """
 from __future__ import annotations
 
@@ -194,3 +195,4 @@ def two_point_response(u, delta: float = 1.0) -> np.ndarray:
     u = v.as_float_array(u, "u", ndim=None)
     delta = v.positive(delta, "delta")
     return 0.5 * (1.0 + np.exp(-2j * np.pi * u * delta))
+
