@@ -16,7 +16,8 @@ from scipy import ndimage as ndi
 from . import _validate as v
 
 __all__ = ["triangulate_parallel", "line_of_sight", "triangulate_rays", "block_match",
-           "candidate_matches", "cooperative_sets", "marr_poggio", "unique_correct_fraction"]
+           "candidate_matches", "cooperative_sets", "marr_poggio", "read_disparity",
+           "unique_correct_fraction"]
 
 
 def triangulate_parallel(xl, xr, y, f: float, baseline: float):
@@ -443,11 +444,49 @@ def marr_poggio(left, right, d_range=(-3, 3), variant: str = "corrected", eps: f
         history.append(C.copy())
         if min_changes is not None and changes < min_changes:
             break
-    support = np.where(C, ndi.correlate(C.astype(float), k_exc, mode="constant"), -1.0)
-    disparity = np.where(C.any(axis=0), ds[np.argmax(support, axis=0)], np.nan).astype(float)
+    disparity = _read(C, ds, k_exc)
     if return_history:
         return disparity, C, history
     return disparity, C
+
+
+def _read(C, ds, k_exc):
+    support = np.where(C, ndi.correlate(C.astype(float), k_exc, mode="constant"), -1.0)
+    return np.where(C.any(axis=0), ds[np.argmax(support, axis=0)], np.nan).astype(float)
+
+
+def read_disparity(C, d_range, variant: str = "corrected"):
+    """Disparity map of a cooperative-network state (the grey levels of Fig. 3.26).
+
+    Ballard & Brown §3.4.2, Algorithm 3.2, Fig. 3.26.
+
+    Parameters
+    ----------
+    C : (D, H, W) array_like of bool
+        A state, e.g. an entry of ``marr_poggio(..., return_history=True)[2]``.
+    d_range : (int, int)
+        The disparities of C's planes.
+    variant : str
+        Whose excitatory neighbourhood breaks ties (see :func:`cooperative_sets`).
+
+    Returns
+    -------
+    (H, W) ndarray
+        Per pixel, the disparity of the "on" node with most excitatory support; NaN where no
+        node is on.
+
+    Examples
+    --------
+    >>> C = np.zeros((3, 2, 2), bool); C[2, 0, 0] = True
+    >>> read_disparity(C, (-1, 1)).tolist()
+    [[1.0, nan], [nan, nan]]
+    """
+    C = v.as_array(C, "C", ndim=3, dtype_kind="biu").astype(bool)
+    d0, d1 = v.pair(d_range, "d_range", kind=v.integer)
+    if d1 - d0 + 1 != C.shape[0]:
+        raise ValueError(f"`d_range` {tuple(d_range)} must give {C.shape[0]} disparities")
+    S, _ = cooperative_sets(variant, C.shape[0])
+    return _read(C, np.arange(d0, d1 + 1), _kernel(S))
 
 
 def unique_correct_fraction(C, truth, d_range, margin: int = 3, exclude=None) -> float:

@@ -226,6 +226,9 @@ def test_marr_poggio_disparity_readout_and_early_stop(rds64):
     inner = disp[20:44, 20:44]
     assert np.mean(inner == 2) > 0.95
     assert np.mean(disp[3:12, 3:60] == 0) > 0.9
+    np.testing.assert_array_equal(stereo.read_disparity(C, (-3, 3)), disp)
+    first = stereo.read_disparity(hist[1], (-3, 3))
+    assert np.mean(first[20:44, 20:44] == 2) < np.mean(inner == 2)
 
 
 def test_wedding_cake_fig_3_26():
@@ -273,6 +276,8 @@ B = np.zeros((8, 8), bool)
                                             (0, 2)), ValueError, "`truth`"),
     (lambda: stereo.unique_correct_fraction(np.zeros((3, 8, 8), bool), np.zeros((8, 8), int),
                                             (0, 2), margin=4), ValueError, "`margin`"),
+    (lambda: stereo.read_disparity(np.zeros((3, 4, 4), bool), (0, 1)), ValueError, "`d_range`"),
+    (lambda: stereo.read_disparity(np.zeros((4, 4), bool), (0, 1)), ValueError, "`C` must be 3-D"),
     (lambda: random_dot_stereogram(density=1.0), ValueError, "`density`"),
     (lambda: random_dot_stereogram(regions=[((0, 200, 0, 10), 2)]), ValueError, "inside"),
     (lambda: random_dot_stereogram(regions=[(0, 10)]), TypeError, "regions"),
