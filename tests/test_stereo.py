@@ -58,6 +58,17 @@ def test_triangulation_agrees_with_opencv():
     np.testing.assert_allclose(ours, theirs, atol=1e-6)
 
 
+def test_ray_plane_finds_ground_points():
+    rng = np.random.default_rng(3)
+    P = np.column_stack([rng.uniform(-3, 3, 20), np.full(20, 1.6), rng.uniform(2, 20, 20)])
+    f = 300.0
+    xy = f * P[:, :2] / P[:, 2:]
+    c, d = stereo.line_of_sight(xy, f)
+    np.testing.assert_allclose(stereo.ray_plane(c, d, [0, 1, 0], 1.6), P, atol=1e-9)
+    with pytest.raises(ValueError, match="behind"):
+        stereo.ray_plane([0, 0, 0], [0, -1, 1], [0, 1, 0], 1.6)
+
+
 @settings(max_examples=30, deadline=None)
 @given(st.floats(-5, 5), st.floats(0.1, 3.0), st.floats(0.0, 2.0))
 def test_skew_lines_gap_is_their_distance(z_offset, gap_true, x0):
@@ -251,6 +262,9 @@ B = np.zeros((8, 8), bool)
     (lambda: stereo.line_of_sight([1, 2, 3], 1.0), ValueError, "`xy`"),
     (lambda: stereo.line_of_sight([1, 2], 1.0, rotation=2 * np.eye(3)), ValueError, "orthonormal"),
     (lambda: stereo.line_of_sight([1, 2], 1.0, center=[0, 0]), ValueError, "`center`"),
+    (lambda: stereo.ray_plane([0, 0, 0], [1, 0, 0], [0, 1, 0], 1.0), ValueError, "parallel"),
+    (lambda: stereo.ray_plane([0, 0, 0], [1, 0, 0], [0, 0, 0], 1.0), ValueError, "`normal`"),
+    (lambda: stereo.ray_plane([0, 0, 0], [1, 0, 0], [0, 1, 0], "a"), TypeError, "`offset`"),
     (lambda: stereo.triangulate_rays([0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0]), ValueError,
      "parallel"),
     (lambda: stereo.triangulate_rays([0, 0], [1, 0, 0], [0, 1, 0], [0, 1, 0]), ValueError, "`c1`"),
