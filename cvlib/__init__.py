@@ -5,8 +5,8 @@ The algorithms of chapters 1-6, in readable numpy/scipy, packaged by topic (``cv
 Submodules are imported on first use, so ``import cvlib`` is fast::
 
     >>> import cvlib
-    >>> cvlib.data.names()[:3]
-    ['astronaut', 'binary_blobs', 'brick']
+    >>> cvlib.data.camera().shape
+    (512, 512)
 
 Images are indexed ``f[row, col]``; the book's x is the column and its y the row.
 """

@@ -281,3 +281,18 @@ def missing(chapter: int | None = None) -> list[tuple[str, str]]:
         else:
             out += [(it.id, p) for p in problems(ents[it.id])]
     return out
+
+
+def summary():
+    """The coverage table as a displayable table (used on the book's front page)."""
+    from .plot import table
+    cov = coverage()
+    rows = []
+    for chapter in sorted(cov):
+        row = [f"Chapter {chapter}"]
+        for k in KINDS:
+            c, t = cov[chapter].get(k, (0, 0))
+            row.append(f"{c}/{t}" if t else "-")
+        rows.append(row)
+    return table(rows, ["", *(KIND_NAMES[k] for k in KINDS)],
+                 caption="What this edition covers (numbered items reproduced and tested)")

@@ -16,7 +16,8 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["angdiff", "wrap_angle", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center"]
+__all__ = ["angdiff", "wrap_angle", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
+           "similarity_matrix", "apply_matrix", "warp_nearest"]
 
 
 def angdiff(a, b):
@@ -101,3 +102,52 @@ def xy_to_rc(xy, shape=None, origin: str = "center"):
         raise ValueError("`shape` is needed with origin='center'")
     cr, cc = image_center(shape)
     return np.column_stack([cr - pts[:, 1], pts[:, 0] + cc])
+
+
+def similarity_matrix(angle_deg: float, shift_rc=(0.0, 0.0), shape=None, scale: float = 1.0):
+    """A 3 x 3 similarity acting on ``(col, row, 1)``: rotate (and scale) about the image centre,
+    then shift by ``(row, col)``.
+
+    A positive angle turns +col toward +row: counter-clockwise in (col, row) coordinates, which
+    is clockwise on screen (the library's image-angle convention).
+
+    Examples
+    --------
+    >>> m = similarity_matrix(90, shape=(3, 3))
+    >>> apply_matrix(m, [[1, 2]]).round(12).tolist()  # (row, col) = (1, 2) -> (2, 1)
+    [[2.0, 1.0]]
+    """
+    t = np.deg2rad(v.number(angle_deg, "angle_deg"))
+    dr, dc = v.pair(shift_rc, "shift_rc")
+    scale = v.positive(scale, "scale")
+    cr, cc = (0.0, 0.0) if shape is None else image_center(shape)
+    rot = scale * np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
+    centre = np.array([cc, cr])
+    m = np.eye(3)
+    m[:2, :2] = rot
+    m[:2, 2] = centre - rot @ centre + np.array([dc, dr])
+    return m
+
+
+def apply_matrix(matrix, rc):
+    """Map ``(row, col)`` points through a 3 x 3 matrix acting on ``(col, row, 1)``."""
+    matrix = v.as_float_array(matrix, "matrix", shape=(3, 3))
+    pts = v.as_points(rc, "rc")
+    xy1 = np.column_stack([pts[:, 1], pts[:, 0], np.ones(len(pts))]) @ matrix.T
+    return np.column_stack([xy1[:, 1], xy1[:, 0]]) / xy1[:, 2:3]
+
+
+def warp_nearest(labels, matrix, shape=None):
+    """Resample `labels` so that output pixel p holds ``labels[matrix^-1 p]`` (nearest neighbour).
+
+    This is how a map is carried into an image's frame once ``matrix`` (map -> image, acting on
+    ``(col, row, 1)``) is known; labels stay labels because nothing is interpolated.
+    """
+    from scipy import ndimage as ndi
+    labels = v.as_array(labels, "labels", ndim=2)
+    matrix = v.as_float_array(matrix, "matrix", shape=(3, 3))
+    shape = labels.shape if shape is None else tuple(shape)
+    inv = np.linalg.inv(matrix)
+    rr, cc = np.mgrid[0:shape[0], 0:shape[1]]
+    src = inv @ np.stack([cc.ravel(), rr.ravel(), np.ones(cc.size)])
+    return ndi.map_coordinates(labels, [src[1], src[0]], order=0, mode="nearest").reshape(shape)

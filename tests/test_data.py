@@ -39,7 +39,7 @@ def test_binary_blobs_is_seeded():
 def test_unknown_name_lists_available_and_suggests():
     with pytest.raises(ValueError, match="did you mean 'coins'") as info:
         data.load("coinz")
-    assert "Available: astronaut" in str(info.value)
+    assert "Available: " in str(info.value) and "astronaut" in str(info.value)
     assert not hasattr(data, "no_such_image")  # hasattr sees an AttributeError
     with pytest.raises(TypeError, match="`name` must be a string"):
         data.load(3)

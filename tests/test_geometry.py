@@ -38,3 +38,21 @@ def test_bad_input():
         g.rc_to_xy([[0, 0]], (3, 3), origin="corner")
     with pytest.raises(ValueError, match="`period` must be > 0"):
         g.wrap_angle(1.0, period=0)
+
+
+def test_warp_nearest_agrees_with_skimage_warp():
+    from skimage.transform import AffineTransform, warp
+    labels = np.random.default_rng(0).integers(0, 3, (40, 50)).astype(np.uint8)
+    m = g.similarity_matrix(7.0, (3.0, -2.0), labels.shape)
+    ours = g.warp_nearest(labels, m)
+    theirs = warp(labels, AffineTransform(matrix=m).inverse, order=0, mode="edge",
+                  preserve_range=True).astype(np.uint8)
+    assert np.mean(ours == theirs) > 0.99  # ties at exact half-pixel positions may differ
+
+
+def test_similarity_moves_points_as_it_says():
+    m = g.similarity_matrix(0, (5, -3))
+    assert np.allclose(g.apply_matrix(m, [[1, 1]]), [[6, -2]])
+    m = g.similarity_matrix(90, shape=(11, 11))
+    # +90 degrees turns +col toward +row about the centre (5, 5): (5, 9) -> (9, 5)
+    assert np.allclose(g.apply_matrix(m, [[5, 9]]), [[9, 5]])

@@ -83,8 +83,9 @@ def check(exercise: str, module=None) -> Report:
         raise TypeError(f"`exercise` must be a string like '2.1', got {exercise!r}")
     _load_all()
     if exercise not in _CHECKS:
+        known = sorted(_CHECKS, key=lambda s: tuple(map(int, s.split("."))))
         raise ValueError(f"no public checks for Exercise {exercise}; exercises with checks: "
-                         f"{', '.join(sorted(_CHECKS, key=lambda s: tuple(map(int, s.split('.')))))}")
+                         f"{', '.join(known) or '(none yet)'}")
     mod = _student_module(exercise, module)
     report = Report(exercise)
     for func, hint in _CHECKS[exercise]:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 
-import matplotlib.pyplot as _plt  # noqa: F401  (activates the notebook's figure display hooks)
+import matplotlib.pyplot as _plt
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -26,6 +26,11 @@ from .. import _validate as v
 __all__ = ["subplots", "image", "images", "overlay", "compare", "surface", "curves", "table",
            "draw_points", "draw_segments", "draw_contours", "draw_labels", "draw_boxes", "Table",
            "source"]
+
+# Resolve pyplot's backend now: in a Jupyter kernel this is what installs the inline backend's
+# display hooks, so that a returned Figure is shown as an image (pyplot resolves it lazily, and
+# these helpers never go through pyplot's figure manager, which would otherwise trigger it).
+_plt.switch_backend(_plt.get_backend())
 
 #: Width of one image panel in inches; figures are sized from it so they are stable.
 PANEL = 3.2
@@ -210,7 +215,10 @@ def compare(a, b, titles=("a", "b"), *, diff=True, cmap="gray", suptitle=None) -
 
 def surface(z, ax=None, *, stride=1, cmap="gray", elev=55, azim=-60, title=None,
             inset=None, zlabel="grey level") -> Figure:
-    """A 2-D array drawn as a surface z = f(row, col), optionally with an image inset."""
+    """A 2-D array drawn as a surface z = f(row, col), optionally with an image inset.
+
+    Ballard & Brown Fig. 1.3 ("height instead of light") is drawn with it.
+    """
     z = v.as_float_array(z, "z", ndim=2, min_shape=(2, 2))
     stride = v.integer(stride, "stride", min=1)
     if ax is None:
