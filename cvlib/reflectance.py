@@ -300,7 +300,7 @@ def reflectance_map(p, q, ps: float = 0.0, qs: float = 0.0, model: str = "lamber
                     r0: float = 1.0, s: float = 0.5, n: float = 10):
     """The reflectance map R(p, q): scene radiance as a function of surface gradient.
 
-    Ballard & Brown §3.5.2, Eq. 3.40-3.42, Figs. 3.28-3.30.
+    Ballard & Brown §3.5.2, Eq. 3.40-3.42, Figs. 3.28, 3.29 and 3.30.
 
     Parameters
     ----------

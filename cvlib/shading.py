@@ -156,35 +156,46 @@ def lambert_R(ps: float, qs: float, coords: str = "pq", r0: float = 1.0):
     ps, qs = v.number(ps, "ps"), v.number(qs, "qs")
     coords = v.choice(coords, "coords", ("pq", "stereographic"))
     r0 = v.positive(r0, "r0")
-    s = source_direction(ps, qs)
+    sx, sy, sz = source_direction(ps, qs)
 
+    # n . s and its partial derivatives, written out (these run on every sweep)
     if coords == "pq":
-        def normal_and_jacobian(a, b):
-            k2 = 1.0 + a * a + b * b
-            k = np.sqrt(k2)
-            n = np.stack([-a, -b, -np.ones_like(a)]) / k
-            # d n / d p = (-(1 + q^2), p q, p) / k^3 ; d n / d q = (p q, -(1 + p^2), q) / k^3
-            dna = np.stack([-(1.0 + b * b), a * b, a]) / k ** 3
-            dnb = np.stack([a * b, -(1.0 + a * a), b]) / k ** 3
-            return n, dna, dnb
+        ks = np.sqrt(1.0 + ps * ps + qs * qs)
+
+        def dot(a, b):
+            return (1.0 + ps * a + qs * b) / (np.sqrt(1.0 + a * a + b * b) * ks)
+
+        def d_a(a, b):   # (ps (1 + q^2) - p - qs p q) / k^3
+            return (ps * (1.0 + b * b) - a - qs * a * b) / ((1.0 + a * a + b * b) ** 1.5 * ks)
+
+        def d_b(a, b):
+            return (qs * (1.0 + a * a) - b - ps * a * b) / ((1.0 + a * a + b * b) ** 1.5 * ks)
     else:
-        def normal_and_jacobian(a, b):
-            d = 4.0 + a * a + b * b
-            n = np.stack([-4.0 * a, -4.0 * b, a * a + b * b - 4.0]) / d
-            dna = np.stack([-4.0 * d + 8.0 * a * a, 8.0 * a * b, 16.0 * a]) / d ** 2
-            dnb = np.stack([8.0 * a * b, -4.0 * d + 8.0 * b * b, 16.0 * b]) / d ** 2
-            return n, dna, dnb
+        # n = (-4f, -4g, f^2 + g^2 - 4) / (4 + f^2 + g^2)
+        def dot(a, b):
+            r2 = a * a + b * b
+            return (-4.0 * (a * sx + b * sy) + (r2 - 4.0) * sz) / (4.0 + r2)
 
-    def parts(a, b):
-        a, b = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float))
-        n, dna, dnb = normal_and_jacobian(a, b)
-        dot = np.tensordot(s, n, axes=1)
-        lit = dot > 0
-        return (r0 * np.where(lit, dot, 0.0), r0 * np.where(lit, np.tensordot(s, dna, axes=1), 0.0),
-                r0 * np.where(lit, np.tensordot(s, dnb, axes=1), 0.0))
+        def d_a(a, b):
+            r2 = a * a + b * b
+            num = -4.0 * (a * sx + b * sy) + (r2 - 4.0) * sz
+            return ((-4.0 * sx + 2.0 * a * sz) * (4.0 + r2) - 2.0 * a * num) / (4.0 + r2) ** 2
 
-    return (lambda a, b: parts(a, b)[0], lambda a, b: parts(a, b)[1],
-            lambda a, b: parts(a, b)[2])
+        def d_b(a, b):
+            r2 = a * a + b * b
+            num = -4.0 * (a * sx + b * sy) + (r2 - 4.0) * sz
+            return ((-4.0 * sy + 2.0 * b * sz) * (4.0 + r2) - 2.0 * b * num) / (4.0 + r2) ** 2
+
+    def R(a, b):
+        return r0 * np.maximum(dot(a, b), 0.0)
+
+    def Ra(a, b):
+        return np.where(dot(a, b) > 0, r0 * d_a(a, b), 0.0)
+
+    def Rb(a, b):
+        return np.where(dot(a, b) > 0, r0 * d_b(a, b), 0.0)
+
+    return R, Ra, Rb
 
 
 def occluding_contour(mask, sigma: float = 2.0):

@@ -47,7 +47,7 @@ def reflectance_angles(incidence_deg: float = 35.0, emittance_deg: float = 25.0,
 
 def reflectance_map(ps: float = 0.0, qs: float = 0.0, model: str = "lambert", extent: float = 3.0,
                     levels=None, ax=None, **model_kwargs):
-    """Figs. 3.28-3.30: contours of constant radiance R(p, q) in gradient space.
+    """Figs. 3.28, 3.29 and 3.30: contours of constant radiance R(p, q) in gradient space.
 
     The p axis points right and q down (as x and y in the image). The terminator
     ``1 + ps p + qs q = 0`` is drawn bold and the self-shadowed side hatched; the source
@@ -109,12 +109,13 @@ def contour_normals(mask, contour, phi, step: int = 6, ax=None, title=None, tang
     order = np.argsort(np.arctan2(r - r.mean(), c - c.mean()))
     r, c = r[order][::step], c[order][::step]
     a = phi[r, c]
+    scale = 1.0 / (0.12 * min(np.shape(mask)))       # arrows 12 % of the image's short side
     ax.quiver(c, r, np.cos(a), np.sin(a), color="tab:red", angles="xy", scale_units="xy",
-              scale=0.12, width=0.005, label="outward normal (corrected)")
+              scale=scale, width=0.005, label="outward normal (corrected)")
     if tangent:
         t = a - np.pi / 2
         ax.quiver(c, r, np.cos(t), np.sin(t), color="tab:cyan", angles="xy", scale_units="xy",
-                  scale=0.12, width=0.006, label="tangent (printed)")
+                  scale=scale, width=0.005, label="tangent (printed)")
         ax.legend(loc="lower left", fontsize=7)
     return fig
 
