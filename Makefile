@@ -16,7 +16,8 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_CONFIG_DIR=$(CACHE)/jupyter/config JUPYTER_DATA_DIR=$(CACHE)/jupyter/data \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
-NBVAL  := --nbval --sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
+NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
 LAB_FLAGS := --ServerApp.root_dir=$(CURDIR) \
              $(if $(filter 0,$(shell id -u)),--allow-root) \
@@ -59,13 +60,13 @@ lab: venv
 test: venv
 	@mkdir -p $(CACHE)
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
-	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
 
 test-lib: venv
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
 
 test-book: venv
-	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
 
 doctor: venv
 	$(BIN)/cvlib doctor
