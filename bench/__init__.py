@@ -1,0 +1,1 @@
+"""Benchmarks: cvlib against the library a user would otherwise reach for (``make bench``)."""

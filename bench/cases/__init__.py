@@ -1,0 +1,1 @@
+"""Benchmark cases, one module per cvlib topic; each defines ``CASES``."""
