@@ -19,10 +19,6 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-LAB_FLAGS := --ServerApp.root_dir=$(CURDIR) \
-             $(if $(filter 0,$(shell id -u)),--allow-root) \
-             $(if $(DISPLAY)$(WAYLAND_DISPLAY),,--no-browser)
-
 .PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean
 
 help:
@@ -54,8 +50,7 @@ $(EDIT): $(STAMP) pyproject.toml
 venv: $(EDIT)
 
 lab: venv
-	@echo "Opening the book: JupyterLab prints its URL below (book/index.ipynb). Ctrl-C stops it."
-	$(BIN)/jupyter lab book/index.ipynb $(LAB_FLAGS)
+	@$(BIN)/python tools/lab.py
 
 test: venv
 	@mkdir -p $(CACHE)
