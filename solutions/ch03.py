@@ -1,0 +1,293 @@
+"""Chapter 3 exercises: Early Processing (Ballard & Brown, Exercises 3.1-3.7).
+
+Conventions of the chapter: images are ``f[row, col]`` (x is the column, y the row, down);
+the camera frame is x right, y down, z into the scene; a surface gradient (p, q) has the unit
+normal ``(-p, -q, -1) / sqrt(1 + p^2 + q^2)`` pointing toward the viewer; optical flow
+``(u, v)`` is (column, row) velocity in pixels per frame. You may use numpy, scipy and cvlib.
+"""
+import numpy as np
+
+# --- Exercises 3.4-3.7 ---
+from scipy import ndimage as ndi
+
+import cvlib
+
+
+def estimate_light(normals, intensities, tau=0.03):
+    """Exercise 3.4: estimate a distant source from pixels of known orientation.
+
+    The dual of photometric stereo: on a Lambertian object of known shape (a calibration
+    sphere), pixel k has unit normal ``normals[k]`` and brightness
+    ``intensities[k] = albedo * max(normals[k] . s, 0)`` (plus noise). Recover the unit
+    direction ``s`` toward the source and the albedo by least squares, using only the pixels
+    that are clearly lit (brightness above `tau`): shadowed pixels do not obey the linear model.
+
+    Parameters
+    ----------
+    normals : (K, 3) array
+        Unit normals (Conventions frame).
+    intensities : (K,) array
+    tau : float
+        Brightness threshold for "lit".
+
+    Returns
+    -------
+    (source, albedo) : ((3,) array, float)
+        ``source`` is a unit vector.
+    """
+    ### BEGIN SOLUTION
+    n = np.asarray(normals, dtype=float)
+    I = np.asarray(intensities, dtype=float)
+    lit = I > tau
+    m = np.linalg.lstsq(n[lit], I[lit], rcond=None)[0]     # m = albedo * s
+    albedo = float(np.linalg.norm(m))
+    return m / albedo, albedo
+    ### END SOLUTION
+
+
+def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
+    """Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.
+
+    Algorithm 3.3 (shape from shading) assumes the reflectance map is known; for a Lambertian
+    surface it is fixed by the source direction and the albedo. Estimate both from the
+    calibration pixels (as in :func:`estimate_light`) and return
+    ``R(p, q) = albedo * max(n(p, q) . s, 0)`` at the given gradients.
+
+    Parameters
+    ----------
+    normals, intensities, tau
+        As in :func:`estimate_light`.
+    p, q : arrays of the same shape
+        Surface gradients at which to evaluate the map.
+
+    Returns
+    -------
+    array, the shape of p
+    """
+    ### BEGIN SOLUTION
+    s, albedo = estimate_light(normals, intensities, tau)
+    n = cvlib.reflectance.normal_from_pq(p, q)
+    return albedo * np.maximum(n @ s, 0.0)
+    ### END SOLUTION
+
+
+def flow_upsample(u, v, shape):
+    """Exercise 3.5: carry a flow field one pyramid level down (to twice the resolution).
+
+    A flow of (u, v) pixels per frame at a coarse level is (2u, 2v) pixels at the next finer
+    level, whose pixels are half as big. Return the flow resampled to `shape` (about twice
+    the size of `u`; bilinear interpolation, sample positions of the 2 x 2 block structure:
+    fine pixel centre ``r`` sits at coarse coordinate ``(r + 0.5) / 2 - 0.5``) and doubled.
+
+    Returns
+    -------
+    (u2, v2) : two arrays of shape `shape`
+    """
+    ### BEGIN SOLUTION
+    rows, cols = np.mgrid[0:shape[0], 0:shape[1]].astype(float)
+    coords = [(rows + 0.5) / 2 - 0.5, (cols + 0.5) / 2 - 0.5]
+    up = lambda a: 2.0 * ndi.map_coordinates(np.asarray(a, float), coords, order=1,
+                                             mode="nearest")
+    return up(u), up(v)
+    ### END SOLUTION
+
+
+def horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=100):
+    """Exercise 3.5: coarse-to-fine Horn-Schunck (Algorithm 3.4 made pyramidal).
+
+    Build consolidation pyramids of both frames (``cvlib.pyramids.build``). At the coarsest
+    level run Horn-Schunck from zero flow. At each finer level, carry the flow down
+    (:func:`flow_upsample`), warp the second frame back by it (sample ``f1`` at ``x + u``,
+    e.g. ``scipy.ndimage.map_coordinates``, order 1), estimate the *remaining* flow between
+    ``f0`` and the warped frame with Horn-Schunck, and add it. Motions of several pixels, which
+    break the linearisation of Eq. 3.53 at full resolution, are small at the coarse levels.
+
+    Parameters
+    ----------
+    f0, f1 : (H, W) arrays
+        Frames in [0, 1].
+    levels : int
+        Pyramid levels (1 = plain Horn-Schunck).
+    lam : float
+        Smoothness weight.
+    n_iter : int
+        Horn-Schunck sweeps per level.
+
+    Returns
+    -------
+    (u, v) : two (H, W) arrays
+        Column and row flow at every pixel of f0, in pixels per frame.
+    """
+    ### BEGIN SOLUTION
+    p0 = cvlib.pyramids.build(f0, levels)
+    p1 = cvlib.pyramids.build(f1, levels)
+    u = v = None
+    for a, b in zip(p0[::-1], p1[::-1]):
+        if u is None:
+            u, v = np.zeros(a.shape), np.zeros(a.shape)
+        else:
+            u, v = flow_upsample(u, v, a.shape)
+        rows, cols = np.mgrid[0:a.shape[0], 0:a.shape[1]].astype(float)
+        warped = ndi.map_coordinates(b, [rows + v, cols + u], order=1, mode="nearest")
+        du, dv = cvlib.flow.horn_schunck(a, warped, lam=lam, n_iter=n_iter,
+                                         derivatives="central")
+        u, v = u + du, v + dv
+    return u, v
+    ### END SOLUTION
+
+
+def fresnel_weight(cos_i, F0=0.04):
+    """Exercise 3.6: the specular fraction F(i), growing toward grazing incidence.
+
+    Schlick's approximation of the Fresnel factor, ``F = F0 + (1 - F0) (1 - cos i)^5``: F0 at
+    normal incidence, 1 at grazing incidence (i = 90 degrees). Return 0 <= F <= 1 for
+    ``0 <= cos_i <= 1``.
+    """
+    ### BEGIN SOLUTION
+    c = np.clip(np.asarray(cos_i, dtype=float), 0.0, 1.0)
+    return F0 + (1.0 - F0) * (1.0 - c) ** 5
+    ### END SOLUTION
+
+
+def grazing_reflectance(cos_i, cos_e, cos_g, F0=0.04, n=20):
+    """Exercise 3.6: a reflectance function that turns mirror-like at grazing incidence.
+
+    The book's "small angles of incidence" are angles measured from the surface, i.e. an
+    incidence angle i (from the normal) near 90 degrees. Mix the two terms of Eq. 3.35 with the
+    weight of :func:`fresnel_weight` instead of a constant s:
+
+        L = F(i) max(C, 0)^n + (1 - F(i)) max(cos i, 0),   C = 2 cos i cos e - cos g,
+
+    with the specular term 0 when the source is behind the surface (cos i <= 0).
+
+    Returns
+    -------
+    array, the broadcast shape of the cosines, values in [0, 1]
+    """
+    ### BEGIN SOLUTION
+    ci = np.asarray(cos_i, dtype=float)
+    ce = np.asarray(cos_e, dtype=float)
+    cg = np.asarray(cos_g, dtype=float)
+    F = fresnel_weight(ci, F0)
+    C = np.where(ci > 0, np.maximum(2.0 * ci * ce - cg, 0.0), 0.0)
+    return F * C ** n + (1.0 - F) * np.maximum(ci, 0.0)
+    ### END SOLUTION
+
+
+def lambert_map(p, q, ps, qs):
+    """Given (for Exercise 3.7): R(p, q) of Eq. 3.42 and its partial derivatives R_p, R_q.
+
+    Unclipped (every orientation used in Exercise 3.7 is lit); the same as
+    ``cvlib.shading.lambert_R(ps, qs)`` there.
+    """
+    k = np.sqrt(1.0 + p * p + q * q)
+    ks = np.sqrt(1.0 + ps * ps + qs * qs)
+    R = (1.0 + ps * p + qs * q) / (k * ks)
+    Rp = (ps * (1.0 + q * q) - p - qs * p * q) / (k ** 3 * ks)
+    Rq = (qs * (1.0 + p * p) - q - ps * p * q) / (k ** 3 * ks)
+    return R, Rp, Rq
+
+
+def shifted(a, dr, dc):
+    """Given (for Exercise 3.7): ``a[i + dr, j + dc]`` for all interior pixels (i, j) of
+    [2:-2, 2:-2], as an (H - 4, W - 4) array (|dr|, |dc| <= 2)."""
+    h, w = a.shape
+    return a[2 + dr:h - 2 + dr, 2 + dc:w - 2 + dc]
+
+
+def sfs_total_energy(p, q, I, lam, ps, qs, smooth="gradient"):
+    """Exercise 3.7: the total shape-from-shading error, summed over the image.
+
+    The discrete set-up (fixed): p, q and I are (H, W) arrays; the values on the 2-pixel outer
+    frame are fixed boundary values. R is the Lambertian map of Eq. 3.42 with source gradient
+    (ps, qs) (every orientation here is lit). The energy is
+
+        E = sum over the interior [2:-2, 2:-2] of (I - R(p, q))^2  +  lam * S,
+
+    where S sums, over every place the stencil fits in the array,
+    ``smooth="gradient"``: the squared forward differences of p and q along rows and columns;
+    ``smooth="laplacian"``: the squared 5-point Laplacians
+    ``p[i+1,j] + p[i-1,j] + p[i,j+1] + p[i,j-1] - 4 p[i,j]`` of p and q (Eq. 3.48's term).
+
+    Returns
+    -------
+    float
+    """
+    ### BEGIN SOLUTION
+    p, q, I = (np.asarray(a, dtype=float) for a in (p, q, I))
+    R = lambert_map(p, q, ps, qs)[0]
+    data = np.sum((I - R)[2:-2, 2:-2] ** 2)
+    if smooth == "gradient":
+        S = sum(np.sum(np.diff(a, axis=ax) ** 2) for a in (p, q) for ax in (0, 1))
+    else:
+        lap = lambda a: a[2:, 1:-1] + a[:-2, 1:-1] + a[1:-1, 2:] + a[1:-1, :-2] - 4 * a[1:-1, 1:-1]
+        S = np.sum(lap(p) ** 2) + np.sum(lap(q) ** 2)
+    return float(data + lam * S)
+    ### END SOLUTION
+
+
+def sfs_energy_grad(p, q, I, lam, ps, qs, smooth="gradient"):
+    """Exercise 3.7: the partial derivatives of :func:`sfs_total_energy` with respect to p, q.
+
+    Differentiate the *total* error: each p[i, j] appears in its own data term and in the
+    smoothness terms of its neighbours too. Return zero on the fixed 2-pixel frame.
+
+    Returns
+    -------
+    (dE_dp, dE_dq) : two (H, W) arrays
+    """
+    ### BEGIN SOLUTION
+    def smooth_grad(a):
+        """Derivative of the smoothness sum with respect to the interior pixels of `a`."""
+        s = lambda dr, dc: shifted(a, dr, dc)
+        four = s(1, 0) + s(-1, 0) + s(0, 1) + s(0, -1)
+        if smooth == "gradient":                 # 2 (4 a - sum of the 4 neighbours)
+            return 2.0 * (4.0 * s(0, 0) - four)
+        diag = s(1, 1) + s(1, -1) + s(-1, 1) + s(-1, -1)
+        far = s(2, 0) + s(-2, 0) + s(0, 2) + s(0, -2)
+        return 2.0 * (20.0 * s(0, 0) - 8.0 * four + 2.0 * diag + far)   # 2 x biharmonic
+
+    p, q, I = (np.asarray(a, dtype=float) for a in (p, q, I))
+    R, Rp, Rq = lambert_map(p, q, ps, qs)
+    out = []
+    for a, Ra in ((p, Rp), (q, Rq)):
+        g = np.zeros_like(a)
+        c = (slice(2, -2), slice(2, -2))
+        g[c] = -2.0 * (I - R)[c] * Ra[c] + lam * smooth_grad(a)
+        out.append(g)
+    return out[0], out[1]
+    ### END SOLUTION
+
+
+def sfs_total_update(p, q, I, lam, ps, qs, smooth="gradient"):
+    """Exercise 3.7: the fixed-point update that minimising the total error gives.
+
+    Setting the derivatives of :func:`sfs_total_energy` to zero and solving for the centre
+    pixel gives an update of the form of Eq. 3.49-3.50, ``p = (neighbour combination) +
+    (I - R) R_p / (c lam)``; derive the neighbour combination and the constant c for both
+    smoothness terms. Evaluate R and its derivatives at the *current* (p, q); leave the fixed
+    frame unchanged.
+
+    Returns
+    -------
+    (p_new, q_new) : two (H, W) arrays
+    """
+    ### BEGIN SOLUTION
+    p, q, I = (np.asarray(a, dtype=float) for a in (p, q, I))
+    R, Rp, Rq = lambert_map(p, q, ps, qs)
+    c = (slice(2, -2), slice(2, -2))
+    new = []
+    for a, Ra in ((p, Rp), (q, Rq)):
+        s = lambda dr, dc: shifted(a, dr, dc)
+        four = s(1, 0) + s(-1, 0) + s(0, 1) + s(0, -1)
+        if smooth == "gradient":        # p = p_av + (I - R) R_p / (4 lam)
+            centre, k = four / 4.0, 4.0
+        else:                           # p = (8 N4 - 2 Ndiag - Nfar) / 20 + (I - R) R_p / (20 lam)
+            diag = s(1, 1) + s(1, -1) + s(-1, 1) + s(-1, -1)
+            far = s(2, 0) + s(-2, 0) + s(0, 2) + s(0, -2)
+            centre, k = (8.0 * four - 2.0 * diag - far) / 20.0, 20.0
+        b = a.copy()
+        b[c] = centre + (I - R)[c] * Ra[c] / (k * lam)
+        new.append(b)
+    return new[0], new[1]
+    ### END SOLUTION

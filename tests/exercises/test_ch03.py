@@ -1,0 +1,321 @@
+"""Hidden tests of the Chapter 3 exercises (graded against ``impl.ch03``)."""
+import numpy as np
+import pytest
+
+# --- Exercises 3.4-3.7 ---
+from scipy import ndimage as ndi
+from scipy import optimize
+
+import cvlib
+
+from _expect import array, close, number
+
+
+def _sphere(source, albedo=0.8, noise=0.0, seed=0):
+    s = cvlib.data.lambert_sphere(shape=(128, 128), radius=50, source=source, albedo=albedo,
+                                  noise=noise, seed=seed)
+    return s.normals[s.mask], s.image[s.mask]
+
+
+def _angle_deg(a, b):
+    a = np.asarray(a, float)
+    return float(np.degrees(np.arccos(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)),
+                                              -1, 1))))
+
+
+def _light(impl, normals, intensities, case, **kw):
+    result = impl.ch03.estimate_light(normals, intensities, **kw)
+    if not isinstance(result, (tuple, list)) or len(result) != 2:
+        pytest.fail(f"{case}: estimate_light must return (source, albedo)", pytrace=False)
+    return array(result[0], case + ", source", shape=(3,)), number(result[1], case + ", albedo")
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("ps, qs", [(0.0, 0.0), (0.7, 0.2), (-0.4, 0.9)])
+def test_ex3_4_light_exact_without_noise(impl, ps, qs):
+    normals, intensities = _sphere((ps, qs), albedo=0.6)
+    case = f"noise-free sphere lit from gradient ({ps}, {qs})"
+    s, albedo = _light(impl, normals, intensities, case)
+    close(s, cvlib.reflectance.source_direction(ps, qs), case + ", source direction", atol=1e-6)
+    close(albedo, 0.6, case + ", albedo", rtol=1e-6)
+
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("seed", [0, 3])
+def test_ex3_4_light_with_noise_excludes_shadow(impl, seed):
+    """The terminator region is part of the data: a fit over every pixel is off by ~1.9 deg."""
+    normals, intensities = _sphere((0.5, -0.3), noise=0.01, seed=seed)
+    case = f"noisy sphere (sigma 0.01, seed {seed}) with its self-shadowed part"
+    s, albedo = _light(impl, normals, intensities, case, tau=0.03)
+    err = _angle_deg(s, cvlib.reflectance.source_direction(0.5, -0.3))
+    if not err < 0.5:
+        pytest.fail(f"{case}: the source direction is off by {err:.2f} degrees (allowed 0.5)",
+                    pytrace=False)
+    close(albedo, 0.8, case + ", albedo", rtol=0.01)
+
+
+@pytest.mark.points(2)
+def test_ex3_4_calibrated_reflectance_map(impl):
+    normals, intensities = _sphere((0.3, 0.6), albedo=0.9, noise=0.005, seed=1)
+    P, Q = cvlib.reflectance.gradient_grid(2.0, 21)
+    R = impl.ch03.calibrated_reflectance_map(normals, intensities, P, Q)
+    truth = 0.9 * cvlib.reflectance.reflectance_map(P, Q, 0.3, 0.6)
+    close(R, truth, "reflectance map from a calibration sphere, on a 21 x 21 gradient grid",
+          rtol=0, atol=0.01)
+
+
+@pytest.mark.points(2)
+def test_ex3_5_flow_upsample(impl):
+    u, v = np.full((8, 6), 1.5), np.full((8, 6), -0.5)
+    u2, v2 = impl.ch03.flow_upsample(u, v, (16, 12))
+    close(u2, np.full((16, 12), 3.0), "a constant flow of (1.5, -0.5) carried to 16 x 12, u")
+    close(v2, np.full((16, 12), -1.0), "a constant flow of (1.5, -0.5) carried to 16 x 12, v")
+    rows, cols = np.mgrid[0:8, 0:8].astype(float)
+    u2, v2 = impl.ch03.flow_upsample(0.1 * cols, 0.05 * rows, (16, 16))
+    fr, fc = np.mgrid[0:16, 0:16].astype(float)
+    inner = (slice(2, -2), slice(2, -2))
+    close(np.asarray(u2)[inner], (2 * 0.1 * ((fc + 0.5) / 2 - 0.5))[inner],
+          "a linear flow field carried down one level, u (interior)", atol=1e-9)
+    close(np.asarray(v2)[inner], (2 * 0.05 * ((fr + 0.5) / 2 - 0.5))[inner],
+          "a linear flow field carried down one level, v (interior)", atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def big_motion():
+    tex = ndi.gaussian_filter(np.random.default_rng(0).normal(size=(128, 128)), 3)
+    tex = (tex - tex.min()) / (tex.max() - tex.min())
+    return tex, ndi.shift(tex, (-3.0, 4.0), order=3, mode="wrap")     # (u, v) = (4, -3)
+
+
+@pytest.mark.points(4)
+def test_ex3_5_pyramid_recovers_a_large_motion(impl, big_motion):
+    f0, f1 = big_motion
+    result = impl.ch03.horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=100)
+    case = "coarse-to-fine flow of a texture moving by (4, -3) px"
+    u = array(result[0], case + ", u", shape=(128, 128))
+    v = array(result[1], case + ", v", shape=(128, 128))
+    inner = (slice(16, -16), slice(16, -16))
+    close(u[inner].mean(), 4.0, case + ", mean u over the interior", rtol=0.1)
+    close(v[inner].mean(), -3.0, case + ", mean v over the interior", rtol=0.1)
+    pyramid_error = np.hypot(u - 4.0, v + 3.0)[inner].mean()
+    us, vs = cvlib.flow.horn_schunck(f0, f1, lam=0.1, n_iter=300)
+    single_error = np.hypot(us - 4.0, vs + 3.0)[inner].mean()
+    if not single_error >= 2 * pyramid_error:
+        pytest.fail(f"{case}: the pyramid is not clearly better than one level (mean error "
+                    f"{pyramid_error:.3f} px against {single_error:.3f} px)", pytrace=False)
+
+
+@pytest.mark.points(1)
+def test_ex3_5_one_level_is_plain_horn_schunck_on_small_motion(impl):
+    frames = cvlib.data.translating_pattern(shape=(48, 48), n_frames=2, velocity=(0.3, 0.2),
+                                            kind="texture")
+    u, v = impl.ch03.horn_schunck_pyramid(frames[0], frames[1], levels=1, lam=0.05, n_iter=400)
+    inner = (slice(8, -8), slice(8, -8))
+    close(np.asarray(u)[inner].mean(), 0.3, "one level, motion (0.3, 0.2), mean u", rtol=0.1)
+    close(np.asarray(v)[inner].mean(), 0.2, "one level, motion (0.3, 0.2), mean v", rtol=0.1)
+
+
+def _random_triples(n, seed):
+    rng = np.random.default_rng(seed)
+    unit = lambda a: a / np.linalg.norm(a, axis=1, keepdims=True)
+    N, L, V = (unit(rng.normal(size=(n, 3))) for _ in range(3))
+    flip = lambda a: np.where((a * N).sum(1, keepdims=True) < 0, -a, a)
+    L, V = flip(L), flip(V)                        # source and viewer in front of the surface
+    return (N * L).sum(1), (N * V).sum(1), (L * V).sum(1)
+
+
+@pytest.mark.points(2)
+def test_ex3_6_grazing_reflectance_range(impl):
+    ci, ce, cg = _random_triples(500, 0)
+    for F0, n in ((0.04, 20), (0.5, 3)):
+        L = array(impl.ch03.grazing_reflectance(ci, ce, cg, F0=F0, n=n),
+                  f"500 random geometries, F0={F0}, n={n}", shape=(500,))
+        if not (np.all(np.isfinite(L)) and L.min() >= -1e-12 and L.max() <= 1 + 1e-12):
+            pytest.fail(f"500 random geometries, F0={F0}, n={n}: radiance outside [0, 1]",
+                        pytrace=False)
+
+
+@pytest.mark.points(2)
+def test_ex3_6_fresnel_weight_grows_toward_grazing(impl):
+    i = np.radians(np.linspace(0, 90, 91))
+    F = array(impl.ch03.fresnel_weight(np.cos(i), F0=0.04), "F(i) for i = 0..90 degrees",
+              shape=(91,))
+    close(F[0], 0.04, "F at normal incidence", rtol=1e-9)
+    close(F[-1], 1.0, "F at grazing incidence", atol=1e-9)
+    if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[10:]) > 0)):
+        pytest.fail("F(i) for i = 0..90 degrees: not increasing", pytrace=False)
+
+
+@pytest.mark.points(2)
+def test_ex3_6_limits(impl):
+    ci, ce, cg = _random_triples(200, 1)
+    C = np.where(ci > 0, np.maximum(2 * ci * ce - cg, 0), 0)
+    close(impl.ch03.grazing_reflectance(ci, ce, cg, F0=1.0, n=7), C ** 7,
+          "F0 = 1: a pure mirror-like lobe", atol=1e-12)
+    close(impl.ch03.grazing_reflectance(1.0, 1.0, 1.0, F0=0.0, n=5), 1.0,
+          "F0 = 0, everything aligned", atol=1e-12)
+
+
+@pytest.mark.points(2)
+def test_ex3_6_specular_share_increases_at_the_mirror(impl):
+    i = np.radians(np.linspace(0, 85, 18))
+    ci, cg = np.cos(i), np.cos(2 * i)              # viewer on the mirror direction: C = 1
+    L = np.asarray(impl.ch03.grazing_reflectance(ci, ci, cg, F0=0.04, n=20), float)
+    F = np.asarray(impl.ch03.fresnel_weight(ci, F0=0.04), float)
+    share = F / L
+    if not (np.all(np.diff(share) > 0) and share[-1] > 0.5):
+        pytest.fail("mirror geometry, incidence 0..85 degrees: the specular share of the "
+                    "radiance does not grow toward grazing incidence", pytrace=False)
+
+
+# Exercise 3.7: a reference energy and gradient, written independently of the solution: the
+# smoothness terms as sparse difference operators D, so that S = |D p|^2 + |D q|^2 and
+# dS/dp = 2 D^T D p.
+
+def _operators(n, smooth):
+    from scipy import sparse
+    idx = np.arange(n * n).reshape(n, n)
+    rows, cols, vals, k = [], [], [], 0
+    if smooth == "gradient":
+        stencils = [[((0, 0), -1.0), ((0, 1), 1.0)], [((0, 0), -1.0), ((1, 0), 1.0)]]
+        positions = [[(i, j) for i in range(n) for j in range(n - 1)],
+                     [(i, j) for i in range(n - 1) for j in range(n)]]
+    else:
+        stencils = [[((0, 0), -4.0), ((1, 0), 1.0), ((-1, 0), 1.0), ((0, 1), 1.0), ((0, -1), 1.0)]]
+        positions = [[(i, j) for i in range(1, n - 1) for j in range(1, n - 1)]]
+    for stencil, where in zip(stencils, positions):
+        for (i, j) in where:
+            for (di, dj), w in stencil:
+                rows.append(k)
+                cols.append(idx[i + di, j + dj])
+                vals.append(w)
+            k += 1
+    return sparse.csr_matrix((vals, (rows, cols)), shape=(k, n * n))
+
+
+def _ref_energy(p, q, I, lam, ps, qs, smooth):
+    R = cvlib.shading.lambert_R(ps, qs)[0](p, q)
+    D = _operators(p.shape[0], smooth)
+    S = np.sum((D @ p.ravel()) ** 2) + np.sum((D @ q.ravel()) ** 2)
+    return float(((I - R) ** 2)[2:-2, 2:-2].sum() + lam * S)
+
+
+def _ref_grad(p, q, I, lam, ps, qs, smooth):
+    R, Rp, Rq = (f(p, q) for f in cvlib.shading.lambert_R(ps, qs))
+    D = _operators(p.shape[0], smooth)
+    out = []
+    for a, Ra in ((p, Rp), (q, Rq)):
+        g = -2 * (I - R) * Ra + lam * 2 * (D.T @ (D @ a.ravel())).reshape(a.shape)
+        frame = np.ones(a.shape, bool)
+        frame[2:-2, 2:-2] = False
+        g[frame] = 0.0
+        out.append(g)
+    return out
+
+
+def _field(seed, n=12):
+    rng = np.random.default_rng(seed)
+    return (rng.uniform(-0.5, 0.5, (n, n)), rng.uniform(-0.5, 0.5, (n, n)),
+            rng.uniform(0.6, 1.0, (n, n)))
+
+
+def _interior(n=12):
+    inside = np.zeros((n, n), bool)
+    inside[2:-2, 2:-2] = True
+    return inside
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("smooth", ["gradient", "laplacian"])
+def test_ex3_7_energy(impl, smooth):
+    p, q, I = _field(0)
+    for lam in (0.1, 1.0):
+        close(impl.ch03.sfs_total_energy(p, q, I, lam, 0.3, 0.2, smooth=smooth),
+              _ref_energy(p, q, I, lam, 0.3, 0.2, smooth),
+              f"energy of a random 12 x 12 field, {smooth} smoothness, lam={lam}", rtol=1e-9)
+
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("smooth", ["gradient", "laplacian"])
+def test_ex3_7_gradient_matches_finite_differences(impl, smooth):
+    p, q, I = _field(1)
+    inside = _interior()
+    case = f"gradient of the energy, random 12 x 12 field, {smooth} smoothness"
+    gp, gq = impl.ch03.sfs_energy_grad(p, q, I, 0.5, 0.3, 0.2, smooth=smooth)
+    gp = array(gp, case + ", dE/dp", shape=p.shape)
+    gq = array(gq, case + ", dE/dq", shape=p.shape)
+    close(np.concatenate([gp[~inside], gq[~inside]]), np.zeros(2 * (~inside).sum()),
+          case + ", on the fixed frame", atol=0)
+
+    def energy(x):
+        pp, qq = p.copy(), q.copy()
+        pp[inside], qq[inside] = np.split(x, 2)
+        return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth)
+    x0 = np.concatenate([p[inside], q[inside]])
+    numeric = optimize.approx_fprime(x0, energy, 1e-7)
+    got = np.concatenate([gp[inside], gq[inside]])
+    rel = np.linalg.norm(got - numeric) / np.linalg.norm(numeric)
+    if not rel < 1e-5:
+        pytest.fail(f"{case}: relative difference {rel:.1e} from finite differences "
+                    "(allowed 1e-5)", pytrace=False)
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("lam", [0.1, 1.0])
+def test_ex3_7_gradient_descent_decreases_the_energy(impl, lam):
+    p, q, I = _field(2)
+    step = 0.01 / (1 + 64 * lam)
+    for smooth in ("gradient", "laplacian"):
+        pp, qq = p.copy(), q.copy()
+        energies = [_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth)]
+        for _ in range(100):
+            gp, gq = impl.ch03.sfs_energy_grad(pp, qq, I, lam, 0.3, 0.2, smooth=smooth)
+            pp, qq = pp - step * np.asarray(gp, float), qq - step * np.asarray(gq, float)
+            energies.append(_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth))
+        if not np.all(np.diff(energies) < 0):
+            pytest.fail(f"100 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
+                        "the energy does not decrease at every step", pytrace=False)
+
+
+@pytest.fixture(scope="module", params=["gradient", "laplacian"])
+def minimiser(request):
+    smooth = request.param
+    p, q, I = _field(3)
+    inside = _interior()
+
+    def unpack(x):
+        pp, qq = p.copy(), q.copy()
+        pp[inside], qq[inside] = np.split(x, 2)
+        return pp, qq
+
+    def fun(x):
+        pp, qq = unpack(x)
+        gp, gq = _ref_grad(pp, qq, I, 0.5, 0.3, 0.2, smooth)
+        return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth), np.concatenate([gp[inside],
+                                                                               gq[inside]])
+    x0 = np.concatenate([p[inside], q[inside]])
+    res = optimize.minimize(fun, x0, jac=True, method="L-BFGS-B",
+                            options={"gtol": 1e-10, "ftol": 1e-15, "maxiter": 20000,
+                                     "maxcor": 30})
+    return smooth, I, *unpack(res.x)
+
+
+@pytest.mark.points(3)
+def test_ex3_7_minimiser_is_a_fixed_point_of_the_update(impl, minimiser):
+    smooth, I, pstar, qstar = minimiser
+    case = f"the minimiser of the total energy ({smooth} smoothness), one update"
+    p_new, q_new = impl.ch03.sfs_total_update(pstar, qstar, I, 0.5, 0.3, 0.2, smooth=smooth)
+    close(array(p_new, case + ", p", shape=pstar.shape), pstar, case + ", p", rtol=0, atol=1e-5)
+    close(array(q_new, case + ", q", shape=qstar.shape), qstar, case + ", q", rtol=0, atol=1e-5)
+
+
+@pytest.mark.points(1)
+def test_ex3_7_update_is_not_a_plain_average(impl, minimiser):
+    """A field away from the minimum must move (guards against returning the input)."""
+    smooth, I, pstar, qstar = minimiser
+    p0, q0, _ = _field(4)
+    p_new, _ = impl.ch03.sfs_total_update(p0, q0, I, 0.5, 0.3, 0.2, smooth=smooth)
+    p_new = np.asarray(p_new, float)
+    if np.allclose(p_new[2:-2, 2:-2], p0[2:-2, 2:-2]):
+        pytest.fail(f"update of a random field ({smooth}): nothing changed", pytrace=False)
+    close(p_new[~_interior()], p0[~_interior()], f"update ({smooth}): the fixed frame", atol=0)
