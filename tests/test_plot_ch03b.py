@@ -114,3 +114,19 @@ def test_explorers_build_and_redraw(name, make):
     before = len(out.outputs)
     controls[0].value = controls[0].max if hasattr(controls[0], "max") else controls[0].value
     assert len(out.outputs) >= before
+
+
+@pytest.mark.parametrize("call, exc, match", [
+    (lambda: pstereo.matching_problem([[1, 2]], [1, 2]), ValueError, "`xl` must be 1-D"),
+    (lambda: pstereo.cooperative_network("book"), ValueError, "`variant`"),
+    (lambda: pstereo.network_state(np.zeros((2, 3, 3), bool), (0, 1, 2)), TypeError, "`d_range`"),
+    (lambda: pshade.reflectance_map(0.5, 0.5, model="phong"), ValueError, "`model`"),
+    (lambda: pshade.needle_map(np.zeros((4, 4))), ValueError, "`normals` must be 3-D"),
+    (lambda: pshade.contour_normals(np.ones((4, 4), bool), np.ones((4, 4), bool),
+                                    np.zeros((4, 4)), step=0), ValueError, "`step`"),
+    (lambda: pflow.flow_field(np.ones((4, 4)), np.ones((4, 4)), step=0), ValueError, "`step`"),
+    (lambda: ppyr.pyramid([np.ones((4, 4))], n_show=0), ValueError, "`n_show`"),
+])
+def test_plot_bad_input(call, exc, match):
+    with pytest.raises(exc, match=match):
+        call()

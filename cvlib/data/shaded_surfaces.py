@@ -16,7 +16,7 @@ PHOTOMETRIC_SOURCES = np.array([[0.0, 0.0, -1.0], [-0.4, 0.0, -1.0], [0.0, -0.4,
 class ShadedSurface(NamedTuple):
     """A rendered surface and its ground truth (arrays ``(H, W)`` unless stated)."""
     image: np.ndarray       #: rendered intensity (0 outside the mask)
-    normals: np.ndarray     #: (H, W, 3) unit normals toward the viewer (NaN outside the mask)
+    normals: np.ndarray     #: (H, W, 3) unit normals toward the viewer ((0, 0, 0) outside the mask)
     mask: np.ndarray        #: bool, where the surface is
     p: np.ndarray           #: surface gradient dh/dx (0 outside the mask)
     q: np.ndarray           #: surface gradient dh/dy (0 outside the mask)
@@ -47,7 +47,7 @@ def _sphere_geometry(shape, radius, center):
     safe = np.where(mask, height, 1.0)
     p = np.where(mask, -x / safe, 0.0)
     q = np.where(mask, -y / safe, 0.0)
-    normals = np.where(mask[..., None], np.stack([x, y, -height], -1) / radius, np.nan)
+    normals = np.where(mask[..., None], np.stack([x, y, -height], -1) / radius, 0.0)
     return mask, p, q, normals, rad
 
 
@@ -88,7 +88,7 @@ def lambert_sphere(shape=(128, 128), radius: float = 50, source=(0.0, 0.0, -1.0)
     src = _source(source)
     noise = v.positive(noise, "noise", strict=False)
     seed = v.integer(seed, "seed", min=0)
-    img = render(np.nan_to_num(normals), src, albedo, mask=mask)
+    img = render(normals, src, albedo, mask=mask)
     if noise:
         img = img + np.random.default_rng(seed).normal(0.0, noise, img.shape)
     return ShadedSurface(img, normals, mask, p, q, rad)
@@ -136,7 +136,7 @@ def photometric_sphere(shape=(128, 128), radius: float = 50, sources=PHOTOMETRIC
     rows, cols = np.indices(mask.shape)
     albedo = np.where(((rows // checker) + (cols // checker)) % 2 == 0, a0, a1)
     unit = src / np.linalg.norm(src, axis=1, keepdims=True)
-    images = np.stack([render(np.nan_to_num(normals), s, albedo, mask=mask) for s in unit])
+    images = np.stack([render(normals, s, albedo, mask=mask) for s in unit])
     if noise:
         images = images + rng.normal(0.0, noise, images.shape)
     return {"images": images, "sources": unit, "normals": normals, "albedo": albedo,

@@ -18,7 +18,7 @@ def light_source():
         fig, axes = subplots(1, 2, size=(8.8, 4.2))
         shading_plots.reflectance_map(ps, qs, model=model, extent=2.5, ax=axes[0], s=s, n=n)
         sphere = lambert_sphere((96, 96), radius=44, source=(ps, qs))
-        img = rf.render(np.nan_to_num(sphere.normals), rf.source_direction(ps, qs),
+        img = rf.render(sphere.normals, rf.source_direction(ps, qs),
                         mask=sphere.mask, model=model, **({"s": s, "n": n}
                                                           if model == "matte_specular" else {}))
         image(img, axes[1], title="a sphere under this source", vmin=0, vmax=1)
