@@ -103,8 +103,8 @@ def contour_normals(mask, contour, phi, step: int = 6, ax=None, title=None, tang
     printed formula tan^-1(dy/dx) gives) is drawn as well, for comparison.
     """
     step = v.integer(step, "step", min=1)
-    fig = image(np.asarray(mask, float) * 0.5, ax, title=title, vmin=0, vmax=1)
-    ax = fig.axes[0] if ax is None else ax
+    fig, ax = _target(ax, size=(5.6, 4.2))
+    image(np.asarray(mask, float) * 0.5, ax, title=title, vmin=0, vmax=1)
     r, c = np.nonzero(contour)
     order = np.argsort(np.arctan2(r - r.mean(), c - c.mean()))
     r, c = r[order][::step], c[order][::step]
@@ -114,8 +114,9 @@ def contour_normals(mask, contour, phi, step: int = 6, ax=None, title=None, tang
               scale=scale, width=0.005, label="outward normal (corrected)")
     if tangent:
         t = a - np.pi / 2
-        ax.quiver(c, r, np.cos(t), np.sin(t), color="tab:cyan", angles="xy", scale_units="xy",
-                  scale=scale, width=0.005, label="tangent (printed)")
+        ax.quiver(c[::2], r[::2], np.cos(t[::2]), np.sin(t[::2]), color="tab:cyan",
+                  angles="xy", scale_units="xy", scale=scale, width=0.008, zorder=3,
+                  label="tangent (printed)")
         ax.legend(loc="lower left", fontsize=7)
     return fig
 
