@@ -16,7 +16,9 @@ What covers each one is recorded, chapter by chapter, in ``cvlib/registry/chNN.t
     tests = ["tests/exercises/test_ch02.py::test_ex2_1_range_formula"]
 
 An entry *claims* coverage; :func:`problems` checks the claim: the notebook exists and has a code
-cell tagged with the id that has stored output (an image, for a figure), a section's notebook has
+cell tagged with the id that has stored output (an image, for a figure; an exercise's entry may
+instead name the student notebook ``exercises/chNN.ipynb``, which has no outputs, and then a
+cell tagged with the id suffices), a section's notebook has
 a markdown heading that starts with its number, every function exists and its docstring cites
 the item, every test exists. ``tests/test_book_registry.py`` runs it on every entry.
 
@@ -219,6 +221,10 @@ def problems(entry: Entry) -> list[str]:
             if not any(c.get("cell_type") == "markdown" and re.search(pattern, _cell_text(c), re.M)
                        for c in nb.get("cells", [])):
                 out.append(f"{entry.notebook} has no markdown heading for section {it.number}")
+        elif it.kind == "ex" and entry.notebook.startswith("exercises/"):
+            # the student's notebook is committed without outputs: the tagged cells suffice
+            if not _tagged_cells(nb, entry.id):
+                out.append(f"{entry.notebook} has no cell tagged {entry.id}")
         else:
             cells = [c for c in _tagged_cells(nb, entry.id) if c.get("cell_type") == "code"]
             if not cells:
