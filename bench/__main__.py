@@ -1,15 +1,19 @@
 """``python -m bench`` (``make bench``): run every benchmark, write results.json and RESULTS.md.
 
 Options: ``--smoke`` (tiny inputs, one call each, no timing; what ``make test`` runs so the
-harness cannot rot), ``--only NAME`` (substring of case names, repeatable), ``--no-notebooks``,
-``--no-grader``, ``--out DIR`` (default: bench/).
+harness cannot rot), ``--only NAME`` (substring of case names, repeatable), ``--sizes 256,512``,
+``--no-cases``, ``--no-notebooks``, ``--no-grader``, ``--out DIR`` (default: bench/), ``--merge``
+(keep the records of the previous results.json that this run does not replace: to re-time a few
+cases, or the notebooks alone, without running everything again).
 """
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import platform
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -20,6 +24,10 @@ from .grader import grader_throughput
 from .report import write_markdown
 
 HERE = Path(__file__).resolve().parent
+
+
+def load_average() -> float | None:
+    return os.getloadavg()[0] if hasattr(os, "getloadavg") else None
 
 
 def machine() -> dict:
@@ -34,45 +42,114 @@ def machine() -> dict:
                 break
     except OSError:
         pass
-    return dict(cpu=cpu, cores=os.cpu_count(), python=platform.python_version(),
+    info = dict(cpu=cpu, cores=os.cpu_count(), python=platform.python_version(),
                 numpy=numpy.__version__, scipy=scipy.__version__, skimage=skimage.__version__,
-                load_average=os.getloadavg()[0] if hasattr(os, "getloadavg") else None)
+                load_average=load_average())
+    try:
+        import cv2
+        import numba
+        info.update(opencv=cv2.__version__, opencv_threads=cv2.getNumThreads(),
+                    numba=numba.__version__)
+    except ImportError:
+        pass
+    try:
+        info["commit"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE,
+                                        capture_output=True, text=True).stdout.strip() or None
+    except OSError:
+        info["commit"] = None
+    info["date"] = time.strftime("%Y-%m-%d %H:%M %Z")
+    return info
+
+
+def _print_record(r):
+    err = (f", {r['error_metric']} cvlib {r['cvlib_error']:.3g} / peer {r['peer_error']:.3g}"
+           if "error_metric" in r else "")
+    agree = (f", {r['agreement_metric']} {r['agreement']:.3g}"
+             if not math.isnan(r["agreement"]) else "")
+    print(f"    {r['size']:>5}: cvlib {r['cvlib_s']:.4g} s, peer {r['peer_s']:.4g} s, "
+          f"ratio {r['ratio']:.2f}{agree}{err}", flush=True)
+
+
+def _jsonable(x):
+    """NaN becomes null (strict JSON); numpy scalars become Python numbers."""
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if hasattr(x, "item") and not isinstance(x, (str, bytes)):
+        x = x.item()
+    if isinstance(x, float) and math.isnan(x):
+        return None
+    return x
+
+
+def _merge(old: dict, new: dict) -> dict:
+    """`new`, plus what `old` measured that `new` did not (cases, notebooks, grader)."""
+    redone = {r["name"] for r in new["records"]} | set(new["failed"])
+    new["records"] = [r for r in old.get("records", []) if r["name"] not in redone] + new["records"]
+    for key in ("exponents", "peer_exponents"):
+        new[key] = {**{k: v for k, v in old.get(key, {}).items() if k not in redone}, **new[key]}
+    new["failed"] = {**{k: v for k, v in old.get("failed", {}).items() if k not in redone},
+                     **new["failed"]}
+    for key in ("notebooks", "grader"):
+        if not new[key]:
+            new[key] = old.get(key)
+    new["records"] = [{k: (math.nan if v is None and k in _FLOATS else v) for k, v in r.items()}
+                      for r in new["records"]]
+    new["seconds"] += old.get("seconds", 0)
+    return new
+
+
+_FLOATS = {"cvlib_s", "peer_s", "ratio", "agreement", "cvlib_first_s", "cvlib_error",
+           "peer_error", "cvlib_cpu_s", "peer_cpu_s", "cpu_ratio"}
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m bench", description=__doc__)
     p.add_argument("--smoke", action="store_true")
     p.add_argument("--only", action="append")
+    p.add_argument("--sizes", help="comma-separated sides, overriding each case's sizes")
+    p.add_argument("--no-cases", action="store_true")
     p.add_argument("--no-notebooks", action="store_true")
     p.add_argument("--no-grader", action="store_true")
     p.add_argument("--out", default=str(HERE))
+    p.add_argument("--merge", action="store_true")
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    cases = discover(args.only)
-    records, exponents = [], {}
+    info = machine()
+    cases = [] if args.no_cases else discover(args.only)
+    pending = [] if args.no_cases else sorted(
+        c.name for c in discover(args.only, include_unavailable=True) if not c.available())
+    sizes = tuple(int(s) for s in args.sizes.split(",")) if args.sizes else None
+    records, exponents, peer_exponents, failed = [], {}, {}, {}
     started = time.perf_counter()
     for k, case in enumerate(cases, 1):
         print(f"[{k}/{len(cases)}] {case.name} vs {case.peer_name}", flush=True)
         try:
-            recs = run_case(case, sizes=(32,) if args.smoke else None, smoke=args.smoke)
+            recs = run_case(case, sizes=(case.smoke_size,) if args.smoke else sizes,
+                            smoke=args.smoke, log=None if args.smoke else _print_record)
         except Exception as exc:  # noqa: BLE001 - a broken case is reported, not fatal
             print(f"    FAILED: {type(exc).__name__}: {exc}", file=sys.stderr)
             if args.smoke:
                 raise
+            failed[case.name] = f"{type(exc).__name__}: {exc}"
             continue
         records += recs
         exponents[case.name] = None if args.smoke else exponent(recs)
-        for r in recs:
-            print(f"    {r['size']:>5}: cvlib {r['cvlib_s']:.4g} s, peer {r['peer_s']:.4g} s, "
-                  f"ratio {r['ratio']:.2f}, {r['agreement_metric']} {r['agreement']:.3g}")
+        peer_exponents[case.name] = None if args.smoke else exponent(recs, "peer_s")
     notebooks = [] if (args.smoke or args.no_notebooks) else time_notebooks()
     grader = None if (args.smoke or args.no_grader) else grader_throughput()
-    result = dict(machine=machine(), records=records, exponents=exponents, notebooks=notebooks,
-                  grader=grader, seconds=time.perf_counter() - started)
-    (out / "results.json").write_text(json.dumps(result, indent=1, default=float) + "\n")
+    info["load_average_end"] = load_average()
+    result = dict(machine=info, records=records, exponents=exponents,
+                  peer_exponents=peer_exponents, failed=failed, pending=pending,
+                  notebooks=notebooks, grader=grader, seconds=time.perf_counter() - started)
+    if args.merge and (out / "results.json").exists():
+        result = _merge(json.loads((out / "results.json").read_text()), result)
+    (out / "results.json").write_text(json.dumps(_jsonable(result), indent=1) + "\n")
     if not args.smoke:
-        write_markdown(result, out / "RESULTS.md")
+        meta = {c.name: dict(plan=c.plan) for c in discover(include_unavailable=True)}
+        write_markdown(result, out / "RESULTS.md", meta)
     print(f"wrote {out / 'results.json'}" + ("" if args.smoke else f" and {out / 'RESULTS.md'}"))
     return 0
 

@@ -1,61 +1,208 @@
-"""RESULTS.md: the benchmark results as readable tables, with the targets read off them."""
+"""RESULTS.md: the benchmark results as readable tables, with the targets read off them.
+
+The targets (issue 10) are reported, never asserted: timings on a shared machine are noisy.
+"""
 from __future__ import annotations
 
 import math
 from collections import defaultdict
 
-RATIO_TARGET = 2.0
-NOTEBOOK_TARGET = 30.0
-BOOK_TARGET = 300.0
-GRADER_TARGET = 60.0
+RATIO_TARGET = 2.0          # cvlib within 2x of its peer at 512 x 512
+RATIO_SIZE = 512
+NOTEBOOK_TARGET = 30.0      # seconds per notebook, fresh kernel
+BOOK_TARGET = 300.0         # seconds for the whole book
+GRADER_TARGET = 60.0        # submissions a minute with --jobs 2
+
+
+def _nan(x) -> bool:
+    return x is None or (isinstance(x, float) and math.isnan(x))
 
 
 def _f(x, fmt="{:.3g}"):
-    return "—" if x is None or (isinstance(x, float) and math.isnan(x)) else fmt.format(x)
+    return "—" if _nan(x) else fmt.format(x)
 
 
-def write_markdown(result: dict, path) -> None:
+def _at(recs, size):
+    """The record at `size`, else the largest size below it (a case that cannot reach 512²)."""
+    below = [r for r in recs if r["size"] <= size]
+    return max(below, key=lambda r: r["size"]) if below else None
+
+
+def _mark(ok) -> str:
+    return "—" if ok is None else ("yes" if ok else "**no**")
+
+
+def _header(result) -> list[str]:
     m = result["machine"]
-    lines = ["# Benchmark results", "",
-             f"Machine: {m['cpu']}, {m['cores']} cores; Python {m['python']}, numpy {m['numpy']}, "
-             f"scipy {m['scipy']}, scikit-image {m['skimage']}; load average at start "
-             f"{_f(m.get('load_average'), '{:.1f}')}. Times are medians of repeated runs after "
-             "a warm-up; ratio = cvlib / peer (below 1: cvlib is faster).", "",
-             "## cvlib against its peers", "",
-             "| algorithm | peer | size | cvlib (s) | peer (s) | ratio | agreement | growth exponent |",
-             "|---|---|---|---|---|---|---|---|"]
+    load = (f"load average {_f(m.get('load_average'), '{:.1f}')} at the start, "
+            f"{_f(m.get('load_average_end'), '{:.1f}')} at the end")
+    extra = ""
+    if m.get("opencv"):
+        extra = (f", OpenCV {m['opencv']} ({m.get('opencv_threads')} threads), "
+                 f"numba {m.get('numba')}")
+    return ["# Benchmark results", "",
+            f"Written by `make bench` (`python -m bench`) at commit {m.get('commit') or '?'} on "
+            f"{m.get('date', '?')}, in {result.get('seconds', 0) / 60:.0f} min.", "",
+            f"Machine: {m['cpu']}, {m['cores']} cores; Python {m['python']}, numpy {m['numpy']}, "
+            f"scipy {m['scipy']}, scikit-image {m['skimage']}{extra}; {load}. The machine is "
+            "shared: absolute times are inflated by the load and vary from run to run by tens "
+            "of per cent; the ratios are steadier because the two functions are timed "
+            "alternately on the same input.", "",
+            "Times are medians of repeated runs (at least 3, or 1 for calls over 5 s) after one "
+            "warm-up call that is not counted; ratio = cvlib / peer (below 1: cvlib is faster). "
+            "*Ratio (CPU)* divides process CPU times instead (steadier under load, but it "
+            "counts every thread of a multi-threaded peer). "
+            "*Agreement* compares the two answers; *error* scores each against the input's "
+            "ground truth where it has one.", ""]
+
+
+def _targets(result, by_case, cases_meta) -> tuple[list[str], list[dict]]:
+    peered = {name: recs for name, recs in by_case.items() if recs[0]["peer"]}
+    slow = []
+    for name, recs in peered.items():
+        r = _at(recs, RATIO_SIZE)
+        if r and not _nan(r["ratio"]) and r["ratio"] > RATIO_TARGET:
+            slow.append(r)
+    within = len(peered) - len(slow)
+    lines = ["## Targets", "", "| target | result | met |", "|---|---|---|",
+             f"| every algorithm with a peer within {RATIO_TARGET:g}x of it at {RATIO_SIZE}² | "
+             f"{within} of {len(peered)} comparisons | {_mark(not slow) if peered else '—'} |"]
+    nbs = result.get("notebooks") or []
+    if nbs:
+        worst = max(nbs, key=lambda n: n["seconds"])
+        total = sum(n["seconds"] for n in nbs)
+        failed = [n for n in nbs if not n["ok"]]
+        lines += [f"| no notebook over {NOTEBOOK_TARGET:.0f} s (fresh kernel) | slowest "
+                  f"{worst['notebook']}: {worst['seconds']:.1f} s | "
+                  f"{_mark(worst['seconds'] <= NOTEBOOK_TARGET and not failed)} |",
+                  f"| whole book under {BOOK_TARGET / 60:.0f} min | {len(nbs)} notebooks, "
+                  f"{total:.0f} s | {_mark(total < BOOK_TARGET and not failed)} |"]
+    else:
+        lines.append("| notebooks | not measured in this run | — |")
+    g = result.get("grader")
+    if g:
+        lines.append(f"| grading >= {GRADER_TARGET:.0f} submissions a minute (--jobs {g['jobs']}) "
+                     f"| {g['per_minute']:.0f} a minute | {_mark(g['per_minute'] >= GRADER_TARGET)} |")
+    else:
+        lines.append("| grader throughput | not measured (no `cvlib.grading` yet) | — |")
+    disagree = [r for recs in by_case.values() for r in recs if r.get("agrees") is False]
+    lines += ["", f"Answers that do not agree within the case's tolerance: "
+              + (", ".join(f"{r['name']} at {r['size']}² ({r['agreement_metric']} "
+                           f"{_f(r['agreement'])}, tolerance {_f(r['tolerance'])})"
+                           for r in disagree) or "none") + "."]
+    if slow:
+        lines += ["", f"### Over {RATIO_TARGET:g}x the peer at {RATIO_SIZE}²: why, and the plan",
+                  ""]
+        for r in sorted(slow, key=lambda r: -r["ratio"]):
+            plan = cases_meta.get(r["name"], {}).get("plan") or r.get("note") or ""
+            lines.append(f"- **{r['name']}**: {r['ratio']:.1f}x {r['peer']}"
+                         + (f" ({r['size']}²)" if r["size"] != RATIO_SIZE else "")
+                         + (f". {plan}" if plan else ""))
+    return lines, slow
+
+
+def _worst(by_case, k=10) -> list[str]:
+    rows = []
+    for recs in by_case.values():
+        r = _at(recs, RATIO_SIZE)
+        if r and r["peer"] and not _nan(r["ratio"]):
+            rows.append(r)
+    rows.sort(key=lambda r: -r["ratio"])
+    lines = [f"## Worst ratios at {RATIO_SIZE}²", "", "| algorithm | peer | ratio |", "|---|---|---|"]
+    lines += [f"| {r['name']} | {r['peer']} | {r['ratio']:.2f} |" for r in rows[:k]]
+    return lines
+
+
+def _case_tables(result, by_case) -> list[str]:
+    lines = []
+    chapters = defaultdict(list)
+    for name, recs in by_case.items():
+        chapters[recs[0].get("chapter") or "?"].append(name)
+    for ch in sorted(chapters):
+        names = chapters[ch]
+        lines += ["", f"## Chapter {ch}", "",
+                  "| algorithm | peer | size | cvlib (s) | peer (s) | ratio | ratio (CPU) | "
+                  "agreement | agrees | error: cvlib / peer |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for name in names:
+            for r in by_case[name]:
+                err = (f"{_f(r['cvlib_error'])} / {_f(r['peer_error'])} ({r['error_metric']})"
+                       if "error_metric" in r else "")
+                agree = (f"{r['agreement_metric']} {_f(r['agreement'])}"
+                         if not _nan(r["agreement"]) else "")
+                lines.append(f"| {name} | {r['peer'] or '(none)'} | {r['size']}² | "
+                             f"{_f(r['cvlib_s'])} | {_f(r['peer_s'])} | {_f(r['ratio'], '{:.2f}')} "
+                             f"| {_f(r.get('cpu_ratio'), '{:.2f}')} | {agree} | {_mark(r.get('agrees'))} | {err} |")
+        notes = [(n, by_case[n][0]["note"]) for n in names if by_case[n][0].get("note")]
+        if notes:
+            lines += [""] + [f"- {n}: {note}" for n, note in notes]
+    return lines
+
+
+def _growth(result, by_case) -> list[str]:
+    lines = ["", "## Cost growth", "",
+             "Slope of log(time) against log(pixel count) over the sizes measured (1 = linear "
+             "in the number of pixels, 1.5 = n³ for an n x n image, 2 = quadratic).", "",
+             "| algorithm | sizes | cvlib exponent | peer exponent |", "|---|---|---|---|"]
+    for name, recs in by_case.items():
+        sizes = ", ".join(str(r["size"]) for r in recs)
+        lines.append(f"| {name} | {sizes} | {_f(result['exponents'].get(name), '{:.2f}')} | "
+                     f"{_f((result.get('peer_exponents') or {}).get(name), '{:.2f}')} |")
+    return lines
+
+
+def _notebooks(result) -> list[str]:
+    nbs = result.get("notebooks") or []
+    if not nbs:
+        return []
+    total = sum(n["seconds"] for n in nbs)
+    lines = ["", "## Notebooks (fresh kernel each, Run All)", "",
+             "Each notebook is executed from a fresh kernel, outputs discarded; the time includes "
+             "starting the kernel, importing cvlib and (the first time in the run) compiling any "
+             "numba function, with an empty numba cache as in a fresh clone.", "",
+             "| notebook | seconds |", "|---|---|"]
+    lines += [f"| {n['notebook']} | {n['seconds']:.1f}{'' if n['ok'] else ' FAILED'} |"
+              for n in nbs]
+    over = [n["notebook"] for n in nbs if n["seconds"] > NOTEBOOK_TARGET]
+    lines += ["", f"Whole book: {total:.0f} s (target < {BOOK_TARGET:.0f} s). Over "
+              f"{NOTEBOOK_TARGET:.0f} s: {', '.join(over) or 'none'}."]
+    return lines
+
+
+def _grader(result) -> list[str]:
+    g = result.get("grader")
+    if not g:
+        return []
+    mix = ", ".join(f"{v} {k}" for k, v in g["mix"].items())
+    lines = ["", "## Grader", "",
+             f"`cvlib grade --batch --jobs {g['jobs']}` on {g['submissions']} submissions ({mix}): "
+             f"{g['seconds']:.1f} s wall clock, **{g['per_minute']:.0f} submissions a minute** "
+             f"(target >= {GRADER_TARGET:.0f}); {g['per_submission_s']:.2f} s of grading-process "
+             f"time per submission (wall clock x jobs / submissions); exit code {g['exit_code']}."]
+    if g.get("isolation"):
+        lines.append(f"Isolation: {g['isolation']}.")
+    if g.get("overhead_s") is not None:
+        lines.append(f"Per-submission overhead (an empty submission, graded alone, minus a batch "
+                     f"of none): {g['overhead_s']:.2f} s.")
+    for line in g.get("details", []):
+        lines.append(f"- {line}")
+    return lines
+
+
+def write_markdown(result: dict, path, cases_meta: dict | None = None) -> None:
     by_case = defaultdict(list)
     for r in result["records"]:
         by_case[r["name"]].append(r)
-    slow = []
-    for name, recs in by_case.items():
-        for r in recs:
-            exp = result["exponents"].get(name) if r is recs[-1] else None
-            lines.append(f"| {name} | {r['peer']} | {r['size']}² | {_f(r['cvlib_s'])} | "
-                         f"{_f(r['peer_s'])} | {_f(r['ratio'], '{:.2f}')} | "
-                         f"{r['agreement_metric']} {_f(r['agreement'])} | {_f(exp, '{:.2f}')} |")
-            if r["size"] == 512 and r["ratio"] > RATIO_TARGET:
-                slow.append(r)
-    lines += ["", f"Growth exponent: slope of log(time) against log(pixels); 1 is linear in the "
-              "pixel count.", "", f"### Over {RATIO_TARGET:g}× the peer at 512²", ""]
-    if slow:
-        lines += [f"- {r['name']}: {r['ratio']:.1f}× {r['peer']}" + (f" — {r['note']}" if r['note'] else "")
-                  for r in sorted(slow, key=lambda r: -r["ratio"])]
-    else:
-        lines.append("None.")
-    nbs = result.get("notebooks") or []
-    if nbs:
-        total = sum(n["seconds"] for n in nbs)
-        lines += ["", "## Notebooks (fresh kernel, Run All)", "", "| notebook | seconds |", "|---|---|"]
-        lines += [f"| {n['notebook']} | {n['seconds']:.1f}{'' if n['ok'] else ' FAILED'} |" for n in nbs]
-        over = [n["notebook"] for n in nbs if n["seconds"] > NOTEBOOK_TARGET]
-        lines += ["", f"Whole book: {total:.0f} s (target < {BOOK_TARGET:.0f} s). Over "
-                  f"{NOTEBOOK_TARGET:.0f} s: {', '.join(over) or 'none'}."]
-    g = result.get("grader")
-    if g:
-        lines += ["", "## Grader", "",
-                  f"`cvlib grade --batch --jobs {g['jobs']}` on {g['submissions']} submissions "
-                  f"({g['mix']}): {g['seconds']:.1f} s, **{g['per_minute']:.0f} submissions a "
-                  f"minute** (target ≥ {GRADER_TARGET:.0f}); {g['per_submission_s']:.2f} s of "
-                  "worker time per submission."]
+    cases_meta = cases_meta or {}
+    target_lines, _ = _targets(result, by_case, cases_meta)
+    lines = _header(result) + target_lines + [""] + _worst(by_case)
+    lines += _case_tables(result, by_case) + _growth(result, by_case)
+    lines += _notebooks(result) + _grader(result)
+    if result.get("failed"):
+        lines += ["", "## Cases that failed to run", ""]
+        lines += [f"- {k}: {v}" for k, v in result["failed"].items()]
+    if result.get("pending"):
+        lines += ["", "## Cases waiting for their chapter", "",
+                  "Written, but their cvlib module is not in this checkout yet: "
+                  + ", ".join(result["pending"]) + "."]
     path.write_text("\n".join(lines) + "\n")

@@ -1,13 +1,12 @@
 """Edge operators (Ballard & Brown §3.3.1) against scipy.ndimage, scikit-image and OpenCV."""
 import numpy as np
 
+from bench.cases._images import gray
 from bench.harness import Case, max_abs
 
 
 def _image(n):
-    from skimage.data import camera
-    from skimage.transform import resize
-    return resize(camera().astype(float), (n, n), preserve_range=True, anti_aliasing=False)
+    return gray("camera", n)
 
 
 def _cvlib_sobel(f):
@@ -41,6 +40,23 @@ def _scipy_prewitt(f):
     return ndi.prewitt(f, axis=1), ndi.prewitt(f, axis=0)
 
 
+def _cv2_prewitt(f):
+    import cv2
+    kx = np.array([[-1.0, 0.0, 1.0]] * 3)
+    return (cv2.filter2D(f, cv2.CV_64F, kx, borderType=cv2.BORDER_REFLECT),
+            cv2.filter2D(f, cv2.CV_64F, kx.T.copy(), borderType=cv2.BORDER_REFLECT))
+
+
+def _cvlib_gradient(f):
+    from cvlib.edges import gradient
+    return gradient(f, "sobel")[0] * np.sqrt(2)   # skimage: |(gx, gy)| / sqrt(2), masks / 4
+
+
+def _skimage_sobel(f):
+    from skimage.filters import sobel
+    return sobel(f)
+
+
 def _cvlib_roberts(f):
     from cvlib.edges import roberts
     return roberts(f)[0]
@@ -51,13 +67,19 @@ def _skimage_roberts(f):
     return np.hypot(roberts_pos_diag(f), roberts_neg_diag(f))[:-1, :-1]
 
 
+exact = dict(agree=_pair_diff, metric="max abs diff", tolerance=1e-9, chapter="3")
 CASES = [
-    Case("edges.sobel", "scipy.ndimage.sobel", _image, _cvlib_sobel, _scipy_sobel, _pair_diff,
-         "max abs diff"),
-    Case("edges.sobel (vs OpenCV)", "cv2.Sobel", _image, _cvlib_sobel, _cv2_sobel, _pair_diff,
-         "max abs diff"),
+    Case("edges.sobel", "scipy.ndimage.sobel", _image, _cvlib_sobel, _scipy_sobel, **exact),
+    Case("edges.sobel (vs OpenCV)", "cv2.Sobel", _image, _cvlib_sobel, _cv2_sobel, **exact,
+         plan="OpenCV runs a separable, SIMD, multi-threaded filter; cvlib correlates the "
+              "printed 3 x 3 mask with scipy.ndimage (as fast as scipy.ndimage.sobel). Two "
+              "1-D passes (ndimage.correlate1d) would gain about 2x; the rest is OpenCV's SIMD."),
     Case("edges.prewitt", "scipy.ndimage.prewitt", _image, _cvlib_prewitt, _scipy_prewitt,
-         _pair_diff, "max abs diff"),
+         **exact),
+    Case("edges.prewitt (vs OpenCV)", "cv2.filter2D", _image, _cvlib_prewitt, _cv2_prewitt,
+         **exact, plan="As for Sobel: OpenCV's SIMD filter against scipy.ndimage."),
+    Case("edges.gradient (Sobel magnitude)", "skimage.filters.sobel", _image, _cvlib_gradient,
+         _skimage_sobel, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
     Case("edges.roberts", "skimage.filters.roberts_pos/neg_diag", _image, _cvlib_roberts,
-         _skimage_roberts, max_abs, "max abs diff"),
+         _skimage_roberts, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
 ]

@@ -1,0 +1,40 @@
+"""Inputs shared by the cases: real photographs (scikit-image's bundled ones, via cvlib.data)
+resized to the benchmark's sizes, cached so that building an input is never what is timed."""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+
+@lru_cache(maxsize=None)
+def gray(name: str = "camera", n: int = 512, top: float = 255.0) -> np.ndarray:
+    """``cvlib.data.<name>`` as a float64 grey image of side ``n``, values in [0, top]."""
+    from skimage.color import rgb2gray
+    from skimage.transform import resize
+
+    import cvlib.data
+    img = np.asarray(cvlib.data.load(name), float)
+    if img.ndim == 3:
+        img = rgb2gray(img[..., :3] / 255.0) * 255.0
+    if img.shape != (n, n):
+        img = resize(img, (n, n), preserve_range=True, anti_aliasing=n < min(img.shape))
+    out = img * (top / 255.0)
+    out.setflags(write=False)  # a case that writes into its input would corrupt the next one
+    return out
+
+
+@lru_cache(maxsize=None)
+def colour(name: str = "astronaut", n: int = 512) -> np.ndarray:
+    """``cvlib.data.<name>`` as a float64 RGB image of side ``n`` in [0, 1]."""
+    from skimage.transform import resize
+
+    import cvlib.data
+    img = np.asarray(cvlib.data.load(name), float)[..., :3] / 255.0
+    out = resize(img, (n, n, 3), anti_aliasing=n < img.shape[0])
+    out.setflags(write=False)
+    return out
+
+
+def uint8(img) -> np.ndarray:
+    return np.clip(np.rint(img), 0, 255).astype(np.uint8)
