@@ -1,0 +1,401 @@
+"""Template matching and interest points: Ballard & Brown §3.2.1.
+
+Match measures between an image ``f`` (H x W) and a template ``t`` (h x w), evaluated for every
+offset of the template:
+
+* :func:`ssd_map` - the squared Euclidean distance d^2 of Eqs. 3.1-3.2 (a minimum at a match);
+* :func:`correlate_map` - the cross-correlation R_ft of Eq. 3.3, aperiodic (``"valid"``, ``"full"``)
+  or periodic (``"periodic"``), computed by shift-multiply-add or through the FFT;
+* :func:`ncc_map` - the normalised correlation N of Eqs. 3.4-3.6, in [-1, 1];
+* :func:`expected_ncc` - the peak value N should reach under noise, Eqs. 3.7-3.8;
+* :func:`moravec` and :func:`interest_points` - the interest operator of Eqs. 3.9-3.12.
+
+Layout: entry ``[i, j]`` of a ``"valid"`` map is the offset of the template's top-left corner,
+``f[i:i+h, j:j+w]`` lying under ``t``; a ``"full"`` map is ``h-1`` rows and ``w-1`` columns larger
+on each side, its entry ``[i, j]`` being the offset ``(i-h+1, j-w+1)`` with the image padded by
+zeros. Nothing is rescaled: uint8 data stays in 0-255 units, as float64.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage as ndi
+
+from . import _validate as v
+
+__all__ = ["ssd_map", "correlate_map", "ncc_map", "argbest", "expected_ncc", "moravec",
+           "interest_points"]
+
+MODES = ("valid", "full", "periodic")
+
+
+def _pair_args(f, t, mode, need_fit=True):
+    f = v.as_image(f, "f")
+    t = v.as_image(t, "t")
+    v.choice(mode, "mode", MODES)
+    if need_fit and mode != "full" and (t.shape[0] > f.shape[0] or t.shape[1] > f.shape[1]):
+        raise ValueError(f"`t` must fit inside `f` for mode={mode!r}, got template shape "
+                         f"{t.shape} and image shape {f.shape}")
+    return f, t
+
+
+def _shift_multiply_add(f, t, out_shape):
+    """Valid correlation ``R[i, j] = sum_ab t[a, b] f[i+a, j+b]`` by one shifted add per
+    template element (the book's "shift, multiply, add"; O(n^2 m^2) operations)."""
+    out = np.zeros(out_shape)
+    for a in range(t.shape[0]):
+        for b in range(t.shape[1]):
+            if t[a, b] != 0:
+                out += t[a, b] * f[a:a + out_shape[0], b:b + out_shape[1]]
+    return out
+
+
+def _periodic_fft(f, t):
+    """Periodic correlation of `f` with `t` (zero-padded to f's shape) through the FFT."""
+    tp = np.zeros_like(f)
+    tp[:t.shape[0], :t.shape[1]] = t
+    return np.real(np.fft.ifft2(np.fft.fft2(f) * np.conj(np.fft.fft2(tp))))
+
+
+def correlate_map(f, t, mode: str = "valid", method: str = "direct"):
+    """The cross-correlation R_ft(y) = sum_x f(x) t(x - y) for every template offset y.
+
+    Ballard & Brown §3.2.1, Eq. 3.3, Fig. 3.4.
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+        Image.
+    t : (h, w) array_like
+        Template.
+    mode : {'valid', 'full', 'periodic'}
+        ``'valid'``: offsets that keep the template inside the image, shape (H-h+1, W-w+1);
+        ``'full'``: every offset with some overlap, shape (H+h-1, W+w-1), the image padded with
+        zeros (both aperiodic); ``'periodic'``: offsets taken modulo the image size, so the
+        template wraps around, shape (H, W).
+    method : {'direct', 'fft'}
+        Shift-multiply-add in the image domain, or multiplication of transforms.
+
+    Returns
+    -------
+    (H', W') ndarray
+        The correlation array; entry ``[i, j]`` is the offset of the template's top-left
+        corner (shifted by ``(h-1, w-1)`` in ``'full'`` mode).
+
+    Notes
+    -----
+    Correlation is convolution with the reflected template t'(x) = t(-x), so its transform
+    is ``F(u) conj(T(u))``. The transform route is periodic; padding both arrays with zeros to
+    (H+h-1, W+w-1) before transforming makes it aperiodic, as the book notes. The direct
+    route costs O(n^2 m^2) for an n x n image and m x m template; the FFT route O(n^2 log n).
+
+    Examples
+    --------
+    The image and template of Fig. 3.4: the peak (9) is the false alarm at offset (2, 2).
+
+    >>> f = [[1, 1, 0, 0, 0], [1, 1, 1, 0, 0], [1, 0, 1, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 8]]
+    >>> correlate_map(f, np.ones((3, 3)))
+    array([[7., 4., 2.],
+           [5., 3., 2.],
+           [2., 1., 9.]])
+    """
+    f, t = _pair_args(f, t, mode)
+    v.choice(method, "method", ("direct", "fft"))
+    h, w = t.shape
+    if mode == "periodic":
+        if method == "fft":
+            return _periodic_fft(f, t)
+        wrapped = np.pad(f, ((0, h - 1), (0, w - 1)), mode="wrap")
+        return _shift_multiply_add(wrapped, t, f.shape)
+    if mode == "full":
+        f = np.pad(f, ((h - 1, h - 1), (w - 1, w - 1)))
+    out_shape = (f.shape[0] - h + 1, f.shape[1] - w + 1)
+    if method == "direct":
+        return _shift_multiply_add(f, t, out_shape)
+    # Aperiodic through the FFT: pad to (H + h - 1, W + w - 1) so nothing wraps onto the result.
+    padded = np.pad(f, ((0, h - 1), (0, w - 1)))
+    return _periodic_fft(padded, t)[:out_shape[0], :out_shape[1]]
+
+
+def _box_sum(f, h, w):
+    """Sums of `f` over every h x w window (valid positions), from an integral image."""
+    s = np.zeros((f.shape[0] + 1, f.shape[1] + 1))
+    s[1:, 1:] = f.cumsum(0).cumsum(1)
+    return s[h:, w:] - s[:-h, w:] - s[h:, :-w] + s[:-h, :-w]
+
+
+def ssd_map(f, t, mode: str = "valid"):
+    """The squared distance d^2(y) = sum_x [f(x) - t(x - y)]^2 for every template offset y.
+
+    Ballard & Brown §3.2.1, Eqs. 3.1-3.2, Fig. 3.4.
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    t : (h, w) array_like
+    mode : {'valid', 'full', 'periodic'}
+        As in :func:`correlate_map` (``'full'`` pads the image with zeros).
+
+    Returns
+    -------
+    ndarray
+        d^2 >= 0, zero where the template matches exactly; same shape as the correlation map.
+
+    Notes
+    -----
+    Computed through the expansion of Eq. 3.2: ``d^2 = sum f^2 - 2 R_ft + sum t^2``, the first
+    term a window sum of f^2 (an integral image), the second :func:`correlate_map`. Unlike R_ft,
+    d^2 is not fooled by a bright spot: the spot raises ``sum f^2`` as much as it raises R_ft.
+    The book writes the template's extent as sum over x = -M..M, y = -N..N, reusing y as both
+    offset and coordinate; it means a (2M+1) x (2N+1) template.
+
+    Examples
+    --------
+    >>> f = [[1, 1, 0, 0, 0], [1, 1, 1, 0, 0], [1, 0, 1, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 8]]
+    >>> ssd_map(f, np.ones((3, 3)))
+    array([[ 2.,  5.,  7.],
+           [ 4.,  6.,  7.],
+           [ 7.,  8., 56.]])
+    """
+    f, t = _pair_args(f, t, mode)
+    h, w = t.shape
+    r = correlate_map(f, t, mode=mode)
+    if mode == "periodic":
+        f2 = np.pad(f ** 2, ((0, h - 1), (0, w - 1)), mode="wrap")
+    elif mode == "full":
+        f2 = np.pad(f ** 2, ((h - 1, h - 1), (w - 1, w - 1)))
+    else:
+        f2 = f ** 2
+    d2 = _box_sum(f2, h, w) - 2.0 * r + np.sum(t ** 2)
+    return np.maximum(d2, 0.0)  # rounding can leave -1e-13 where the match is exact
+
+
+def ncc_map(f, t, eps: float = 1e-12):
+    """Normalised correlation N(y) of the template with every image patch (valid offsets).
+
+    Ballard & Brown §3.2.1, Eqs. 3.4-3.6, Figs. 3.3 and 3.4.
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+        Image.
+    t : (h, w) array_like
+        Template (it must not be constant: its sigma would be 0).
+    eps : float
+        Where ``sigma(q1) sigma(q2) < eps`` (a flat patch) the result is 0.
+
+    Returns
+    -------
+    (H-h+1, W-w+1) ndarray
+        N = [E(q1 q2) - E(q1) E(q2)] / (sigma(q1) sigma(q2)) in [-1, 1], with q2 the template,
+        q1 the image patch under it, E the mean over the patch and sigma the population
+        standard deviation.
+
+    Notes
+    -----
+    Steps: window means of f and f^2 from an integral image give E(q1) and sigma(q1); the
+    numerator is the correlation of f with the zero-mean template divided by the number of
+    pixels (subtracting E(q2) from the template removes the E(q1) E(q2) term). Dividing by the
+    patch's own sigma makes N invariant to gain and offset of the image, which removes the
+    bright-spot false alarm of Fig. 3.4. Only valid offsets are computed: a zero-padded patch
+    has a meaningless sigma. The result equals ``skimage.feature.match_template`` wherever both
+    sigmas are positive.
+
+    Examples
+    --------
+    The true patch of Fig. 3.4 as a (textured) template: the peak 1.0 is at the right place.
+
+    >>> f = [[1, 1, 0, 0, 0], [1, 1, 1, 0, 0], [1, 0, 1, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 8]]
+    >>> n = ncc_map(f, [[1, 1, 0], [1, 1, 1], [1, 0, 1]])
+    >>> argbest(n), round(float(n[2, 2]), 4)
+    ((0, 0), 0.2143)
+    """
+    f, t = _pair_args(f, t, "valid")
+    eps = v.positive(eps, "eps", strict=False)
+    h, w = t.shape
+    npix = h * w
+    f = f - f.mean()  # N is offset-invariant; centring keeps the window sums well conditioned
+    tz = t - t.mean()
+    sigma_t = np.sqrt(np.mean(tz ** 2))
+    mean_f = _box_sum(f, h, w) / npix
+    var_f = np.maximum(_box_sum(f ** 2, h, w) / npix - mean_f ** 2, 0.0)
+    numerator = correlate_map(f, tz) / npix
+    denom = np.sqrt(var_f) * sigma_t
+    out = np.zeros_like(numerator)
+    ok = denom > eps
+    out[ok] = numerator[ok] / denom[ok]
+    return np.clip(out, -1.0, 1.0)
+
+
+def argbest(score, kind: str = "max"):
+    """The ``(row, col)`` of the best entry of a match map (first one on ties).
+
+    Ballard & Brown §3.2.1: "the point of maximal match can be selected as the location".
+
+    Parameters
+    ----------
+    score : (M, N) array_like
+    kind : {'max', 'min'}
+        ``'max'`` for correlation and NCC, ``'min'`` for SSD.
+
+    Examples
+    --------
+    >>> argbest([[3, 1], [0, 2]], kind="min")
+    (1, 0)
+    """
+    score = v.as_float_array(score, "score", ndim=2)
+    v.choice(kind, "kind", ("max", "min"))
+    k = int(np.argmax(score) if kind == "max" else np.argmin(score))
+    r, c = np.unravel_index(k, score.shape)
+    return int(r), int(c)
+
+
+def expected_ncc(sigma_f, sigma_n, reference_noisy: bool = True) -> float:
+    """The peak normalised correlation expected at the true match, under additive noise.
+
+    Ballard & Brown §3.2.1, Eqs. 3.7-3.8.
+
+    Parameters
+    ----------
+    sigma_f : float
+        Standard deviation of the signal (the noise-free patch), > 0.
+    sigma_n : float
+        Standard deviation of the uncorrelated noise, >= 0.
+    reference_noisy : bool
+        True: both images carry independent noise of the same sigma (Eq. 3.7,
+        ``1 - sigma_n^2 / sigma^2(f+n) = sigma_f^2 / (sigma_f^2 + sigma_n^2)``);
+        False: a noise-free reference against a noisy image (Eq. 3.8,
+        ``sigma(f) / sigma(f+n)``).
+
+    Notes
+    -----
+    A measured peak near this value is "significant" in the book's sense; a much lower one
+    means the match is wrong or the systematic errors (rotation, scale) dominate.
+
+    Examples
+    --------
+    >>> expected_ncc(1.0, 1.0), round(expected_ncc(1.0, 1.0, reference_noisy=False), 4)
+    (0.5, 0.7071)
+    """
+    sigma_f = v.positive(sigma_f, "sigma_f")
+    sigma_n = v.positive(sigma_n, "sigma_n", strict=False)
+    v.boolean(reference_noisy, "reference_noisy")
+    total = sigma_f ** 2 + sigma_n ** 2
+    return float(sigma_f ** 2 / total if reference_noisy else sigma_f / np.sqrt(total))
+
+
+def _shifted(f, dr, dc):
+    """``f[r + dr, c + dc]`` for every pixel, borders reflected (scipy's ``reflect``)."""
+    p = max(abs(dr), abs(dc))
+    g = np.pad(f, p, mode="symmetric")
+    return g[p + dr:p + dr + f.shape[0], p + dc:p + dc + f.shape[1]]
+
+
+def moravec(f, variant: str = "classic", a: int = 1, window: int = 1):
+    """The Moravec interest operator, after non-maximum suppression.
+
+    Ballard & Brown §3.2.1, Eqs. 3.9-3.12 [Moravec 1977].
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+        Image.
+    variant : {'classic', 'book'}
+        ``'book'``: Eq. 3.9's ``var = sqrt(sum_s [f(x) - f(x+s)]^2)`` over the four shifts
+        s = (0, +-a), (+-a, 0), then the minimum over the 3 x 3 neighbourhood (Eq. 3.10).
+        ``'classic'``: Moravec's directional variances ``V_d = sum_W [f(x+w) - f(x+w+d)]^2``
+        over a (2*window+1)^2 window W for the four directions d = (0,1), (1,0), (1,1), (1,-1)
+        (row, col), and their minimum.
+    a : int
+        Shift of the book variant (>= 1).
+    window : int
+        Half-size of the classic variant's window (>= 0).
+
+    Returns
+    -------
+    (H, W) ndarray
+        The interest value, zero except at local maxima (Eq. 3.11, corrected).
+
+    Notes
+    -----
+    Departures from the printed text:
+
+    * Eq. 3.10's "min over y < 1" means the 3 x 3 neighbourhood, ``||y||_inf <= 1``.
+    * Eq. 3.11 as printed zeroes a value that is >= its neighbours, which deletes exactly the
+      local maxima it means to keep; the condition is reversed here: a value is zeroed when
+      some neighbour is strictly larger.
+    * The book's var sums the four directions before any minimum is taken, so it is not
+      Moravec's directional minimum. With a = 1 its 3 x 3 minimum always reaches a flat pixel
+      next to a step edge, so it is 0 on a step-edged square, corners included; with a = 1 it
+      responds to one-pixel lines (an isolated point has a diagonal neighbour whose var is 0)
+      and, with a >= 2, along edges. The classic variant
+      responds at corners and not along straight edges. Both are provided.
+
+    Borders are reflected. ``skimage.feature.corner_moravec`` is not a reference for either
+    variant: it uses the four diagonal shifts only.
+
+    Examples
+    --------
+    >>> f = np.zeros((16, 16)); f[4:12, 4:12] = 1.0
+    >>> r = moravec(f)
+    >>> np.argwhere(r > 0).tolist()  # clusters at the four corners of the square
+    [[4, 4], [4, 10], [4, 11], [10, 4], [10, 10], [11, 4]]
+    >>> int(np.count_nonzero(moravec(f, variant="book")))  # Eq. 3.9 with a = 1: blind to steps
+    0
+    """
+    f = v.as_image(f, "f", min_shape=(3, 3))
+    v.choice(variant, "variant", ("classic", "book"))
+    if variant == "book":
+        a = v.integer(a, "a", min=1)
+        var = np.sqrt(sum((f - _shifted(f, dr, dc)) ** 2
+                          for dr, dc in ((0, a), (0, -a), (a, 0), (-a, 0))))      # Eq. 3.9
+        value = ndi.minimum_filter(var, size=3, mode="reflect")                   # Eq. 3.10
+    else:
+        window = v.integer(window, "window", min=0)
+        box = np.ones((2 * window + 1, 2 * window + 1))
+        value = np.min([ndi.correlate((f - _shifted(f, dr, dc)) ** 2, box, mode="reflect")
+                        for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1))], axis=0)
+    # Eq. 3.11 (corrected): keep a value only if no neighbour is strictly larger.
+    return np.where(value >= ndi.maximum_filter(value, size=3, mode="reflect"), value, 0.0)
+
+
+def interest_points(response, keep_fraction: float = 0.01, T=None):
+    """Candidate points: pixels whose interest value exceeds a threshold (Eq. 3.12).
+
+    Ballard & Brown §3.2.1, Eq. 3.12.
+
+    Parameters
+    ----------
+    response : (H, W) array_like
+        Output of :func:`moravec`.
+    keep_fraction : float
+        If `T` is None, the threshold is set just below the k-th largest value,
+        k = floor(keep_fraction * H * W), so that about this fraction of all pixels survives
+        ("chosen empirically to produce some fraction of the total image points"); ties at
+        the threshold all survive, and zeros never do.
+    T : float, optional
+        An absolute threshold instead.
+
+    Returns
+    -------
+    (N, 2) int ndarray
+        ``(row, col)`` of the candidates with ``response > T``, strongest first (ties in
+        raster order).
+
+    Examples
+    --------
+    >>> interest_points([[0, 5, 0], [0, 0, 2], [7, 0, 0]], T=1)
+    array([[2, 0],
+           [0, 1],
+           [1, 2]])
+    """
+    r = v.as_float_array(response, "response", ndim=2)
+    if T is None:
+        keep_fraction = v.in_range(keep_fraction, "keep_fraction", 0, 1, lo_open=True)
+        k = max(int(np.floor(keep_fraction * r.size)), 1)
+        kth = np.sort(r.ravel())[::-1][k - 1]       # the k-th largest value survives
+        T = max(float(np.nextafter(kth, -np.inf)), 0.0)
+    else:
+        T = v.number(T, "T")
+    rows, cols = np.nonzero(r > T)
+    order = np.lexsort((cols, rows, -r[rows, cols]))
+    return np.stack([rows[order], cols[order]], axis=1).astype(int)
