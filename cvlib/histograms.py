@@ -1,0 +1,178 @@
+"""Grey-level histograms and histogram equalisation: Ballard & Brown §3.2.2.
+
+Images here are integer grey levels 0..M-1 (``levels = M``, 256 for uint8). A float image must be
+quantised first (:func:`quantize`), so that "grey level p" has a meaning.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate as v
+
+__all__ = ["quantize", "histogram", "cumulative_histogram", "equalize_map", "equalize"]
+
+
+def _levels_image(f, levels):
+    levels = v.integer(levels, "levels", min=2)
+    f = v.as_array(f, "f", ndim=(1, 2, 3), dtype_kind="biu")
+    if f.min() < 0 or f.max() >= levels:
+        raise ValueError(f"`f` must hold grey levels in [0, {levels - 1}] for levels={levels}, "
+                         f"got values in [{f.min()}, {f.max()}]")
+    return f.astype(np.int64), levels
+
+
+def quantize(f, levels: int = 256, value_range=None):
+    """Map a float image to integer grey levels 0..levels-1 (uniform bins over `value_range`).
+
+    Ballard & Brown §3.2.2 (grey levels "quantized from 0 to n"; quantisation itself is §2.3).
+
+    Parameters
+    ----------
+    f : array_like
+        Any real image.
+    levels : int
+        Number of grey levels M.
+    value_range : (lo, hi), optional
+        Values mapped to level 0 and M-1 (default: the image's min and max).
+
+    Examples
+    --------
+    >>> quantize([0.0, 0.49, 0.5, 1.0], levels=2).tolist()
+    [0, 0, 1, 1]
+    """
+    f = v.as_float_array(f, "f")
+    levels = v.integer(levels, "levels", min=2)
+    lo, hi = (float(f.min()), float(f.max())) if value_range is None else \
+        v.pair(value_range, "value_range")
+    if not hi > lo:
+        return np.zeros(f.shape, dtype=np.int64)
+    q = np.floor((f - lo) / (hi - lo) * levels).astype(np.int64)
+    return np.clip(q, 0, levels - 1)
+
+
+def histogram(f, levels: int = 256, normalize: bool = False):
+    """The grey-level histogram h(p): how many pixels (or what fraction) have level p.
+
+    Ballard & Brown §3.2.2, Fig. 3.5.
+
+    Parameters
+    ----------
+    f : array_like of int
+        Grey levels in [0, levels-1] (bool and unsigned/signed integer dtypes).
+    levels : int
+        M, the number of grey levels.
+    normalize : bool
+        Return fractions (summing to 1) instead of counts.
+
+    Returns
+    -------
+    (levels,) ndarray
+        ``h[p]``; int64 counts, or float64 fractions.
+
+    Examples
+    --------
+    >>> histogram([[0, 1, 1], [3, 3, 3]], levels=4)
+    array([1, 2, 0, 3])
+    """
+    f, levels = _levels_image(f, levels)
+    v.boolean(normalize, "normalize")
+    h = np.bincount(f.ravel(), minlength=levels)
+    return h / f.size if normalize else h
+
+
+def cumulative_histogram(f, levels: int = 256):
+    """The normalised cumulative histogram C(p) = (1/N_pix) sum_{s <= p} h(s).
+
+    Ballard & Brown §3.2.2, Eq. 3.15 (corrected), Fig. 3.6(a).
+
+    Returns
+    -------
+    (levels,) ndarray
+        Non-decreasing, ending at 1.
+
+    Examples
+    --------
+    >>> cumulative_histogram([[0, 1, 1], [3, 3, 3]], levels=4).tolist()
+    [0.16666666666666666, 0.5, 0.5, 1.0]
+    """
+    return np.cumsum(histogram(f, levels, normalize=True))
+
+
+def equalize_map(f, levels: int = 256, method: str = "book"):
+    """The histogram-equalising grey-level mapping q(p), as a lookup table.
+
+    Ballard & Brown §3.2.2, Eqs. 3.13-3.15 (Eq. 3.15 corrected), Fig. 3.6.
+
+    Parameters
+    ----------
+    f : array_like of int
+        Grey levels in [0, levels-1].
+    levels : int
+        M.
+    method : {'book', 'opencv'}
+        ``'book'``: ``q(p) = round((M-1) C(p))``; ``'opencv'``: ``q(p) = round((M-1)
+        (C(p) - C_min) / (1 - C_min))`` with ``C_min`` the cumulative fraction of the darkest
+        level present, which sends that level to 0 (what ``cv2.equalizeHist`` does).
+
+    Returns
+    -------
+    (levels,) int64 ndarray
+        ``lut[p] = q``, non-decreasing, within [0, M-1].
+
+    Notes
+    -----
+    Derivation: a small interval dp maps onto dq holding the same pixels, g(q) dq = h(p) dp
+    (Eq. 3.13); a flat output histogram has g(q) = N^2/M (Eq. 3.14, printed "g(q_2)").
+    Integrating gives the *mapping* ``q(p) = (M/N^2) int_0^p h(s) ds``: the normalised
+    cumulative histogram scaled to the grey range. Eq. 3.15 as printed puts g(q) on the left and
+    q as the upper limit, which would make the new histogram, not the new grey level, equal to
+    the cumulative histogram. The discrete form scales by M-1 so that q never exceeds M-1.
+    Rounding is half away from zero.
+
+    Examples
+    --------
+    >>> equalize_map([[0, 0, 1, 3]], levels=4).tolist()
+    [2, 2, 2, 3]
+    """
+    v.choice(method, "method", ("book", "opencv"))
+    c = cumulative_histogram(f, levels)
+    if method == "opencv":
+        c_min = c[np.flatnonzero(np.diff(np.concatenate([[0.0], c])))[0]]
+        c = (c - c_min) / (1.0 - c_min) if c_min < 1 else np.zeros_like(c)
+        c = np.clip(c, 0.0, 1.0)
+    return np.floor((levels - 1) * c + 0.5).astype(np.int64)
+
+
+def equalize(f, levels: int = 256, method: str = "book"):
+    """Histogram-equalise an integer grey-level image.
+
+    Ballard & Brown §3.2.2, Fig. 3.6(b).
+
+    Parameters
+    ----------
+    f : array_like of int
+        Grey levels in [0, levels-1].
+    levels : int
+        M.
+    method : {'book', 'opencv'}
+        See :func:`equalize_map`.
+
+    Returns
+    -------
+    ndarray
+        ``lut[f]``, uint8 when ``levels <= 256``, else int64.
+
+    Notes
+    -----
+    The mapping is monotone, so the order of grey levels is kept; pixels sharing a level stay
+    together, so the output histogram is only approximately flat: its cumulative histogram is
+    within ``max_p h(p)/N_pix + 1/(M-1)`` of the diagonal.
+
+    Examples
+    --------
+    >>> equalize([[0, 0, 1, 3]], levels=4).tolist()
+    [[2, 2, 2, 3]]
+    """
+    lut = equalize_map(f, levels, method)
+    f, levels = _levels_image(f, levels)
+    return lut[f].astype(np.uint8 if levels <= 256 else np.int64)
