@@ -19,7 +19,13 @@ from scipy import ndimage as ndi
 
 from . import _validate as v
 
-__all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient"]
+__all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient",
+           "difference_gradient", "crack_edges", "render_cracks", "laplacian_bb",
+           "gradient_laplacian_edges", "threshold"]
+
+# Further operators of §3.3 live in topic modules: cvlib.edge_templates (Kirsch, compass,
+# Frei-Chen), cvlib.edge_models (step-edge model, Eq. 3.25, model-directed detection),
+# cvlib.edges3d (Zucker-Hummel), cvlib.edge_eval (Pratt) and cvlib.edge_relaxation.
 
 #: The operators' correlation masks (row, col layout, y down). Ballard & Brown Fig. 3.10.
 MASKS = {
@@ -29,6 +35,9 @@ MASKS = {
     "prewitt_y": np.array([[-1.0, -1.0, -1.0], [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]),
     "sobel_x": np.array([[-1.0, 0.0, 1.0], [-2.0, 0.0, 2.0], [-1.0, 0.0, 1.0]]),
     "sobel_y": np.array([[-1.0, -2.0, -1.0], [0.0, 0.0, 0.0], [1.0, 2.0, 1.0]]),
+    "difference_x": np.array([[-1.0, 1.0]]),
+    "difference_y": np.array([[-1.0], [1.0]]),
+    "laplacian_bb": np.array([[0.0, -0.25, 0.0], [-0.25, 1.0, -0.25], [0.0, -0.25, 0.0]]),
 }
 
 
@@ -159,3 +168,228 @@ def gradient(f, operator: str = "sobel", normalize: bool = True):
         return roberts(f)
     gx, gy = (sobel if operator == "sobel" else prewitt)(f, normalize=normalize)
     return magnitude_direction(gx, gy)
+
+
+def difference_gradient(f, span: int = 1):
+    """The difference gradient of span n: forward differences n pixels apart (Eqs. 3.22-3.24).
+
+    Ballard & Brown §3.3.1, Eqs. 3.22-3.24, Fig. 3.10.
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    span : int
+        n, the distance between the differenced pixels (>= 1).
+
+    Returns
+    -------
+    mag, phi : (H-n, W-n) ndarray
+        ``s = sqrt(D1^2 + D2^2)`` and ``phi = arctan2(D2, D1)`` with ``D1 = f(x+n, y) - f(x, y)``
+        (along the columns) and ``D2 = f(x, y+n) - f(x, y)`` (along the rows), at ``[y, x]``.
+
+    Notes
+    -----
+    The book's "atan(x, y) = tan^-1(x/y)" puts the numerator first, so phi = arctan2(D2, D1).
+    The differences are not divided by n: on a ramp the magnitude grows with the span. The
+    estimate belongs half a span down and right of ``[y, x]``. No padding: the output shrinks.
+
+    Examples
+    --------
+    >>> f = np.add.outer(2.0 * np.arange(5), 3.0 * np.arange(6))  # f = 3x + 2y
+    >>> mag, phi = difference_gradient(f, span=2)
+    >>> mag.shape, round(float(mag[0, 0] ** 2), 9), bool(np.isclose(phi[0, 0], np.arctan2(2, 3)))
+    ((3, 4), 52.0, True)
+    """
+    f = v.as_image(f, "f", min_shape=(2, 2))
+    n = v.integer(span, "span", min=1, max=min(f.shape) - 1)
+    base = f[:-n, :-n]
+    d1 = f[:-n, n:] - base       # Eq. 3.24, Delta_1: along x (columns)
+    d2 = f[n:, :-n] - base       # Delta_2: along y (rows)
+    return np.hypot(d1, d2), np.arctan2(d2, d1)
+
+
+def crack_edges(f, signed: bool = False):
+    """Crack edges: differences between 4-adjacent pixels, on the cracks between them.
+
+    Ballard & Brown §3.3.1, Fig. 3.12 (the edges used by Algorithm 3.1).
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    signed : bool
+        Keep the sign (second pixel minus first) instead of the magnitude.
+
+    Returns
+    -------
+    Hc : (H-1, W) ndarray
+        ``|f[r+1, c] - f[r, c]|``: the horizontal crack under pixel (r, c), from lattice vertex
+        (r+1, c) to (r+1, c+1).
+    Vc : (H, W-1) ndarray
+        ``|f[r, c+1] - f[r, c]|``: the vertical crack right of pixel (r, c), from vertex
+        (r, c+1) to (r+1, c+1).
+
+    Notes
+    -----
+    Lattice vertex (i, j), 0 <= i <= H, 0 <= j <= W, is the pixel corner at the top-left of
+    pixel (i, j); the cracks meeting there are Hc[i-1, j-1] (left), Hc[i-1, j] (right),
+    Vc[i-1, j-1] (up) and Vc[i, j-1] (down), where those exist. Orientations are multiples of
+    pi/2: crude, but the cracks separate regions exactly. Computed in float (a uint8 difference
+    would wrap around).
+
+    Examples
+    --------
+    >>> Hc, Vc = crack_edges([[0, 0, 5], [0, 0, 5]])
+    >>> Hc.tolist(), Vc.tolist()
+    ([[0.0, 0.0, 0.0]], [[0.0, 5.0], [0.0, 5.0]])
+    """
+    f = v.as_image(f, "f", min_shape=(2, 2))
+    v.boolean(signed, "signed")
+    hc, vc = np.diff(f, axis=0), np.diff(f, axis=1)
+    return (hc, vc) if signed else (np.abs(hc), np.abs(vc))
+
+
+def render_cracks(Hc, Vc, scale: int = 4):
+    """Draw crack values on an upsampled pixel lattice, for display (Fig. 3.12).
+
+    Ballard & Brown §3.3.1, Fig. 3.12.
+
+    Parameters
+    ----------
+    Hc : (H-1, W) array_like
+    Vc : (H, W-1) array_like
+        As returned by :func:`crack_edges` (or confidences from edge relaxation).
+    scale : int
+        Lattice spacing in output pixels (>= 2).
+
+    Returns
+    -------
+    (H*scale + 1, W*scale + 1) ndarray
+        Zero except on the cracks, which carry their value (the larger one where two meet at
+        a vertex). Lattice vertex (i, j) is output pixel (i*scale, j*scale), so pixel (r, c) of
+        the image covers output rows r*scale..(r+1)*scale.
+
+    Examples
+    --------
+    >>> render_cracks(np.zeros((1, 2)), np.array([[3.0], [0.0]]), scale=2)[:, 2].tolist()
+    [3.0, 3.0, 3.0, 0.0, 0.0]
+    """
+    Hc = v.as_float_array(Hc, "Hc", ndim=2)
+    Vc = v.as_float_array(Vc, "Vc", ndim=2)
+    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
+        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
+                         f"{Hc.shape} and {Vc.shape}")
+    s = v.integer(scale, "scale", min=2)
+    H, W = Vc.shape[0], Hc.shape[1]
+    out = np.zeros((H * s + 1, W * s + 1))
+    for r, c in np.argwhere(Hc != 0):
+        seg = out[(r + 1) * s, c * s:(c + 1) * s + 1]
+        np.maximum(seg, Hc[r, c], out=seg)
+    for r, c in np.argwhere(Vc != 0):
+        seg = out[r * s:(r + 1) * s + 1, (c + 1) * s]
+        np.maximum(seg, Vc[r, c], out=seg)
+    return out
+
+
+def laplacian_bb(f, mode: str = "reflect"):
+    """The book's discrete Laplacian L = f - (1/4)(sum of the 4 neighbours) (Eq. 3.26).
+
+    Ballard & Brown §3.3.1, Eq. 3.26.
+
+    Returns
+    -------
+    (H, W) ndarray
+        ``MASKS['laplacian_bb']`` correlated with `f`.
+
+    Notes
+    -----
+    L is -1/4 of the usual Laplacian (``scipy.ndimage.laplace``), so it is positive on the
+    *bright* side of an edge. Its raw noise gain is sqrt(1 + 4/16) = 1.118 (less than a first
+    difference's sqrt(2)), but on a unit step it peaks at only 1/4, against 1 for the first
+    difference: per unit of edge response its noise is about 3.2 times larger. That is the
+    sense in which the Laplacian "doubly enhances" noise.
+
+    Examples
+    --------
+    >>> laplacian_bb(np.outer(np.ones(3), [0.0, 0.0, 4.0, 4.0]))[1].tolist()
+    [0.0, -1.0, 1.0, 0.0]
+    """
+    f = v.as_image(f, "f")
+    v.choice(mode, "mode", ("reflect", "nearest", "mirror", "wrap", "constant"))
+    return ndi.correlate(f, MASKS["laplacian_bb"], mode=mode)
+
+
+def gradient_laplacian_edges(f, T1: float, T2: float, rule: str = "book",
+                             operator: str = "sobel"):
+    """Edges where the gradient magnitude exceeds T1 and the Laplacian test passes.
+
+    Ballard & Brown §3.3.1, Eq. 3.26 and the rule that follows it.
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    T1 : float
+        Threshold on the (ramp-normalised) gradient magnitude of `operator`.
+    T2 : float
+        Threshold on L = :func:`laplacian_bb`.
+    rule : {'book', 'abs', 'zero_crossing'}
+        ``'book'``: L > T2, as printed (only the bright-side pixels pass, since L > 0 there);
+        ``'abs'``: |L| > T2 (both sides); ``'zero_crossing'``: L > T2 and some 4-neighbour
+        has L < -T2 (the bright pixel next to a sign change: one pixel per edge, not in the
+        book).
+    operator : {'sobel', 'prewitt'}
+
+    Returns
+    -------
+    (H, W) bool ndarray
+
+    Examples
+    --------
+    >>> f = np.outer(np.ones(5), [0, 0, 0, 8, 8, 8.0])
+    >>> gradient_laplacian_edges(f, 1, 0.5)[2].astype(int).tolist()
+    [0, 0, 0, 1, 0, 0]
+    """
+    v.choice(operator, "operator", ("sobel", "prewitt"))
+    v.choice(rule, "rule", ("book", "abs", "zero_crossing"))
+    T1 = v.number(T1, "T1")
+    T2 = v.number(T2, "T2")
+    mag, _ = gradient(f, operator)
+    lap = laplacian_bb(f)
+    if rule == "book":
+        test = lap > T2
+    elif rule == "abs":
+        test = np.abs(lap) > T2
+    else:
+        neg = ndi.minimum_filter(lap, footprint=np.array([[0, 1, 0], [1, 0, 1], [0, 1, 0]]),
+                                 mode="reflect")
+        test = (lap > T2) & (neg < -T2)
+    return (mag > T1) & test
+
+
+def threshold(mag, T=None, percentile=None):
+    """Edge elements where the magnitude exceeds a threshold: absolute, or a percentile.
+
+    Ballard & Brown §3.3.2 (first paragraph).
+
+    Parameters
+    ----------
+    mag : array_like
+        Edge magnitudes.
+    T : float, optional
+        Report an edge where ``mag > T``.
+    percentile : float, optional
+        Instead, T = this percentile of `mag` (0-100): keeps the strongest (100 - p) %.
+
+    Examples
+    --------
+    >>> threshold([[1, 5], [3, 9]], T=4).tolist()
+    [[False, True], [False, True]]
+    >>> threshold([[1, 5], [3, 9]], percentile=50).tolist()
+    [[False, True], [False, True]]
+    """
+    mag = v.as_float_array(mag, "mag")
+    if (T is None) == (percentile is None):
+        raise ValueError(f"give exactly one of `T` and `percentile`, got T={T!r}, "
+                         f"percentile={percentile!r}")
+    if percentile is not None:
+        T = np.percentile(mag, v.in_range(percentile, "percentile", 0, 100))
+    return mag > v.number(T, "T")
