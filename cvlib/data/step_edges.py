@@ -67,7 +67,8 @@ def step_volume(normal=(1.0, 0.0, 0.0), size: int = 3, offset: float = 0.0,
                 supersample: int = 16):
     """A planar 3-D step (1 on the side `normal` points to, 0 behind), voxel-area sampled.
 
-    Stands in for the surface data of §3.3.3 (Zucker-Hummel operator, Exercise 3.2).
+    Stands in for the surface data of §3.3.3 (Zucker-Hummel operator, Figs. 3.17-3.18 and
+    Exercise 3.2).
 
     Parameters
     ----------
