@@ -169,7 +169,7 @@ def ssd_map(f, t, mode: str = "valid"):
     return np.maximum(d2, 0.0)  # rounding can leave -1e-13 where the match is exact
 
 
-def ncc_map(f, t, eps: float = 1e-12):
+def ncc_map(f, t, eps: float = 1e-12, method: str = "direct"):
     """Normalised correlation N(y) of the template with every image patch (valid offsets).
 
     Ballard & Brown §3.2.1, Eqs. 3.4-3.6, Figs. 3.3 and 3.4.
@@ -182,6 +182,8 @@ def ncc_map(f, t, eps: float = 1e-12):
         Template (it must not be constant: its sigma would be 0).
     eps : float
         Where ``sigma(q1) sigma(q2) < eps`` (a flat patch) the result is 0.
+    method : {'direct', 'fft'}
+        How the correlation in the numerator is computed (see :func:`correlate_map`).
 
     Returns
     -------
@@ -218,7 +220,7 @@ def ncc_map(f, t, eps: float = 1e-12):
     sigma_t = np.sqrt(np.mean(tz ** 2))
     mean_f = _box_sum(f, h, w) / npix
     var_f = np.maximum(_box_sum(f ** 2, h, w) / npix - mean_f ** 2, 0.0)
-    numerator = correlate_map(f, tz) / npix
+    numerator = correlate_map(f, tz, method=method) / npix
     denom = np.sqrt(var_f) * sigma_t
     out = np.zeros_like(numerator)
     ok = denom > eps
@@ -290,7 +292,7 @@ def _shifted(f, dr, dc):
     return g[p + dr:p + dr + f.shape[0], p + dc:p + dc + f.shape[1]]
 
 
-def moravec(f, variant: str = "classic", a: int = 1, window: int = 1):
+def moravec(f, variant: str = "classic", a: int = 1, window: int = 1, suppress: bool = True):
     """The Moravec interest operator, after non-maximum suppression.
 
     Ballard & Brown §3.2.1, Eqs. 3.9-3.12 [Moravec 1977].
@@ -309,11 +311,14 @@ def moravec(f, variant: str = "classic", a: int = 1, window: int = 1):
         Shift of the book variant (>= 1).
     window : int
         Half-size of the classic variant's window (>= 0).
+    suppress : bool
+        Apply the non-maximum suppression of Eq. 3.11 (corrected); False returns the interest
+        values before it.
 
     Returns
     -------
     (H, W) ndarray
-        The interest value, zero except at local maxima (Eq. 3.11, corrected).
+        The interest value, zero except at local maxima when `suppress`.
 
     Notes
     -----
@@ -344,6 +349,7 @@ def moravec(f, variant: str = "classic", a: int = 1, window: int = 1):
     """
     f = v.as_image(f, "f", min_shape=(3, 3))
     v.choice(variant, "variant", ("classic", "book"))
+    v.boolean(suppress, "suppress")
     if variant == "book":
         a = v.integer(a, "a", min=1)
         var = np.sqrt(sum((f - _shifted(f, dr, dc)) ** 2
@@ -354,6 +360,8 @@ def moravec(f, variant: str = "classic", a: int = 1, window: int = 1):
         box = np.ones((2 * window + 1, 2 * window + 1))
         value = np.min([ndi.correlate((f - _shifted(f, dr, dc)) ** 2, box, mode="reflect")
                         for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1))], axis=0)
+    if not suppress:
+        return value
     # Eq. 3.11 (corrected): keep a value only if no neighbour is strictly larger.
     return np.where(value >= ndi.maximum_filter(value, size=3, mode="reflect"), value, 0.0)
 

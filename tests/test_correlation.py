@@ -85,9 +85,10 @@ def test_ssd_and_ncc_agree_with_opencv(rand):
                        atol=1e-4)
 
 
-def test_ncc_equals_skimage_match_template(rand):
+@pytest.mark.parametrize("method", ["direct", "fft"])
+def test_ncc_equals_skimage_match_template(rand, method):
     f, t = rand
-    assert np.allclose(cor.ncc_map(f, t), match_template(f, t), atol=1e-9)
+    assert np.allclose(cor.ncc_map(f, t, method=method), match_template(f, t), atol=1e-9)
 
 
 def test_ncc_on_a_real_image_finds_the_cropped_patch():
@@ -162,6 +163,7 @@ def test_book_moravec_equals_its_scipy_formulation():
         m = ndi.minimum_filter(var, 3)
         expected = m * (m == ndi.maximum_filter(m, 3))
         assert np.allclose(cor.moravec(f, "book", a=a), expected)
+        assert np.allclose(cor.moravec(f, "book", a=a, suppress=False), m)
 
 
 def test_book_moravec_sees_lines_not_steps():
@@ -215,6 +217,8 @@ def test_bad_input():
         cor.moravec(f, variant="book", a=0)
     with pytest.raises(ValueError, match="`f` must be at least"):
         cor.moravec(np.zeros((2, 5)))
+    with pytest.raises(TypeError, match="`suppress`"):
+        cor.moravec(f, suppress=0)
     with pytest.raises(ValueError, match="`keep_fraction` must be in"):
         cor.interest_points(f, keep_fraction=0.0)
     with pytest.raises(TypeError, match="`T` must be a number"):
