@@ -22,8 +22,8 @@ from scipy import ndimage as ndi
 
 from . import _validate as v
 
-__all__ = ["ssd_map", "correlate_map", "ncc_map", "argbest", "expected_ncc", "moravec",
-           "interest_points"]
+__all__ = ["ssd_map", "correlate_map", "ncc_map", "argbest", "best_matches", "expected_ncc",
+           "moravec", "interest_points"]
 
 MODES = ("valid", "full", "periodic")
 
@@ -249,6 +249,40 @@ def argbest(score, kind: str = "max"):
     k = int(np.argmax(score) if kind == "max" else np.argmin(score))
     r, c = np.unravel_index(k, score.shape)
     return int(r), int(c)
+
+
+def best_matches(score, n: int = 5, min_distance: int = 10, kind: str = "max"):
+    """The `n` best local optima of a match map, at least `min_distance` apart (Chebyshev).
+
+    Ballard & Brown §3.2.1 (several instances of the template, Fig. 3.3).
+
+    Returns
+    -------
+    (k, 2) int ndarray
+        ``(row, col)`` offsets, best first (k <= n).
+
+    Examples
+    --------
+    >>> m = np.zeros((20, 20)); m[3, 4], m[4, 4], m[15, 12] = 5, 4, 3
+    >>> best_matches(m, n=2, min_distance=3).tolist()
+    [[3, 4], [15, 12]]
+    """
+    score = v.as_float_array(score, "score", ndim=2)
+    n = v.integer(n, "n", min=1)
+    d = v.integer(min_distance, "min_distance", min=0)
+    v.choice(kind, "kind", ("max", "min"))
+    s = score if kind == "max" else -score
+    peak = s >= ndi.maximum_filter(s, size=2 * d + 1, mode="nearest")
+    rows, cols = np.nonzero(peak)
+    order = np.lexsort((cols, rows, -s[rows, cols]))
+    taken = []
+    for k in order:
+        p = (int(rows[k]), int(cols[k]))
+        if all(max(abs(p[0] - q[0]), abs(p[1] - q[1])) > d for q in taken):
+            taken.append(p)
+        if len(taken) == n:
+            break
+    return np.array(taken, dtype=int).reshape(-1, 2)
 
 
 def expected_ncc(sigma_f, sigma_n, reference_noisy: bool = True) -> float:

@@ -64,13 +64,14 @@ def frequency_filter(f, H):
 
 
 def _radial_filter(f, response, pad):
-    """Apply a radial transfer function, optionally after symmetric padding by half the size."""
-    if pad:
-        ph, pw = f.shape[0] // 2, f.shape[1] // 2
-        g = np.pad(f, ((ph, ph), (pw, pw)), mode="symmetric")
-        return frequency_filter(g, response(radial_frequency(g.shape)))[ph:ph + f.shape[0],
-                                                                         pw:pw + f.shape[1]]
-    return frequency_filter(f, response(radial_frequency(f.shape)))
+    """Apply a radial transfer function ``response(rho)`` (a real FFT: H is real and even),
+    optionally after symmetric padding by half the size."""
+    ph, pw = (f.shape[0] // 2, f.shape[1] // 2) if pad else (0, 0)
+    g = np.pad(f, ((ph, ph), (pw, pw)), mode="symmetric") if pad else f
+    rho = np.hypot(*np.meshgrid(np.fft.fftfreq(g.shape[0]), np.fft.rfftfreq(g.shape[1]),
+                                indexing="ij"))
+    out = sfft.irfft2(sfft.rfft2(g) * response(rho), s=g.shape)
+    return out[ph:ph + f.shape[0], pw:pw + f.shape[1]]
 
 
 def emphasis_response(rho, alpha: float = 0.3, beta: float = 1.0, rho0: float = 0.05,

@@ -193,6 +193,16 @@ def test_interest_points_threshold_and_fraction():
     assert cor.interest_points(r, keep_fraction=0.5).shape == (3, 2)  # zeros never survive
 
 
+def test_best_matches_finds_each_nut_once():
+    import cvlib
+    d = cvlib.data.nut_scene()
+    n = cor.ncc_map(d["image"], d["template"])
+    found = cor.best_matches(n, n=5, min_distance=10) + 15
+    assert sorted(map(tuple, found)) == sorted(map(tuple, d["centres"].astype(int)))
+    ssd = cor.ssd_map(d["image"], d["template"])
+    assert tuple(cor.best_matches(ssd, n=1, kind="min")[0]) == cor.argbest(ssd, "min")
+
+
 def test_bad_input():
     f = np.zeros((5, 5))
     with pytest.raises(ValueError, match="`t` must fit inside `f`"):
@@ -217,6 +227,8 @@ def test_bad_input():
         cor.moravec(f, variant="book", a=0)
     with pytest.raises(ValueError, match="`f` must be at least"):
         cor.moravec(np.zeros((2, 5)))
+    with pytest.raises(ValueError, match="`n` must be >= 1"):
+        cor.best_matches(f, n=0)
     with pytest.raises(TypeError, match="`suppress`"):
         cor.moravec(f, suppress=0)
     with pytest.raises(ValueError, match="`keep_fraction` must be in"):

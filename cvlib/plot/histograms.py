@@ -15,7 +15,7 @@ def histogram(h, ax=None, *, title=None, color="0.3", cumulative=False):
     h = v.as_float_array(h, "h", ndim=1)
     fig, ax = (subplots(size=(5.0, 2.8)) if ax is None else (ax.figure, ax))
     p = np.arange(len(h))
-    ax.bar(p, h, width=1.0, color=color)
+    ax.stairs(h, np.arange(len(h) + 1) - 0.5, fill=True, color=color)
     ax.set_xlim(-0.5, len(h) - 0.5)
     ax.set_xlabel("grey level p")
     ax.set_ylabel("h(p)")
