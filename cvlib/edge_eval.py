@@ -15,7 +15,7 @@ from . import _validate as v
 from . import edge_templates, edges
 
 __all__ = ["pratt_fom", "best_threshold_fom", "OPERATORS", "edge_magnitude", "ideal_step_map",
-           "fom_vs_snr"]
+           "fom_vs_snr", "crack_precision_recall"]
 
 #: The operators compared in :func:`fom_vs_snr`.
 OPERATORS = ("difference", "roberts", "prewitt", "sobel", "kirsch", "frei_chen")
@@ -220,3 +220,45 @@ def fom_vs_snr(operators=OPERATORS, snrs=(1, 2, 5, 10, 20, 50, 100), seeds=range
                 ideal = ideal_step_map(mag.shape, column, off)
                 out[op][i] += best_threshold_fom(mag, ideal, a=a)[1] / len(seeds)
     return out
+
+
+def crack_precision_recall(detected, reference, tolerance: int = 1):
+    """Precision and recall of a crack-edge map against a reference one, with a tolerance.
+
+    Ballard & Brown §3.3.5, Fig. 3.22 (scoring edge relaxation against known boundaries).
+
+    Parameters
+    ----------
+    detected, reference : (Hc, Vc) pairs of bool arrays
+        Horizontal cracks (H-1, W) and vertical cracks (H, W-1), as from
+        :func:`cvlib.edges.crack_edges` thresholded.
+    tolerance : int
+        A crack matches one of the same orientation displaced by up to this many cracks
+        across it (the direction in which a blurred boundary spreads).
+
+    Returns
+    -------
+    precision, recall : float
+
+    Examples
+    --------
+    >>> ref = (np.zeros((3, 4), bool), np.zeros((4, 3), bool)); ref[1][:, 1] = True
+    >>> det = (np.zeros((3, 4), bool), np.zeros((4, 3), bool)); det[1][:, 2] = True
+    >>> crack_precision_recall(det, ref), crack_precision_recall(det, ref, tolerance=0)
+    ((1.0, 1.0), (0.0, 0.0))
+    """
+    tol = v.integer(tolerance, "tolerance", min=0)
+    pairs = []
+    for name, pair in (("detected", detected), ("reference", reference)):
+        if not isinstance(pair, (tuple, list)) or len(pair) != 2:
+            raise TypeError(f"`{name}` must be a pair (Hc, Vc), got {v.describe(pair)}")
+        pairs.append([v.as_array(x, name, ndim=2, dtype_kind="b") for x in pair])
+    (dh, dv), (rh, rv) = pairs
+    v.same_shape(("detected Hc", dh), ("reference Hc", rh))
+    v.same_shape(("detected Vc", dv), ("reference Vc", rv))
+    grow_h = lambda m: ndi.binary_dilation(m, np.ones((2 * tol + 1, 1), bool)) if tol else m
+    grow_v = lambda m: ndi.binary_dilation(m, np.ones((1, 2 * tol + 1), bool)) if tol else m
+    n_det, n_ref = int(dh.sum() + dv.sum()), int(rh.sum() + rv.sum())
+    good = int((dh & grow_h(rh)).sum() + (dv & grow_v(rv)).sum())
+    found = int((rh & grow_h(dh)).sum() + (rv & grow_v(dv)).sum())
+    return (good / n_det if n_det else 0.0), (found / n_ref if n_ref else 0.0)

@@ -51,6 +51,22 @@ def test_fig_3_19_performance_falls_with_noise_and_operators_are_similar():
     assert abs(out["sobel"][2] - out["prewitt"][2]) < 0.1   # "surprisingly similar"
 
 
+def test_crack_precision_recall_against_a_loop():
+    rng = np.random.default_rng(0)
+    det = (rng.random((7, 8)) < 0.2, rng.random((8, 7)) < 0.2)
+    ref = (rng.random((7, 8)) < 0.2, rng.random((8, 7)) < 0.2)
+    def near(a, b, axis):   # is there a True in b within 1 step across (rows for H, cols for V)?
+        out = np.zeros_like(a)
+        for r, c in np.argwhere(a):
+            lo = [r, c]; hi = [r + 1, c + 1]
+            lo[axis] = max(lo[axis] - 1, 0); hi[axis] += 1
+            out[r, c] = b[lo[0]:hi[0], lo[1]:hi[1]].any()
+        return out
+    p = (near(det[0], ref[0], 0).sum() + near(det[1], ref[1], 1).sum()) / (det[0].sum() + det[1].sum())
+    r = (near(ref[0], det[0], 0).sum() + near(ref[1], det[1], 1).sum()) / (ref[0].sum() + ref[1].sum())
+    assert np.allclose(ee.crack_precision_recall(det, ref), (p, r))
+
+
 def test_bad_input(column):
     with pytest.raises(ValueError, match="`ideal` must mark at least one"):
         ee.pratt_fom(column, np.zeros_like(column))
@@ -64,3 +80,5 @@ def test_bad_input(column):
         ee.edge_magnitude(np.zeros((4, 4)), "canny")
     with pytest.raises(ValueError, match="`seeds` must hold"):
         ee.fom_vs_snr(("sobel",), seeds=[])
+    with pytest.raises(TypeError, match="`detected` must be a pair"):
+        ee.crack_precision_recall(column, (column, column))

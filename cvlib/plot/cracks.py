@@ -49,7 +49,7 @@ def cracks(Hc, Vc, f=None, ax=None, *, threshold=None, title=None, color="tab:re
     segs, vals = crack_segments(Hc, Vc)
     H, W = Vc.shape[0], Hc.shape[1]
     if ax is None:
-        side = min(6.0, max(2.5, 0.45 * max(H, W)))
+        side = min(6.0, max(4.5, 0.45 * max(H, W)))
         fig, ax = subplots(size=(side * W / max(H, W) + 0.3, side * H / max(H, W) + 0.3))
     fig = ax.figure
     if f is not None:
