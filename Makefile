@@ -16,11 +16,8 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_CONFIG_DIR=$(CACHE)/jupyter/config JUPYTER_DATA_DIR=$(CACHE)/jupyter/data \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
-NBVAL  := --nbval --sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
-
-LAB_FLAGS := --ServerApp.root_dir=$(CURDIR) \
-             $(if $(filter 0,$(shell id -u)),--allow-root) \
-             $(if $(DISPLAY)$(WAYLAND_DISPLAY),,--no-browser)
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
+NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
 .PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean
 
@@ -53,19 +50,18 @@ $(EDIT): $(STAMP) pyproject.toml
 venv: $(EDIT)
 
 lab: venv
-	@echo "Opening the book: JupyterLab prints its URL below (book/index.ipynb). Ctrl-C stops it."
-	$(BIN)/jupyter lab book/index.ipynb $(LAB_FLAGS)
+	@$(BIN)/python tools/lab.py
 
 test: venv
 	@mkdir -p $(CACHE)
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
-	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
 
 test-lib: venv
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
 
 test-book: venv
-	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
 
 doctor: venv
 	$(BIN)/cvlib doctor
