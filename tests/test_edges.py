@@ -88,6 +88,17 @@ def test_threshold_absolute_and_percentile():
     assert edges.threshold(mag, percentile=90).sum() == 10
 
 
+def test_prewitt_and_roberts_magnitude_match_skimage_scaling():
+    f = np.random.default_rng(4).uniform(0, 1, (14, 15))
+    gx, gy = edges.prewitt(f)
+    assert np.allclose(filters.prewitt(f, axis=1), gx / 3) and np.allclose(filters.prewitt(f, axis=0), gy / 3)
+    inner = (slice(1, -1), slice(1, -1))
+    mag, _ = edges.magnitude_direction(gx, gy)
+    assert np.allclose(filters.prewitt(f)[inner], (mag / (3 * np.sqrt(2)))[inner])
+    rmag, _ = edges.roberts(f)
+    assert np.allclose(filters.roberts(f)[:-1, :-1], rmag / np.sqrt(2))
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="`span` must be <="):
         edges.difference_gradient(np.zeros((3, 3)), span=3)
