@@ -88,6 +88,15 @@ def vertex_type(a, b, c, q: float = 0.1):
     return int(t) if t.ndim == 0 else t
 
 
+def _check_cracks(Hc, Vc):
+    Hc = v.as_float_array(Hc, "Hc", ndim=2)
+    Vc = v.as_float_array(Vc, "Vc", ndim=2)
+    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
+        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
+                         f"{Hc.shape} and {Vc.shape}")
+    return Hc, Vc
+
+
 def vertex_neighbours(Hc, Vc):
     """For every crack, the confidences of the three other cracks at each of its two vertices.
 
@@ -108,6 +117,7 @@ def vertex_neighbours(Hc, Vc):
     R, U, D. The top end of Vc[r, c] is vertex (r, c+1) with L, R, U; the bottom end, vertex
     (r+1, c+1), has L, R, D.
     """
+    Hc, Vc = _check_cracks(Hc, Vc)
     H, W = Vc.shape[0], Hc.shape[1]
     hp = np.zeros((H + 1, W + 2))
     hp[1:H, 1:W + 1] = Hc
@@ -120,15 +130,6 @@ def vertex_neighbours(Hc, Vc):
     top = np.stack([A[0:H, 1:W] for A in (L, R, U)])
     bottom = np.stack([A[1:H + 1, 1:W] for A in (L, R, D)])
     return np.stack([left, right]), np.stack([top, bottom])
-
-
-def _check_cracks(Hc, Vc):
-    Hc = v.as_float_array(Hc, "Hc", ndim=2)
-    Vc = v.as_float_array(Vc, "Vc", ndim=2)
-    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
-        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
-                         f"{Hc.shape} and {Vc.shape}")
-    return Hc, Vc
 
 
 def edge_types(Hc, Vc, q: float = 0.1):

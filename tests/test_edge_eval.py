@@ -80,5 +80,7 @@ def test_bad_input(column):
         ee.edge_magnitude(np.zeros((4, 4)), "canny")
     with pytest.raises(ValueError, match="`seeds` must hold"):
         ee.fom_vs_snr(("sobel",), seeds=[])
+    with pytest.raises(TypeError, match="`column` must be an integer"):
+        ee.ideal_step_map((4, 4), 2.5)
     with pytest.raises(TypeError, match="`detected` must be a pair"):
         ee.crack_precision_recall(column, (column, column))

@@ -113,5 +113,13 @@ def test_bad_input():
         er.relax(np.zeros((4, 4)), n_iter=-1)
     with pytest.raises(TypeError, match="`return_history`"):
         er.relax(np.zeros((4, 4)), return_history="yes")
+    with pytest.raises(ValueError, match="must come from one image"):
+        er.vertex_neighbours(np.zeros((2, 3)), np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="`Hc` must be 2-D"):
+        er.edge_types(np.zeros(3), np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="`delta` must be in"):
+        er.relax_step(np.zeros((2, 3)), np.zeros((3, 2)), delta=-0.1)
+    with pytest.raises(TypeError, match="`Vc` must be an array"):
+        er.thin_cracks(np.zeros((2, 3)), None)
     with pytest.raises(TypeError, match="`a` must be an array"):
         er.vertex_confidences("a", 0, 0)

@@ -100,6 +100,8 @@ def test_prewitt_and_roberts_magnitude_match_skimage_scaling():
 
 
 def test_bad_input():
+    with pytest.raises(ValueError, match="`mode` must be one of"):
+        edges.prewitt(np.zeros((3, 3)), mode="same")
     with pytest.raises(ValueError, match="`span` must be <="):
         edges.difference_gradient(np.zeros((3, 3)), span=3)
     with pytest.raises(TypeError, match="`signed`"):
