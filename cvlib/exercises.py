@@ -31,6 +31,7 @@ from .book import ROOT
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 _EXERCISE = re.compile(r"Exercise\s+(\d+\.\d+)")
+_EX_TAG = re.compile(r"ex-(\d+)\.(\d+)")
 PLACEHOLDER_CELL = "# YOUR CODE HERE"
 
 
@@ -87,22 +88,37 @@ def stub_source(text: str, source_name: str = "chNN.py") -> str:
     if inside:
         raise ValueError(f"{source_name}:{begin_line}: {BEGIN} is never closed")
     chapter = re.sub(r"\D", "", Path(source_name).stem) or "0"
-    body = "".join(out)
-    # keep the solution module's docstring first, then the header comment
-    return _header(Path(source_name).name, chapter.zfill(2)) + body
+    stub = _header(Path(source_name).name, chapter.zfill(2)) + "".join(out)
+    try:  # a stub that does not compile would fail every student before they start
+        compile(stub, source_name, "exec")
+    except SyntaxError as exc:
+        raise ValueError(f"{source_name}: the generated stub does not compile (line {exc.lineno}"
+                         f" of the stub: {exc.msg}); a solution block must hold whole "
+                         "statements") from None
+    return stub
 
 
-def stub_notebook(nb):
-    """The student version of a solutions notebook (an ``nbformat`` notebook, copied)."""
+def stub_notebook(nb, source_name: str = "chNN.ipynb"):
+    """The student version of a solutions notebook (an ``nbformat`` notebook, copied).
+
+    Outputs are cleared, ``solution-only`` cells dropped, solution blocks in code cells replaced
+    by a placeholder, and the code cells of an exercise (tagged ``ex-N.M``) tagged
+    ``raises-exception`` too: until the student has written the function they call, those cells
+    raise ``NotImplementedError``, and the tag lets "Run All" go on to the next exercise.
+    """
     import copy
     nb = copy.deepcopy(nb)
+    nb.metadata["cvlib"] = {"generated_from": f"solutions/{Path(source_name).name}"}
     cells = []
     for cell in nb.cells:
-        if "solution-only" in (cell.get("metadata", {}).get("tags") or []):
+        tags = list(cell.get("metadata", {}).get("tags") or [])
+        if "solution-only" in tags:
             continue
         if cell.cell_type == "code":
             cell.outputs = []
             cell.execution_count = None
+            if any(_EX_TAG.fullmatch(t) for t in tags) and "raises-exception" not in tags:
+                cell.metadata["tags"] = tags + ["raises-exception"]
             src = cell.source
             if BEGIN in src:
                 src = re.sub(rf"{re.escape(BEGIN)}.*?{re.escape(END)}", PLACEHOLDER_CELL, src,
@@ -132,15 +148,88 @@ def generate(root: Path = ROOT, out_dir: Path | None = None) -> list[Path]:
         if src.suffix == ".py":
             dest.write_text(stub_source(src.read_text(encoding="utf-8"), name), encoding="utf-8")
         else:
-            nb = stub_notebook(nbformat.read(src, as_version=4))
+            nb = stub_notebook(nbformat.read(src, as_version=4), name)
             nbformat.write(nb, dest)
         written.append(dest)
     return written
 
 
-def differences(root: Path = ROOT) -> list[str]:
-    """Regenerate into a temporary folder; describe every file that differs from ``exercises/``."""
+def solution_lines(text: str, min_length: int = 20) -> set[str]:
+    """The tell-tale lines of the solution blocks in module (or cell) source `text`.
+
+    Each line is stripped and its whitespace collapsed; comments, short lines (under
+    `min_length` characters) and lines that also occur outside every solution block (scaffolding
+    the student is given anyway) are left out. The release scans its bundle for these.
+    """
+    inside, given, secret = False, set(), set()
+    for raw in text.splitlines():
+        stripped = raw.strip()
+        if stripped == BEGIN:
+            inside = True
+            continue
+        if stripped == END:
+            inside = False
+            continue
+        line = " ".join(stripped.split())
+        (secret if inside else given).add(line)
+    return {line for line in secret - given
+            if len(line) >= min_length and not line.startswith("#")}
+
+
+def exercise_ids(text: str) -> set[str]:
+    """The exercises ("2.1" ...) whose functions hold a solution block in module source `text`."""
+    tree = ast.parse(text)
+    lines = text.splitlines()
+    found = set()
+    for first, last, ex_id, _ in _enclosing_exercises(tree):
+        if ex_id and any(line.strip() == BEGIN for line in lines[first - 1:last]):
+            found.add(ex_id)
+    return found
+
+
+def consistency(root: Path = ROOT) -> list[str]:
+    """What is inconsistent between ``solutions/chNN.py`` and ``solutions/chNN.ipynb``.
+
+    Every exercise with a solution block needs cells tagged ``ex-N.M`` in the chapter's notebook,
+    and every ``ex-N.M`` tag must name an exercise of that chapter.
+    """
+    import nbformat
     out = []
+    for src in sorted((root / "solutions").glob("ch[0-9][0-9].py")):
+        chapter = int(src.stem[2:])
+        nb_path = src.with_suffix(".ipynb")
+        if not nb_path.exists():
+            out.append(f"solutions/{src.name} has no notebook solutions/{nb_path.name}")
+            continue
+        wanted = exercise_ids(src.read_text(encoding="utf-8"))
+        tagged = set()
+        for cell in nbformat.read(nb_path, as_version=4).cells:
+            for tag in cell.get("metadata", {}).get("tags") or []:
+                m = _EX_TAG.fullmatch(tag)
+                if m and int(m.group(1)) != chapter:
+                    out.append(f"solutions/{nb_path.name}: tag {tag} is not a Chapter {chapter} "
+                               "exercise")
+                elif m:
+                    tagged.add(f"{m.group(1)}.{m.group(2)}")
+        for ex in sorted(wanted - tagged, key=lambda e: tuple(map(int, e.split(".")))):
+            out.append(f"solutions/{nb_path.name} has no cells tagged ex-{ex} (Exercise {ex} "
+                       f"is in solutions/{src.name})")
+        for ex in sorted({e for e in wanted if int(e.split(".")[0]) != chapter}):
+            out.append(f"solutions/{src.name}: Exercise {ex} is not a Chapter {chapter} exercise")
+    return out
+
+
+def differences(root: Path = ROOT) -> list[str]:
+    """Regenerate into a temporary folder; describe every file that differs from ``exercises/``.
+
+    Also reported: generated files in ``exercises/`` whose source is gone, and the problems
+    :func:`consistency` finds.
+    """
+    out = consistency(root)
+    expected = {name for _, name in _targets(root)}
+    for stale in sorted((root / "exercises").glob("ch[0-9][0-9].*")):
+        if stale.suffix in (".py", ".ipynb") and stale.name not in expected:
+            out.append(f"exercises/{stale.name} has no source in solutions/ (delete it)")
     with tempfile.TemporaryDirectory() as tmp:
         for fresh in generate(root, Path(tmp)):
             committed = root / "exercises" / fresh.name

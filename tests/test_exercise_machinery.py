@@ -55,14 +55,32 @@ def test_committed_exercises_are_up_to_date_with_solutions():
 
 def test_no_solution_text_leaks_into_the_stubs():
     for src in sorted((ROOT / "solutions").glob("ch*.py")):
-        text = src.read_text()
-        stub = (ROOT / "exercises" / src.name).read_text()
-        for block in text.split(exercises.BEGIN)[1:]:
-            body = block.split(exercises.END)[0].strip()
-            for line in body.splitlines():
-                line = line.strip()
-                if len(line) > 25 and not line.startswith("#"):
-                    assert line not in stub, f"{src.name}: solution line leaked: {line}"
+        stub = " ".join((ROOT / "exercises" / src.name).read_text().split())
+        for line in exercises.solution_lines(src.read_text()):
+            assert line not in stub, f"{src.name}: solution line leaked: {line}"
+
+
+SCAFFOLDED = f"""def f(x):
+    '''Exercise 9.1: f.'''
+    x = np.asarray(x, dtype=float)
+    {exercises.BEGIN}
+    x = np.asarray(x, dtype=float)
+    # a comment that is long enough
+    return np.sqrt(x)   *  2.0 + 1.0
+    {exercises.END}
+"""
+
+
+def test_solution_lines_leave_out_scaffolding_and_comments():
+    assert exercises.solution_lines(SCAFFOLDED) == {"return np.sqrt(x) * 2.0 + 1.0"}
+
+
+def test_generated_stub_must_compile():
+    # legal Python (the markers are comments), but the stub's raise lands outside the `if`
+    text = (f"def f(x):\n    '''Exercise 9.1: f.'''\n    if x:\n{exercises.BEGIN}\n"
+            f"        return 1\n{exercises.END}\n    return 2\n")
+    with pytest.raises(ValueError, match="does not compile"):
+        exercises.stub_source(text, "ch09.py")
 
 
 def _run_hidden_tests(impl: str, tmp_path: Path) -> ET.Element:
@@ -83,3 +101,22 @@ def test_hidden_tests_fail_one_by_one_on_the_stubs(tmp_path):
         pytest.skip("no hidden exercise tests yet")
     passed_on_stub = [name for name, failed in outcomes.items() if not failed]
     assert passed_on_stub == [], "these hidden tests do not call the student's code"
+
+
+def test_consistency_and_stale_files_are_reported(tmp_path):
+    import nbformat
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    (tmp_path / "solutions" / "ch09.py").write_text(SOLUTION)
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("Exercise 9.1")])
+    nb.cells[0].metadata["tags"] = ["ex-3.1"]
+    nbformat.write(nb, tmp_path / "solutions" / "ch09.ipynb")
+    (tmp_path / "exercises" / "ch08.py").write_text("# stale\n")
+    found = " | ".join(exercises.differences(tmp_path))
+    assert "tag ex-3.1 is not a Chapter 9 exercise" in found
+    assert "has no cells tagged ex-9.1" in found
+    assert "exercises/ch08.py has no source in solutions/" in found
+    assert "exercises/ch09.py is missing" in found
+    exercises.generate(tmp_path)
+    stub_nb = nbformat.read(tmp_path / "exercises" / "ch09.ipynb", as_version=4)
+    assert stub_nb.metadata["cvlib"]["generated_from"] == "solutions/ch09.ipynb"
