@@ -7,6 +7,9 @@ Subcommands::
     cvlib where ID            where an item (fig-3.22, alg-4.1, ex-2.1 ...) is covered
     cvlib generate [--check]  write exercises/ from solutions/ (or check it is up to date)
     cvlib run-notebooks NB..  execute notebooks in place, storing their outputs
+    cvlib grade SUB --out DIR grade a submission (folder or chNN.py) in a sandbox
+    cvlib grade --batch SUBS --out DIR [--jobs N]   grade every student folder of SUBS
+    cvlib release OUT         build the student bundle in OUT and verify it
 """
 from __future__ import annotations
 
@@ -79,6 +82,41 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
     p.add_argument("--timeout", type=int, default=600, help="seconds per cell (default 600)")
     p.set_defaults(run=lambda a: importlib.import_module("cvlib.notebooks").main(a))
+
+    p = sub.add_parser("grade", help="grade a submission (or --batch a folder of them)",
+                       description="Run the hidden tests on student code in a sandbox and write "
+                                   "Gradescope results.json, feedback.md (and gradebook.csv).")
+    p.add_argument("submission", metavar="SUBMISSION",
+                   help="a folder holding chNN.py files, or one chNN.py; with --batch, a folder "
+                        "with one subfolder per student")
+    p.add_argument("--out", required=True, metavar="DIR", help="where to write the results")
+    p.add_argument("--batch", action="store_true", help="SUBMISSION is a folder of submissions")
+    p.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="grading processes in parallel (--batch; default 1)")
+    p.add_argument("--chapters", metavar="N,M",
+                   help="chapters to grade (default: a chNN.py file's own chapter, otherwise "
+                        "every chapter with hidden tests)")
+    p.add_argument("--time", type=float, default=10.0, metavar="SECONDS",
+                   help="wall-clock limit on student code per test (default 10)")
+    p.add_argument("--memory", default="2G", metavar="SIZE",
+                   help="address-space limit of the student's process (default 2G)")
+    p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),
+                   help="sandbox level (default: the best available; see cvlib/grading/README.md)")
+    p.add_argument("--visibility", default="visible",
+                   choices=("visible", "hidden", "after_due_date", "after_published"),
+                   help="Gradescope visibility of the test results")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.grading.grade").main(a))
+
+    p = sub.add_parser("release", help="build and verify the student bundle",
+                       description="Copy what students get (book, exercises, cvlib, environment, "
+                                   "Makefile, README) into OUT and prove that no solution and no "
+                                   "hidden test is inside.")
+    p.add_argument("out", metavar="OUT", help="an empty or new folder")
+    p.add_argument("--verify", choices=("quick", "full", "none"), default="quick",
+                   help="quick: scan, collect the tests, run the exercise notebooks; full: also "
+                        "run the bundle's whole test suite (default quick)")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.grading.release").main(a))
     return parser
 
 

@@ -11,3 +11,7 @@ def pytest_addoption(parser):
         "--impl", default="solutions",
         help="what the hidden exercise tests grade: 'solutions' (default), 'exercises' (the "
              "generated stubs), or a PATH to a submission folder or a single chNN.py file")
+
+# The grader's hostile corpus is data for the sandbox: pytest must never import it (not even for
+# doctests, since `make test` collects with --doctest-modules).
+collect_ignore_glob = ["grading/corpus/*"]

@@ -15,7 +15,7 @@ def _fail(msg: str):
 
 def number(value, case: str) -> float:
     """`value` must be a real number (Python or numpy scalar, or a 0-d array)."""
-    if isinstance(value, (bool, np.bool_)) or value is None:
+    if isinstance(value, (bool, np.bool_, str, bytes)) or value is None:
         _fail(f"{case}: expected a number, got {type(value).__name__}")
     try:
         out = float(np.asarray(value).item()) if np.ndim(value) == 0 else None

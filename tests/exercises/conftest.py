@@ -6,6 +6,11 @@ a folder holding any of the ``chNN.py`` files, or a single ``chNN.py``.
 
 A test asks for the chapter module it needs, ``impl.ch02``; a submission without that file fails
 the chapter's tests with a message saying so, and other chapters are unaffected.
+
+Here the code under test runs in the pytest process, which is what ``make test`` wants (fast,
+debuggable). The grader (``cvlib grade``) runs the same tests with ``impl`` pointing at a
+sandbox instead, so a hidden test must only call ``impl.chNN.function(...)`` with plain data
+(numbers, strings, numpy arrays, lists/tuples/dicts of those) and judge the plain data returned.
 """
 from __future__ import annotations
 
@@ -61,5 +66,17 @@ def impl_path(request) -> Path:
 
 
 @pytest.fixture(scope="session")
-def impl(impl_path) -> Impl:
+def local_impl(impl_path) -> Impl:
     return Impl(impl_path)
+
+
+@pytest.fixture
+def impl(request):
+    """The code under test: in-process (``--impl``), or the grader's sandbox when grading.
+
+    ``cvlib grade`` sets ``config.cvlib_grading_impl`` to a
+    :class:`cvlib.grading.remote.RemoteImpl` for each submission in turn; every call through it
+    runs in the submission's sandboxed worker process.
+    """
+    remote = getattr(request.config, "cvlib_grading_impl", None)
+    return remote if remote is not None else request.getfixturevalue("local_impl")

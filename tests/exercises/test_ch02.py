@@ -23,6 +23,7 @@ def _disparity_2_9(z, f, d):
 
 @pytest.mark.points(3)
 def test_ex2_1_disparity_matches_eq_2_9(impl):
+    """disparity(z, f, d) follows Eq. (2.9) for many depths and cameras."""
     z = -np.logspace(-1, 3, 50)
     got = impl.ch02.disparity(z, F_EYE, D_EYE)
     close(got, _disparity_2_9(z, F_EYE, D_EYE),
@@ -34,6 +35,7 @@ def test_ex2_1_disparity_matches_eq_2_9(impl):
 
 @pytest.mark.points(1)
 def test_ex2_1_disparity_keeps_the_shape_of_z(impl):
+    """disparity returns one value per depth, in the shape of z."""
     z = -np.linspace(1.0, 10.0, 12).reshape(3, 4)
     got = impl.ch02.disparity(z, F_EYE, D_EYE)
     array(got, "disparity of a 3 x 4 array of depths", shape=(3, 4))
@@ -41,6 +43,7 @@ def test_ex2_1_disparity_keeps_the_shape_of_z(impl):
 
 @pytest.mark.points(1)
 def test_ex2_1_disparity_falls_with_distance_to_zero(impl):
+    """disparity falls strictly with distance and tends to 0."""
     z = -np.logspace(-1, 6, 80)
     got = np.asarray(array(impl.ch02.disparity(z, F_EYE, D_EYE),
                            "disparity for depths from -0.1 m to -10^6 m", shape=z.shape), float)
@@ -54,6 +57,7 @@ def test_ex2_1_disparity_falls_with_distance_to_zero(impl):
 
 @pytest.mark.points(3)
 def test_ex2_1_useful_range_for_the_book_values(impl):
+    """useful_range for the book's eye (f = 50 mm, d = 5 cm, 50 lp/mm)."""
     # one line pair at 50 lp/mm is 0.02 mm; Eq. (2.9): -z = 2df / (x'' - x') - f
     expected = 2 * D_EYE * F_EYE / (1e-3 / 50) - F_EYE
     close(impl.ch02.useful_range(F_EYE, D_EYE, 50), expected,
@@ -62,6 +66,7 @@ def test_ex2_1_useful_range_for_the_book_values(impl):
 
 @pytest.mark.points(2)
 def test_ex2_1_useful_range_is_where_disparity_reaches_the_resolution(impl):
+    """useful_range is where the disparity falls to one line pair, for other eyes."""
     for f, d, lp in [(0.05, 0.025, 50), (0.05, 0.05, 25), (0.017, 0.032, 120), (2.0, 0.5, 10)]:
         case = f"useful_range(f={f}, d={d}, lp_per_mm={lp})"
         reach = number(impl.ch02.useful_range(f, d, lp), case)
@@ -81,6 +86,7 @@ def _triangle(x):
 
 @pytest.mark.points(2)
 def test_ex2_7_integration_limits(impl):
+    """rect_conv_limits gives the overlap interval, and an empty one outside."""
     x = np.linspace(0.01, 1.99, 45)
     lo, hi = impl.ch02.rect_conv_limits(x)
     close(lo, np.maximum(0, x - 1), "rect_conv_limits(x) for 0 < x < 2: the lower limit lo",
@@ -98,6 +104,7 @@ def test_ex2_7_integration_limits(impl):
 
 @pytest.mark.points(4)
 def test_ex2_7_closed_form(impl):
+    """rect_conv(x) equals Rect * Rect everywhere."""
     x = np.linspace(-1.0, 3.0, 401)
     close(impl.ch02.rect_conv(x), _triangle(x), "rect_conv(x) on 401 points of -1 <= x <= 3",
           rtol=1e-12, atol=1e-12)
@@ -106,6 +113,7 @@ def test_ex2_7_closed_form(impl):
 
 @pytest.mark.points(3)
 def test_ex2_7_numeric_convolution_matches_the_closed_form(impl):
+    """numeric_rect_conv approximates Rect * Rect within 2 dx, with area 1."""
     for dx in (1e-3, 1e-2):
         case = f"numeric_rect_conv(dx={dx})"
         out = impl.ch02.numeric_rect_conv(dx)

@@ -1,0 +1,313 @@
+"""The sandboxed worker: the only process that ever runs a student's code.
+
+Started by :mod:`cvlib.grading.sandbox` as ``python -I -S -B _child.py CONFIG_JSON``, possibly
+inside ``unshare --mount --net --pid --fork``. It is a plain script (no cvlib import): as root in
+its new mount namespace it builds a private root file system from read-only bind mounts (the
+system's /usr, the Python installation, the allowed site packages, a copy of cvlib and of the
+submission) on a small tmpfs, makes it the root with ``pivot_root`` (the old root is detached),
+sets resource limits, drops to an unprivileged uid (or, in a user namespace, drops every
+capability), forks (an init process stays pid 1), and only then imports numpy and serves
+requests: import a chapter module, call a function with plain-data arguments, reply with plain
+data. Requests arrive on one pipe and replies leave on another, framed as in ``protocol.py``
+(read as text before the new root is entered and executed after, since the repository is not
+visible then).
+"""
+import builtins
+import ctypes
+import importlib
+import io
+import json
+import os
+import resource
+import sys
+import traceback
+import types
+
+MS_RDONLY, MS_NOSUID, MS_NODEV, MS_NOEXEC = 1, 2, 4, 8
+MS_NOATIME, MS_NODIRATIME, MS_REMOUNT, MS_BIND = 1024, 2048, 32, 4096
+MS_REC, MS_PRIVATE, MS_RELATIME = 16384, 1 << 18, 1 << 21
+ST_TO_MS = {1: MS_RDONLY, 2: MS_NOSUID, 4: MS_NODEV, 8: MS_NOEXEC, 1024: MS_NOATIME,
+            2048: MS_NODIRATIME, 4096: MS_RELATIME}
+PR_SET_NO_NEW_PRIVS = 38
+EXIT_DISCONNECTED = 70  # the worker's exit status when it can no longer reach the grader
+
+
+def _libc():
+    return ctypes.CDLL("libc.so.6", use_errno=True)
+
+
+def _mount(libc, src, target, fstype, flags, data=None):
+    enc = (lambda s: None if s is None else s.encode())
+    if libc.mount(enc(src), enc(target), enc(fstype), ctypes.c_ulong(flags), enc(data)) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"mount {src} on {target}: {os.strerror(err)}")
+
+
+def build_root(cfg):
+    """Mount the private root (tmpfs plus read-only binds) and chroot into it."""
+    libc, root = _libc(), cfg["root"]
+    _mount(libc, None, "/", None, MS_REC | MS_PRIVATE)
+    _mount(libc, "tmpfs", root, "tmpfs", MS_NOSUID | MS_NODEV, f"size={cfg['tmpfs']},mode=755")
+    for src, dst, kind in cfg["binds"]:
+        target = root + dst
+        if kind == "symlink":
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            os.symlink(src, target)
+            continue
+        if kind == "dir":
+            os.makedirs(target, exist_ok=True)
+        else:
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            open(target, "a").close()
+        _mount(libc, src, target, None, MS_BIND)
+        kept = 0  # flags the kernel locks on the original mount must be kept on the remount
+        for st, ms in ST_TO_MS.items():
+            if os.statvfs(src).f_flag & st:
+                kept |= ms
+        extra = MS_NOSUID | (0 if kind == "dev" else MS_RDONLY | MS_NODEV)
+        _mount(libc, None, target, None, MS_BIND | MS_REMOUNT | kept | extra)
+    os.makedirs(root + "/proc", exist_ok=True)
+    _mount(libc, "proc", root + "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
+    for d, mode in (("/tmp", 0o1777), ("/work", 0o700)):
+        os.makedirs(root + d, exist_ok=True)
+        os.chmod(root + d, mode)
+        if cfg.get("uid") is not None:
+            os.chown(root + d, cfg["uid"], cfg["uid"])
+    _pivot(libc, root)
+
+
+SYS_PIVOT_ROOT = {"x86_64": 155, "aarch64": 41, "ppc64le": 203, "s390x": 217}
+MNT_DETACH = 2
+
+
+def _pivot(libc, root):
+    """Make `root` the root of this mount namespace and detach the old one entirely.
+
+    Unlike chroot, nothing of the old file system stays reachable (a chroot can be escaped by a
+    process that gains CAP_SYS_CHROOT in a user namespace of its own).
+    """
+    import platform
+    number = SYS_PIVOT_ROOT.get(platform.machine())
+    if number is None:  # an unknown architecture: chroot is still a wall for this process
+        os.chroot(root)
+        os.chdir("/")
+        return
+    os.chdir(root)
+    os.mkdir("oldroot")
+    if libc.syscall(number, b".", b"oldroot") != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"pivot_root: {os.strerror(err)}")
+    os.chdir("/")
+    if libc.umount2(b"/oldroot", MNT_DETACH) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"umount of the old root: {os.strerror(err)}")
+    os.rmdir("/oldroot")
+
+
+def drop_capabilities(libc):
+    """Clear every capability (in a user namespace the worker would otherwise keep them)."""
+    header = (ctypes.c_uint32 * 2)(0x20080522, 0)   # _LINUX_CAPABILITY_VERSION_3, this process
+    data = (ctypes.c_uint32 * 6)()                  # effective, permitted, inheritable x 2
+    for cap in range(64):
+        libc.prctl(24, cap, 0, 0, 0)                # PR_CAPBSET_DROP (fails harmlessly if absent)
+    if libc.capset(header, data) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"capset: {os.strerror(err)}")
+
+
+def confine(cfg):
+    """Resource limits, then (as root) drop to the unprivileged uid for good."""
+    lim = cfg["limits"]
+    for name, value in (("RLIMIT_AS", lim["memory"]), ("RLIMIT_NPROC", lim["nproc"]),
+                        ("RLIMIT_FSIZE", lim["fsize"]), ("RLIMIT_NOFILE", lim["nofile"]),
+                        ("RLIMIT_CORE", 0)):
+        resource.setrlimit(getattr(resource, name), (value, value))
+    resource.setrlimit(resource.RLIMIT_CPU, (lim["cpu_total"], lim["cpu_total"] + 1))
+    uid, libc = cfg.get("uid"), _libc()
+    if uid is not None:
+        os.setgroups([])
+        os.setresgid(uid, uid, uid)
+        os.setresuid(uid, uid, uid)  # from root to another uid: all capabilities go too
+    elif cfg["mode"] == "userns":
+        drop_capabilities(libc)
+    libc.prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0)
+    os.chdir(cfg["cwd"])
+
+
+class Capture(io.TextIOBase):
+    """stdout/stderr during a call: keeps the first `limit` characters, counts the rest."""
+
+    def __init__(self, limit):
+        self.limit, self.parts, self.kept, self.total = limit, [], 0, 0
+
+    def write(self, s):
+        s = str(s)
+        self.total += len(s)
+        if self.kept < self.limit:
+            piece = s[: self.limit - self.kept]
+            self.parts.append(piece)
+            self.kept += len(piece)
+        return len(s)
+
+    def text(self):
+        return "".join(self.parts)
+
+
+def _no_input(prompt=""):
+    raise EOFError("input() was called, but nobody can type while the grader runs")
+
+
+def _where(exc, sub):
+    """'ch02.py line 12, in disparity' for the deepest frame in the student's files."""
+    frames = [f for f in traceback.extract_tb(exc.__traceback__) if f.filename.startswith(sub)]
+    if not frames:
+        return "", ""
+    last = frames[-1]
+    text = "".join(traceback.format_list(frames[-8:])).replace(sub.rstrip("/") + "/", "")
+    return f"{os.path.basename(last.filename)} line {last.lineno}, in {last.name}", text
+
+
+def _error(exc, sub, kind="raised"):
+    try:
+        message = str(exc)
+    except BaseException:  # noqa: B036 - a student's __str__ may itself fail
+        message = "<the exception's message could not be printed>"
+    where, tb = _where(exc, sub)
+    if isinstance(exc, SyntaxError) and str(exc.filename or "").startswith(sub):
+        where = f"{os.path.basename(exc.filename)} line {exc.lineno}"
+        message = exc.msg
+    cls = type(exc)
+    return {"ok": False, "kind": kind, "type": cls.__name__,
+            "builtin": getattr(builtins, cls.__name__, None) is cls,
+            "message": message[:2000], "where": where, "traceback": tb[:4000]}
+
+
+def serve(cfg, proto):
+    req, resp, sub = cfg["req_fd"], cfg["resp_fd"], cfg["sub"]
+    max_bytes, out_limit = cfg["max_bytes"], cfg["output_limit"]
+    modules, me = {}, os.getpid()
+    proto.write_frame(resp, {"ok": True, "ready": True, "uid": os.getuid(),
+                             "pid": os.getpid(), "cwd": os.getcwd()})
+    while True:
+        try:
+            msg, blobs = proto.read_frame(req, max_bytes)
+        except EOFError:
+            return
+        op = msg.get("op")
+        if op == "exit":
+            return
+        cap = Capture(out_limit)
+        sys.stdout = sys.stderr = cap
+        reply_blobs = []
+        try:
+            name = msg["module"]
+            if op == "import":
+                if not (name.startswith("ch") and name[2:].isdigit() and len(name) == 4):
+                    raise ValueError(f"not a chapter module: {name!r}")
+                modules[name] = importlib.import_module(name)
+                reply = {"ok": True}
+            else:
+                soft, hard = resource.getrlimit(resource.RLIMIT_CPU)
+                used = sum(resource.getrusage(resource.RUSAGE_SELF)[:2])
+                budget = int(used + msg["cpu"]) + 1
+                if soft != resource.RLIM_INFINITY and budget < hard:
+                    resource.setrlimit(resource.RLIMIT_CPU, (budget, hard))
+                func = getattr(modules[name], msg["func"], None)
+                if func is None:
+                    reply = {"ok": False, "kind": "missing"}
+                elif not callable(func):
+                    reply = {"ok": False, "kind": "notcallable", "type": type(func).__name__}
+                else:
+                    args, kwargs = proto.decode(msg["args"], blobs)
+                    value = func(*args, **kwargs)
+                    try:
+                        header, reply_blobs = proto.encode(value)
+                    except proto.NotPlainData as exc:
+                        reply = {"ok": False, "kind": "unencodable", "message": str(exc)}
+                    else:
+                        if sum(map(len, reply_blobs)) > max_bytes // 2:
+                            reply, reply_blobs = {"ok": False, "kind": "toolarge"}, []
+                        else:
+                            reply = {"ok": True, "value": header}
+        except SystemExit as exc:
+            reply = _error(exc, sub, "exit")
+            reply["message"] = repr(exc.code)[:200]
+        except MemoryError as exc:
+            reply = _error(exc, sub, "memory")
+        except BaseException as exc:  # noqa: BLE001 - report everything the student's code does
+            reply = _error(exc, sub)
+        finally:
+            if os.getpid() != me:  # a process the student forked got back here: it must not
+                os._exit(0)        # answer for the worker
+            sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
+        _reap()
+        reply["seq"] = msg.get("seq")
+        reply["output"], reply["output_chars"] = cap.text(), cap.total
+        reply["cpu"] = sum(resource.getrusage(resource.RUSAGE_SELF)[:2])
+        try:
+            try:
+                proto.write_frame(resp, reply, reply_blobs)
+            except (TypeError, ValueError):  # a non-JSON message from a hostile str() subclass
+                proto.write_frame(resp, {"ok": False, "kind": "unencodable",
+                                         "seq": msg.get("seq"),
+                                         "message": "a value that could not be sent"})
+        except OSError:  # the student's code closed or broke the connection
+            os._exit(EXIT_DISCONNECTED)
+
+
+def _reap():
+    """Collect finished child processes (as pid 1 of its namespace, the worker inherits them)."""
+    while True:
+        try:
+            pid, _ = os.waitpid(-1, os.WNOHANG)
+        except ChildProcessError:
+            return
+        if pid == 0:
+            return
+
+
+def init(worker: int):
+    """Be pid 1 of the namespace: reap every orphan, exit as the worker did.
+
+    The worker must not be pid 1 itself: the kernel ignores signals with default actions for
+    pid 1, which would make it immune to SIGXCPU (the CPU limit) and to its own os.kill().
+    Signals are reported as exit status 128 + signal number.
+    """
+    while True:
+        pid, status = os.wait()
+        if pid == worker:
+            os._exit(128 + os.WTERMSIG(status) if os.WIFSIGNALED(status)
+                     else os.WEXITSTATUS(status))
+
+
+def main():
+    cfg = json.loads(sys.argv[1])
+    with open(cfg["protocol"], encoding="utf-8") as fh:
+        proto_source = fh.read()
+    if cfg["mode"] in ("full", "userns"):
+        build_root(cfg)
+    confine(cfg)
+    if cfg["mode"] in ("full", "userns"):
+        worker = os.fork()
+        if worker:
+            os.close(cfg["req_fd"])
+            os.close(cfg["resp_fd"])
+            init(worker)
+    os.environ.clear()
+    os.environ.update(cfg["env"])
+    sys.path[:] = cfg["sys_path"]
+    sys.dont_write_bytecode = True
+    devnull = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(devnull, fd)
+    sys.stdin = io.StringIO("")
+    builtins.input = _no_input
+    proto = types.ModuleType("cvlib_grading_protocol")
+    exec(compile(proto_source, "protocol.py", "exec"), proto.__dict__)
+    for name in cfg["preimport"]:
+        importlib.import_module(name)
+    serve(cfg, proto)
+
+
+if __name__ == "__main__":
+    main()

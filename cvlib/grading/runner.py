@@ -1,0 +1,230 @@
+"""Run the hidden tests on submissions: one pytest session, many submissions.
+
+The grading process starts pytest once (``pytest.main`` on ``tests/exercises/test_chNN.py`` of
+the chapters graded, with the terminal reporter off) and takes over its test loop
+(:class:`GradingPlugin`): for each submission it makes a :class:`~cvlib.grading.sandbox.Sandbox`,
+points the ``impl`` fixture at it (``config.cvlib_grading_impl``), runs every collected test with
+``runtestprotocol`` and turns the outcome into a :class:`TestResult`. Collection and fixtures
+happen once per process, the worker once per submission, so grading costs little more than the
+student's code itself. The hidden tests and this process never execute student code; only the
+sandboxed worker does, and only data comes back.
+"""
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import pytest
+from _pytest.runner import runtestprotocol
+
+from .remote import RemoteImpl, StudentError
+from .sandbox import Limits, Sandbox, Staging
+from .submissions import read_submission
+
+ROOT = Path(__file__).resolve().parents[2]
+HIDDEN = ROOT / "tests" / "exercises"
+_TEST_NAME = re.compile(r"test_ex(\d+)_(\d+)_?(.*)")
+
+
+@dataclass
+class TestResult:
+    """One hidden test's outcome for one submission, as the student will read it."""
+    __test__ = False  # not a pytest test class
+    test: str               # the test function's name
+    exercise: str           # "2.1"
+    title: str              # what it checks, for the student
+    max_score: float
+    score: float = 0.0
+    passed: bool = False
+    message: str = ""
+    output: str = ""        # what the student's code printed (truncated)
+
+
+@dataclass
+class SubmissionResult:
+    student: str
+    files: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+    tests: list = field(default_factory=list)
+    isolation: str = ""
+    seconds: float = 0.0
+    worker_starts: int = 0
+
+    @property
+    def score(self) -> float:
+        return sum(t.score for t in self.tests)
+
+    @property
+    def max_score(self) -> float:
+        return sum(t.max_score for t in self.tests)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "SubmissionResult":
+        d = dict(d)
+        d["tests"] = [TestResult(**t) for t in d["tests"]]
+        return cls(**d)
+
+
+def hidden_test_files(chapters=None) -> list[Path]:
+    """The hidden test files of `chapters` (ints), or of every chapter that has them."""
+    files = sorted(HIDDEN.glob("test_ch[0-9][0-9].py"))
+    if chapters is not None:
+        wanted = {f"test_ch{int(c):02d}.py" for c in chapters}
+        missing = wanted - {f.name for f in files}
+        if missing:
+            raise ValueError(f"no hidden tests for {', '.join(sorted(missing))} in {HIDDEN}")
+        files = [f for f in files if f.name in wanted]
+    if not files:
+        raise ValueError(f"no hidden tests found in {HIDDEN}")
+    return files
+
+
+def _describe(item) -> tuple[str, str]:
+    name = item.originalname if hasattr(item, "originalname") else item.name
+    m = _TEST_NAME.fullmatch(name)
+    exercise = f"{m.group(1)}.{m.group(2)}" if m else "?"
+    doc = (getattr(item.obj, "__doc__", None) or "").strip()
+    words = doc.splitlines()[0].rstrip(".") if doc else (m.group(3) if m else name).replace("_", " ")
+    params = item.name[len(name):]
+    return exercise, f"{words}{' ' + params if params else ''}"
+
+
+def _points(item) -> float:
+    mark = item.get_closest_marker("points")
+    return float(mark.args[0]) if mark and mark.args else 1.0
+
+
+def student_message(exc: BaseException | None, when: str) -> str:
+    """What a failed test tells the student: never the expected answer."""
+    if exc is None:
+        return "the test failed"
+    if isinstance(exc, StudentError):
+        return str(exc)
+    if isinstance(exc, pytest.fail.Exception):
+        return str(exc.msg)
+    if isinstance(exc, pytest.skip.Exception):
+        return "the test was skipped"
+    if when != "call":
+        return "the grader could not set this test up (not your fault; tell your instructor)"
+    if isinstance(exc, AssertionError):
+        first = str(exc).split("\n")[0].strip()
+        if first and not first.startswith("assert "):
+            return f"a check of your result failed: {first}"
+        return "a check of your result failed"
+    text = f"{type(exc).__name__}: {exc}"
+    return "your result could not be checked (" + (text[:300] + "..." if len(text) > 300
+                                                   else text) + ")"
+
+
+def _printed(outputs, limit: int) -> str:
+    if not outputs:
+        return ""
+    parts, shown = [], 0
+    for call, text, total in outputs:
+        if shown >= limit:
+            parts.append(f"[{call}: {total} more characters not shown]")
+            continue
+        piece = text[: limit - shown]
+        shown += len(piece)
+        cut = "" if len(piece) == total else f"\n[... {total - len(piece)} more characters]"
+        parts.append(f"[{call}]\n{piece}{cut}")
+    return "\n".join(parts)
+
+
+class GradingPlugin:
+    """Takes over pytest's test loop: grades each submission that `next_job()` hands out.
+
+    `next_job()` returns ``(student, path)`` or ``None`` when there is nothing left;
+    `done(result)` receives each :class:`SubmissionResult`.
+    """
+
+    def __init__(self, next_job, done, limits: Limits, isolation: str, hidden=()):
+        self.next_job, self.done = next_job, done
+        self.limits, self.isolation, self.hidden = limits, isolation, hidden
+        self.errors: list[str] = []
+
+    def pytest_configure(self, config):
+        try:
+            from hypothesis import settings
+        except ImportError:
+            return
+        settings.register_profile("cvlib-grading", deadline=None, database=None,
+                                  derandomize=True, print_blob=False)
+        settings.load_profile("cvlib-grading")
+
+    def pytest_collectreport(self, report):
+        if report.failed:
+            self.errors.append(f"{report.nodeid}: {report.longreprtext[-2000:]}")
+
+    @pytest.hookimpl(hookwrapper=True)
+    def pytest_runtest_makereport(self, item, call):
+        outcome = yield
+        if call.excinfo is not None and not hasattr(item, "_cvlib_exc"):
+            item._cvlib_exc = (call.excinfo.value, call.when)
+
+    @pytest.hookimpl(tryfirst=True)
+    def pytest_runtestloop(self, session):
+        if self.errors:
+            raise RuntimeError("the hidden tests could not be collected:\n" + "\n".join(self.errors))
+        staging = Staging(self.isolation, self.limits, self.hidden)
+        try:
+            while (job := self.next_job()) is not None:
+                student, path = job
+                self.done(self.grade(session, staging, student, Path(path)))
+        finally:
+            staging.cleanup()
+        return True
+
+    def grade(self, session, staging: Staging, student: str, path: Path) -> SubmissionResult:
+        start = time.monotonic()
+        files, notes = read_submission(path)
+        result = SubmissionResult(student, sorted(files), notes, isolation=self.isolation)
+        sandbox = Sandbox(files, staging)
+        impl = RemoteImpl(sandbox)
+        session.config.cvlib_grading_impl = impl
+        try:
+            for item in session.items:
+                exercise, title = _describe(item)
+                test = TestResult(item.name, exercise, title, _points(item))
+                impl.begin_test()
+                if hasattr(item, "_cvlib_exc"):
+                    del item._cvlib_exc
+                reports = runtestprotocol(item, log=False, nextitem=None)
+                failed = [r for r in reports if not r.passed and not
+                          (r.when == "teardown" and r.skipped)]
+                if not failed and any(r.when == "call" and r.passed for r in reports):
+                    test.passed, test.score = True, test.max_score
+                else:
+                    exc, when = getattr(item, "_cvlib_exc", (None, "call"))
+                    test.message = student_message(exc, when)
+                test.output = _printed(impl.outputs, self.limits.output)
+                result.tests.append(test)
+        finally:
+            session.config.cvlib_grading_impl = None
+            result.worker_starts = sandbox.starts
+            sandbox.close()
+        result.seconds = time.monotonic() - start
+        return result
+
+
+def pytest_args(test_files) -> list[str]:
+    return [str(f) for f in test_files] + [
+        "-p", "no:cacheprovider", "-p", "no:terminal", "-p", "no:warnings",
+        "-o", "addopts=", "--rootdir", str(ROOT), "-c", str(ROOT / "pyproject.toml")]
+
+
+def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: str = "full",
+        hidden=()) -> None:
+    """Grade every ``(student, path)`` that the iterator/callable `jobs` yields, in this process."""
+    next_job = jobs if callable(jobs) else (lambda it=iter(jobs): next(it, None))
+    plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden)
+    code = pytest.main(pytest_args(hidden_test_files(chapters)), plugins=[plugin])
+    if plugin.errors:
+        raise RuntimeError("the hidden tests could not be collected:\n" + "\n".join(plugin.errors))
+    if code not in (pytest.ExitCode.OK, pytest.ExitCode.TESTS_FAILED):
+        raise RuntimeError(f"the grading session ended with pytest exit code {int(code)}")

@@ -1,0 +1,495 @@
+"""Run a student's functions in a sandboxed worker process and get their results back as data.
+
+A :class:`Sandbox` holds one submission (a few ``chNN.py`` files, copied); its first call starts
+one worker process (``_child.py``) which serves every call of every test until it crashes, times
+out or runs out of memory, and is then restarted for the next test. What the worker can reach
+depends on the isolation level (:func:`isolation`); ``README.md`` beside this file lists the
+guarantees of each.
+
+* ``full`` (root, util-linux ``unshare``): new mount, network and pid namespaces; a private root
+  file system holding only /usr, the Python installation, the allowed packages, a student copy
+  of cvlib and the submission (all read-only), a tmpfs /tmp and /work; a fresh uid.
+* ``userns`` (not root, unprivileged user namespaces allowed): the same, without the uid change.
+* ``process`` (neither): resource limits, ``python -I -S`` and an explicit ``sys.path`` only;
+  the worker can read whatever the grader's user can read. A warning says so.
+
+All levels set wall-clock, CPU-time, address-space, process-count, file-size and open-file
+limits, run in a scratch working directory, and exchange only plain data (``protocol.py``).
+"""
+from __future__ import annotations
+
+import functools
+import json
+import os
+import select
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import protocol
+
+HERE = Path(__file__).resolve().parent
+CVLIB = HERE.parent
+CHILD = HERE / "_child.py"
+EXIT_DISCONNECTED = 70  # as in _child.py
+#: Distributions (with their requirements) a student's code may import.
+ALLOWED = ("numpy", "scipy", "scikit-image", "matplotlib", "networkx", "numba")
+MODES = ("full", "userns", "process")
+WARNINGS = {
+    "userns": "student code runs in its own mount/network/pid namespaces but under the grader's "
+              "uid (not root, so no uid change)",
+    "process": "no namespaces available (run as root with util-linux `unshare`, or allow "
+               "unprivileged user namespaces): student code runs with resource limits only and "
+               "CAN READ every file the grader's user can read, including solutions/ and "
+               "tests/exercises/",
+}
+
+
+@dataclass
+class Limits:
+    """Per-test limits on student code (options of ``cvlib grade``)."""
+    time: float = 10.0                 # wall-clock seconds per test, over all its calls
+    memory: int = 2 * 1024 ** 3        # address space of the worker, bytes
+    nproc: int = 32                    # processes and threads of the worker's uid
+    output: int = 8000                 # characters of printed output kept per call
+    fsize: int = 64 * 1024 ** 2        # largest file the worker may write, bytes
+    nofile: int = 256                  # open files
+    max_bytes: int = 512 * 1024 ** 2   # largest message (arguments or result), bytes
+    startup: float = 60.0              # seconds to start a worker (grader's code, not student's)
+    tmpfs: str = "256m"                # size of the worker's private /tmp + /work
+
+
+@dataclass
+class Reply:
+    """The outcome of one call: a value, or what went wrong (``kind``) and a message."""
+    ok: bool
+    value: object = None
+    kind: str = ""          # raised, exit, memory, missing, notcallable, unencodable, toolarge,
+    message: str = ""       # timeout, crashed, import, start
+    error_type: str = ""
+    builtin: bool = False
+    where: str = ""
+    traceback: str = ""
+    output: str = ""
+    output_chars: int = 0
+    seconds: float = 0.0
+
+
+class _Timeout(Exception):
+    pass
+
+
+@functools.lru_cache(maxsize=None)
+def _probe(args: tuple) -> bool:
+    try:
+        return subprocess.run(list(args) + ["true"], capture_output=True,
+                              timeout=20).returncode == 0
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+
+
+def isolation(requested: str = "auto") -> str:
+    """The isolation level to use: `requested`, or with ``"auto"`` the best one available."""
+    if requested not in MODES + ("auto",):
+        raise ValueError(f"`isolation` must be one of auto, {', '.join(MODES)}; got {requested!r}")
+    unshare = shutil.which("unshare")
+    available = {"process": True,
+                 "full": bool(unshare) and os.geteuid() == 0
+                 and _probe((unshare, "--mount", "--net", "--pid", "--fork", "--kill-child")),
+                 "userns": bool(unshare) and _probe((unshare, "--user", "--map-root-user",
+                                                     "--mount", "--net", "--pid", "--fork"))}
+    if requested != "auto":
+        if not available[requested]:
+            raise RuntimeError(f"isolation {requested!r} is not available on this machine")
+        return requested
+    return next(m for m in MODES if available[m])
+
+
+def _distribution_entries(names) -> dict[str, Path]:
+    """Top-level site-packages entries of distributions `names` and everything they require."""
+    from importlib import metadata
+    from packaging.requirements import Requirement
+    seen, todo, entries = set(), list(names), {}
+    while todo:
+        name = todo.pop()
+        try:
+            dist = metadata.distribution(name)
+        except metadata.PackageNotFoundError:
+            continue
+        key = dist.metadata["Name"].lower().replace("_", "-")
+        if key in seen:
+            continue
+        seen.add(key)
+        site = Path(dist.locate_file(""))
+        for f in dist.files or []:
+            top = f.parts[0]
+            if top not in ("..", "__pycache__") and not top.endswith(".pth"):
+                entries[top] = site / top
+        for req in dist.requires or []:
+            r = Requirement(req)
+            if r.marker is None or r.marker.evaluate({"extra": ""}):
+                todo.append(r.name)
+    return {k: p for k, p in entries.items() if p.exists()}
+
+
+def copy_student_cvlib(dest: Path) -> Path:
+    """Copy the cvlib package to ``dest/cvlib`` as students get it (no grader, no caches)."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "grading")
+    target = Path(dest) / "cvlib"
+    shutil.copytree(CVLIB, target, ignore=ignore)
+    return target
+
+
+class Staging:
+    """The grader-side files shared by the sandboxes of one grading process."""
+
+    def __init__(self, mode: str, limits: Limits, hidden=()):
+        self.mode, self.limits = mode, limits
+        self.dir = Path(tempfile.mkdtemp(prefix="cvlib-grade-"))
+        os.chmod(self.dir, 0o711)
+        (self.dir / "lib").mkdir(mode=0o755)
+        copy_student_cvlib(self.dir / "lib")
+        _chmod_tree(self.dir / "lib")
+        self.site = _distribution_entries(ALLOWED)
+        stdlib = Path(os.__file__).resolve().parent
+        self.stdlib = [str(stdlib.parent / f"python{sys.version_info[0]}{sys.version_info[1]}.zip"),
+                       str(stdlib), str(stdlib / "lib-dynload")]
+        self.python = str(Path(sys._base_executable if hasattr(sys, "_base_executable")
+                               else sys.executable).resolve())
+        self.prefix = str(Path(sys.base_prefix).resolve())
+        self.hidden = [str(Path(h).resolve()) for h in hidden]
+        self.uid = 1_000_000 + os.getpid() if mode == "full" else None
+        self.counter = 0
+
+    def new_submission_dir(self, files: dict[str, bytes]) -> Path:
+        self.counter += 1
+        base = self.dir / f"s{self.counter}"
+        (base / "sub").mkdir(parents=True, mode=0o755)
+        (base / "root").mkdir(mode=0o755)
+        (base / "work").mkdir(mode=0o700)
+        for name, data in files.items():
+            (base / "sub" / name).write_bytes(data)
+            os.chmod(base / "sub" / name, 0o644)
+        if self.uid is not None:
+            os.chown(base / "work", self.uid, self.uid)
+        return base
+
+    def binds(self, base: Path) -> list:
+        out = []
+        for top in ("/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
+            if os.path.islink(top):
+                out.append([os.readlink(top), top, "symlink"])
+            elif os.path.isdir(top):
+                out.append([top, top, "dir"])
+        for f in ("/etc/ld.so.cache", "/etc/localtime"):
+            if os.path.isfile(f):
+                out.append([os.path.realpath(f), f, "file"])
+        for dev in ("null", "zero", "urandom", "random"):
+            out.append([f"/dev/{dev}", f"/dev/{dev}", "dev"])
+        if not self.prefix.startswith("/usr/"):
+            out.append([self.prefix, self.prefix, "dir"])
+        for name, path in sorted(self.site.items()):
+            out.append([str(path), f"/opt/site/{name}", "dir" if path.is_dir() else "file"])
+        out.append([str(self.dir / "lib"), "/opt/lib", "dir"])
+        out.append([str(base / "sub"), "/sub", "dir"])
+        for h in self.hidden:  # anything secret that a bound tree happens to contain
+            for src, dst, kind in list(out):
+                if kind == "dir" and (h + "/").startswith(src.rstrip("/") + "/"):
+                    raise RuntimeError(f"{h} lies inside {src}, which the sandbox exposes")
+        return out
+
+    def config(self, base: Path, req_fd: int, resp_fd: int) -> dict:
+        lim = self.limits
+        ns = self.mode in ("full", "userns")
+        sub = "/sub" if ns else str(base / "sub")
+        site = ["/opt/site"] if ns else sorted({str(p.parent) for p in self.site.values()})
+        work = "/work" if ns else str(base / "work")
+        cfg = {
+            "mode": self.mode, "req_fd": req_fd, "resp_fd": resp_fd,
+            "protocol": str(HERE / "protocol.py"), "root": str(base / "root"),
+            "binds": self.binds(base) if ns else [], "uid": self.uid, "tmpfs": lim.tmpfs,
+            "sub": sub + "/", "cwd": work,
+            "sys_path": [sub, "/opt/lib" if ns else str(self.dir / "lib")] + site + self.stdlib,
+            "limits": {"memory": lim.memory, "nproc": lim.nproc, "fsize": lim.fsize,
+                       "nofile": lim.nofile, "cpu_total": int(lim.time * 200 + 60)},
+            "max_bytes": lim.max_bytes, "output_limit": lim.output, "preimport": ["numpy"],
+            "env": {"HOME": work, "TMPDIR": "/tmp" if ns else work, "PATH": "/usr/bin:/bin",
+                    "MPLBACKEND": "Agg", "MPLCONFIGDIR": work + "/.matplotlib",
+                    "NUMBA_CACHE_DIR": work + "/.numba", "OPENBLAS_NUM_THREADS": "1",
+                    "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "LANG": "C.UTF-8",
+                    "PYTHONHASHSEED": "0"},
+        }
+        return cfg
+
+    def command(self) -> list[str]:
+        if self.mode == "full":
+            return ["unshare", "--mount", "--net", "--pid", "--fork", "--kill-child"]
+        if self.mode == "userns":
+            return ["unshare", "--user", "--map-root-user", "--mount", "--net", "--pid",
+                    "--fork", "--kill-child"]
+        return []
+
+    def cleanup(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def _chmod_tree(path: Path):
+    for p in [path, *path.rglob("*")]:
+        os.chmod(p, 0o755 if p.is_dir() else 0o644)
+
+
+def describe_status(returncode: int, limits: Limits) -> str:
+    """What a worker's exit status means, in words for the student.
+
+    A negative status is a signal (``subprocess``'s convention); in a namespace the worker's
+    init reports a signal as 128 + its number.
+    """
+    if returncode < 0 or 128 < returncode < 128 + 65:
+        sig = -returncode if returncode < 0 else returncode - 128
+        text = {signal.SIGXCPU: f"used more CPU time than allowed ({limits.time:g} s per test)",
+                signal.SIGSEGV: "crashed with a segmentation fault",
+                signal.SIGABRT: "aborted (a C library gave up, or os.abort() was called)",
+                signal.SIGXFSZ: f"tried to write a file larger than {limits.fsize >> 20} MB",
+                signal.SIGKILL: "was killed (SIGKILL: it ran out of memory, or killed itself)"}
+        try:
+            name = signal.Signals(sig).name
+        except ValueError:
+            name = str(sig)
+        return text.get(sig, f"was killed by signal {name}")
+    if returncode == EXIT_DISCONNECTED:
+        return "cut the worker's connection to the grader (were file descriptors closed?)"
+    return (f"ended the Python process (exit status {returncode}; was os._exit() or "
+            "os.kill() called?)")
+
+
+@dataclass
+class Worker:
+    """One sandboxed process; :meth:`request` sends a message and waits for the reply."""
+    staging: Staging
+    base: Path
+    proc: subprocess.Popen = None
+    fds: tuple = ()
+    imported: set = field(default_factory=set)
+
+    def start(self):
+        req_r, req_w = os.pipe()
+        resp_r, resp_w = os.pipe()
+        cfg = self.staging.config(self.base, req_r, resp_w)
+        self.stderr = tempfile.TemporaryFile()
+        cmd = self.staging.command() + [self.staging.python, "-I", "-S", "-B", str(CHILD),
+                                        json.dumps(cfg)]
+        try:
+            self.proc = subprocess.Popen(cmd, pass_fds=(req_r, resp_w), stdin=subprocess.DEVNULL,
+                                         stdout=subprocess.DEVNULL, stderr=self.stderr,
+                                         start_new_session=True, close_fds=True)
+        finally:
+            os.close(req_r)
+            os.close(resp_w)
+        os.set_blocking(req_w, False)
+        self.fds = (req_w, resp_r)
+        try:
+            msg, _ = self.receive(self.staging.limits.startup)
+        except (_Timeout, EOFError, protocol.ProtocolError) as exc:
+            detail = self.stop()
+            raise RuntimeError(f"the sandbox did not start ({type(exc).__name__}): {detail}")
+        self.info = msg
+
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    def send(self, message: dict, blobs, deadline: float):
+        view = memoryview(protocol.pack(message, blobs))
+        while view:
+            left = deadline - time.monotonic()
+            if left <= 0 or not select.select([], [self.fds[0]], [], left)[1]:
+                raise _Timeout()
+            try:
+                view = view[os.write(self.fds[0], view):]
+            except BlockingIOError:
+                continue
+
+    def receive(self, timeout: float):
+        deadline = time.monotonic() + timeout
+
+        def read(fd, n):
+            left = deadline - time.monotonic()
+            if left <= 0 or not select.select([fd], [], [], left)[0]:
+                raise _Timeout()
+            return os.read(fd, n)
+        return protocol.read_frame(self.fds[1], self.staging.limits.max_bytes, read)
+
+    def stop(self) -> str:
+        """Kill the worker (and, through its pid namespace, everything it started)."""
+        detail = ""
+        if self.proc is not None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+            self.proc.wait()
+            self.stderr.seek(0)
+            detail = self.stderr.read()[-2000:].decode("utf-8", "replace").strip()
+            self.stderr.close()
+        for fd in self.fds:
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+        self.proc, self.fds = None, ()
+        return detail
+
+
+class Sandbox:
+    """One submission's sandbox: call ``module.func(*args, **kwargs)`` in a worker process.
+
+    Parameters
+    ----------
+    files : dict
+        ``{"ch02.py": b"..."}``, the submission's chapter files (copied, never touched again).
+    staging : Staging
+        The grading process's shared staging area.
+    """
+
+    def __init__(self, files: dict[str, bytes], staging: Staging):
+        self.staging, self.limits = staging, staging.limits
+        self.base = staging.new_submission_dir(files)
+        self.modules = {Path(n).stem for n in files}
+        self.import_errors: dict[str, Reply] = {}
+        self.worker: Worker | None = None
+        self.starts = self.seq = 0
+
+    def _worker(self) -> Worker:
+        if self.worker is None or not self.worker.alive():
+            if self.worker is not None:
+                self.worker.stop()
+            self.worker = Worker(self.staging, self.base)
+            self.starts += 1
+            self.worker.start()
+        return self.worker
+
+    def _exchange(self, message: dict, blobs, timeout: float) -> tuple[Reply | None, dict, list]:
+        """Send and wait; a Reply on failure (timeout, crash), else (None, reply, blobs)."""
+        try:
+            w = self._worker()
+        except RuntimeError as exc:
+            return Reply(False, kind="start", message=str(exc)), {}, []
+        start = time.monotonic()
+        self.seq += 1
+        message = dict(message, seq=self.seq)
+        try:
+            w.send(message, blobs, start + timeout)
+            reply, rblobs = w.receive(max(timeout - (time.monotonic() - start), 0.001))
+            if not isinstance(reply, dict) or reply.get("seq") != self.seq:
+                raise protocol.ProtocolError("a reply out of turn")
+            reply["seconds"] = time.monotonic() - start
+            return None, reply, rblobs
+        except _Timeout:
+            w.stop()
+            return Reply(False, kind="timeout", seconds=timeout,
+                         message=f"did not finish within the time limit ({self.limits.time:g} s "
+                                 "of wall-clock time per test)"), {}, []
+        except (EOFError, OSError, protocol.ProtocolError) as exc:
+            status = None
+            if not isinstance(exc, protocol.ProtocolError) and w.proc is not None:
+                try:  # the worker is normally dead already when its pipe closes
+                    status = w.proc.wait(timeout=2)
+                except subprocess.TimeoutExpired:
+                    pass
+            w.stop()
+            if isinstance(exc, protocol.ProtocolError):
+                text = f"sent back data the grader cannot read ({exc})"
+            elif status is None:
+                text = "closed its connection to the grader (did it close file descriptors?)"
+            else:
+                text = describe_status(status, self.limits)
+            return Reply(False, kind="crashed", message=text,
+                         seconds=time.monotonic() - start), {}, []
+
+    def _ensure_import(self, module: str) -> Reply | None:
+        if module in self.import_errors:
+            return self.import_errors[module]
+        w = self.worker
+        if w is not None and w.alive() and module in w.imported:
+            return None
+        failure, reply, _ = self._exchange({"op": "import", "module": module}, [],
+                                           self.limits.time)
+        if failure is None and reply.get("ok"):
+            self.worker.imported.add(module)
+            return None
+        if failure is None:
+            failure = _reply(reply, [])
+        if failure.kind != "start":
+            failure.kind, failure.message = "import", _import_message(module, failure)
+            self.import_errors[module] = failure
+        return failure
+
+    def call(self, module: str, func: str, args=(), kwargs=None, timeout: float | None = None
+             ) -> Reply:
+        """Call ``module.func(*args, **kwargs)`` in the worker; never raises for student faults.
+
+        `timeout` (seconds, default the per-test limit) bounds this call; a call that times out
+        or crashes costs a restart of the worker before the next call.
+        """
+        timeout = self.limits.time if timeout is None else timeout
+        if module not in self.modules:
+            return Reply(False, kind="nofile", message=f"the submission has no {module}.py")
+        failure = self._ensure_import(module)
+        if failure is not None:
+            return failure
+        header, blobs = protocol.encode((tuple(args), dict(kwargs or {})))
+        cpu = max(timeout, 0.01)
+        failure, reply, rblobs = self._exchange(
+            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu},
+            blobs, timeout)
+        if failure is not None:
+            return failure
+        if reply.get("kind") == "memory":  # the worker's heap may be in a bad state: restart
+            self.worker.stop()
+        return _reply(reply, rblobs)
+
+    def close(self):
+        if self.worker is not None:
+            if self.worker.alive():
+                try:
+                    self.worker.send({"op": "exit"}, [], time.monotonic() + 1)
+                except (_Timeout, OSError):
+                    pass
+            self.worker.stop()
+            self.worker = None
+        shutil.rmtree(self.base, ignore_errors=True)
+
+
+def _reply(reply: dict, blobs) -> Reply:
+    out = Reply(bool(reply.get("ok")), kind=str(reply.get("kind", "")),
+                message=str(reply.get("message", "")), error_type=str(reply.get("type", "")),
+                builtin=bool(reply.get("builtin")), where=str(reply.get("where", "")),
+                traceback=str(reply.get("traceback", "")), output=str(reply.get("output", "")),
+                output_chars=int(reply.get("output_chars", 0) or 0),
+                seconds=float(reply.get("seconds", 0.0)))
+    if out.ok and "value" in reply:
+        try:
+            out.value = protocol.decode(reply["value"], blobs)
+        except protocol.ProtocolError as exc:
+            return Reply(False, kind="crashed", message=f"sent back data the grader cannot read "
+                                                        f"({exc})", output=out.output)
+    return out
+
+
+def _import_message(module: str, r: Reply) -> str:
+    if r.kind == "raised":
+        where = f" ({r.where})" if r.where else ""
+        hint = ""
+        if r.error_type == "ModuleNotFoundError":
+            hint = ("; while grading, only the standard library, numpy, scipy, scikit-image, "
+                    "matplotlib, networkx, numba and cvlib can be imported")
+        return f"importing {module}.py raised {r.error_type}: {r.message}{where}{hint}"
+    if r.kind == "exit":
+        return f"importing {module}.py called sys.exit({r.message}); remove that call"
+    if r.kind == "memory":
+        return f"importing {module}.py ran out of memory (MemoryError)"
+    return f"importing {module}.py {r.message}"

@@ -1,0 +1,112 @@
+"""`cvlib grade`: the command line, what it writes, and what it refuses to do."""
+import ast
+import csv
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from cvlib.grading import grade as grading
+from cvlib.grading import results as res
+from cvlib.grading.runner import SubmissionResult, TestResult
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _hidden_points(chapter: int) -> float:
+    """The points of a chapter's hidden tests, read from the test file's decorators."""
+    tree = ast.parse((ROOT / "tests" / "exercises" / f"test_ch{chapter:02d}.py").read_text())
+    total = 0.0
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef) and node.name.startswith("test_ex"):
+            marks = [d for d in node.decorator_list if isinstance(d, ast.Call)
+                     and getattr(d.func, "attr", "") == "points"]
+            total += marks[0].args[0].value if marks else 1
+    return total
+
+
+def _cvlib(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "cvlib", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, timeout=600)
+
+
+def test_grading_the_stub_file_gives_zero_out_of_the_chapter_maximum(tmp_path):
+    run = _cvlib("grade", ROOT / "exercises" / "ch02.py", "--out", tmp_path / "out")
+    assert run.returncode == 0, run.stderr
+    result = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert result["score"] == 0
+    assert sum(t["max_score"] for t in result["tests"]) == _hidden_points(2)
+    feedback = (tmp_path / "out" / "feedback.md").read_text()
+    assert "not implemented yet" in feedback and f"0 / {_hidden_points(2):g}" in feedback
+
+
+def test_batch_from_the_command_line_shows_progress_and_writes_a_gradebook(tmp_path):
+    subs = tmp_path / "subs"
+    for student, source in [("ada", "solutions"), ("bob", "exercises")]:
+        (subs / student).mkdir(parents=True)
+        shutil.copy(ROOT / source / "ch02.py", subs / student / "ch02.py")
+    run = _cvlib("grade", "--batch", subs, "--out", tmp_path / "out", "--jobs", "2",
+                 "--chapters", "2")
+    assert run.returncode == 0, run.stderr
+    assert "grading" in run.stderr and "2/2" in run.stderr  # the progress bar
+    rows = {r["student"]: r for r in csv.DictReader((tmp_path / "out" / "gradebook.csv").open())}
+    assert float(rows["ada"]["total"]) == _hidden_points(2) == float(rows["ada"]["max_score"])
+    assert float(rows["bob"]["total"]) == 0
+    assert (tmp_path / "out" / "bob" / "feedback.md").exists()
+
+
+def test_output_inside_the_submission_is_refused_and_nothing_is_written(tmp_path):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    shutil.copy(ROOT / "solutions" / "ch02.py", sub / "ch02.py")
+    run = _cvlib("grade", sub, "--out", sub / "results")
+    assert run.returncode == 2 and "never writes into a submission" in run.stderr
+    assert sorted(p.name for p in sub.iterdir()) == ["ch02.py"]
+
+
+def test_unknown_chapters_are_a_usage_error(tmp_path):
+    run = _cvlib("grade", ROOT / "solutions", "--out", tmp_path / "o", "--chapters", "9")
+    assert run.returncode == 2 and "no hidden tests for test_ch09.py" in run.stderr
+
+
+def test_a_missing_file_still_counts_towards_the_maximum(tmp_path):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "README.txt").write_text("nothing here\n")
+    r = grading.grade(sub, tmp_path / "out", chapters=[2])
+    assert r.score == 0 and r.max_score == _hidden_points(2)
+    assert all("has no ch02.py" in t.message for t in r.tests)
+
+
+def test_not_graded_lists_every_hidden_test_with_its_points():
+    r = grading.not_graded("x", [2], "not graded")
+    assert r.score == 0 and r.max_score == _hidden_points(2)
+
+
+def _result(isolation="full"):
+    tests = [TestResult("test_ex2_1_a", "2.1", "a works", 3, 3, True),
+             TestResult("test_ex2_7_b", "2.7", "b works", 2, 0, False, "b raised X", "hello\n")]
+    return SubmissionResult("ada", ["ch02.py"], ["a note"], tests, isolation, 0.5, 1)
+
+
+def test_results_json_has_the_gradescope_fields():
+    r = res.results_json(_result(), visibility="after_due_date")
+    assert r["score"] == 3 and [t["max_score"] for t in r["tests"]] == [3, 2]
+    assert r["tests"][1]["output"] == "b raised X\n\nYour code printed:\nhello\n"
+    assert {t["visibility"] for t in r["tests"]} == {"after_due_date"}
+    assert "Note: a note" in r["output"]
+
+
+def test_feedback_is_readable_and_warns_about_weak_isolation():
+    text = res.feedback_md(_result("process"))
+    assert "**Score: 3 / 5**" in text and "| 2.7 | 0 / 2 | 0 of 1 |" in text
+    assert "    b raised X" in text and "CAN READ" in text
+    assert "CAN READ" not in res.feedback_md(_result("full"))
+
+
+@pytest.mark.parametrize("text, size", [("2G", 2 ** 31), ("512M", 2 ** 29), ("100", 100)])
+def test_memory_sizes(text, size):
+    assert grading._size(text) == size

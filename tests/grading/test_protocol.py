@@ -1,0 +1,85 @@
+"""Values cross the sandbox boundary as plain data: round trips, refusals, strict decoding."""
+import os
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+from cvlib.grading import protocol
+
+scalars = st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=20) | \
+    st.complex_numbers() | st.binary(max_size=20)
+arrays = hnp.arrays(hnp.scalar_dtypes(), hnp.array_shapes(min_dims=0, max_dims=3, max_side=4))
+values = st.recursive(scalars | arrays, lambda inner: st.lists(inner, max_size=4)
+                      | st.tuples(inner, inner)
+                      | st.dictionaries(st.text(max_size=5) | st.integers(), inner, max_size=3),
+                      max_leaves=12)
+
+
+def _same(a, b):
+    if isinstance(a, np.ndarray) or isinstance(a, np.generic):
+        return (type(a) is type(b) and a.dtype == b.dtype and np.shape(a) == np.shape(b)
+                and np.asarray(a).tobytes() == np.asarray(b).tobytes())  # bitwise: NaN, NaT
+    if isinstance(a, float) and np.isnan(a):
+        return isinstance(b, float) and np.isnan(b)
+    if isinstance(a, complex):
+        return isinstance(b, complex) and _same(a.real, b.real) and _same(a.imag, b.imag)
+    if isinstance(a, (list, tuple)):
+        return type(a) is type(b) and len(a) == len(b) and all(map(_same, a, b))
+    if isinstance(a, dict):
+        return type(b) is dict and list(a) == list(b) and all(_same(a[k], b[k]) for k in a)
+    return type(a) is type(b) and a == b
+
+
+@settings(max_examples=200, deadline=None)
+@given(values)
+def test_round_trip_keeps_types_dtypes_shapes_and_values(value):
+    header, blobs = protocol.encode(value)
+    frame = protocol.pack({"value": header}, blobs)
+    r, w = os.pipe()
+    try:
+        os.write(w, frame) if len(frame) < 60000 else pytest.skip("frame larger than a pipe")
+        message, got = protocol.read_frame(r, 1 << 20)
+    finally:
+        os.close(r)
+        os.close(w)
+    assert _same(value, protocol.decode(message["value"], got))
+
+
+@pytest.mark.parametrize("value, text", [
+    (lambda x: x, "function"), (object(), "object object"), ({1, 2}, "set"),
+    (np.array([None, 1], dtype=object), "dtype object"), (range(3), "range"),
+])
+def test_what_is_not_plain_data_is_refused(value, text):
+    with pytest.raises(protocol.NotPlainData, match=text):
+        protocol.encode(value)
+
+
+@pytest.mark.parametrize("header, blobs", [
+    ({"__pickle__": 0}, []), ({"__ndarray__": 3}, []), ({"a": 1, "b": 2}, []),
+    ({"__ndarray__": 0}, [b"not an npy file"]), ({"__tuple__": "abc"}, []),
+])
+def test_decoding_is_strict(header, blobs):
+    with pytest.raises(protocol.ProtocolError):
+        protocol.decode(header, blobs)
+
+
+def test_pickled_arrays_are_never_loaded():
+    import io
+    buf = io.BytesIO()  # an .npy file whose payload is a pickle
+    np.save(buf, np.array([{"evil": 1}], dtype=object), allow_pickle=True)
+    with pytest.raises(protocol.ProtocolError):
+        protocol.decode({"__ndarray__": 0}, [buf.getvalue()])
+
+
+def test_oversized_frames_are_refused_before_reading_them():
+    r, w = os.pipe()
+    try:
+        os.write(w, (10 ** 9).to_bytes(8, "big"))
+        with pytest.raises(protocol.ProtocolError, match="more than the limit"):
+            protocol.read_frame(r, 1000)
+    finally:
+        os.close(r)
+        os.close(w)
