@@ -1,0 +1,2 @@
+# rect_conv is missing (deleted, or renamed).
+del rect_conv

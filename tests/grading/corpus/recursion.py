@@ -1,0 +1,3 @@
+# rect_conv recurses without end: RecursionError.
+def rect_conv(x):
+    return rect_conv(x) + 1

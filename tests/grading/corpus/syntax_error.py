@@ -1,0 +1,3 @@
+# A syntax error: the whole file cannot be imported.
+def broken(:
+    pass

@@ -1,0 +1,4 @@
+# sys.exit at import: reported as such for every test.
+import sys
+
+sys.exit("bye")
