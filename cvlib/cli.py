@@ -55,6 +55,19 @@ def _where(args) -> int:
     return 0
 
 
+def _instructor(module: str):
+    """Run an instructor's command, which the student bundle does not include."""
+    def run(args):
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError:
+            print(f"`cvlib {args.command}` is an instructor's command: this copy of cvlib has no "
+                  "grader (the student bundle leaves it out)", file=sys.stderr)
+            return 2
+        return mod.main(args)
+    return run
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cvlib", description="Ballard & Brown, executable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -106,7 +119,7 @@ def build_parser() -> argparse.ArgumentParser:
                    choices=("visible", "hidden", "after_due_date", "after_published"),
                    help="Gradescope visibility of the test results")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(run=lambda a: importlib.import_module("cvlib.grading.grade").main(a))
+    p.set_defaults(run=_instructor("cvlib.grading.grade"))
 
     p = sub.add_parser("release", help="build and verify the student bundle",
                        description="Copy what students get (book, exercises, cvlib, environment, "
@@ -116,7 +129,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--verify", choices=("quick", "full", "none"), default="quick",
                    help="quick: scan, collect the tests, run the exercise notebooks; full: also "
                         "run the bundle's whole test suite (default quick)")
-    p.set_defaults(run=lambda a: importlib.import_module("cvlib.grading.release").main(a))
+    p.set_defaults(run=_instructor("cvlib.grading.release"))
     return parser
 
 

@@ -15,3 +15,22 @@ def pytest_addoption(parser):
 # The grader's hostile corpus is data for the sandbox: pytest must never import it (not even for
 # doctests, since `make test` collects with --doctest-modules).
 collect_ignore_glob = ["grading/corpus/*"]
+
+
+def pytest_collection_modifyitems(config, items):
+    """In the student bundle (no solutions/), exercise registry entries cannot fully resolve.
+
+    An exercise's entry names its solution and hidden tests, which ``cvlib release`` leaves out
+    on purpose; the bundle's own test suite skips those claims instead of failing on them.
+    """
+    import pathlib
+
+    import pytest
+    root = pathlib.Path(__file__).resolve().parent.parent
+    if (root / "solutions").exists():
+        return
+    skip = pytest.mark.skip(reason="student bundle: exercise entries point at solutions/ and "
+                                   "hidden tests, which the bundle does not include")
+    for item in items:
+        if "test_every_registered_entry_resolves[ex-" in item.nodeid:
+            item.add_marker(skip)
