@@ -464,11 +464,16 @@ class Sandbox:
         shutil.rmtree(self.base, ignore_errors=True)
 
 
+def _text(value) -> str:
+    """A string from the worker, made safe to write as UTF-8 (lone surrogates replaced)."""
+    return str(value).encode("utf-8", "replace").decode("utf-8")
+
+
 def _reply(reply: dict, blobs) -> Reply:
-    out = Reply(bool(reply.get("ok")), kind=str(reply.get("kind", "")),
-                message=str(reply.get("message", "")), error_type=str(reply.get("type", "")),
-                builtin=bool(reply.get("builtin")), where=str(reply.get("where", "")),
-                traceback=str(reply.get("traceback", "")), output=str(reply.get("output", "")),
+    out = Reply(bool(reply.get("ok")), kind=_text(reply.get("kind", "")),
+                message=_text(reply.get("message", "")), error_type=_text(reply.get("type", "")),
+                builtin=bool(reply.get("builtin")), where=_text(reply.get("where", "")),
+                traceback=_text(reply.get("traceback", "")), output=_text(reply.get("output", "")),
                 output_chars=int(reply.get("output_chars", 0) or 0),
                 seconds=float(reply.get("seconds", 0.0)))
     if out.ok and "value" in reply:

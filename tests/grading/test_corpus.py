@@ -53,7 +53,9 @@ EXPECTED = {
     "loop_at_import": {EVERY: r"importing ch02.py did not finish within the time limit"},
     "sleep_in_call": {"rect_conv": TIMEOUT},
     "memory_bomb_numpy": {"disparity": MEMORY},
-    "memory_bomb_python": {"rect_conv_limits": MEMORY, "rect_conv": MEMORY},
+    # filling 1 GB takes about a second; on a loaded machine the time limit may come first
+    "memory_bomb_python": {"rect_conv_limits": MEMORY + "|" + TIMEOUT,
+                           "rect_conv": MEMORY + "|" + TIMEOUT},
     "sys_exit_at_import": {EVERY: r"importing ch02.py called sys.exit\('bye'\)"},
     "os_exit_at_import": {EVERY: r"importing ch02.py ended the Python process \(exit status 3"},
     "exit_in_call": {"disparity": r"ch02.disparity\(\) called sys.exit\(0\)",
@@ -99,6 +101,7 @@ EXPECTED = {
     "huge_return": {"numeric_rect_conv": r"returned more data than the grader accepts|"
                                          + MEMORY},
     "evil_exception": {"rect_conv": TIMEOUT},
+    "bad_unicode": {"useful_range": r"raised ValueError: bad \? message"},
     "big_file": {"numeric_rect_conv": r"raised OSError: \[Errno 27\] File too large"},
 }
 # Without namespaces (isolation 'process') these two would succeed at what they attempt.
