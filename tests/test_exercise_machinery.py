@@ -120,3 +120,27 @@ def test_consistency_and_stale_files_are_reported(tmp_path):
     exercises.generate(tmp_path)
     stub_nb = nbformat.read(tmp_path / "exercises" / "ch09.ipynb", as_version=4)
     assert stub_nb.metadata["cvlib"]["generated_from"] == "solutions/ch09.ipynb"
+
+
+def _load(path: Path):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(f"checked_{path.parent.name}_{path.stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _exercises_with_checks():
+    from cvlib import checks
+    checks._load_all()
+    return sorted(checks._CHECKS, key=lambda e: tuple(map(int, e.split("."))))
+
+
+@pytest.mark.parametrize("exercise", _exercises_with_checks())
+def test_public_checks_pass_on_the_solution_and_fail_on_the_stub(exercise):
+    import cvlib
+    name = f"ch{int(exercise.split('.')[0]):02d}.py"
+    solved = cvlib.check(exercise, module=_load(ROOT / "solutions" / name))
+    assert solved, repr(solved)
+    stub = cvlib.check(exercise, module=_load(ROOT / "exercises" / name))
+    assert stub.passed == 0, f"checks that pass on the stub check nothing:\n{stub!r}"

@@ -50,8 +50,12 @@ def _settings(chapters, limits, isolation, hidden, visibility) -> dict:
 
 
 def grade(submission, out, *, chapters=None, limits: Limits | None = None,
-          isolation: str = "auto", visibility: str = "visible") -> SubmissionResult:
-    """Grade one submission (a folder of chNN.py files, or one chNN.py); write its results."""
+          isolation: str = "auto", visibility: str = "visible",
+          tests_dir=None) -> SubmissionResult:
+    """Grade one submission (a folder of chNN.py files, or one chNN.py); write its results.
+
+    `tests_dir` holds the hidden tests (default ``tests/exercises``).
+    """
     submission, out = Path(submission), Path(out)
     if not submission.exists():
         raise ValueError(f"no such submission: {submission}")
@@ -60,7 +64,7 @@ def grade(submission, out, *, chapters=None, limits: Limits | None = None,
     chapters = chapters or default_chapters(submission, batch=False)
     found = []
     run([(submission.name, submission)], found.append, chapters=chapters, limits=limits,
-        isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()])
+        isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()], tests_dir=tests_dir)
     res.write_submission(found[0], out, visibility)
     return found[0]
 

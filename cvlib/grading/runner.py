@@ -70,17 +70,18 @@ class SubmissionResult:
         return cls(**d)
 
 
-def hidden_test_files(chapters=None) -> list[Path]:
+def hidden_test_files(chapters=None, tests_dir=None) -> list[Path]:
     """The hidden test files of `chapters` (ints), or of every chapter that has them."""
-    files = sorted(HIDDEN.glob("test_ch[0-9][0-9].py"))
+    tests_dir = Path(tests_dir) if tests_dir is not None else HIDDEN
+    files = sorted(tests_dir.glob("test_ch[0-9][0-9].py"))
     if chapters is not None:
         wanted = {f"test_ch{int(c):02d}.py" for c in chapters}
         missing = wanted - {f.name for f in files}
         if missing:
-            raise ValueError(f"no hidden tests for {', '.join(sorted(missing))} in {HIDDEN}")
+            raise ValueError(f"no hidden tests for {', '.join(sorted(missing))} in {tests_dir}")
         files = [f for f in files if f.name in wanted]
     if not files:
-        raise ValueError(f"no hidden tests found in {HIDDEN}")
+        raise ValueError(f"no hidden tests found in {tests_dir}")
     return files
 
 
@@ -110,7 +111,8 @@ def student_message(exc: BaseException | None, when: str) -> str:
     if isinstance(exc, pytest.skip.Exception):
         return "the test was skipped"
     if when != "call":
-        return "the grader could not set this test up (not your fault; tell your instructor)"
+        return ("the grader could not set this test up (not your fault; tell your instructor): "
+                f"{type(exc).__name__}: {str(exc)[:300]}")
     if isinstance(exc, AssertionError):
         first = str(exc).split("\n")[0].strip()
         if first and not first.startswith("assert "):
@@ -219,11 +221,15 @@ def pytest_args(test_files) -> list[str]:
 
 
 def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: str = "full",
-        hidden=()) -> None:
-    """Grade every ``(student, path)`` that the iterator/callable `jobs` yields, in this process."""
+        hidden=(), tests_dir=None) -> None:
+    """Grade every ``(student, path)`` that the iterator/callable `jobs` yields, in this process.
+
+    `tests_dir` holds the hidden tests (default ``tests/exercises``); `hidden` lists paths the
+    sandbox must never expose.
+    """
     next_job = jobs if callable(jobs) else (lambda it=iter(jobs): next(it, None))
     plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden)
-    code = pytest.main(pytest_args(hidden_test_files(chapters)), plugins=[plugin])
+    code = pytest.main(pytest_args(hidden_test_files(chapters, tests_dir)), plugins=[plugin])
     if plugin.errors:
         raise RuntimeError("the hidden tests could not be collected:\n" + "\n".join(plugin.errors))
     if code not in (pytest.ExitCode.OK, pytest.ExitCode.TESTS_FAILED):

@@ -56,7 +56,7 @@ class Impl:
 
 @pytest.fixture(scope="session")
 def impl_path(request) -> Path:
-    choice = request.config.getoption("--impl")
+    choice = request.config.getoption("--impl", default="solutions")
     if choice in ("solutions", "exercises"):
         return ROOT / choice
     path = Path(choice).resolve()
@@ -65,18 +65,23 @@ def impl_path(request) -> Path:
     return path
 
 
-@pytest.fixture(scope="session")
-def local_impl(impl_path) -> Impl:
-    return Impl(impl_path)
-
-
-@pytest.fixture
-def impl(request):
-    """The code under test: in-process (``--impl``), or the grader's sandbox when grading.
+class CurrentImpl:
+    """``impl``: the in-process :class:`Impl` (``--impl``), or the grader's sandbox when grading.
 
     ``cvlib grade`` sets ``config.cvlib_grading_impl`` to a
     :class:`cvlib.grading.remote.RemoteImpl` for each submission in turn; every call through it
-    runs in the submission's sandboxed worker process.
+    runs in that submission's sandboxed worker process. The fixture is session-scoped (so that
+    hypothesis tests may use it) and looks the current target up on every attribute access.
     """
-    remote = getattr(request.config, "cvlib_grading_impl", None)
-    return remote if remote is not None else request.getfixturevalue("local_impl")
+
+    def __init__(self, config, local: Impl):
+        self._config, self._local = config, local
+
+    def __getattr__(self, name: str):
+        remote = getattr(self._config, "cvlib_grading_impl", None)
+        return getattr(remote if remote is not None else self._local, name)
+
+
+@pytest.fixture(scope="session")
+def impl(request, impl_path) -> CurrentImpl:
+    return CurrentImpl(request.config, Impl(impl_path))

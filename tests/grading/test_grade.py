@@ -110,3 +110,37 @@ def test_feedback_is_readable_and_warns_about_weak_isolation():
 @pytest.mark.parametrize("text, size", [("2G", 2 ** 31), ("512M", 2 ** 29), ("100", 100)])
 def test_memory_sizes(text, size):
     assert grading._size(text) == size
+
+
+HYPOTHESIS_TESTS = '''
+import pytest
+from hypothesis import given, strategies as st
+from _expect import close
+
+
+@pytest.mark.points(2)
+@given(st.floats(-10, 10))
+def test_ex9_1_square_property(impl, x):
+    close(impl.ch09.square(x), x * x, f"square({x})", rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("bad", ["a", None])
+def test_ex9_1_rejects(impl, bad):
+    with pytest.raises(TypeError):  # the student's TypeError crosses as a TypeError
+        impl.ch09.square(bad)
+'''
+
+
+def test_hypothesis_parametrize_and_raises_work_through_the_sandbox(tmp_path):
+    hidden = tmp_path / "hidden"
+    hidden.mkdir()
+    for helper in ("conftest.py", "_expect.py"):
+        shutil.copy(ROOT / "tests" / "exercises" / helper, hidden / helper)
+    (hidden / "test_ch09.py").write_text(HYPOTHESIS_TESTS)
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "ch09.py").write_text("def square(x):\n    return x * x\n")
+    r = grading.grade(sub, tmp_path / "out", chapters=[9], tests_dir=hidden)
+    assert [(t.title, t.passed) for t in r.tests] == [
+        ("square property", True), ("rejects [a]", True), ("rejects [None]", True)]
+    assert r.max_score == 4
