@@ -44,9 +44,10 @@ def default_chapters(submission: Path, batch: bool):
     return None
 
 
-def _settings(chapters, limits, isolation, hidden, visibility) -> dict:
+def _settings(chapters, limits, isolation, hidden, visibility, tests_dir) -> dict:
     return {"chapters": chapters, "limits": limits, "isolation": isolation,
-            "hidden": [str(h) for h in hidden], "visibility": visibility}
+            "hidden": [str(h) for h in hidden], "visibility": visibility,
+            "tests_dir": None if tests_dir is None else str(tests_dir)}
 
 
 def grade(submission, out, *, chapters=None, limits: Limits | None = None,
@@ -82,18 +83,19 @@ def _serve(conn, settings: dict):
         conn.send(("done", result.to_dict()))
     try:
         run(next_job, done, chapters=settings["chapters"], limits=settings["limits"],
-            isolation=settings["isolation"], hidden=settings["hidden"])
+            isolation=settings["isolation"], hidden=settings["hidden"],
+            tests_dir=settings["tests_dir"])
     except BaseException:  # noqa: BLE001 - the parent decides what to do
         conn.send(("error", traceback.format_exc()))
     finally:
         conn.close()
 
 
-def not_graded(student: str, chapters, reason: str) -> SubmissionResult:
+def not_graded(student: str, chapters, reason: str, tests_dir=None) -> SubmissionResult:
     """A zero result listing every hidden test, for a submission the grader could not grade."""
     import ast
     tests = []
-    for f in hidden_test_files(chapters):
+    for f in hidden_test_files(chapters, tests_dir):
         for node in ast.parse(f.read_text(encoding="utf-8")).body:
             if isinstance(node, ast.FunctionDef) and node.name.startswith("test_ex"):
                 m = re.match(r"test_ex(\d+)_(\d+)", node.name)
@@ -117,18 +119,18 @@ class _Slot:
 
 
 def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | None = None,
-                isolation: str = "auto", visibility: str = "visible",
-                progress: bool = True) -> list[SubmissionResult]:
+                isolation: str = "auto", visibility: str = "visible", progress: bool = True,
+                tests_dir=None) -> list[SubmissionResult]:
     """Grade every student subfolder of `folder` with `jobs` grading processes."""
     folder, out = Path(folder), Path(out)
     if not folder.is_dir():
         raise ValueError(f"--batch needs a folder of submissions; {folder} is not a folder")
     _check_out(out, [folder])
     mode = choose_isolation(isolation)
-    hidden_test_files(chapters)  # fail early on a wrong --chapters
+    hidden_test_files(chapters, tests_dir)  # fail early on a wrong --chapters
     todo = deque(students(folder))
-    settings = _settings(chapters, limits or Limits(), mode, [ROOT, out.resolve(),
-                                                             folder.resolve()], visibility)
+    settings = _settings(chapters, limits or Limits(), mode,
+                         [ROOT, out.resolve(), folder.resolve()], visibility, tests_dir)
     settings["out"] = str(out)
     ctx = multiprocessing.get_context("spawn")
     from tqdm import tqdm
@@ -159,7 +161,7 @@ def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | N
                     slot.proc.join(timeout=10)
                     if slot.job is not None:
                         reason = "not graded: the grading process failed (tell your instructor)"
-                        r = not_graded(slot.job[0], chapters, reason)
+                        r = not_graded(slot.job[0], chapters, reason, tests_dir)
                         res.write_submission(r, out / r.student, visibility)
                         done.append(r)
                         bar.update(1)

@@ -144,3 +144,27 @@ def test_hypothesis_parametrize_and_raises_work_through_the_sandbox(tmp_path):
     assert [(t.title, t.passed) for t in r.tests] == [
         ("square property", True), ("rejects [a]", True), ("rejects [None]", True)]
     assert r.max_score == 4
+
+
+def test_a_grading_process_that_dies_costs_only_its_submission(tmp_path):
+    hidden = tmp_path / "hidden"
+    hidden.mkdir()
+    for helper in ("conftest.py", "_expect.py"):
+        shutil.copy(ROOT / "tests" / "exercises" / helper, hidden / helper)
+    (hidden / "test_ch09.py").write_text(
+        "import os\n\n\ndef test_ex9_1_value(impl):\n"
+        "    if impl.ch09.square(2) == -1:\n"
+        "        os._exit(1)  # a grader-side crash (a bug in a hidden test, say)\n"
+        "    assert impl.ch09.square(2) == 4\n")
+    subs = tmp_path / "subs"
+    for student, body in [("ada", "x * x"), ("crash", "-1"), ("zoe", "x * x")]:
+        (subs / student).mkdir(parents=True)
+        (subs / student / "ch09.py").write_text(f"def square(x):\n    return {body}\n")
+    found = grading.grade_batch(subs, tmp_path / "out", jobs=1, chapters=[9],
+                                tests_dir=hidden, progress=False)
+    by = {r.student: r for r in found}
+    assert by["ada"].score == by["zoe"].score == 1
+    assert by["crash"].score == 0 and "not graded" in by["crash"].notes[0]
+    rows = list(csv.DictReader((tmp_path / "out" / "gradebook.csv").open()))
+    assert [r["student"] for r in rows] == ["ada", "crash", "zoe"]
+    assert json.loads((tmp_path / "out" / "crash" / "results.json").read_text())["tests"]
