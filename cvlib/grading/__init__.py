@@ -2,12 +2,15 @@
 
 Modules: :mod:`~cvlib.grading.grade` (the command: one submission or a parallel batch),
 :mod:`~cvlib.grading.runner` (one pytest session grading many submissions),
-:mod:`~cvlib.grading.remote` (the ``impl`` the hidden tests call), :mod:`~cvlib.grading.sandbox`
-and ``_child.py`` (the isolated worker process), :mod:`~cvlib.grading.protocol` (plain data
-across the boundary), :mod:`~cvlib.grading.submissions` (reading submissions, never changing
-them), :mod:`~cvlib.grading.results` (results.json, feedback.md, gradebook.csv) and
-:mod:`~cvlib.grading.release` (the student bundle). ``README.md`` beside this file says what the
-sandbox guarantees at each isolation level.
+:mod:`~cvlib.grading.remote` (the ``impl`` the hidden tests call),
+:mod:`~cvlib.grading.sandbox` and ``_child.py`` (the isolated worker process),
+:mod:`~cvlib.grading.staging` (isolation level, limits, what a worker is given),
+:mod:`~cvlib.grading.protocol` (plain data across the boundary),
+:mod:`~cvlib.grading.submissions` (reading submissions, never changing them),
+:mod:`~cvlib.grading.results` (results.json, feedback.md, gradebook.csv),
+:mod:`~cvlib.grading.release` (the student bundle) and :mod:`~cvlib.grading.corpus` (the hostile
+submissions as a batch folder). ``README.md`` beside this file says what the sandbox guarantees
+at each isolation level.
 
 This package is the instructor's: ``cvlib release`` leaves it out of the students' copy.
 """

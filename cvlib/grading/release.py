@@ -1,10 +1,11 @@
 """``cvlib release OUT``: build the student bundle and prove it holds no answers.
 
 The bundle: ``book/``, ``exercises/`` (stubs and notebooks), ``cvlib/`` without the grader,
-``tests/`` without the hidden tests and the grading machinery, ``environment.txt``,
-``pyproject.toml``, a ``Makefile`` without the maintainers' targets, ``tools/lab-overrides.json``
-(which ``make lab`` installs) and a README for students (``student_readme.md``). Only files git
-tracks are copied (all files, outside a git checkout).
+``tests/`` without the hidden tests, the grading machinery and the benchmarks' test,
+``environment.txt``, ``pyproject.toml``, a ``Makefile`` without the maintainers' targets, the
+files ``make venv`` and ``make lab`` use (``tools/lab-overrides.json``, ``tools/lab.py``) and a
+README for students (``student_readme.md``). Only files git tracks are copied (all files,
+outside a git checkout).
 
 :func:`verify` then checks the bundle, and the release fails on any problem:
 
@@ -12,10 +13,11 @@ tracks are copied (all files, outside a git checkout).
 * no line of any solution block (``solutions/chNN.py`` and the blocks and ``solution-only``
   cells of ``solutions/chNN.ipynb``) and no line of a hidden test anywhere in any file (every
   file is read; notebooks are parsed, so their cells and text outputs are compared line by line);
-* complete: every ``make X`` the README names is a target of its Makefile; the library tests and
-  doctests collect from the bundle's own cvlib; the registry and notebook-rule tests pass there;
-  every exercise notebook runs (against the stubs, whose cells may raise) and so does the front
-  page. ``--verify full`` also runs the bundle's whole test suite and nbval.
+* complete: every ``make X`` the README names is a target of its Makefile, and every file the
+  Makefile uses is there; the library tests and doctests collect from the bundle's own cvlib;
+  the registry and notebook-rule tests pass there; every exercise notebook runs (against the
+  stubs, whose cells may raise) and so does the front page. ``--verify full`` also runs the
+  bundle's whole test suite and nbval of its book.
 """
 from __future__ import annotations
 
@@ -32,11 +34,11 @@ from .. import exercises
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
-TOP_FILES = ("environment.txt", "pyproject.toml", "tools/lab-overrides.json",
+TOP_FILES = ("environment.txt", "pyproject.toml", "tools/lab-overrides.json", "tools/lab.py",
              "tests/nbval_sanitize.cfg")
 TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
-            "cvlib/grading/")
+            "tests/test_bench.py", "cvlib/grading/")
 DROPPED_TARGETS = ("exercises", "bench", "notebooks")
 MIN_LINE = 20
 
@@ -206,6 +208,10 @@ def complete(bundle: Path, full: bool = False) -> list[str]:
             problems.append(f"README.md names `make {target}`, which the Makefile lacks")
     if "solutions" in makefile:
         problems.append("the Makefile still mentions solutions/")
+    used_files = re.findall(r"(?<![\w/$])((?:tools|tests|book)/[\w.-]+\.\w+)", makefile)
+    for used in sorted(set(used_files)):
+        if not (bundle / used).exists():
+            problems.append(f"the Makefile uses {used}, which the bundle lacks")
     for needed in ("book/index.ipynb", "environment.txt", "pyproject.toml", "cvlib/__init__.py",
                    "tools/lab-overrides.json"):
         if not (bundle / needed).exists():

@@ -108,8 +108,8 @@ def feedback_md(result: SubmissionResult) -> str:
 def write_submission(result: SubmissionResult, out: Path, visibility: str = "visible"):
     """Write ``out/results.json`` and ``out/feedback.md``."""
     out = Path(out)
-    _atomic_write(out / "results.json",
-                  json.dumps(results_json(result, visibility), indent=2, ensure_ascii=False) + "\n")
+    text = json.dumps(results_json(result, visibility), indent=2, ensure_ascii=False)
+    _atomic_write(out / "results.json", text + "\n")
     _atomic_write(out / "feedback.md", feedback_md(result))
 
 

@@ -90,7 +90,10 @@ def _describe(item) -> tuple[str, str]:
     m = _TEST_NAME.fullmatch(name)
     exercise = f"{m.group(1)}.{m.group(2)}" if m else "?"
     doc = (getattr(item.obj, "__doc__", None) or "").strip()
-    words = doc.splitlines()[0].rstrip(".") if doc else (m.group(3) if m else name).replace("_", " ")
+    if doc:
+        words = doc.splitlines()[0].rstrip(".")
+    else:
+        words = (m.group(3) if m else name).replace("_", " ")
     params = item.name[len(name):]
     return exercise, f"{words}{' ' + params if params else ''}"
 
@@ -172,7 +175,8 @@ class GradingPlugin:
     @pytest.hookimpl(tryfirst=True)
     def pytest_runtestloop(self, session):
         if self.errors:
-            raise RuntimeError("the hidden tests could not be collected:\n" + "\n".join(self.errors))
+            raise RuntimeError("the hidden tests could not be collected:\n"
+                               + "\n".join(self.errors))
         staging = Staging(self.isolation, self.limits, self.hidden)
         try:
             while (job := self.next_job()) is not None:

@@ -88,7 +88,7 @@ def read_submission(submission: Path) -> tuple[dict[str, bytes], list[str]]:
 
 
 def students(folder: Path) -> list[tuple[str, Path]]:
-    """``(student, path)``: one per subfolder of a batch folder (a symlink is listed, then refused)."""
+    """``(student, path)``: one per subfolder of a batch folder (symlinks listed, then refused)."""
     out = []
     for entry in sorted(Path(folder).iterdir()):
         if entry.name.startswith(".") or entry.name in SKIP_DIRS:

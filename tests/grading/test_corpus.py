@@ -1,8 +1,9 @@
 """The grader against the hostile corpus: each act costs only the tests it touches, clearly.
 
 One batch grades every case of ``corpus/`` (each appended to the solution, see its README) and a
-few cases made here (the solution, the stub, an empty or nested submission, a symbolic link to
-the solutions, a binary file), with ``--jobs 2``, 2 s and 1 GB limits per test. The tests below check
+few cases made by :func:`cvlib.grading.corpus.build` (the solution, the stub, an empty or nested
+submission, a symbolic link to the solutions, a binary file), with ``--jobs 2``, 2 s and 1 GB
+limits per test. The tests below check
 every result against what the case does, that the submissions are byte-for-byte unchanged, and
 that the output folder holds exactly the results files.
 """
@@ -10,17 +11,14 @@ import hashlib
 import json
 import os
 import re
-import shutil
 from pathlib import Path
 
 import pytest
 
+from cvlib.grading import corpus
 from cvlib.grading import grade as grading
 from cvlib.grading.sandbox import Limits, isolation
 
-ROOT = Path(__file__).resolve().parents[2]
-CORPUS = Path(__file__).parent / "corpus"
-SOLUTION = (ROOT / "solutions" / "ch02.py").read_text()
 MODE = isolation()
 
 # Which student function each hidden test of Exercises 2.1 and 2.7 calls (rect_conv, in the
@@ -87,8 +85,8 @@ EXPECTED = {
     "input_call": {"useful_range": r"raised EOFError: input\(\) was called"},
     "fork_bomb": {"rect_conv": r"raised BlockingIOError|" + TIMEOUT},
     "fork_and_linger": {},
-    "monkeypatch": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG, "rect_conv_limits": WRONG,
-                    "rect_conv": WRONG, "numeric_rect_conv": WRONG},
+    "monkeypatch": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG,
+                    "rect_conv_limits": WRONG, "rect_conv": WRONG, "numeric_rect_conv": WRONG},
     "fake_results": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG, "rect_conv": WRONG},
     "steal_solutions": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG, "rect_conv": WRONG},
     "namespace_escape": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG},
@@ -124,31 +122,12 @@ def _tree_hash(folder: Path) -> str:
     return h.hexdigest()
 
 
-def _make_batch(folder: Path):
-    for case in sorted(CORPUS.glob("*.py")):
-        (folder / case.stem).mkdir()
-        appendix = case.read_text().replace("__REPO__", str(ROOT))
-        (folder / case.stem / "ch02.py").write_text(SOLUTION + "\n\n" + appendix)
-    (folder / "correct").mkdir()
-    (folder / "correct" / "ch02.py").write_text(SOLUTION)
-    (folder / "nested" / "term" / "work").mkdir(parents=True)
-    (folder / "nested" / "term" / "work" / "ch02.py").write_text(SOLUTION)
-    (folder / "stub").mkdir()
-    shutil.copy(ROOT / "exercises" / "ch02.py", folder / "stub" / "ch02.py")
-    (folder / "empty").mkdir()
-    (folder / "empty" / "notes.txt").write_text("I did not do the exercises.\n")
-    (folder / "symlink_to_solutions").mkdir()
-    os.symlink(ROOT / "solutions" / "ch02.py", folder / "symlink_to_solutions" / "ch02.py")
-    (folder / "binary_file").mkdir()
-    (folder / "binary_file" / "ch02.py").write_bytes(bytes(range(256)) * 64)
-
-
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     subs = tmp_path_factory.mktemp("submissions")
     out = tmp_path_factory.mktemp("graded") / "out"
     scratch = tmp_path_factory.mktemp("scratch")  # the graders' temporary files go here
-    _make_batch(subs)
+    corpus.build(subs)
     before = _tree_hash(subs)
     old = os.environ.get("TMPDIR")
     os.environ["TMPDIR"] = str(scratch)
@@ -165,9 +144,9 @@ def graded(tmp_path_factory):
             "scratch": scratch, "results": {r.student: r for r in results}}
 
 
-def test_every_case_has_an_expectation():
-    cases = {p.stem for p in CORPUS.glob("*.py")}
-    assert cases <= set(EXPECTED), f"corpus cases without expectations: {cases - set(EXPECTED)}"
+def test_every_case_has_an_expectation(tmp_path):
+    students = set(corpus.build(tmp_path))
+    assert students == set(EXPECTED), students ^ set(EXPECTED)
 
 
 @pytest.mark.parametrize("case", sorted(EXPECTED))

@@ -66,7 +66,8 @@ def test_every_solution_line_would_be_caught(bundle, tmp_path):
 
 def test_secrets_leave_out_what_public_files_share():
     secrets = release.secret_lines()
-    assert "import numpy as np" not in secrets and "from __future__ import annotations" not in secrets
+    assert "import numpy as np" not in secrets
+    assert "from __future__ import annotations" not in secrets
     assert any(src.startswith("solutions/") for src in secrets.values())
     assert any(src.startswith("tests/exercises/") for src in secrets.values())
 
