@@ -94,7 +94,25 @@ def build(out: Path, root: Path = ROOT) -> Path:
         shutil.copy2(root / rel, out / rel)
     (out / "Makefile").write_text(student_makefile((root / "Makefile").read_text()))
     shutil.copy(HERE / "student_readme.md", out / "README.md")
+    refresh_front_page(out)
     return out
+
+
+def refresh_front_page(bundle: Path) -> None:
+    """Re-execute the bundle's ``book/index.ipynb``: its stored coverage table must be the bundle's.
+
+    The front page prints the registry's coverage, and in the bundle an exercise's claim cannot
+    resolve (its solution and hidden tests are not there), so the repository's stored table
+    would not match what nbval recomputes in the students' ``make test``.
+    """
+    index = Path(bundle) / "book" / "index.ipynb"
+    if not index.exists():
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        problems = _run([sys.executable, "-m", "cvlib", "run-notebooks", str(index)],
+                        Path(bundle), _env(Path(bundle), Path(tmp)), "running book/index.ipynb")
+    if problems:
+        raise RuntimeError(problems[0])
 
 
 # --- verification ---------------------------------------------------------------------------
@@ -272,7 +290,7 @@ def release(out, root: Path = ROOT, mode: str = "quick") -> list[str]:
 def main(args) -> int:
     try:
         problems = release(Path(args.out), mode=args.verify)
-    except ValueError as exc:
+    except (ValueError, RuntimeError) as exc:
         print(f"cvlib release: {exc}", file=sys.stderr)
         return 2
     for p in problems:
