@@ -6,6 +6,11 @@ a folder holding any of the ``chNN.py`` files, or a single ``chNN.py``.
 
 A test asks for the chapter module it needs, ``impl.ch02``; a submission without that file fails
 the chapter's tests with a message saying so, and other chapters are unaffected.
+
+Here the code under test runs in the pytest process, which is what ``make test`` wants (fast,
+debuggable). The grader (``cvlib grade``) runs the same tests with ``impl`` pointing at a
+sandbox instead, so a hidden test must only call ``impl.chNN.function(...)`` with plain data
+(numbers, strings, numpy arrays, lists/tuples/dicts of those) and judge the plain data returned.
 """
 from __future__ import annotations
 
@@ -51,7 +56,7 @@ class Impl:
 
 @pytest.fixture(scope="session")
 def impl_path(request) -> Path:
-    choice = request.config.getoption("--impl")
+    choice = request.config.getoption("--impl", default="solutions")
     if choice in ("solutions", "exercises"):
         return ROOT / choice
     path = Path(choice).resolve()
@@ -60,6 +65,23 @@ def impl_path(request) -> Path:
     return path
 
 
+class CurrentImpl:
+    """``impl``: the in-process :class:`Impl` (``--impl``), or the grader's sandbox when grading.
+
+    ``cvlib grade`` sets ``config.cvlib_grading_impl`` to a
+    :class:`cvlib.grading.remote.RemoteImpl` for each submission in turn; every call through it
+    runs in that submission's sandboxed worker process. The fixture is session-scoped (so that
+    hypothesis tests may use it) and looks the current target up on every attribute access.
+    """
+
+    def __init__(self, config, local: Impl):
+        self._config, self._local = config, local
+
+    def __getattr__(self, name: str):
+        remote = getattr(self._config, "cvlib_grading_impl", None)
+        return getattr(remote if remote is not None else self._local, name)
+
+
 @pytest.fixture(scope="session")
-def impl(impl_path) -> Impl:
-    return Impl(impl_path)
+def impl(request, impl_path) -> CurrentImpl:
+    return CurrentImpl(request.config, Impl(impl_path))
