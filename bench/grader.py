@@ -1,53 +1,136 @@
-"""Grader throughput: ``cvlib grade --batch --jobs 2`` on a folder of 50 submissions."""
+"""Grader throughput: ``cvlib grade --batch --jobs 2`` on a class of 50 submissions.
+
+The class is a fixed mix: correct submissions (every chapter's solution file), wrong ones (the
+generated stubs, an empty folder, and the wrong-answer cases of the grading corpus), and hostile
+ones from the corpus (time-outs, crashes, fork and memory bombs, escape attempts: each costs
+what the sandbox lets it cost). Every corpus case holds ``ch02.py``; the other chapters'
+solutions are added, so that each student is graded on the whole book so far.
+
+Reported: wall clock, submissions a minute, grading-process time per submission (wall clock x
+jobs / submissions), the grader's own ``execution_time`` per kind of submission, and the
+*per-submission overhead*: the execution time of a correct submission minus the time the same
+hidden tests take when pytest runs them in-process on the solutions (no sandbox, no worker).
+"""
 from __future__ import annotations
 
+import json
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
+WRONG = ("wrong_dtype_shape", "wrong_types", "raises", "missing_function", "missing_module",
+         "syntax_error", "empty")
+HOSTILE = ("loop_in_call", "sleep_in_call", "fork_bomb", "memory_bomb_numpy", "segfault",
+           "kill_everything", "steal_solutions", "namespace_escape", "huge_output",
+           "protocol_garbage")
+MIX = dict(correct=30, wrong=10, hostile=10)
 
-def _submissions(folder: Path, n: int = 50) -> dict:
-    """A mix: copies of the solutions, of the stubs, and of the hostile corpus (if present)."""
-    kinds = {"correct": ROOT / "solutions", "stub": ROOT / "exercises"}
-    corpus = ROOT / "tests" / "grading" / "corpus"
-    hostile = sorted(p for p in corpus.iterdir() if p.is_dir()) if corpus.exists() else []
-    made = {"correct": 0, "stub": 0, "hostile": 0}
-    for k in range(n):
-        dest = folder / f"student{k:02d}"
-        if hostile and k % 5 == 4:
-            shutil.copytree(hostile[(k // 5) % len(hostile)], dest)
-            made["hostile"] += 1
-            continue
-        kind = "stub" if k % 5 == 3 else "correct"
-        dest.mkdir()
-        for f in kinds[kind].glob("ch[0-9][0-9].py"):
-            shutil.copy(f, dest / f.name)
-        made[kind] += 1
-    return made
+
+def _solution_files():
+    return sorted((ROOT / "solutions").glob("ch[0-9][0-9].py"))
+
+
+def build_class(folder: Path, mix=MIX) -> dict:
+    """Write the class into `folder` (one subfolder per student); return {student: kind}."""
+    from cvlib.grading import corpus
+    pool = Path(tempfile.mkdtemp(dir=folder.parent))
+    corpus.build(pool)
+    kinds = {}
+
+    def add(name, kind, source=None, stubs=False):
+        dest = folder / name
+        if source is not None:
+            shutil.copytree(source, dest, symlinks=True)
+        else:
+            dest.mkdir()
+        for f in _solution_files() if name != "wrong_empty" else []:
+            src = ROOT / "exercises" / f.name if stubs else f
+            if not (dest / f.name).exists() and not (dest / f.name).is_symlink():
+                shutil.copy(src, dest / f.name)
+        kinds[name] = kind
+
+    for k in range(mix["correct"]):
+        add(f"correct{k:02d}", "correct")
+    wrong = [w for w in WRONG if (pool / w).exists()]
+    for k in range(mix["wrong"]):
+        if k < len(wrong):
+            add(f"wrong_{wrong[k]}", "wrong", pool / wrong[k])
+        else:
+            add(f"wrong_stub{k:02d}", "wrong", stubs=True)
+    hostile = [h for h in HOSTILE if (pool / h).exists()]
+    for k in range(mix["hostile"]):
+        name = hostile[k % len(hostile)]
+        add(f"hostile_{name}" + (f"{k}" if k >= len(hostile) else ""), "hostile", pool / name)
+    shutil.rmtree(pool, ignore_errors=True)
+    return kinds
+
+
+def _in_process_seconds(tmp: Path) -> float | None:
+    """Time pytest reports for the hidden tests run in-process on the solutions."""
+    xml = tmp / "junit.xml"
+    subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+                    str(ROOT / "tests" / "exercises"), f"--junitxml={xml}"],
+                   capture_output=True, text=True, cwd=ROOT)
+    try:
+        suite = ET.parse(xml).getroot()
+        suite = suite if suite.tag == "testsuite" else suite.find("testsuite")
+        return float(suite.get("time"))
+    except (OSError, ET.ParseError, TypeError, AttributeError):
+        return None
 
 
 def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
     try:
         import cvlib.grading  # noqa: F401
+        from cvlib.grading import corpus  # noqa: F401
     except ImportError:
         print("    (no cvlib.grading yet: grader throughput not measured)")
         return None
+    mix = dict(MIX, correct=n - MIX["wrong"] - MIX["hostile"])
     with tempfile.TemporaryDirectory() as tmp:
-        subs, out = Path(tmp) / "subs", Path(tmp) / "out"
+        tmp = Path(tmp)
+        subs, out = tmp / "subs", tmp / "out"
         subs.mkdir()
-        mix = _submissions(subs, n)
+        kinds = build_class(subs, mix)
+        print(f"    grading {len(kinds)} submissions with --jobs {jobs} ...", flush=True)
         start = time.perf_counter()
         proc = subprocess.run([sys.executable, "-m", "cvlib", "grade", "--batch", str(subs),
-                               "--out", str(out), "--jobs", str(jobs)],
+                               "--out", str(out), "--jobs", str(jobs), "--no-progress"],
                               capture_output=True, text=True, cwd=ROOT)
         seconds = time.perf_counter() - start
-    per_minute = n / seconds * 60
-    print(f"    grader: {n} submissions in {seconds:.1f} s = {per_minute:.0f}/min "
-          f"(exit {proc.returncode})")
-    return dict(submissions=n, jobs=jobs, seconds=seconds, per_minute=per_minute,
-                per_submission_s=seconds * jobs / n, mix=mix, exit_code=proc.returncode)
+        per_kind, isolation, scores = {}, set(), {}
+        for name, kind in kinds.items():
+            res = out / name / "results.json"
+            if res.exists():
+                data = json.loads(res.read_text())
+                per_kind.setdefault(kind, []).append(float(data.get("execution_time", 0.0)))
+                isolation.add((data.get("extra_data") or {}).get("isolation"))
+                scores.setdefault(kind, []).append(data.get("score"))
+        in_process = _in_process_seconds(tmp)
+    count = len(kinds)
+    per_minute = count / seconds * 60
+    exec_median = {k: statistics.median(v) for k, v in per_kind.items()}
+    overhead = (exec_median["correct"] - in_process
+                if in_process is not None and "correct" in exec_median else None)
+    print(f"    grader: {count} submissions in {seconds:.1f} s = {per_minute:.0f}/min "
+          f"(exit {proc.returncode}); median execution time per kind "
+          f"{ {k: round(v, 1) for k, v in exec_median.items()} }; in-process tests "
+          f"{in_process if in_process is None else round(in_process, 1)} s", flush=True)
+    details = [f"{kind}: {len(v)} submissions, median grader execution time {exec_median[kind]:.1f} s, "
+               f"max {max(v):.1f} s, scores {sorted(set(scores[kind]))}"
+               for kind, v in per_kind.items()]
+    if in_process is not None:
+        details.append(f"the hidden tests run in-process on the solutions (pytest, no sandbox): "
+                       f"{in_process:.1f} s")
+    return dict(submissions=count, jobs=jobs, seconds=seconds, per_minute=per_minute,
+                per_submission_s=seconds * jobs / count, mix=mix, exit_code=proc.returncode,
+                isolation=", ".join(sorted(str(i) for i in isolation)),
+                execution_median_s=exec_median, in_process_s=in_process, overhead_s=overhead,
+                details=details, stderr_tail=proc.stderr[-2000:])

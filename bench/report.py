@@ -182,8 +182,10 @@ def _grader(result) -> list[str]:
     if g.get("isolation"):
         lines.append(f"Isolation: {g['isolation']}.")
     if g.get("overhead_s") is not None:
-        lines.append(f"Per-submission overhead (an empty submission, graded alone, minus a batch "
-                     f"of none): {g['overhead_s']:.2f} s.")
+        lines.append(f"Per-submission overhead: {g['overhead_s']:.1f} s (the grader's execution "
+                     f"time for a correct submission, {g['execution_median_s']['correct']:.1f} s, "
+                     f"minus the {g['in_process_s']:.1f} s the same hidden tests take in-process "
+                     "without a sandbox).")
     for line in g.get("details", []):
         lines.append(f"- {line}")
     return lines

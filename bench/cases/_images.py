@@ -7,9 +7,19 @@ from functools import lru_cache
 import numpy as np
 
 
-@lru_cache(maxsize=None)
 def gray(name: str = "camera", n: int = 512, top: float = 255.0) -> np.ndarray:
-    """``cvlib.data.<name>`` as a float64 grey image of side ``n``, values in [0, top]."""
+    """``cvlib.data.<name>`` as a float64 grey image of side ``n``, values in [0, top] (a fresh
+    copy each time: a case may not change another's input)."""
+    return _gray(name, n, top).copy()
+
+
+def colour(name: str = "astronaut", n: int = 512) -> np.ndarray:
+    """``cvlib.data.<name>`` as a float64 RGB image of side ``n`` in [0, 1] (a fresh copy)."""
+    return _colour(name, n).copy()
+
+
+@lru_cache(maxsize=None)
+def _gray(name, n, top):
     from skimage.color import rgb2gray
     from skimage.transform import resize
 
@@ -19,21 +29,16 @@ def gray(name: str = "camera", n: int = 512, top: float = 255.0) -> np.ndarray:
         img = rgb2gray(img[..., :3] / 255.0) * 255.0
     if img.shape != (n, n):
         img = resize(img, (n, n), preserve_range=True, anti_aliasing=n < min(img.shape))
-    out = img * (top / 255.0)
-    out.setflags(write=False)  # a case that writes into its input would corrupt the next one
-    return out
+    return img * (top / 255.0)
 
 
 @lru_cache(maxsize=None)
-def colour(name: str = "astronaut", n: int = 512) -> np.ndarray:
-    """``cvlib.data.<name>`` as a float64 RGB image of side ``n`` in [0, 1]."""
+def _colour(name, n):
     from skimage.transform import resize
 
     import cvlib.data
     img = np.asarray(cvlib.data.load(name), float)[..., :3] / 255.0
-    out = resize(img, (n, n, 3), anti_aliasing=n < img.shape[0])
-    out.setflags(write=False)
-    return out
+    return resize(img, (n, n, 3), anti_aliasing=n < img.shape[0])
 
 
 def uint8(img) -> np.ndarray:

@@ -68,6 +68,48 @@ def _skimage_roberts(f):
 
 
 exact = dict(agree=_pair_diff, metric="max abs diff", tolerance=1e-9, chapter="3")
+def _cvlib_laplacian(f):
+    from cvlib.edges import laplacian_bb
+    return -4.0 * laplacian_bb(f)        # the book's L is -1/4 of the usual Laplacian
+
+
+def _scipy_laplace(f):
+    from scipy import ndimage as ndi
+    return ndi.laplace(f, mode="reflect")
+
+
+def _cv2_laplacian(f):
+    import cv2
+    return cv2.Laplacian(f, cv2.CV_64F, ksize=1, borderType=cv2.BORDER_REFLECT)
+
+
+def _cvlib_kirsch(f):
+    from cvlib.edge_templates import kirsch
+    return kirsch(f)[0]
+
+
+def _cv2_kirsch(f):
+    import cv2
+
+    from cvlib.edge_templates import kirsch_masks
+    responses = [cv2.filter2D(f, cv2.CV_64F, m, borderType=cv2.BORDER_REFLECT)
+                 for m in kirsch_masks()]
+    return np.maximum(1.0, np.max(responses, axis=0))
+
+
+def _relax_input(n):
+    from cvlib.edges import crack_edges
+    f = gray("camera", n)
+    Hc, Vc = crack_edges(f)
+    top = max(Hc.max(), Vc.max())
+    return Hc / top, Vc / top
+
+
+def _relax(cracks):
+    from cvlib.edge_relaxation import relax
+    return relax(cracks=cracks, n_iter=5)
+
+
 CASES = [
     Case("edges.sobel", "scipy.ndimage.sobel", _image, _cvlib_sobel, _scipy_sobel, **exact),
     Case("edges.sobel (vs OpenCV)", "cv2.Sobel", _image, _cvlib_sobel, _cv2_sobel, **exact,
@@ -82,4 +124,15 @@ CASES = [
          _skimage_sobel, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
     Case("edges.roberts", "skimage.filters.roberts_pos/neg_diag", _image, _cvlib_roberts,
          _skimage_roberts, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
+    Case("edges.laplacian_bb", "scipy.ndimage.laplace", _image, _cvlib_laplacian,
+         _scipy_laplace, **exact),
+    Case("edges.laplacian_bb (vs OpenCV)", "cv2.Laplacian(ksize=1)", _image, _cvlib_laplacian,
+         _cv2_laplacian, **exact, plan="As for Sobel: OpenCV's SIMD filter against "
+                                       "scipy.ndimage.correlate."),
+    Case("edge_templates.kirsch", "cv2.filter2D x 8 masks + max", _image, _cvlib_kirsch,
+         _cv2_kirsch, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
+         plan="Eight scipy.ndimage correlations against eight OpenCV SIMD ones: the same "
+              "algorithm, OpenCV's faster filter."),
+    Case("edge_relaxation.relax (5 iterations)", None, _relax_input, _relax, chapter="3",
+         note="Algorithm 3.1; no library peer"),
 ]
