@@ -129,8 +129,8 @@ def point_distance(a, b) -> float:
         return 0.0
     if a.size == 0 or b.size == 0:
         return math.inf
-    d = np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(-1))
-    return float(max(d.min(1).max(), d.min(0).max()))
+    from scipy.spatial import cKDTree
+    return float(max(cKDTree(b).query(a)[0].max(), cKDTree(a).query(b)[0].max()))
 
 
 # -------------------------------------------------------------------------------------- timing

@@ -24,12 +24,13 @@ def _gray(name, n, top):
     from skimage.transform import resize
 
     import cvlib.data
-    img = np.asarray(cvlib.data.load(name), float)
+    raw = np.asarray(cvlib.data.load(name))
+    img = raw / 255.0 if raw.dtype == np.uint8 else raw.astype(float)   # now in [0, 1]
     if img.ndim == 3:
-        img = rgb2gray(img[..., :3] / 255.0) * 255.0
+        img = rgb2gray(img[..., :3])
     if img.shape != (n, n):
-        img = resize(img, (n, n), preserve_range=True, anti_aliasing=n < min(img.shape))
-    return img * (top / 255.0)
+        img = resize(img, (n, n), anti_aliasing=n < min(img.shape))
+    return img * top
 
 
 @lru_cache(maxsize=None)

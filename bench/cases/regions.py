@@ -1,0 +1,128 @@
+"""Region segmentation (Ballard & Brown Chapter 5): blob colouring (Algorithm 5.1) against
+scipy.ndimage.label and cv2.connectedComponents, thresholds (§5.3) against skimage.filters, the
+region adjacency graph (§5.4.3) against skimage.graph.rag_mean_color; split-and-merge
+(Algorithm 5.3) and boundary melting (Algorithm 5.4) timed for their growth."""
+import numpy as np
+
+from bench.cases._images import gray, uint8
+from bench.harness import Case, max_abs, same_partition
+
+
+def _binary(n):
+    f = gray("coins", n)
+    return f > 110                                 # the coins, many touching blobs
+
+
+def _blobs(connectivity):
+    def run(mask):
+        from cvlib.regions import blob_colouring
+        return blob_colouring(mask, connectivity)
+    return run
+
+
+def _ndi_label(connectivity):
+    def run(mask):
+        from scipy import ndimage as ndi
+        structure = None if connectivity == 4 else np.ones((3, 3))
+        return ndi.label(mask, structure)[0]
+    return run
+
+
+def _cv2_components(mask):
+    import cv2
+    return cv2.connectedComponents(mask.astype(np.uint8), connectivity=4)[1]
+
+
+def _grey(n):
+    return uint8(gray("coins", n))
+
+
+def _otsu(f):
+    from cvlib.threshold import otsu
+    return otsu(f)
+
+
+def _sk_otsu(f):
+    from skimage.filters import threshold_otsu
+    return threshold_otsu(f)
+
+
+def _valley(f):
+    from cvlib.threshold import valley
+    return valley(f)
+
+
+def _sk_minimum(f):
+    from skimage.filters import threshold_minimum
+    return threshold_minimum(f)
+
+
+def _superpixels(n):
+    from skimage.segmentation import slic
+    img = gray("coffee", n)
+    labels = slic(img, n_segments=(n // 16) ** 2, channel_axis=None, start_label=1)
+    return img, labels
+
+
+def _rag(inputs):
+    from cvlib.rag import region_adjacency_graph
+    _, labels = inputs
+    g = region_adjacency_graph(labels, outside=None)
+    return {tuple(sorted(e)) for e in g.edges()}
+
+
+def _sk_rag(inputs):
+    from skimage.graph import rag_mean_color
+    img, labels = inputs
+    g = rag_mean_color(np.dstack([img] * 3), labels, connectivity=1)
+    return {tuple(sorted(e)) for e in g.edges()}
+
+
+def _edge_jaccard(a, b):
+    return len(a & b) / max(len(a | b), 1)
+
+
+def _split_merge_input(n):
+    return gray("camera", n)
+
+
+def _split_and_merge(f):
+    from cvlib.split_merge import split_and_merge
+    return split_and_merge(f, T=12.0)
+
+
+def _melting_input(n):
+    return np.floor(gray("camera", n) / 16.0)     # 16 grey levels: atomic regions of equal level
+
+
+def _melting(f):
+    from cvlib.melting import boundary_melting
+    return boundary_melting(f, T1=1.5)
+
+
+ch5 = dict(chapter="5")
+CASES = [
+    Case("regions.blob_colouring (4-connected)", "scipy.ndimage.label", _binary, _blobs(4),
+         _ndi_label(4), max_abs, "max abs diff of the labels", tolerance=0.0,
+         requires=("cvlib.regions",), note="the thresholded coins image", **ch5),
+    Case("regions.blob_colouring (8-connected)", "scipy.ndimage.label (3 x 3)", _binary,
+         _blobs(8), _ndi_label(8), max_abs, "max abs diff of the labels", tolerance=0.0,
+         requires=("cvlib.regions",), **ch5),
+    Case("regions.blob_colouring (vs OpenCV)", "cv2.connectedComponents", _binary, _blobs(4),
+         _cv2_components, same_partition, "fraction of pixels in the same partition",
+         tolerance=1.0, higher_is_better=True, requires=("cvlib.regions",), **ch5),
+    Case("threshold.otsu", "skimage.filters.threshold_otsu", _grey, _otsu, _sk_otsu, max_abs,
+         "threshold difference (grey levels)", tolerance=1.0, requires=("cvlib.threshold",),
+         **ch5),
+    Case("threshold.valley", "skimage.filters.threshold_minimum", _grey, _valley, _sk_minimum,
+         max_abs, "threshold difference (grey levels)", tolerance=1.0,
+         requires=("cvlib.threshold",), **ch5),
+    Case("rag.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
+         _sk_rag, _edge_jaccard, "Jaccard index of the edge sets", tolerance=1.0,
+         higher_is_better=True, requires=("cvlib.rag",), note="SLIC superpixels of coffee",
+         **ch5),
+    Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
+         requires=("cvlib.split_merge",), note="Algorithm 5.3; no library peer", **ch5),
+    Case("melting.boundary_melting", None, _melting_input, _melting,
+         requires=("cvlib.melting",), note="Algorithm 5.4; no library peer", **ch5),
+]
