@@ -105,12 +105,14 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
                                "--out", str(out), "--jobs", str(jobs), "--no-progress"],
                               capture_output=True, text=True, cwd=ROOT)
         seconds = time.perf_counter() - start
-        per_kind, isolation, scores = {}, set(), {}
+        per_kind, isolation, scores, empty_s = {}, set(), {}, None
         for name, kind in kinds.items():
             res = out / name / "results.json"
             if res.exists():
                 data = json.loads(res.read_text())
                 per_kind.setdefault(kind, []).append(float(data.get("execution_time", 0.0)))
+                if name == "wrong_empty":
+                    empty_s = float(data.get("execution_time", 0.0))
                 isolation.add((data.get("extra_data") or {}).get("isolation"))
                 scores.setdefault(kind, []).append(data.get("score"))
         in_process = _in_process_seconds(tmp)
@@ -126,6 +128,10 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
     details = [f"{kind}: {len(v)} submissions, median grader execution time {exec_median[kind]:.1f} s, "
                f"max {max(v):.1f} s, scores {sorted(set(scores[kind]))}"
                for kind, v in per_kind.items()]
+    if empty_s is not None:
+        details.append(f"an empty submission (no student code runs, no worker starts): "
+                       f"{empty_s:.1f} s: the cost of the hidden tests' own fixtures and "
+                       "reference computations in the grading process")
     if in_process is not None:
         details.append(f"the hidden tests run in-process on the solutions (pytest, no sandbox): "
                        f"{in_process:.1f} s")
@@ -133,4 +139,5 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
                 per_submission_s=seconds * jobs / count, mix=mix, exit_code=proc.returncode,
                 isolation=", ".join(sorted(str(i) for i in isolation)),
                 execution_median_s=exec_median, in_process_s=in_process, overhead_s=overhead,
+                empty_submission_s=empty_s,
                 details=details, stderr_tail=proc.stderr[-2000:])

@@ -31,7 +31,7 @@ SIZES = (256, 512, 1024)
 #: Timing policy: at least MIN_RUNS timed calls of each function, more while both together
 #: stay under BUDGET seconds (at most MAX_RUNS); a call slower than SLOW seconds is timed once.
 BUDGET, MIN_RUNS, MAX_RUNS, SLOW = 2.0, 3, 25, 5.0
-#: A case stops growing when one call at some size took longer than this (seconds).
+#: A call slower than this (seconds) is timed once, warm-up included, and the case stops growing.
 MAX_CALL = 60.0
 
 
@@ -155,18 +155,24 @@ def _timed(func, inputs, cpu=None):
 
 
 def time_pair(f_a, f_b, inputs, budget=BUDGET, min_runs=MIN_RUNS, max_runs=MAX_RUNS,
-              slow=SLOW):
+              slow=SLOW, max_call=MAX_CALL):
     """Time two functions alternately on the same inputs (``f_b`` may be None).
 
     Returns ``(median_a, median_b, result_a, result_b, runs, first_a, cpu)``: wall-clock
     medians over the timed runs (the first, warm-up call of each is excluded; ``first_a`` is its
     time, which includes numba compilation or cache loading), the last results, the number of
-    timed runs, and the medians of the process CPU time of each (``cpu = (a, b)``: less
+    timed runs (0 when the first call took over `max_call` seconds and is reported alone), and
+    the medians of the process CPU time of each (``cpu = (a, b)``: less
     disturbed by other processes' load, but it adds up the threads of a multi-threaded peer).
     """
-    first_a, a = _timed(f_a, inputs)
-    first_b, b = _timed(f_b, inputs) if f_b else (0.0, None)
-    if max(first_a, first_b) > slow:
+    ca0, cb0 = [], []
+    first_a, a = _timed(f_a, inputs, ca0)
+    first_b, b = _timed(f_b, inputs, cb0) if f_b else (math.nan, None)
+    if first_a > max_call:
+        # over a minute: the first call is the measurement (runs = 0 says so); compilation
+        # and caches are noise at this scale
+        return first_a, first_b, a, b, 0, first_a, (ca0[0], cb0[0] if cb0 else math.nan)
+    if max(first_a, first_b if f_b else 0.0) > slow:
         min_runs = 1
     ta, tb, ca, cb = [], [], [], []
     while len(ta) < min_runs or (sum(ta) + sum(tb) < budget and len(ta) < max_runs):

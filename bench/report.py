@@ -49,7 +49,8 @@ def _header(result) -> list[str]:
             "of per cent; the ratios are steadier because the two functions are timed "
             "alternately on the same input.", "",
             "Times are medians of repeated runs (at least 3, or 1 for calls over 5 s) after one "
-            "warm-up call that is not counted; ratio = cvlib / peer (below 1: cvlib is faster). "
+            "warm-up call that is not counted (a call over a minute is timed once, warm-up "
+            "included); ratio = cvlib / peer (below 1: cvlib is faster). "
             "*Ratio (CPU)* divides process CPU times instead (steadier under load, but it "
             "counts every thread of a multi-threaded peer). "
             "*Agreement* compares the two answers; *error* scores each against the input's "

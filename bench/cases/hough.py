@@ -135,9 +135,13 @@ def _cv2_ghough(inputs):
     import cv2
     model, img, _ = inputs
     g = cv2.createGeneralizedHoughBallard()
+    g.setVotesThreshold(20)                     # default 100: near the maximum here
     g.setTemplate(cv2.Canny(model, 50, 150))
-    pos, _ = g.detect(cv2.Canny(img, 50, 150))
-    return np.array([[pos[0, 0, 1], pos[0, 0, 0]]], float)     # (x, y) -> (row, col)
+    pos, votes = g.detect(cv2.Canny(img, 50, 150))
+    if pos is None:
+        return np.zeros((0, 2))
+    best = int(np.argmax(votes[0, :, 0]))
+    return np.array([[pos[0, best, 1], pos[0, best, 0]]], float)     # (x, y) -> (row, col)
 
 
 def _ghough_error(found, inputs):

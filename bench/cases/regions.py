@@ -122,7 +122,10 @@ CASES = [
          higher_is_better=True, requires=("cvlib.rag",), note="SLIC superpixels of coffee",
          **ch5),
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
-         requires=("cvlib.split_merge",), note="Algorithm 5.3; no library peer", **ch5),
+         sizes=(128, 256, 512), requires=("cvlib.split_merge",),
+         note="Algorithm 5.3 on the camera image, T = 12; no library peer", **ch5),
     Case("melting.boundary_melting", None, _melting_input, _melting,
-         requires=("cvlib.melting",), note="Algorithm 5.4; no library peer", **ch5),
+         sizes=(128, 256, 512), requires=("cvlib.melting",),
+         note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
+              "peer", **ch5),
 ]
