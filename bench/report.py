@@ -68,7 +68,7 @@ def _targets(result, by_case, cases_meta) -> tuple[list[str], list[dict]]:
     lines = ["## Targets", "", "| target | result | met |", "|---|---|---|",
              f"| every algorithm with a peer within {RATIO_TARGET:g}x of it at {RATIO_SIZE}² | "
              f"{within} of {len(peered)} comparisons | {_mark(not slow) if peered else '—'} |"]
-    nbs = result.get("notebooks") or []
+    nbs = [n for n in result.get("notebooks") or [] if not n.get("baseline")]
     if nbs:
         worst = max(nbs, key=lambda n: n["seconds"])
         total = sum(n["seconds"] for n in nbs)
@@ -153,9 +153,11 @@ def _growth(result, by_case) -> list[str]:
 
 
 def _notebooks(result) -> list[str]:
-    nbs = result.get("notebooks") or []
+    every = result.get("notebooks") or []
+    nbs = [n for n in every if not n.get("baseline")]
     if not nbs:
         return []
+    base = [n for n in every if n.get("baseline")]
     total = sum(n["seconds"] for n in nbs)
     lines = ["", "## Notebooks (fresh kernel each, Run All)", "",
              "Each notebook is executed from a fresh kernel, outputs discarded; the time includes "
@@ -167,6 +169,12 @@ def _notebooks(result) -> list[str]:
     over = [n["notebook"] for n in nbs if n["seconds"] > NOTEBOOK_TARGET]
     lines += ["", f"Whole book: {total:.0f} s (target < {BOOK_TARGET:.0f} s). Over "
               f"{NOTEBOOK_TARGET:.0f} s: {', '.join(over) or 'none'}."]
+    if base:
+        lines.append(f"A notebook holding only the imports cell takes {base[0]['seconds']:.1f} s "
+                     "(kernel start, numpy, cvlib): every notebook pays this first.")
+    failed = [n for n in nbs if not n["ok"]]
+    if failed:
+        lines += [f"- FAILED {n['notebook']}: {n.get('error', '')}" for n in failed]
     return lines
 
 

@@ -108,10 +108,17 @@ CASES = [
          tolerance=3.0, requires=("cvlib.graph_search",), smoke_size=64,
          note="a quarter of a noisy disk's boundary; cvlib searches the book's directed "
               "gradient graph (3 successors ahead of the edge direction), skimage the "
-              "8-connected grid", **ch4),
+              "8-connected grid",
+         plan="The A algorithm (Algorithm 4.4) with a Python heap and successor function, as "
+              "the book states it; about 0.5 s for a 512² image. Readable and fast enough for "
+              "the notebook; a compiled version would hide the OPEN/CLOSED bookkeeping that "
+              "the section teaches.", **ch4),
     Case("contours.moore_trace", "cv2.findContours (CHAIN_APPROX_NONE)", _silhouette, _moore,
          _cv2_contours, point_distance, "Hausdorff distance between the boundaries (px)",
-         tolerance=1.5, requires=("cvlib.contours",), note="the horse silhouette", **ch4),
+         tolerance=1.5, requires=("cvlib.contours",), note="the horse silhouette",
+         plan="A Python loop over boundary pixels (the book's follower): O(boundary length), "
+              "under 0.1 s at 1024²; OpenCV's compiled tracer is 100x faster but no reader "
+              "waits for this one. Keep.", **ch4),
     Case("contours.moore_trace (vs skimage)", "skimage.measure.find_contours", _silhouette,
          _moore, _find_contours, point_distance, "Hausdorff distance between the boundaries (px)",
          tolerance=1.5, requires=("cvlib.contours",),
@@ -119,5 +126,6 @@ CASES = [
     Case("contours.turtle_trace", "cv2.findContours (CHAIN_APPROX_NONE)", _silhouette, _turtle,
          _cv2_contours, point_distance, "Hausdorff distance between the boundaries (px)",
          tolerance=1.5, requires=("cvlib.contours",),
-         note="the square-tracing turtle visits only 4-connected boundary pixels", **ch4),
+         note="the square-tracing turtle visits only 4-connected boundary pixels",
+         plan="As for moore_trace.", **ch4),
 ]

@@ -153,14 +153,22 @@ ch4 = dict(chapter="4", requires=REQ)
 CASES = [
     Case("hough.hough_lines", "skimage.transform.hough_line", _line_edges, _hough_lines,
          _sk_hough_line, _accumulators, "max abs diff of the accumulators", tolerance=0.0,
-         note="Canny edges of the camera image; 180 angles, 1 px rho bins", **ch4),
+         note="Canny edges of the camera image; 180 angles, 1 px rho bins",
+         plan="skimage's hough_line is a compiled loop; cvlib computes the (points x angles) "
+              "rho array and bincounts it, with about 20 full passes over it (outer products, "
+              "half-away rounding, a range mask that cannot fail, repeated unit weights, a "
+              "weighted bincount). Counting votes with an unweighted bincount when there are no "
+              "weights and dropping the mask should gain 2-3x without changing a vote.", **ch4),
     Case("hough.hough_lines (vs OpenCV)", "cv2.HoughLines (strongest line)", _line_edges,
          _cvlib_best_line, _cv2_best_line, point_distance,
          "distance between the strongest lines (px, degrees)", tolerance=1.5,
-         note="OpenCV also extracts the peaks", **ch4),
+         note="OpenCV also extracts the peaks", plan="As for hough_lines.", **ch4),
     Case("hough.hough_circle", "skimage.transform.hough_circle", _coin_edges, _hough_circle,
          _sk_hough_circle, max_abs, "max abs diff of the accumulators", tolerance=1e-9,
-         note="Canny edges of the coins image, 7 radii", **ch4),
+         note="Canny edges of the coins image, 7 radii",
+         plan="One weighted bincount over the whole image per radius, with unit weights; an "
+              "unweighted bincount (or np.add.at on a small window) per radius should close "
+              "most of the gap to skimage's compiled loop.", **ch4),
     Case("hough.hough_circle_gradient + detect_circles", "cv2.HoughCircles (HOUGH_GRADIENT)",
          _disks, _gradient_circles, _cv2_circles, point_distance,
          "Hausdorff distance between the centre sets (px)", tolerance=3.0,
@@ -176,5 +184,8 @@ CASES = [
     Case("hough.generalized_hough", "cv2.GeneralizedHoughBallard", _ghough_input,
          _cvlib_ghough, _cv2_ghough, point_distance, "distance between the peaks (px)",
          tolerance=2.0, error=_ghough_error, error_metric="distance to the true reference (px)",
-         smoke_size=128, note="a 64 x 64 model (box and disk) in a noisy image", **ch4),
+         smoke_size=128, note="a 64 x 64 model (box and disk) in a noisy image",
+         plan="One full-image bincount per R-table bin (64 of them); OpenCV votes in a compiled "
+              "loop. Accumulating the votes of all bins and one bincount at the end would "
+              "remove most of the full-image passes.", **ch4),
 ]

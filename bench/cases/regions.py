@@ -104,13 +104,20 @@ ch5 = dict(chapter="5")
 CASES = [
     Case("regions.blob_colouring (4-connected)", "scipy.ndimage.label", _binary, _blobs(4),
          _ndi_label(4), max_abs, "max abs diff of the labels", tolerance=0.0,
-         requires=("cvlib.regions",), note="the thresholded coins image", **ch5),
+         requires=("cvlib.regions",), note="the thresholded coins image",
+         plan="The book's two-pass scan (Algorithm 5.1) as a Python loop: 0.2-0.4 s at 512², 1 s "
+              "at 1024². Measured: the same loop under numba @njit(cache=True) takes 2-6 ms at "
+              "512², but importing numba and compiling cost 3.5 s in a fresh clone (1.1 s with a "
+              "warm cache), more than the loop costs at the sizes the notebook uses. Decision: "
+              "keep the readable loop; compile it only if a notebook labels 1024² images "
+              "repeatedly.", **ch5),
     Case("regions.blob_colouring (8-connected)", "scipy.ndimage.label (3 x 3)", _binary,
          _blobs(8), _ndi_label(8), max_abs, "max abs diff of the labels", tolerance=0.0,
-         requires=("cvlib.regions",), **ch5),
+         requires=("cvlib.regions",), plan="As for 4-connected blob colouring.", **ch5),
     Case("regions.blob_colouring (vs OpenCV)", "cv2.connectedComponents", _binary, _blobs(4),
          _cv2_components, same_partition, "fraction of pixels in the same partition",
-         tolerance=1.0, higher_is_better=True, requires=("cvlib.regions",), **ch5),
+         tolerance=1.0, higher_is_better=True, requires=("cvlib.regions",),
+         plan="As for 4-connected blob colouring.", **ch5),
     Case("threshold.otsu", "skimage.filters.threshold_otsu", _grey, _otsu, _sk_otsu, max_abs,
          "threshold difference (grey levels)", tolerance=1.0, requires=("cvlib.threshold",),
          **ch5),
@@ -120,7 +127,8 @@ CASES = [
     Case("rag.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
          _sk_rag, _edge_jaccard, "Jaccard index of the edge sets", tolerance=1.0,
          higher_is_better=True, requires=("cvlib.rag",), note="SLIC superpixels of coffee",
-         **ch5),
+         plan="Grows faster than the pixel count (the number of regions grows with the image "
+              "here): look for per-region work over the whole image in the module.", **ch5),
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
          sizes=(128, 256, 512), requires=("cvlib.split_merge",),
          note="Algorithm 5.3 on the camera image, T = 12; no library peer", **ch5),
