@@ -1,0 +1,394 @@
+"""Hough transforms for straight lines: slope-intercept (Algorithm 4.1) and normal form.
+
+Conventions: images are ``f[row, col]``; the book's x is the column and y the row (downward).
+A line in normal form is ``rho = x cos(theta) + y sin(theta)`` with x = col, y = row, theta in
+[-pi/2, pi/2) and rho in pixels (may be negative); this is the form of scikit-image and OpenCV.
+The book writes ``x sin(theta) + y cos(theta) = r``, the same family with
+``theta_book = pi/2 - theta`` (:func:`theta_book_to_std`). Because y points down, a line that
+rises to the right on screen has a *negative* slope m in ``y = m x + c``.
+
+Ballard & Brown §4.3, Algorithm 4.1, Fig. 4.5.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import _validate as v
+from ..geometry import round_half_away
+from .peaks import accumulator_peaks, candidates
+
+__all__ = ["edge_points", "hough_lines", "line_peaks", "hough_line_mc", "line_mc_peaks",
+           "theta_book_to_std", "clip_line", "line_segments"]
+
+_CHUNK = 20000  # edge points per vectorised block (bounds the temporary N x T arrays)
+
+
+def edge_points(edges=None, points=None, weights=None):
+    """Edge points ``(N, 2)`` (row, col) and their weights from an edge image or a point list.
+
+    Exactly one of `edges` (an image whose nonzero pixels are edges) and `points` must be
+    given. `weights` is an image like `edges` (read at the edge pixels) or ``(N,)`` for points.
+
+    Examples
+    --------
+    >>> pts, w = edge_points(np.eye(3, dtype=bool))
+    >>> pts.tolist(), w.tolist()
+    ([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]], [1.0, 1.0, 1.0])
+    """
+    if (edges is None) == (points is None):
+        raise ValueError("give exactly one of `edges` (an edge image) and `points` (N, 2)")
+    if edges is not None:
+        e = v.as_array(edges, "edges", ndim=2)
+        rows, cols = np.nonzero(e)
+        pts = np.column_stack([rows, cols]).astype(float)
+        if weights is None:
+            w = np.ones(len(pts))
+        else:
+            w = v.as_float_array(weights, "weights", ndim=2)
+            v.same_shape(("edges", e), ("weights", w))
+            w = w[rows, cols]
+        return pts, w
+    pts = v.as_points(points, "points", min_count=0)
+    if weights is None:
+        return pts, np.ones(len(pts))
+    w = v.as_float_array(weights, "weights", ndim=1, nonempty=False)
+    if len(w) != len(pts):
+        raise ValueError(f"`weights` must have one entry per point ({len(pts)}), got {len(w)}")
+    return pts, w
+
+
+def _vote_2d(shape, rows_idx, cols_idx, w):
+    """Add `w` at (rows_idx, cols_idx) of a zero array of `shape`; out-of-range votes dropped."""
+    ok = (rows_idx >= 0) & (rows_idx < shape[0]) & (cols_idx >= 0) & (cols_idx < shape[1])
+    flat = rows_idx[ok] * shape[1] + cols_idx[ok]
+    return np.bincount(flat, weights=w[ok], minlength=shape[0] * shape[1]).reshape(shape)
+
+
+def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None):
+    """Hough transform for lines in normal form: ``H[rho_index, theta_index]``.
+
+    Ballard & Brown §4.3 (the normal parameterisation after Algorithm 4.1), Fig. 4.5.
+
+    Parameters
+    ----------
+    edges : (M, N) array_like, optional
+        Edge image; its nonzero pixels vote.
+    points : (K, 2) array_like, optional
+        Instead of `edges`: (row, col) edge points (sub-pixel allowed).
+    theta : (T,) array_like, optional
+        Angles in radians; default ``np.linspace(-pi/2, pi/2, 180, endpoint=False)``.
+    weights : array_like, optional
+        Vote weights (an image like `edges`, or one per point): e.g. the gradient magnitude,
+        the heuristic of §4.3.1. Default: one vote each.
+    shape : (int, int), optional
+        Image shape for `points` (sets the rho range); default: the points' bounding box.
+
+    Returns
+    -------
+    H : (2D + 1, T) ndarray
+        Votes (uint64 without weights, float64 with). Row ``i`` is ``rho = i - D``.
+    theta : (T,) ndarray
+    rho : (2D + 1,) ndarray
+        ``np.linspace(-D, D, 2D + 1)`` with ``D = ceil(hypot(M, N))``.
+
+    Notes
+    -----
+    Steps: (1) for every edge point and every theta, ``rho = x cos(theta) + y sin(theta)``
+    (x = col, y = row); each point traces a sinusoid; (2) round rho to the nearest bin, halves
+    away from zero (as scikit-image does, so the accumulators agree exactly); (3) add the vote
+    with ``np.bincount`` (never ``H[idx] += 1``, which loses repeated indices).
+    The book prints ``x sin(theta) + y cos(theta) = r``: the same lines, with
+    ``theta_book = pi/2 - theta``.
+
+    Examples
+    --------
+    >>> img = np.zeros((20, 20), dtype=bool); img[5, :] = True        # the row y = 5
+    >>> H, theta, rho = hough_lines(img)
+    >>> i, j = np.unravel_index(np.argmax(H), H.shape)
+    >>> int(H[i, j]), round(float(np.rad2deg(theta[j]))), float(rho[i])
+    (20, -90, -5.0)
+    """
+    pts, w = edge_points(edges, points, weights)
+    if theta is None:
+        theta = np.linspace(-np.pi / 2, np.pi / 2, 180, endpoint=False)
+    theta = v.as_float_array(theta, "theta", ndim=1)
+    if edges is not None:
+        shape = np.shape(edges)
+    elif shape is None:
+        shape = (int(np.ceil(pts[:, 0].max())) + 1, int(np.ceil(pts[:, 1].max())) + 1) \
+            if len(pts) else (1, 1)
+    else:
+        shape = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
+    D = int(np.ceil(np.hypot(shape[0], shape[1])))
+    H = np.zeros((2 * D + 1, len(theta)))
+    cos_t, sin_t = np.cos(theta), np.sin(theta)
+    cols = np.broadcast_to(np.arange(len(theta)), (min(len(pts), _CHUNK), len(theta)))
+    for start in range(0, len(pts), _CHUNK):
+        y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
+        # Steps 1-2: the sinusoid of each point, rounded to rho bins.
+        rho_idx = round_half_away(np.outer(x, cos_t) + np.outer(y, sin_t)) + D
+        # Step 3: vote.
+        wk = np.repeat(w[start:start + _CHUNK], len(theta))
+        H += _vote_2d(H.shape, rho_idx.ravel(), cols[:len(y)].ravel(), wk)
+    if weights is None:
+        H = H.astype(np.uint64)
+    return H, theta, np.linspace(-D, D, 2 * D + 1)
+
+
+def line_peaks(H, theta, rho, *, min_distance=9, min_angle=10, threshold=None,
+               num_peaks=np.inf):
+    """Peaks of a (rho, theta) accumulator: the detected lines, strongest first.
+
+    Ballard & Brown §4.3, Algorithm 4.1 step 4.
+
+    Parameters
+    ----------
+    H : (R, T) array_like
+        Accumulator from :func:`hough_lines`.
+    theta : (T,) array_like
+    rho : (R,) array_like
+    min_distance : int
+        Suppression half-width along rho, in bins (skimage's default 9).
+    min_angle : int
+        Suppression half-width along theta, in bins (default 10).
+    threshold : float, optional
+        Peaks must exceed it; default ``0.5 * H.max()``.
+    num_peaks : int or inf
+
+    Returns
+    -------
+    votes : (K,) ndarray
+    thetas : (K,) ndarray
+    rhos : (K,) ndarray
+
+    Notes
+    -----
+    The procedure of :func:`cvlib.hough.accumulator_peaks`, with one twist: theta is periodic
+    with period pi, and crossing it flips the sign of rho (the line ``(rho, theta)`` is the line
+    ``(-rho, theta + pi)``), so suppression near theta = +-pi/2 reaches the mirrored rho bins.
+    (scikit-image mirrors to ``rows - i`` instead of ``rows - 1 - i`` and skips rho index 0, an
+    off-by-one that only matters for peaks at the edge of the array.)
+
+    Examples
+    --------
+    >>> img = np.zeros((30, 30), dtype=bool); img[10, :] = True; img[:, 20] = True
+    >>> votes, thetas, rhos = line_peaks(*hough_lines(img))
+    >>> sorted(zip(np.rad2deg(thetas).round().tolist(), rhos.tolist()))
+    [(-90.0, -10.0), (0.0, 20.0)]
+    """
+    H = v.as_float_array(H, "H", ndim=2)
+    theta = v.as_float_array(theta, "theta", ndim=1)
+    rho = v.as_float_array(rho, "rho", ndim=1)
+    if H.shape != (len(rho), len(theta)):
+        raise ValueError(f"`H` must have shape (len(rho), len(theta)) = {(len(rho), len(theta))}, "
+                         f"got shape {H.shape}")
+    d_rho = v.integer(min_distance, "min_distance", min=0)
+    d_theta = min(v.integer(min_angle, "min_angle", min=0), len(theta))
+    # Candidates: plain separable NMS (no wrap), as in Algorithm 4.1 step 4.
+    if threshold is None:
+        threshold = 0.5 * float(H.max())
+    idx, values = candidates(H, (d_rho, d_theta), v.number(threshold, "threshold"))
+    n_rho, n_theta = H.shape
+    suppressed = np.zeros(H.shape, dtype=bool)
+    keep = []
+    dr, dt = np.mgrid[-d_rho:d_rho + 1, -d_theta:d_theta + 1]
+    for k, (i, j) in enumerate(idx):
+        if suppressed[i, j]:
+            continue
+        keep.append(k)
+        ii, jj = (i + dr).ravel(), (j + dt).ravel()
+        wrapped = (jj < 0) | (jj >= n_theta)
+        ii = np.where(wrapped, n_rho - 1 - ii, ii)   # (rho, theta) == (-rho, theta +- pi)
+        jj = jj % n_theta
+        ok = (ii >= 0) & (ii < n_rho)
+        suppressed[ii[ok], jj[ok]] = True
+        if len(keep) >= num_peaks:
+            break
+    keep = np.array(keep, dtype=int)
+    if len(keep) == 0:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    return values[keep], theta[idx[keep, 1]], rho[idx[keep, 0]]
+
+
+def hough_line_mc(edges=None, m_values=None, c_values=None, *, points=None, weights=None):
+    """Algorithm 4.1: the slope-intercept accumulator ``A[c_index, m_index]``.
+
+    Ballard & Brown §4.3, Algorithm 4.1, Fig. 4.5.
+
+    Parameters
+    ----------
+    edges : (M, N) array_like, optional
+        Edge image (nonzero pixels vote); or give `points`.
+    m_values : (Km,) array_like
+        The quantised slopes (Step 1).
+    c_values : (Kc,) array_like
+        The quantised intercepts: a uniform grid (its step is the bin width).
+    points : (K, 2) array_like, optional
+        (row, col) edge points instead of an image.
+    weights : array_like, optional
+        Vote weights (default 1).
+
+    Returns
+    -------
+    A : (Kc, Km) ndarray
+        ``A[i, j]`` counts the points with ``y - m_j x`` nearest to ``c_i`` (x = col, y = row).
+        int64 without weights.
+
+    Notes
+    -----
+    Steps of Algorithm 4.1: (1) quantise m and c; (2) zero the accumulator; (3) for each edge
+    point (x, y) and each m, compute ``c = -m x + y``, round to the nearest c bin (halves away
+    from zero), drop it if it falls outside the grid, and add the vote; (4) local maxima
+    (:func:`line_mc_peaks`) are the lines. The scan prints steps 2-3 twice (an OCR artefact).
+    Vertical lines have no finite m: that is why the book moves to the normal form
+    (:func:`hough_lines`). Because y = row points down, a line rising to the right on screen
+    has m < 0.
+
+    Examples
+    --------
+    >>> pts = np.array([[2 * x + 5, x] for x in range(10)])      # y = 2x + 5, (row, col)
+    >>> A = hough_line_mc(points=pts, m_values=np.arange(-3, 3.5, 0.5),
+    ...                   c_values=np.arange(-20, 21))
+    >>> i, j = np.unravel_index(np.argmax(A), A.shape)
+    >>> int(A[i, j]), int(np.arange(-20, 21)[i]), float(np.arange(-3, 3.5, 0.5)[j])
+    (10, 5, 2.0)
+    """
+    if m_values is None or c_values is None:
+        raise TypeError("`m_values` and `c_values` are required")
+    pts, w = edge_points(edges, points, weights)
+    m = v.as_float_array(m_values, "m_values", ndim=1)
+    c = v.as_float_array(c_values, "c_values", ndim=1, min_shape=(2,))
+    step = c[1] - c[0]
+    if not step > 0 or not np.allclose(np.diff(c), step, rtol=1e-6, atol=1e-9):
+        raise ValueError("`c_values` must be a uniform increasing grid, got steps "
+                         f"{np.unique(np.round(np.diff(c), 9))[:4].tolist()}")
+    A = np.zeros((len(c), len(m)))
+    m_idx = np.broadcast_to(np.arange(len(m)), (min(len(pts), _CHUNK), len(m)))
+    for start in range(0, len(pts), _CHUNK):
+        y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
+        # Step 3: c = -m x + y for every m, to the nearest c bin.
+        c_idx = round_half_away((y[:, None] - np.outer(x, m) - c[0]) / step)
+        wk = np.repeat(w[start:start + _CHUNK], len(m))
+        A += _vote_2d(A.shape, c_idx.ravel(), m_idx[:len(y)].ravel(), wk)
+    return A.astype(np.int64) if weights is None else A
+
+
+def line_mc_peaks(A, m_values, c_values, *, min_distance=1, threshold=None, num_peaks=np.inf):
+    """Local maxima of an Algorithm 4.1 accumulator: ``(votes, m, c)``, strongest first.
+
+    Ballard & Brown §4.3, Algorithm 4.1 step 4.
+
+    Examples
+    --------
+    >>> pts = np.array([[x + 1, x] for x in range(8)])
+    >>> m, c = np.arange(-2, 2.5, 0.5), np.arange(-10, 11)
+    >>> line_mc_peaks(hough_line_mc(points=pts, m_values=m, c_values=c), m, c, num_peaks=1)
+    (array([8.]), array([1.]), array([1.]))
+    """
+    A = v.as_float_array(A, "A", ndim=2)
+    m = v.as_float_array(m_values, "m_values", ndim=1)
+    c = v.as_float_array(c_values, "c_values", ndim=1)
+    if A.shape != (len(c), len(m)):
+        raise ValueError(f"`A` must have shape (len(c_values), len(m_values)) = "
+                         f"{(len(c), len(m))}, got shape {A.shape}")
+    idx, votes = accumulator_peaks(A, min_distance=min_distance, threshold=threshold,
+                                   num_peaks=num_peaks)
+    return votes, m[idx[:, 1]], c[idx[:, 0]]
+
+
+def theta_book_to_std(theta_book):
+    """Convert the book's line angle (``x sin t + y cos t = r``) to the standard one, pi/2 - t.
+
+    Ballard & Brown §4.3 (the normal parameterisation). The map is its own inverse.
+
+    Examples
+    --------
+    >>> float(theta_book_to_std(np.pi / 2))
+    0.0
+    """
+    return np.pi / 2 - np.asarray(v.as_float_array(theta_book, "theta_book", ndim=(0, 1)))
+
+
+def clip_line(theta, rho, shape):
+    """The segment ``[[r0, c0], [r1, c1]]`` where line ``(rho, theta)`` crosses an image.
+
+    For drawing detected lines (Ballard & Brown §4.3). Returns ``None`` if the line misses the
+    image rectangle ``[0, M-1] x [0, N-1]``.
+
+    Examples
+    --------
+    >>> clip_line(0.0, 3.0, (5, 8)).tolist()        # the column x = 3
+    [[0.0, 3.0], [4.0, 3.0]]
+    """
+    theta = v.number(theta, "theta")
+    rho = v.number(rho, "rho")
+    rows, cols = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
+    c, s = np.cos(theta), np.sin(theta)
+    hits = []
+    if abs(s) > 1e-12:   # crossings of the left and right borders x = 0, x = cols - 1
+        for x in (0.0, cols - 1.0):
+            y = (rho - x * c) / s
+            if -1e-9 <= y <= rows - 1 + 1e-9:
+                hits.append((y, x))
+    if abs(c) > 1e-12:   # crossings of the top and bottom borders y = 0, y = rows - 1
+        for y in (0.0, rows - 1.0):
+            x = (rho - y * s) / c
+            if -1e-9 <= x <= cols - 1 + 1e-9:
+                hits.append((y, x))
+    if not hits:
+        return None
+    hits = np.unique(np.round(np.array(hits), 9), axis=0)
+    direction = np.array([c, -s])   # along the line, in (row, col)
+    t = hits @ direction
+    return np.array([hits[np.argmin(t)], hits[np.argmax(t)]])
+
+
+def line_segments(edges, theta, rho, *, tol=1.0, max_gap=3, min_len=10):
+    """Finite segments of a detected line: runs of edge pixels along it, split at gaps.
+
+    Ballard & Brown §4.3: the transform gives an infinite line; "if a finite curve segment is
+    desired, some further processing is necessary to establish end points". This is that step.
+
+    Parameters
+    ----------
+    edges : (M, N) array_like
+        Edge image.
+    theta, rho : float
+        The line, as from :func:`line_peaks`.
+    tol : float
+        Edge pixels within `tol` px of the line belong to it.
+    max_gap : float
+        A gap longer than this (px, along the line) splits a segment.
+    min_len : float
+        Shorter segments are dropped.
+
+    Returns
+    -------
+    segments : (K, 2, 2) ndarray
+        ``[[(r0, c0), (r1, c1)], ...]``: end points projected onto the line.
+
+    Examples
+    --------
+    >>> img = np.zeros((10, 40), dtype=bool); img[4, 2:15] = True; img[4, 25:38] = True
+    >>> line_segments(img, -np.pi / 2, -4.0).round(6).tolist()
+    [[[4.0, 2.0], [4.0, 14.0]], [[4.0, 25.0], [4.0, 37.0]]]
+    """
+    e = v.as_array(edges, "edges", ndim=2)
+    theta, rho = v.number(theta, "theta"), v.number(rho, "rho")
+    tol = v.positive(tol, "tol")
+    max_gap = v.positive(max_gap, "max_gap", strict=False)
+    min_len = v.positive(min_len, "min_len", strict=False)
+    rows, cols = np.nonzero(e)
+    normal = np.array([np.sin(theta), np.cos(theta)])       # (row, col) components
+    along = np.array([np.cos(theta), -np.sin(theta)])
+    pts = np.column_stack([rows, cols]).astype(float)
+    dist = pts @ normal - rho
+    t = np.sort(pts[np.abs(dist) <= tol] @ along)
+    if len(t) == 0:
+        return np.zeros((0, 2, 2))
+    breaks = np.flatnonzero(np.diff(t) > max_gap)
+    starts = np.r_[t[0], t[breaks + 1]]
+    ends = np.r_[t[breaks], t[-1]]
+    foot = rho * normal
+    segs = [[foot + a * along, foot + b * along] for a, b in zip(starts, ends) if b - a >= min_len]
+    return np.array(segs).reshape(-1, 2, 2)
