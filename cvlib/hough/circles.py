@@ -232,7 +232,9 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
     -----
     For each edge pixel p with s > mag_thresh, each radius R and each beta in
     [phi - dphi, phi + dphi], vote at ``p + sign R (sin beta, cos beta)`` in (row, col), i.e.
-    ``centre = x + R (cos phi, sin phi)`` in (x, y) for a bright disk.
+    ``centre = x + R (cos phi, sin phi)`` in (x, y) for a bright disk. A pixel votes once for
+    each distinct cell of its arc (its ``n_dir`` samples may round to the same cell, more often
+    for small R; counting them all would favour small radii).
     **Book issue:** Eq. 4.2 prints ``a = x - r sin(phi), b = y + r cos(phi)``; with the book's own
     gradient angle (Eq. 3.23) that point lies along the tangent, not at the centre. It is
     right only if phi is the tangent angle (``dy/dx = tan(phi)``). The book's "differentiating
@@ -266,17 +268,21 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
     w = np.ones(len(sv)) if weight == "unit" else (sv if weight == "magnitude" else
                                                     np.asarray(weight(sv), dtype=float))
     offsets = np.linspace(-dphi, dphi, n_dir) if n_dir > 1 else np.zeros(1)
-    beta = (ph[:, None] + offsets[None, :]).ravel()            # (N * n_dir,)
-    wb = np.repeat(w, n_dir)
-    pr, pc = np.repeat(rows, n_dir), np.repeat(cols, n_dir)
+    beta = (ph[:, None] + offsets[None, :]).ravel()            # (P * n_dir,)
+    owner = np.repeat(np.arange(len(sv)), n_dir)               # which edge pixel cast it
+    pr, pc = rows[owner], cols[owner]
     signs = {"bright": (1,), "dark": (-1,), "both": (1, -1)}[polarity]
-    shape = (len(r),) + s.shape
-    A = np.zeros(shape)
+    M, N = s.shape
+    A = np.zeros((len(r),) + s.shape)
     for k, R in enumerate(r):
         for sign in signs:
             vr = round_half_away(pr + sign * R * np.sin(beta))
             vc = round_half_away(pc + sign * R * np.cos(beta))
-            A += _vote_stack(shape, np.full(len(vr), k), vr, vc, wb)
+            ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
+            # one vote per distinct cell of each pixel's arc of candidate centres
+            cell = vr[ok] * N + vc[ok]
+            pair = np.unique(np.column_stack([owner[ok], cell]), axis=0)
+            A[k] += np.bincount(pair[:, 1], weights=w[pair[:, 0]], minlength=M * N).reshape(M, N)
     return A
 
 
@@ -298,8 +304,9 @@ def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
     frac : float
         The fraction used by the default threshold.
     min_distance : int, optional
-        Centres closer than this (px) compete, within a radius and across radii; default
-        ``max(min(radii), 1)``.
+        Centres closer than this (px) compete, within a radius and across radii. Default: the
+        radius itself within ``A[k]``, and ``max(R1, R2)`` between circles of radii R1, R2
+        (a circle whose centre lies inside a stronger one is suppressed).
     num_peaks : int or inf
 
     Returns
@@ -335,20 +342,21 @@ def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
         thr = frac * sizes
     else:
         thr = np.broadcast_to(v.as_float_array(threshold, "threshold", ndim=(0, 1)), len(r))
-    if min_distance is None:
-        min_distance = max(int(r.min()), 1)
-    min_distance = v.integer(min_distance, "min_distance", min=0)
+    if min_distance is not None:
+        min_distance = v.integer(min_distance, "min_distance", min=0)
     # Step 1: per-radius peaks above the radius-dependent threshold.
     cand = []
     for k, R in enumerate(r):
-        idx, votes = accumulator_peaks(A[k], min_distance=min_distance, threshold=thr[k])
-        cand += [(i, j, R, val / sizes[k]) for (i, j), val in zip(idx, votes)]
+        d = max(int(R), 1) if min_distance is None else min_distance
+        idx, votes = accumulator_peaks(A[k], min_distance=d, threshold=thr[k])
+        cand += [(i, j, R, val / sizes[k], val) for (i, j), val in zip(idx, votes)]
     # Step 2: suppression across radii, best score first.
-    cand.sort(key=lambda c: (-c[3], c[2], c[0], c[1]))
+    cand.sort(key=lambda c: (-c[4], -c[2], c[0], c[1]))
     kept = []
     for c in cand:
-        if all(np.hypot(c[0] - k[0], c[1] - k[1]) >= min_distance for k in kept):
-            kept.append(c)
+        if all(np.hypot(c[0] - k[0], c[1] - k[1]) >= (max(c[2], k[2]) if min_distance is None
+                                                      else min_distance) for k in kept):
+            kept.append(c[:4])
         if len(kept) >= num_peaks:
             break
     return np.array(kept, dtype=float).reshape(-1, 4)
