@@ -14,6 +14,7 @@ from scipy import ndimage as ndi
 
 from .. import _validate as v
 from ._registry import synthetic
+from .shapes import polygon_mask
 
 __all__ = ["chest_radiograph", "tumour"]
 
@@ -58,8 +59,9 @@ def chest_radiograph(shape=(256, 256), seed=0, nodules=(), ribs=9, jitter=3.0, s
     dict
         ``image`` (M, N) float64 in [0, 1]; ``lungs`` (2, M, N) bool (the patient's right lung,
         on the left of the image, first); ``ribs``: list of (K, 2) rib centrelines;
-        ``nodules`` (P, 4); ``keypoints`` (2, 5, 2): per lung the apex, the medial and
-        lateral clavicle-lung junctions, the medial and lateral lower corners (row, col).
+        ``nodules`` (P, 4); ``keypoints`` (2, 5, 2): per lung the five corners of its outline,
+        in order around it: the apex, the lateral clavicle-lung junction, the lateral and the
+        medial lower corners, the medial clavicle-lung junction (row, col).
 
     Examples
     --------
@@ -75,47 +77,35 @@ def chest_radiograph(shape=(256, 256), seed=0, nodules=(), ribs=9, jitter=3.0, s
     nod = np.asarray(nodules, dtype=float).reshape(-1, 4)
     rng = np.random.default_rng(seed)
     S = (256, 256)
-    img = np.full(S, 0.05)
-    img[_ellipse_mask(S, (128, 128), (120, 115))] = 0.55
-    lungs, keys = [], []
     rr, cc = np.mgrid[:256, :256].astype(float)
-    for side in (-1, 1):
-        cy, cx = 135 + jitter * rng.standard_normal(), 128 + side * 50 + jitter * rng.standard_normal()
-        ry, rx = 88 + jitter * rng.standard_normal() / 2, 40 + jitter * rng.standard_normal() / 2
-        dome = 200 + jitter * rng.standard_normal()
-        # lung = ellipse cut by a diaphragm dome (its lower corners are the costophrenic angles)
-        diaphragm = dome - 0.012 * (cc - cx) ** 2
-        lung = _ellipse_mask(S, (cy, cx), (ry, rx)) & (rr < diaphragm)
-        lungs.append(lung)
-        # clavicle: from near the spine up and out
-        c0 = (72 + jitter * rng.standard_normal(), 128 + side * 12)
-        c1 = (50 + jitter * rng.standard_normal(), 128 + side * 110)
-        img[_segment_mask(S, c0, c1, 3.0)] += 0.25
-        # clavicle-lung junctions: where the clavicle crosses the lung ellipse
-        t = np.linspace(0, 1, 4001)
-        seg = np.column_stack([c0[0] + t * (c1[0] - c0[0]), c0[1] + t * (c1[1] - c0[1])])
-        inside = ((seg[:, 0] - cy) / ry) ** 2 + ((seg[:, 1] - cx) / rx) ** 2 <= 1
-        cross = seg[np.flatnonzero(np.diff(inside.astype(int)) != 0)]
-        cross = sorted(cross, key=lambda p: abs(p[1] - 128))
-        keys.append([cross[0], cross[-1]])
-    for lung in lungs:
-        img[lung] = 0.22
     body = _ellipse_mask(S, (128, 128), (120, 115))
-    central = _ellipse_mask(S, (150, 128), (65, 22)) | ((rr - 172) ** 2 + (cc - 146) ** 2 <= 30 ** 2)
-    img[central] = 0.7
-    img[(cc >= 120) & (cc <= 136) & body] = 0.8
-    central |= (cc >= 120) & (cc <= 136)
-    # the visible lung fields, and their apex and lower corners
-    for k, lung in enumerate(lungs):
-        lung &= ~central
-        r_, c_ = np.nonzero(lung)
-        off = np.abs(c_ - 128.0)
-        top = r_ == r_.min()
-        apex = np.array([r_.min(), c_[top].mean()])
-        medial = np.argmax(r_ - off)
-        lateral = np.argmax(r_ + off)
-        keys[k] = [apex, keys[k][0], keys[k][1], np.array([r_[medial], c_[medial]]),
-                   np.array([r_[lateral], c_[lateral]])]
+    img = np.full(S, 0.05)
+    img[body] = 0.55
+    img[_ellipse_mask(S, (150, 128), (65, 16))] = 0.7                  # mediastinum
+    img[(rr - 172) ** 2 + (cc - 146) ** 2 <= 30 ** 2] = 0.7            # heart
+    img[(cc >= 120) & (cc <= 136) & body] = 0.8                        # spine
+    # the lung fields: polygons through Chien and Fu's five key points (patient's right lung,
+    # on the image's left, first), sides bowed outward, each point jittered per seed
+    base = np.array([(48, 80), (62, 50), (196, 40), (190, 112), (72, 110)], dtype=float)
+    lungs, keys = [], []
+    for side in (-1, 1):
+        k = base.copy()
+        if side > 0:
+            k[:, 1] = 256 - k[:, 1]
+        k += jitter * rng.standard_normal(k.shape)
+        apex, lat_j, lat_c, med_c, med_j = k
+        # side midpoints: the lateral wall bows outward, the diaphragm up, the medial wall in
+        mid = lambda p, q, dr, dc: (p + q) / 2 + np.array([dr, dc])
+        outline = [apex, lat_j, mid(lat_j, lat_c, 0.0, 6.0 * side), lat_c,
+                   mid(lat_c, med_c, -8.0, 0.0), med_c, mid(med_c, med_j, 0.0, 4.0 * side), med_j]
+        lung = polygon_mask(S, np.array(outline))
+        img[lung] = 0.22
+        lungs.append(lung)
+        keys.append(k)
+        # the clavicle: the line through the two junctions, from near the spine outward
+        d = (lat_j - med_j) / np.hypot(*(lat_j - med_j))
+        t0 = (128 + side * 12 - med_j[1]) / d[1]
+        img[_segment_mask(S, med_j + t0 * d, lat_j + 30 * d, 3.0)] += 0.25
     # ribs: conic-like arcs, row = 55 + 20 k + 0.006 (col - 128)^2, from the spine outward
     centrelines = []
     for side in (-1, 1):
@@ -165,7 +155,8 @@ def tumour(shape=(96, 96), center=(48.0, 48.0), radius=20.0, amplitude=3.0, lobe
     sigma, noise : float
         Blur and noise.
     background : {'chest', 'flat'}
-        'chest': a lung window of :func:`chest_radiograph` (ribs cross it); 'flat': 0.3.
+        'chest': a window of the left lung of :func:`chest_radiograph` (rows 82-178, cols
+        30-126 for the default shape; ribs cross it); 'flat': 0.3.
     seed : int
 
     Returns
@@ -192,7 +183,7 @@ def tumour(shape=(96, 96), center=(48.0, 48.0), radius=20.0, amplitude=3.0, lobe
     mask = np.hypot(rr - r0, cc - c0) < radius + amplitude * np.sin(lobes * theta)
     if background == "chest":
         chest = chest_radiograph(seed=seed, sigma=0.0, noise=0.0)["image"]
-        window = chest[96:96 + M, 40:40 + N]
+        window = chest[82:82 + M, 30:30 + N]
         base = np.full((M, N), 0.3)
         base[:window.shape[0], :window.shape[1]] = window
     else:
