@@ -158,11 +158,11 @@ def locate_keypoints(f, templates, expected_angles, *, L=5, lam=1.0, method="cen
 
     Examples
     --------
-    >>> f = np.zeros((30, 30)); f[10, 10] = f[10, 20] = 1
+    >>> f = np.zeros((30, 30)); f[10, 10] = f[20, 10] = 1     # two equally good dots
     >>> T = np.zeros((3, 3)); T[1, 1] = 1
-    >>> out = locate_keypoints(f, [T, T], [0.0], L=2, method="centred")
+    >>> out = locate_keypoints(f, [T, T], [np.pi / 2], L=2)   # part 2 is below part 1
     >>> out["points"].tolist()
-    [[10.0, 10.0], [10.0, 20.0]]
+    [[10.0, 10.0], [20.0, 10.0]]
     """
     f = v.as_image(f, "f")
     T = v.as_float_array(templates, "templates", ndim=3)
