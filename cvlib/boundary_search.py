@@ -17,7 +17,7 @@ from .geometry import angdiff, wrap_angle
 
 __all__ = ["resample_curve", "sample_gradient", "fit_circle", "adjust_prior",
            "edge_template_from_mask", "edge_template_counts", "edge_template_search",
-           "divide_and_conquer"]
+           "divide_and_conquer", "curve_support"]
 
 
 def resample_curve(curve, spacing, closed=False):
@@ -478,3 +478,44 @@ def divide_and_conquer(s, A, B, *, halfwidth=None, mag_thresh=0.0, min_len=4.0, 
 
     pts = np.array(split(A, B, 0) + [B])
     return (pts, steps) if return_steps else pts
+
+
+def curve_support(mask, curves, tol=3.0):
+    """How well edge elements and known boundaries agree (for Fig. 4.1's point).
+
+    Ballard & Brown §4.1, Fig. 4.1: edge elements appear where there is no boundary, and are
+    missing where there is one.
+
+    Parameters
+    ----------
+    mask : (M, N) array_like of bool
+        Edge elements.
+    curves : list of (K, 2) array_like
+        The true boundaries (row, col).
+    tol : float
+        Distance (px) within which an edge element supports a boundary point.
+
+    Returns
+    -------
+    found : float
+        Fraction of boundary points with an edge element within `tol` (1 - missing).
+    on_boundary : float
+        Fraction of edge elements within `tol` of a boundary (1 - extra).
+
+    Examples
+    --------
+    >>> m = np.zeros((10, 10), bool); m[5, :5] = True; m[0, 9] = True
+    >>> curve_support(m, [np.array([[5, c] for c in range(10)])], tol=1)
+    (0.6, 0.8333333333333334)
+    """
+    m = v.as_array(mask, "mask", ndim=2, dtype_kind="bui") != 0
+    tol = v.positive(tol, "tol")
+    pts = np.vstack([v.as_points(c, f"curves[{k}]") for k, c in enumerate(curves)])
+    near_edge = ndi.distance_transform_edt(~m) if m.any() else np.full(m.shape, np.inf)
+    idx = np.clip(np.round(pts).astype(int), 0, np.array(m.shape) - 1)
+    found = float(np.mean(near_edge[idx[:, 0], idx[:, 1]] <= tol))
+    truth = np.zeros(m.shape, dtype=bool)
+    truth[idx[:, 0], idx[:, 1]] = True
+    near_truth = ndi.distance_transform_edt(~truth)
+    on = float(np.mean(near_truth[m] <= tol)) if m.any() else 0.0
+    return found, on

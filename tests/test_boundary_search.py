@@ -154,3 +154,13 @@ def test_divide_and_conquer_stops_on_weak_or_short_chords():
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_curve_support_counts_missing_and_extra_edges():
+    m = np.zeros((20, 20), dtype=bool)
+    m[10, 2:12] = True                      # half of a true row-10 boundary ...
+    m[3, 15] = True                         # ... and one spurious element
+    found, on = bs.curve_support(m, [np.array([[10, c] for c in range(2, 18)])], tol=1.0)
+    assert np.isclose(found, 11 / 16) and np.isclose(on, 10 / 11)
+    with pytest.raises(ValueError, match="`tol`"):
+        bs.curve_support(m, [[[0, 0]]], tol=0)
