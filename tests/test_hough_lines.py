@@ -50,6 +50,18 @@ def test_line_peaks_match_skimage_on_line_images():
         assert sorted(mine[0]) == sorted(ref[0])
 
 
+def test_coarser_rho_bins_merge_neighbouring_fine_bins():
+    img = _random_line_image(np.random.default_rng(5))
+    H2, _, rho2 = hough.hough_lines(img, rho_step=2.0)
+    assert np.allclose(np.diff(rho2), 2.0) and H2.sum() == hough.hough_lines(img)[0].sum()
+    pts = np.argwhere(img)
+    theta = np.linspace(-np.pi / 2, np.pi / 2, 180, endpoint=False)
+    j = 37
+    r = (pts[:, 1] * np.cos(theta[j]) + pts[:, 0] * np.sin(theta[j])) / 2.0
+    idx = (np.sign(r) * np.floor(np.abs(r) + 0.5)).astype(int) + (len(rho2) - 1) // 2
+    assert np.array_equal(H2[:, j], np.bincount(idx, minlength=len(rho2)))
+
+
 def test_weighted_votes_sum_the_weights():
     rng = np.random.default_rng(3)
     img = rng.random((30, 40)) < 0.1
@@ -151,6 +163,7 @@ def test_accumulator_peaks_nd_and_wrap():
     (lambda: hough.hough_lines(), ValueError, "exactly one of `edges`"),
     (lambda: hough.hough_lines(np.ones((4, 4)), points=[[0, 0]]), ValueError, "exactly one"),
     (lambda: hough.hough_lines(np.ones((4, 4)), theta="x"), TypeError, "`theta`"),
+    (lambda: hough.hough_lines(np.ones((4, 4)), rho_step=0), ValueError, "`rho_step`"),
     (lambda: hough.hough_lines(points=[[0, 0, 0]]), ValueError, r"`points` must have shape"),
     (lambda: hough.hough_lines(points=[[0, 0]], weights=[1, 2]), ValueError, "`weights`"),
     (lambda: hough.line_peaks(np.ones((3, 4)), np.zeros(4), np.zeros(2)), ValueError, "`H`"),

@@ -233,8 +233,8 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
     For each edge pixel p with s > mag_thresh, each radius R and each beta in
     [phi - dphi, phi + dphi], vote at ``p + sign R (sin beta, cos beta)`` in (row, col), i.e.
     ``centre = x + R (cos phi, sin phi)`` in (x, y) for a bright disk. A pixel votes once for
-    each distinct cell of its arc (its ``n_dir`` samples may round to the same cell, more often
-    for small R; counting them all would favour small radii).
+    each cell its arc passes through (its ``n_dir`` samples may round to the same cell, more
+    often for small R; counting them all would favour small radii).
     **Book issue:** Eq. 4.2 prints ``a = x - r sin(phi), b = y + r cos(phi)``; with the book's own
     gradient angle (Eq. 3.23) that point lies along the tangent, not at the centre. It is
     right only if phi is the tangent angle (``dy/dx = tan(phi)``). The book's "differentiating
@@ -279,10 +279,11 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
             vr = round_half_away(pr + sign * R * np.sin(beta))
             vc = round_half_away(pc + sign * R * np.cos(beta))
             ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
-            # one vote per distinct cell of each pixel's arc of candidate centres
-            cell = vr[ok] * N + vc[ok]
-            pair = np.unique(np.column_stack([owner[ok], cell]), axis=0)
-            A[k] += np.bincount(pair[:, 1], weights=w[pair[:, 0]], minlength=M * N).reshape(M, N)
+            # one vote per cell of each pixel's arc: along the arc, consecutive samples that
+            # round to the same cell count once
+            cell, who = vr[ok] * N + vc[ok], owner[ok]
+            new = np.r_[True, (cell[1:] != cell[:-1]) | (who[1:] != who[:-1])]
+            A[k] += np.bincount(cell[new], weights=w[who[new]], minlength=M * N).reshape(M, N)
     return A
 
 

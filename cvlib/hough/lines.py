@@ -64,7 +64,7 @@ def _vote_2d(shape, rows_idx, cols_idx, w):
     return np.bincount(flat, weights=w[ok], minlength=shape[0] * shape[1]).reshape(shape)
 
 
-def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None):
+def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None, rho_step=1.0):
     """Hough transform for lines in normal form: ``H[rho_index, theta_index]``.
 
     Ballard & Brown §4.3 (the normal parameterisation after Algorithm 4.1), Fig. 4.5.
@@ -82,14 +82,16 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
         the heuristic of §4.3.1. Default: one vote each.
     shape : (int, int), optional
         Image shape for `points` (sets the rho range); default: the points' bounding box.
+    rho_step : float
+        Width of the rho bins in pixels (default 1, as scikit-image).
 
     Returns
     -------
     H : (2D + 1, T) ndarray
-        Votes (uint64 without weights, float64 with). Row ``i`` is ``rho = i - D``.
+        Votes (uint64 without weights, float64 with). Row ``i`` is ``rho = (i - D) rho_step``.
     theta : (T,) ndarray
     rho : (2D + 1,) ndarray
-        ``np.linspace(-D, D, 2D + 1)`` with ``D = ceil(hypot(M, N))``.
+        ``rho_step * np.linspace(-D, D, 2D + 1)`` with ``D = ceil(hypot(M, N) / rho_step)``.
 
     Notes
     -----
@@ -119,20 +121,21 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
             if len(pts) else (1, 1)
     else:
         shape = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
-    D = int(np.ceil(np.hypot(shape[0], shape[1])))
+    rho_step = v.positive(rho_step, "rho_step")
+    D = int(np.ceil(np.hypot(shape[0], shape[1]) / rho_step))
     H = np.zeros((2 * D + 1, len(theta)))
     cos_t, sin_t = np.cos(theta), np.sin(theta)
     cols = np.broadcast_to(np.arange(len(theta)), (min(len(pts), _CHUNK), len(theta)))
     for start in range(0, len(pts), _CHUNK):
         y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
         # Steps 1-2: the sinusoid of each point, rounded to rho bins.
-        rho_idx = round_half_away(np.outer(x, cos_t) + np.outer(y, sin_t)) + D
+        rho_idx = round_half_away((np.outer(x, cos_t) + np.outer(y, sin_t)) / rho_step) + D
         # Step 3: vote.
         wk = np.repeat(w[start:start + _CHUNK], len(theta))
         H += _vote_2d(H.shape, rho_idx.ravel(), cols[:len(y)].ravel(), wk)
     if weights is None:
         H = H.astype(np.uint64)
-    return H, theta, np.linspace(-D, D, 2 * D + 1)
+    return H, theta, rho_step * np.linspace(-D, D, 2 * D + 1)
 
 
 def line_peaks(H, theta, rho, *, min_distance=9, min_angle=10, threshold=None,

@@ -1,0 +1,66 @@
+"""Explorers for the Hough transforms of §4.3: accumulator resolution, thresholds, radii."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def line_accumulator(edges):
+    """Sliders for the theta resolution, the rho bin width and the peak threshold of line Hough.
+
+    Left: the (rho, theta) accumulator with its peaks; right: the lines found over the edges.
+    Ballard & Brown §4.3, Algorithm 4.1 (quantising the parameter space), Fig. 4.5.
+    """
+    import ipywidgets as w
+
+    from cvlib import hough
+    from cvlib.explore import interact
+    from cvlib.plot import hough as hplot, subplots
+
+    edges = np.asarray(edges, dtype=bool)
+
+    def plot(n_theta, rho_step, threshold):
+        theta = np.linspace(-np.pi / 2, np.pi / 2, n_theta, endpoint=False)
+        H, th, rho = hough.hough_lines(edges, theta=theta, rho_step=rho_step)
+        votes, ts, rs = hough.line_peaks(H, th, rho, threshold=threshold * H.max(),
+                                         min_angle=max(1, n_theta // 18), min_distance=max(1, int(9 / rho_step)))
+        fig, axes = subplots(1, 2, size=(11, 4.2))
+        hplot.accumulator(H, x=np.degrees(th), y=rho, peaks=np.column_stack([rs, np.degrees(ts)]),
+                          ax=axes[0], xlabel="theta (deg)", ylabel="rho (px)",
+                          title=f"{n_theta} x {len(rho)} cells")
+        hplot.lines_overlay(edges, ts, rs, ax=axes[1], title=f"{len(votes)} lines")
+        return fig
+
+    return interact(
+        plot,
+        n_theta=w.IntSlider(value=180, min=18, max=720, step=18, description="theta bins"),
+        rho_step=w.FloatSlider(value=1.0, min=0.5, max=8.0, step=0.5, description="rho bin (px)"),
+        threshold=w.FloatSlider(value=0.5, min=0.1, max=0.95, step=0.05, description="threshold"))
+
+
+def circle_radii(img):
+    """Sliders for the radius range, the gradient window and the threshold of circle detection.
+
+    Ballard & Brown §4.3.1-§4.3.2 (gradient-directed votes, radius-dependent threshold), Fig. 4.7.
+    """
+    import ipywidgets as w
+
+    from cvlib import edges as ed, hough
+    from cvlib.explore import interact
+    from cvlib.plot import hough as hplot
+
+    img = np.asarray(img, dtype=float)
+    s, phi = ed.gradient(img)
+
+    def plot(radii, dphi_deg, frac):
+        radii = np.arange(radii[0], radii[1] + 1)
+        A = hough.hough_circle_gradient(s, phi, radii, mag_thresh=np.percentile(s, 90),
+                                        dphi=np.deg2rad(dphi_deg))
+        found = hough.detect_circles(A, radii, frac=frac)
+        return hplot.circles_overlay(img, found, title=f"{len(found)} circles, radii "
+                                     f"{radii[0]}-{radii[-1]}")
+
+    return interact(
+        plot,
+        radii=w.IntRangeSlider(value=(18, 34), min=5, max=45, description="radii"),
+        dphi_deg=w.FloatSlider(value=5, min=0, max=30, step=2.5, description="dphi (deg)"),
+        frac=w.FloatSlider(value=0.3, min=0.1, max=0.9, step=0.05, description="fraction"))
