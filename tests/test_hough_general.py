@@ -27,6 +27,14 @@ def test_rtable_reference_is_the_area_centroid_and_bins_cover_the_outline(pond_t
     assert len(rows) == int((table.counts() > 0).sum()) and all(len(r) == 3 for r in rows)
 
 
+def test_dark_shapes_get_the_same_reference_and_opposite_orientations(pond_table):
+    model, table = pond_table
+    dark = hough.build_rtable(1 - model["image"], n_bins=64)
+    assert np.allclose(dark.ref, table.ref)
+    k = np.flatnonzero(table.counts())[0]
+    assert len(dark.entries[(k + 32) % 64]) > 0          # phi + pi: the opposite bin
+
+
 def test_unrotated_accumulator_is_a_sum_of_per_orientation_correlations(pond_table):
     """With theta = 0, S = 1: A = sum_k E_k convolved with the kernel of bin k's displacements."""
     _, table = pond_table

@@ -118,7 +118,7 @@ def _placed(vertices, centre, scale, rotation):
 @synthetic
 def pond_scene(shape=(200, 260), center=(100.0, 130.0), scale=1.0, rotation=0.0, inside=0.8,
                outside=0.2, sigma=1.0, noise=0.0, background=None, seed=0):
-    """The pond polygon of Fig. 4.9 at a known position, scale and rotation.
+    """The pond polygon of Figs. 4.8 and 4.9 at a known position, scale and rotation.
 
     Parameters
     ----------

@@ -96,8 +96,9 @@ def build_rtable(model=None, *, points=None, phi=None, ref=None, n_bins=64, mag_
         Instead of `model`: boundary points (row, col) and gradient directions (e.g. exact
         polygon normals).
     ref : (2,) array_like, optional
-        Reference point (row, col); default the centroid of the model region (of `model` > its
-        mid grey level), or of the points.
+        Reference point (row, col); default the centroid of the model region (the side of the
+        mid grey level that lies mostly off the image border: bright or dark shapes alike), or
+        of the points.
     n_bins : int
         Orientation bins over [-pi, pi) (:func:`orientation_bin`).
     mag_frac : float
@@ -134,8 +135,12 @@ def build_rtable(model=None, *, points=None, phi=None, ref=None, n_bins=64, mag_
         rr, cc = np.nonzero(s > mag_frac * s.max())
         pts, ph = np.column_stack([rr, cc]).astype(float), ph[rr, cc]
         if ref is None:
-            region = np.argwhere(img > (img.min() + img.max()) / 2)
-            ref = region.mean(axis=0)
+            # the shape is the side of the mid grey level that does not touch the border most
+            region = img > (img.min() + img.max()) / 2
+            border = np.r_[region[0], region[-1], region[:, 0], region[:, -1]]
+            if border.mean() > 0.5:
+                region = ~region
+            ref = np.argwhere(region).mean(axis=0)
     else:
         if phi is None:
             raise ValueError("`phi` is needed with `points`")

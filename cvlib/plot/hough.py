@@ -160,21 +160,62 @@ def rtable_geometry(model, table, picks, *, ax=None):
     Ballard & Brown §4.3.4, Fig. 4.8. `picks` are indices into ``table.points``.
     """
     from cvlib.edges import gradient
-    fig = image(model, ax, title="R-table geometry", cmap="gray")
-    ax = fig.axes[0] if ax is None else ax
+    fig, ax = (subplots(size=(5.5, 5.5)) if ax is None else (ax.figure, ax))
+    image(model, ax, title="R-table geometry: r = (r, alpha) from x to the reference")
     _, phi = gradient(np.asarray(model, float))
     ref = table.ref
-    ax.plot(ref[1], ref[0], "*", color="yellow", markersize=14)
+    ax.plot(ref[1], ref[0], "*", color="yellow", markersize=16)
     for k in picks:
         p = table.points[k]
         ph = phi[int(p[0]), int(p[1])]
         ax.annotate("", xy=(ref[1], ref[0]), xytext=(p[1], p[0]),
-                    arrowprops=dict(arrowstyle="->", color="tab:orange", lw=1.5))
+                    arrowprops=dict(arrowstyle="->", color="tab:orange", lw=1.8))
         ax.annotate("", xy=(p[1] + 10 * np.cos(ph), p[0] + 10 * np.sin(ph)), xytext=(p[1], p[0]),
-                    arrowprops=dict(arrowstyle="->", color="cyan", lw=1.5))
+                    arrowprops=dict(arrowstyle="->", color="cyan", lw=1.8))
         d = ref - p
-        ax.text(p[1] + 2, p[0] - 3, f"phi={np.degrees(ph):.0f}\nalpha={np.degrees(np.arctan2(d[0], d[1])):.0f}",
-                color="white", fontsize=7)
+        mid = p + 0.45 * d
+        ax.text(mid[1], mid[0], f"phi = {np.degrees(ph):.0f}\nalpha = {np.degrees(np.arctan2(d[0], d[1])):.0f}"
+                f"\nr = {np.hypot(*d):.1f}", color="white", fontsize=8, ha="center", va="center",
+                bbox=dict(facecolor="black", alpha=0.6, edgecolor="none"))
+    return fig
+
+
+def ellipses_overlay(img, ellipses, *, ax=None, title=None, color="tab:red"):
+    """Axis-aligned (or rotated) ellipses ``[row0, col0, a, b(, theta)]`` drawn over an image.
+
+    Ballard & Brown §4.3.3 (ellipses found by Algorithm 4.2 or by pairs of edge points). `a` is
+    the semi-axis along the columns, `b` along the rows; theta turns the a-axis clockwise on screen.
+    """
+    from matplotlib.patches import Ellipse
+    fig = image(img, ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    for e in np.atleast_2d(np.asarray(ellipses, float)):
+        theta = e[4] if len(e) > 4 else 0.0
+        ax.add_patch(Ellipse((e[1], e[0]), 2 * e[2], 2 * e[3], angle=np.degrees(theta),
+                             fill=False, color=color, linewidth=1.5))
+    return fig
+
+
+def ght_figure(scene, A, placed, aerial, aerial_placed, *, aerial_peaks=None):
+    """Fig. 4.9: (a) shapes, (b) A(x_c, y_c) for the middle shape, (c) the detected shape,
+    (d) the same shape found in an aerial-like texture.
+
+    Ballard & Brown §4.3.4, Fig. 4.9.
+    """
+    fig, axes = subplots(2, 2, size=(12, 6.4))
+    image(scene, axes[0, 0], title="(a) synthetic image")
+    im = axes[0, 1].imshow(A, cmap="magma", interpolation="nearest")
+    fig.colorbar(im, ax=axes[0, 1], shrink=0.8)
+    axes[0, 1].set_axis_off()
+    axes[0, 1].set_title("(b) A(x_c, y_c) for the middle shape")
+    image(scene, axes[1, 0], title="(c) detected shape")
+    draw_points(axes[1, 0], placed, color="tab:orange", marker=".", size=3)
+    image(aerial, axes[1, 1], title="(d) the same shape in an aerial-like setting")
+    for k, pts in enumerate(aerial_placed):
+        draw_points(axes[1, 1], pts, color="tab:orange" if k == 0 else "cyan", marker=".", size=2)
+    if aerial_peaks is not None:
+        p = np.asarray(aerial_peaks, float)
+        axes[1, 1].plot(p[:, 1], p[:, 0], "+", color="yellow", markersize=10)
     return fig
 
 
