@@ -326,3 +326,46 @@ def test_ramer_on_the_blocks_world_follows_the_box_edges():
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_corner_splitting_recovers_the_box_edges():
+    b = cvlib.data.blocks_world()
+    s, phi = cvlib.edges.gradient(b["image"])
+    primes = gs.prime_streaks(gs.ramer_streaks(s, phi, gs.stroke_mask(s, phi, 0.15 * s.max())),
+                              s, min_len=8)
+    fits = gs.fit_segments(primes, tol=1.5, min_len=6)
+    # every fitted segment lies along a true edge: its midpoint on it, its direction along it
+    for p, q in fits:
+        d, k = min((_seg_dist((p + q) / 2, a, e), k) for k, (a, e) in enumerate(b["segments"]))
+        a, e = b["segments"][k]
+        ang = lambda u: np.arctan2(u[0], u[1])
+        assert d <= 1.5
+        assert abs(np.rad2deg(cvlib.geometry.wrap_angle(ang(q - p) - ang(e - a), np.pi))) <= 10
+    assert len(fits) >= 20
+
+
+def _seg_dist(p, a, e):
+    a, e = np.asarray(a, float), np.asarray(e, float)
+    t = np.clip(((p - a) @ (e - a)) / ((e - a) @ (e - a)), 0, 1)
+    return float(np.hypot(*(p - (a + t * (e - a)))))
+
+
+def test_split_at_corners_on_a_polyline():
+    square = np.array([[0, c] for c in range(8)] + [[r, 7] for r in range(1, 8)] +
+                      [[7, c] for c in range(6, -1, -1)])
+    pieces = gs.split_at_corners(square, tol=0.5)
+    assert [len(p) for p in pieces] == [8, 8, 8]
+    straight = np.column_stack([np.arange(20), np.arange(20) // 2])
+    assert len(gs.split_at_corners(straight, tol=1.0)) == 1
+
+
+@pytest.mark.parametrize("method", ["minimax", "sum"])
+def test_polar_boundary_closes_around_each_cell(method):
+    cells = cvlib.data.cells_scene(seed=0)
+    for k in (1, 3, 4):
+        out = gs.polar_boundary(cells["image"], cells["centres"][k], 24, method=method)
+        rim = cells["labels"] == k + 1
+        edge = rim ^ ndi.binary_erosion(rim)
+        d = ndi.distance_transform_edt(~edge)[tuple(np.round(out["points"]).astype(int).T)]
+        assert np.mean(d <= 1.5) >= 0.95
+        assert abs(out["radii"][0] - out["radii"][-1]) <= 1.0 + 1e-9

@@ -13,7 +13,7 @@ from .. import _validate as v
 from ._registry import synthetic
 
 __all__ = ["POND", "SMALL_BLOB", "polygon_mask", "blurred_disk", "ellipse_scene", "pond_scene",
-           "ght_shapes", "small_blob"]
+           "ght_shapes", "small_blob", "oblique_step"]
 
 #: The "pond" polygon of Fig. 4.9 (an irregular, non-convex outline), (row, col) offsets.
 POND = np.array([(-30, -10), (-20, -32), (5, -38), (28, -22), (34, 4), (20, 30), (-4, 26),
@@ -203,3 +203,27 @@ def small_blob():
     ((12, 12), 52)
     """
     return SMALL_BLOB.copy()
+
+
+@synthetic
+def oblique_step(shape=(8, 8), angle_deg=30.0, low=0.0, high=1.0, sigma=1.0, noise=0.05, seed=0):
+    """A straight step edge through the image centre at `angle_deg` (Figs. 4.10, 4.11).
+
+    The edge line runs at `angle_deg` from +col toward +row (clockwise on screen); the bright
+    side is where ``-sin(a) (col - cc) + cos(a) (row - rc) > 0``, so the gradient points at
+    ``angle + 90`` degrees and the contour direction ``psi = phi + 90`` runs along the edge.
+
+    Examples
+    --------
+    >>> img = oblique_step(shape=(9, 9), angle_deg=0.0, sigma=0, noise=0)
+    >>> float(img[0, 4]), float(img[8, 4])
+    (0.0, 1.0)
+    """
+    M, N = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=2))
+    a = np.deg2rad(v.number(angle_deg, "angle_deg"))
+    rr, cc = np.mgrid[:M, :N].astype(float)
+    rc, ccen = (M - 1) / 2, (N - 1) / 2
+    side = -np.sin(a) * (cc - ccen) + np.cos(a) * (rr - rc)
+    img = np.where(side > 0, float(high), float(low))
+    return _finish(img, v.positive(sigma, "sigma", strict=False),
+                   v.positive(noise, "noise", strict=False), np.random.default_rng(seed))

@@ -16,12 +16,12 @@ __all__ = ["arc_allowed", "front_neighbors", "gradient_graph", "make_cost", "mak
            "pixel_successors"]
 from .search import astar, edge_path, search_frontier
 from .alternatives import (beam_search, branch_and_bound, depth_first, least_max_cost_path,
-                           negative_cost_search)
+                           negative_cost_search, polar_boundary)
 
 __all__ += ["astar", "edge_path", "beam_search", "branch_and_bound", "depth_first", "least_max_cost_path",
-            "negative_cost_search", "search_frontier"]
-from .streaks import (delete_short, join_collinear, prime_streaks, ramer_streaks, streak_direction,
-                      stroke_mask, suppress_parallel)
+            "negative_cost_search", "polar_boundary", "search_frontier"]
+from .streaks import (delete_short, fit_segments, join_collinear, prime_streaks, ramer_streaks,
+                      split_at_corners, streak_direction, stroke_mask, suppress_parallel)
 
-__all__ += ["delete_short", "join_collinear", "prime_streaks", "ramer_streaks", "streak_direction",
-            "stroke_mask", "suppress_parallel"]
+__all__ += ["delete_short", "fit_segments", "join_collinear", "prime_streaks", "ramer_streaks",
+            "split_at_corners", "streak_direction", "stroke_mask", "suppress_parallel"]

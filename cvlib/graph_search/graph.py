@@ -76,7 +76,8 @@ def arc_allowed(s, phi, i, j, T, angle_tol=np.pi / 2):
 def make_cost(s, phi, *, c_s=1.0, c_k=0.0, c_d=0.0, approx=None, eps=1e-3, kappa="abs"):
     """The arc cost of §4.4.1: ``c_s (M - s_j) + c_k kappa(|dphi|) + c_d dist(x_j, B) + eps``.
 
-    Ballard & Brown §4.4.1 (edge strength, curvature, proximity to an approximation).
+    Ballard & Brown §4.4.1 (edge strength, curvature, proximity to an approximation): the arc
+    costs k of Algorithm 4.4.
 
     Parameters
     ----------

@@ -18,7 +18,8 @@ from ..geometry import angdiff, wrap_angle
 from .graph import front_neighbors
 
 __all__ = ["stroke_mask", "ramer_streaks", "streak_direction", "delete_short",
-           "suppress_parallel", "join_collinear", "prime_streaks"]
+           "suppress_parallel", "join_collinear", "prime_streaks", "split_at_corners",
+           "fit_segments"]
 
 
 def stroke_mask(s, phi, thresh):
@@ -238,3 +239,64 @@ def prime_streaks(streaks, s, *, min_len=5, parallel_dist=2.0, gap=4.0, angle_to
     out = join_collinear(streaks, gap=gap, angle_tol=angle_tol)
     out = suppress_parallel(out, s, parallel_dist=parallel_dist, angle_tol=angle_tol)
     return delete_short(out, min_len=min_len)
+
+
+def split_at_corners(points, tol=1.5, min_len=4):
+    """Split an ordered chain where it bends: recursive splitting at the farthest point.
+
+    A chain whose points all lie within `tol` px of the chord between its ends is one piece;
+    otherwise it is split at the point farthest from that chord, and both halves are treated the
+    same way (iterative end-point fitting, Ramer's own polygonal approximation; Chapter 8's
+    curve splitting). Used to fit straight lines to streaks that turn a corner (Fig. 4.13f).
+
+    Returns
+    -------
+    pieces : list of (K, 2) ndarray
+        Consecutive sub-chains (sharing their end points), each at least `min_len` long.
+
+    Examples
+    --------
+    >>> L = np.array([[0, c] for c in range(10)] + [[r, 9] for r in range(1, 10)])
+    >>> [len(p) for p in split_at_corners(L)]
+    [10, 10]
+    """
+    pts = v.as_points(points, "points", min_count=1)
+    tol = v.positive(tol, "tol")
+    min_len = v.integer(min_len, "min_len", min=2)
+
+    def split(a, b):
+        if b - a < 2:
+            return [(a, b)]
+        p, q = pts[a], pts[b]
+        d = q - p
+        n = np.hypot(*d)
+        seg = pts[a:b + 1] - p
+        dist = np.abs(seg[:, 0] * d[1] - seg[:, 1] * d[0]) / n if n > 0 else np.hypot(*seg.T)
+        k = int(np.argmax(dist))
+        if dist[k] <= tol:
+            return [(a, b)]
+        return split(a, a + k) + split(a + k, b)
+
+    return [pts[a:b + 1] for a, b in split(0, len(pts) - 1) if b - a + 1 >= min_len]
+
+
+def fit_segments(streaks, tol=1.5, min_len=6):
+    """Straight segments ``(K, 2, 2)`` fitted to streaks: split at corners, then a line per piece.
+
+    Each piece's line is its principal direction through its centroid, drawn over the piece's
+    extent. Ballard & Brown §4.4.2, Fig. 4.13(f).
+
+    Examples
+    --------
+    >>> L = np.array([[0, c] for c in range(10)] + [[r, 9] for r in range(1, 10)])
+    >>> fit_segments([L]).round(6).tolist()
+    [[[0.0, 0.0], [0.0, 9.0]], [[0.0, 9.0], [9.0, 9.0]]]
+    """
+    out = []
+    for st in streaks:
+        for piece in split_at_corners(st, tol=tol, min_len=min_len):
+            _, u = streak_direction(piece)
+            c = piece.mean(axis=0)
+            t = (piece - c) @ u
+            out.append([c + t.min() * u, c + t.max() * u])
+    return np.array(out, dtype=float).reshape(-1, 2, 2)
