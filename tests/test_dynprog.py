@@ -270,3 +270,11 @@ def test_template_score_is_one_on_the_template_itself():
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_elimination_reports_per_variable_table_sizes():
+    rng = np.random.default_rng(3)
+    factors = _book_18b(rng)
+    doms = {f"x{k}": 3 for k in range(1, 7)}
+    *_, sizes = dp.eliminate(factors, doms, [f"x{k}" for k in range(1, 7)], return_sizes=True)
+    assert sizes == {"x1": 9, "x2": 27, "x3": 81, "x4": 27, "x5": 9, "x6": 3}

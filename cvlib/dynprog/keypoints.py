@@ -24,7 +24,7 @@ __all__ = ["template_score", "keypoint_templates", "relation_angles", "locate_ke
 def template_score(f, T, method="book"):
     """The template function g of §4.5.3 at every position (template centred there).
 
-    Ballard & Brown §4.5.3: ``g(x_k) = sum_x T(x - x_k) f(x) / (|T| |f|)``.
+    Ballard & Brown §4.5.3, Fig. 4.17: ``g(x_k) = sum_x T(x - x_k) f(x) / (|T| |f|)``.
 
     Parameters
     ----------

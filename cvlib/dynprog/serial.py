@@ -125,7 +125,8 @@ def brute_force(tables, domains=None, *, maximize=True):
     """Exhaustive enumeration of a chain-structured sum: ``(value, assignment)`` (the K^N way).
 
     Ballard & Brown §4.5.1, Eq. 4.8 ("the only technique that guarantees a global maximum" if
-    nothing is known about h). Ties: the first assignment in lexicographic order.
+    nothing is known about h); the check of Table 4.3's solution. Ties: the first assignment
+    in lexicographic order.
 
     Examples
     --------
@@ -198,7 +199,7 @@ def _expand(vars_, arr, union):
     return arr.reshape(shape)
 
 
-def eliminate(factors, domains, order, *, maximize=True):
+def eliminate(factors, domains, order, *, maximize=True, return_sizes=False):
     """Dynamic programming on a general interaction graph, by variable elimination.
 
     Ballard & Brown §4.5.4, Fig. 4.18 (e.g. ``h = h1(x1, x2) + h2(x2, x3, x4) +
@@ -213,6 +214,8 @@ def eliminate(factors, domains, order, *, maximize=True):
     order : list
         The elimination order (every variable once).
     maximize : bool
+    return_sizes : bool
+        Also return the size of the table built for each variable, in `order`.
 
     Returns
     -------
@@ -222,6 +225,8 @@ def eliminate(factors, domains, order, *, maximize=True):
     max_table_size : int
         The largest table built while eliminating (the cost: exponential in the number of
         variables that share a factor with the one being eliminated).
+    sizes : dict, only with `return_sizes`
+        Variable -> size of the table over it and its neighbours when it was eliminated.
 
     Notes
     -----
@@ -257,7 +262,7 @@ def eliminate(factors, domains, order, *, maximize=True):
     if sorted(map(str, order)) != sorted(map(str, all_vars)) or len(order) != len(all_vars):
         raise ValueError(f"`order` must list every variable once: {sorted(map(str, all_vars))}")
     sign = 1.0 if maximize else -1.0
-    trace, biggest = [], 1
+    trace, biggest, sizes = [], 1, {}
     for x in order:
         touching = [f for f in work if x in f[0]]
         work = [f for f in work if x not in f[0]]
@@ -268,6 +273,7 @@ def eliminate(factors, domains, order, *, maximize=True):
         total = sum(_expand(vs, arr, union) for vs, arr in touching)
         total = np.broadcast_to(total, [domains[u] for u in union])
         biggest = max(biggest, total.size)
+        sizes[x] = int(total.size)
         arg = np.argmax(sign * total, axis=0)
         work.append((tuple(union[1:]), sign * (sign * total).max(axis=0)))
         trace.append((x, tuple(union[1:]), arg))
@@ -275,7 +281,8 @@ def eliminate(factors, domains, order, *, maximize=True):
     assignment = {}
     for x, rest, arg in trace[::-1]:
         assignment[x] = int(arg[tuple(assignment[u] for u in rest)])
-    return value, {x: assignment[x] for x in order}, int(biggest)
+    out = (value, {x: assignment[x] for x in order}, int(biggest))
+    return out + (sizes,) if return_sizes else out
 
 
 def interaction_graph(factors):
