@@ -274,6 +274,7 @@ def test_ellipse_votes_translate_with_the_points(dr, dc):
     (lambda: hough.ellipse_from_two_points([0, 0], "a", [1, 1], 0), TypeError, "`phi1`"),
     (lambda: hough.ellipse_from_two_points([[0, 0], [1, 1]], 0, [1, 1], 0), ValueError, "single"),
     (lambda: hough.ellipse_from_two_points_lsq([0, 0], 0, [1, 1], 0, [1, 2]), ValueError, "`guess`"),
+    (lambda: hough.ellipses_from_pairs([[0, 0]], [0, 1], [[1, 1]], [0]), ValueError, "same length"),
     (lambda: hough.hough_ellipse_pairs([[0, 0]], [0], (4, 4), (1, 2), (1, 2)), ValueError,
      "at least 2"),
     (lambda: hough.hough_ellipse_pairs([[0, 0], [1, 1]], [0, 0], (4, 4), (1, 2), (1, 2), bin=0),

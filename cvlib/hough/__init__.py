@@ -19,8 +19,8 @@ Votes that land outside the accumulator are dropped.
 from .circles import (bresenham_circle, circle_template, detect_circles, hough_circle,
                       hough_circle_by_convolution, hough_circle_gradient, ring_size)
 from .ellipses import (ellipse_center_book_form, ellipse_center_from_gradient,
-                       ellipse_from_two_points, ellipse_from_two_points_lsq, hough_ellipse_aligned,
-                       hough_ellipse_pairs)
+                       ellipse_from_two_points, ellipse_from_two_points_lsq, ellipses_from_pairs,
+                       hough_ellipse_aligned, hough_ellipse_pairs)
 from .general import RTable, build_rtable, generalized_hough, orientation_bin, place_model
 from .lines import (clip_line, edge_points, hough_line_mc, hough_lines, line_mc_peaks,
                     line_peaks, line_segments, theta_book_to_std)
@@ -35,7 +35,8 @@ __all__ = [
     "hough_circle_by_convolution", "hough_circle_gradient", "detect_circles",
     # ellipses
     "ellipse_center_from_gradient", "ellipse_center_book_form", "hough_ellipse_aligned",
-    "ellipse_from_two_points", "ellipse_from_two_points_lsq", "hough_ellipse_pairs",
+    "ellipse_from_two_points", "ellipses_from_pairs", "ellipse_from_two_points_lsq",
+    "hough_ellipse_pairs",
     # generalised
     "RTable", "orientation_bin", "build_rtable", "generalized_hough", "place_model",
     # peaks

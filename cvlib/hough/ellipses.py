@@ -16,7 +16,8 @@ from .. import _validate as v
 from ..geometry import round_half_away
 
 __all__ = ["ellipse_center_from_gradient", "ellipse_center_book_form", "hough_ellipse_aligned",
-           "ellipse_from_two_points", "ellipse_from_two_points_lsq", "hough_ellipse_pairs"]
+           "ellipse_from_two_points", "ellipses_from_pairs", "ellipse_from_two_points_lsq",
+           "hough_ellipse_pairs"]
 
 _SIGN = {"bright": 1.0, "dark": -1.0}
 
@@ -210,6 +211,41 @@ def _two_point_closed_form(p1, phi1, p2, phi2, eps=1e-9):
     out = np.column_stack([y0, x0, np.sqrt(np.abs(a2)), np.sqrt(np.abs(b2))])
     out[bad] = np.nan
     return out
+
+
+def ellipses_from_pairs(p1, phi1, p2, phi2):
+    """:func:`ellipse_from_two_points` for many pairs at once (vectorised).
+
+    Ballard & Brown §4.3.3, Eqs. 4.7a-d.
+
+    Parameters
+    ----------
+    p1, p2 : (K, 2) array_like
+        Points (row, col).
+    phi1, phi2 : (K,) array_like
+        Gradient directions.
+
+    Returns
+    -------
+    (K, 4) ndarray
+        ``[row0, col0, a, b]`` per pair; NaN rows where no axis-aligned ellipse is fixed.
+
+    Examples
+    --------
+    >>> t = np.array([0.4, 2.0])
+    >>> pts = np.column_stack([50 + 12 * np.sin(t), 60 + 30 * np.cos(t)])
+    >>> ph = np.arctan2(np.sin(t) / 12, np.cos(t) / 30)
+    >>> ellipses_from_pairs(pts[:1], ph[:1], pts[1:], ph[1:]).round(9).tolist()
+    [[50.0, 60.0, 30.0, 12.0]]
+    """
+    p1 = v.as_points(p1, "p1")
+    p2 = v.as_points(p2, "p2")
+    phi1 = v.as_float_array(phi1, "phi1", ndim=1)
+    phi2 = v.as_float_array(phi2, "phi2", ndim=1)
+    if not (len(p1) == len(p2) == len(phi1) == len(phi2)):
+        raise ValueError("`p1`, `p2`, `phi1` and `phi2` must have the same length, got "
+                         f"{len(p1)}, {len(p2)}, {len(phi1)} and {len(phi2)}")
+    return _two_point_closed_form(p1, phi1, p2, phi2)
 
 
 def ellipse_from_two_points(p1, phi1, p2, phi2):

@@ -1,0 +1,116 @@
+"""Public self-checks for the Chapter 4 exercises: properties only, never the hidden answers."""
+import numpy as np
+
+from . import public_check
+
+
+@public_check("4.1", hint="arcs join lattice vertices one unit apart; cost = M - |f(p) - f(q)| + eps")
+def check_crack_path_shape(ch04):
+    """crack_edge_search returns a connected lattice path from start to goal and its cost"""
+    f = np.random.default_rng(41).random((6, 7))
+    verts, cost = ch04.crack_edge_search(f, (0, 0), (6, 7))
+    verts = np.asarray(verts)
+    assert verts.ndim == 2 and verts.shape[1] == 2, f"vertices must be (K, 2), got {verts.shape}"
+    assert tuple(verts[0]) == (0, 0) and tuple(verts[-1]) == (6, 7), "wrong end points"
+    assert np.all(np.abs(np.diff(verts, axis=0)).sum(axis=1) == 1), "steps must be single cracks"
+    assert verts[:, 0].min() >= 0 and verts[:, 0].max() <= 6 and verts[:, 1].max() <= 7, \
+        "vertices must lie on the (H + 1) x (W + 1) lattice"
+    assert float(cost) >= 1e-3 * (len(verts) - 1) - 1e-12, "every crack costs at least eps"
+
+
+@public_check("4.1", hint="on a constant image every crack costs the same")
+def check_crack_flat_image(ch04):
+    """on a flat image the path is a shortest lattice path"""
+    verts, cost = ch04.crack_edge_search(np.ones((5, 5)), (0, 0), (3, 4), eps=0.5)
+    assert len(verts) == 8, "a flat image: the path must be a shortest lattice path (7 cracks)"
+
+
+@public_check("4.2", hint="x0 = x - t / (2k), y0 = y - t^2 / (4k)")
+def check_parabola_shape_and_shift(ch04):
+    """hough_parabola returns (K, H, W) votes, and moving the points moves the vertex"""
+    x = np.linspace(10, 50, 60)
+    pts = np.column_stack([20 + 0.05 * (x - 30) ** 2, x])
+    t = 0.1 * (x - 30)
+    A = np.asarray(ch04.hough_parabola(pts, t, [0.05, 0.1], (80, 80)), float)
+    assert A.shape == (2, 80, 80), f"shape {A.shape}, want (2, 80, 80)"
+    assert A.sum() <= 2 * len(x) + 1e-9, "each point votes at most once per k"
+    B = np.asarray(ch04.hough_parabola(pts + [7, 3], t, [0.05, 0.1], (80, 80)), float)
+    a = np.unravel_index(np.argmax(A[0]), A[0].shape)
+    b = np.unravel_index(np.argmax(B[0]), B[0].shape)
+    assert (b[0] - a[0], b[1] - a[1]) == (7, 3), "shifting the points must shift the vertex"
+
+
+@public_check("4.3", hint="fix x1; the rest is the chain of Eqs. 4.11-4.13")
+def check_cycle_consistency(ch04):
+    """dp_cycle's value is the value of its assignment, and rotating the cycle changes nothing"""
+    rng = np.random.default_rng(43)
+    tables = [rng.integers(-5, 6, (3, 3)).astype(float) for _ in range(4)]
+    value, x = ch04.dp_cycle(tables)
+    assert len(x) == 4, "one index per variable"
+    h = sum(tables[n][x[n], x[(n + 1) % 4]] for n in range(4))
+    assert abs(h - float(value)) < 1e-9, "the value must equal h at the returned assignment"
+    value2, _ = ch04.dp_cycle(tables[1:] + tables[:1])
+    assert abs(float(value2) - float(value)) < 1e-9, "rotating the cycle must not change the optimum"
+
+
+@public_check("4.4", hint="a vote at p + d for each edge pixel p and ring offset d")
+def check_single_pixel_votes(ch04):
+    """one edge pixel votes the template itself, and the template is point-symmetric"""
+    E = np.zeros((21, 21), dtype=bool)
+    E[10, 10] = True
+    T = np.asarray(ch04.ring_template(5), float)
+    assert T.shape == (11, 11), f"template shape {T.shape}, want (11, 11)"
+    assert np.allclose(T, T[::-1, ::-1]), "the ring must be point-symmetric"
+    A = np.asarray(ch04.circle_votes(E, 5), float)
+    assert np.allclose(A[5:16, 5:16], T), "a single edge pixel must vote exactly the ring"
+    assert A.sum() == T.sum(), "no votes outside the ring"
+
+
+@public_check("4.4", hint="rho = x cos(theta) + y sin(theta), x = col, y = row")
+def check_projection_total(ch04):
+    """line_projection counts every edge pixel once"""
+    E = np.random.default_rng(44).random((12, 15)) < 0.2
+    p = np.asarray(ch04.line_projection(E, 0.3))
+    D = int(np.ceil(np.hypot(12, 15)))
+    assert p.shape == (2 * D + 1,), f"shape {p.shape}, want ({2 * D + 1},)"
+    assert p.sum() == E.sum(), "every edge pixel must be counted once"
+
+
+@public_check("4.5", hint="with theta = 0 this is the axis-aligned problem of Eqs. 4.7a-d")
+def check_rotated_reduces_to_aligned(ch04):
+    """theta = 0 gives the axis-aligned solution (cvlib.hough.ellipse_from_two_points)"""
+    import cvlib
+    pt = lambda t: np.array([40 + 10 * np.sin(t), 50 + 25 * np.cos(t)])
+    ph = lambda t: float(np.arctan2(-np.sin(t) / 10, -np.cos(t) / 25))
+    got = ch04.ellipse_from_two_points_rotated(pt(0.5), ph(0.5), pt(2.2), ph(2.2), 0.0)
+    ref = cvlib.hough.ellipse_from_two_points(pt(0.5), ph(0.5), pt(2.2), ph(2.2))
+    assert got is not None and np.allclose(got, ref, atol=1e-6), "theta = 0 must match"
+
+
+@public_check("4.5", hint="rotate points by -theta about the origin, subtract theta from phi")
+def check_rotated_covariance(ch04):
+    """the same ellipse seen rotated by theta gives the same axes"""
+    def sample(theta, t):
+        u, w = 25 * np.cos(t), 10 * np.sin(t)
+        p = np.array([40 + np.sin(theta) * u + np.cos(theta) * w, 50 + np.cos(theta) * u - np.sin(theta) * w])
+        nu, nw = np.cos(t) / 25, np.sin(t) / 10
+        g = (np.cos(theta) * nu - np.sin(theta) * nw, np.sin(theta) * nu + np.cos(theta) * nw)
+        return p, float(np.arctan2(-g[1], -g[0]))
+    for theta in (0.3, 1.1):
+        (p1, g1), (p2, g2) = sample(theta, 0.5), sample(theta, 2.2)
+        out = ch04.ellipse_from_two_points_rotated(p1, g1, p2, g2, theta)
+        assert out is not None and np.allclose(out, (40, 50, 25, 10), atol=1e-6), \
+            f"an exact ellipse rotated by {theta} rad is not recovered"
+
+
+@public_check("4.6", hint="each side's points share one gradient direction (its inward normal)")
+def check_hexagon_table_geometry(ch04):
+    """the R-table's displacements reach the centre from the hexagon's sides"""
+    rt = ch04.hexagon_rtable(10, n_bins=36)
+    bins = np.asarray(rt["bins"])
+    d = np.asarray(rt["displacements"], float)
+    assert d.shape == (len(bins), 2), "one displacement per bin entry"
+    assert bins.min() >= 0 and bins.max() < 36, "bins must lie in [0, n_bins)"
+    r = np.hypot(*d.T)
+    assert r.min() >= 10 * np.sqrt(3) / 2 - 0.5 and r.max() <= 10.5, \
+        "displacements must run from the sides to the centre"

@@ -1,0 +1,306 @@
+"""Hidden tests of the Chapter 4 exercises (graded against ``impl.ch04``)."""
+import itertools
+
+import networkx as nx
+import numpy as np
+import pytest
+from scipy import ndimage as ndi
+from skimage.draw import circle_perimeter, ellipse, polygon
+from skimage.feature import canny
+from skimage.measure import EllipseModel
+from skimage.transform import hough_circle
+
+import cvlib
+
+from _expect import array, close, equal, number
+
+
+def _fail(msg):
+    pytest.fail(msg, pytrace=False)
+
+
+# --- Exercise 4.1 -------------------------------------------------------------------------------------
+
+def _crack_graph(f, eps):
+    """The crack graph of the exercise statement, built independently with networkx."""
+    H, W = f.shape
+    mags = {}
+    for i in range(H):
+        for j in range(W + 1):           # vertical cracks (i, j)-(i+1, j)
+            mags[((i, j), (i + 1, j))] = abs(f[i, j - 1] - f[i, j]) if 0 < j < W else 0.0
+    for i in range(H + 1):
+        for j in range(W):               # horizontal cracks (i, j)-(i, j+1)
+            mags[((i, j), (i, j + 1))] = abs(f[i - 1, j] - f[i, j]) if 0 < i < H else 0.0
+    M = max(mags.values())
+    G = nx.Graph()
+    for (u, w), m in mags.items():
+        G.add_edge(u, w, weight=M - m + eps)
+    return G
+
+
+def _step(seed, flat_rows=None, level=None):
+    rng = np.random.default_rng(seed)
+    f = np.zeros((20, 20))
+    f[:, 10:] = 1.0
+    if flat_rows is not None:
+        f[flat_rows, 10:] = level
+        f[flat_rows, :10] = level
+    return f + 0.05 * rng.standard_normal(f.shape)
+
+
+def _crack_result(impl, f, case, eps=1e-3):
+    out = impl.ch04.crack_edge_search(f, (0, 10), (20, 10), eps=eps)
+    if not isinstance(out, (tuple, list)) or len(out) != 2:
+        _fail(f"{case}: crack_edge_search must return (vertices, cost)")
+    verts = array(out[0], case + ", vertices", dtype_kind="iuf")
+    if verts.ndim != 2 or verts.shape[1] != 2:
+        _fail(f"{case}: the vertices must be a (K, 2) array, got shape {verts.shape}")
+    return verts.astype(int), number(out[1], case + ", cost")
+
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_ex4_1_crack_search_follows_a_step(impl, seed):
+    f = _step(seed)
+    case = f"vertical step with noise (seed {seed}), vertex (0, 10) to (20, 10)"
+    verts, cost = _crack_result(impl, f, case)
+    if tuple(verts[0]) != (0, 10) or tuple(verts[-1]) != (20, 10):
+        _fail(f"{case}: the path must start at (0, 10) and end at (20, 10)")
+    if not np.all(np.abs(np.diff(verts, axis=0)).sum(axis=1) == 1):
+        _fail(f"{case}: consecutive vertices must be one crack apart")
+    if not np.all(verts[:, 1] == 10):
+        _fail(f"{case}: the path leaves the crack column of the step")
+    G = _crack_graph(f, 1e-3)
+    close(cost, nx.dijkstra_path_length(G, (0, 10), (20, 10)), case + ", cost", rtol=0, atol=1e-9)
+    close(cost, nx.path_weight(G, [tuple(v) for v in verts], "weight"), case + ", cost of the path",
+          rtol=0, atol=1e-9)
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("level", [0.0, 0.5])
+def test_ex4_1_crack_search_crosses_a_gap(impl, level):
+    f = _step(4, flat_rows=slice(8, 12), level=level)
+    case = f"step with rows 8-11 at constant {level} (no contrast)"
+    verts, cost = _crack_result(impl, f, case)
+    if not np.all(verts[:, 1] == 10):
+        _fail(f"{case}: the cheapest route across the gap is straight; the path left column 10")
+    close(cost, nx.dijkstra_path_length(_crack_graph(f, 1e-3), (0, 10), (20, 10)), case + ", cost",
+          rtol=0, atol=1e-9)
+
+
+# --- Exercise 4.2 -------------------------------------------------------------------------------------
+
+K_GRID = np.round(np.arange(0.005, 0.0401, 0.0025), 4)
+
+
+@pytest.mark.points(3)
+def test_ex4_2_parabola_analytic_points(impl):
+    x = 64 + np.linspace(-40, 40, 200)
+    y = 40 + 0.02 * (x - 64) ** 2
+    A = array(impl.ch04.hough_parabola(np.column_stack([y, x]), 2 * 0.02 * (x - 64), K_GRID,
+                                       (128, 128)), "200 exact points of a parabola",
+              shape=(len(K_GRID), 128, 128))
+    m, r, c = np.unravel_index(np.argmax(A), A.shape)
+    equal((float(K_GRID[m]), int(r), int(c)), (0.02, 40, 64),
+          "exact parabola k = 0.02, vertex (40, 64): (k, row, col) of the maximum")
+    close(A.max(), 200, "exact parabola: votes at the maximum")
+
+
+@pytest.mark.points(3)
+def test_ex4_2_parabola_rendered_with_sobel_slopes(impl):
+    img = np.zeros((128, 128))
+    x = np.linspace(10, 118, 4000)
+    y = 30 + 0.015 * (x - 60) ** 2
+    keep = (y >= 0) & (y < 127)
+    img[np.round(y[keep]).astype(int), np.round(x[keep]).astype(int)] = 1.0
+    gx, gy = cvlib.edges.sobel(img)
+    s = np.hypot(gx, gy)
+    sel = (s > 0.3 * s.max()) & (gy != 0)
+    pts = np.argwhere(sel)
+    A = array(impl.ch04.hough_parabola(pts, -gx[sel] / gy[sel], K_GRID, img.shape),
+              "rendered parabola", shape=(len(K_GRID), 128, 128))
+    m, r, c = np.unravel_index(np.argmax(ndi.uniform_filter(A, size=(1, 3, 3))), A.shape)
+    k_true = int(np.argmin(np.abs(K_GRID - 0.015)))
+    if abs(m - k_true) > 1 or abs(r - 30) > 2 or abs(c - 60) > 2:
+        _fail("rendered parabola (k = 0.015, vertex (30, 60)), slopes from Sobel: the smoothed "
+              "accumulator's maximum is not within 1 k-bin and 2 px of the truth")
+
+
+# --- Exercise 4.3 -------------------------------------------------------------------------------------
+
+@pytest.mark.points(4)
+@pytest.mark.parametrize("seed", range(10))
+def test_ex4_3_cycle_equals_brute_force(impl, seed):
+    rng = np.random.default_rng(100 + seed)
+    tables = [rng.integers(-9, 10, (4, 4)).astype(float) for _ in range(6)]
+    case = f"random cycle of 6 variables with 4 values (seed {seed})"
+    out = impl.ch04.dp_cycle(tables)
+    if not isinstance(out, (tuple, list)) or len(out) != 2:
+        _fail(f"{case}: dp_cycle must return (value, assignment)")
+    value = number(out[0], case + ", value")
+    assign = array(out[1], case + ", assignment", shape=(6,), dtype_kind="iu")
+    brute = max(sum(tables[n][x[n], x[(n + 1) % 6]] for n in range(6))
+                for x in itertools.product(range(4), repeat=6))
+    close(value, brute, case + ", value")
+    close(sum(tables[n][assign[n], assign[(n + 1) % 6]] for n in range(6)), value,
+          case + ", value of the returned assignment")
+
+
+@pytest.mark.points(1)
+def test_ex4_3_cost_growth(impl):
+    out = impl.ch04.dp_cycle_cost_exponents()
+    if not isinstance(out, dict) or set(out) != {"K", "N"}:
+        _fail("dp_cycle_cost_exponents must return a dict with keys 'K' and 'N'")
+    equal((number(out["K"], "exponent of K"), number(out["N"], "exponent of N")), (3.0, 1.0),
+          "the growth of the cycle DP's work with K and N")
+
+
+# --- Exercise 4.4 -------------------------------------------------------------------------------------
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("R", [3, 7, 12])
+def test_ex4_4_votes_are_a_convolution_with_the_ring(impl, R):
+    E = np.random.default_rng(R).random((64, 64)) < 0.05
+    case = f"random sparse edges (64 x 64, 5%), R = {R}"
+    T = array(impl.ch04.ring_template(R), case + ", template", shape=(2 * R + 1, 2 * R + 1))
+    A = array(impl.ch04.circle_votes(E, R), case + ", votes", shape=(64, 64))
+    close(A, ndi.convolve(E.astype(float), T.astype(float), mode="constant"),
+          case + ": votes against the convolution with your template", rtol=0, atol=1e-9)
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("R", [3, 7, 12])
+def test_ex4_4_template_is_a_digital_circle(impl, R):
+    T = array(impl.ch04.ring_template(R), f"R = {R} template", shape=(2 * R + 1, 2 * R + 1))
+    rr, cc = np.nonzero(T)
+    d = np.hypot(rr - R, cc - R)
+    if len(rr) == 0 or np.abs(d - R).max() > 1.0:
+        _fail(f"R = {R}: the template's nonzero cells must lie within 1 px of a circle of radius R")
+    angles = np.arctan2(rr - R, cc - R)
+    if len(np.unique(np.floor((angles + np.pi) / (np.pi / 4)))) < 8:
+        _fail(f"R = {R}: the ring must cover all eight octants")
+    if not np.allclose(T, T[::-1, ::-1]) or not np.allclose(T, T.T):
+        _fail(f"R = {R}: the ring must be symmetric (the same in every octant)")
+    if len(rr) < 4 * R:
+        _fail(f"R = {R}: the ring has too few pixels to be a closed digital circle")
+
+
+@pytest.mark.points(1)
+def test_ex4_4_votes_find_a_circle(impl):
+    E = np.zeros((64, 64), dtype=bool)
+    E[circle_perimeter(30, 34, 9)] = True
+    A = array(impl.ch04.circle_votes(E, 9), "a digital circle R = 9 at (30, 34)", shape=(64, 64))
+    equal(tuple(int(i) for i in np.unravel_index(np.argmax(A), A.shape)), (30, 34),
+          "a digital circle R = 9 at (30, 34): the position of the maximum vote")
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("deg", [-90, -37, 0, 45, 89])
+def test_ex4_4_line_projection(impl, deg):
+    E = np.random.default_rng(deg + 200).random((30, 40)) < 0.1
+    theta = np.deg2rad(deg)
+    case = f"random edges 30 x 40, theta = {deg} deg"
+    D = int(np.ceil(np.hypot(30, 40)))
+    got = array(impl.ch04.line_projection(E, theta), case, shape=(2 * D + 1,))
+    rows, cols = np.nonzero(E)
+    rho = cols * np.cos(theta) + rows * np.sin(theta)
+    idx = (np.sign(rho) * np.floor(np.abs(rho) + 0.5)).astype(int) + D
+    close(got, np.bincount(idx, minlength=2 * D + 1), case, rtol=0, atol=0)
+    # the projection is the column of the line Hough accumulator
+    H, th, _ = cvlib.hough.hough_lines(E, theta=np.array([theta]))
+    close(got, H[:, 0], case + ", against the line Hough accumulator", rtol=0, atol=0)
+
+
+# --- Exercise 4.5 -------------------------------------------------------------------------------------
+
+def _rotated_point(y0, x0, a, b, theta, t):
+    u, w = a * np.cos(t), b * np.sin(t)
+    p = np.array([y0 + np.sin(theta) * u + np.cos(theta) * w,
+                  x0 + np.cos(theta) * u - np.sin(theta) * w])
+    nu, nw = np.cos(t) / a, np.sin(t) / b
+    gx = np.cos(theta) * nu - np.sin(theta) * nw
+    gy = np.sin(theta) * nu + np.cos(theta) * nw
+    return p, float(np.arctan2(-gy, -gx))
+
+
+@pytest.mark.points(4)
+def test_ex4_5_two_points_recover_rotated_ellipses(impl):
+    rng = np.random.default_rng(7)
+    checked = 0
+    while checked < 40:
+        y0, x0 = rng.uniform(30, 90, 2)
+        a, b = rng.uniform(8, 40, 2)
+        theta = rng.uniform(0, np.pi)
+        t1, t2 = rng.uniform(0, 2 * np.pi, 2)
+        (p1, g1), (p2, g2) = (_rotated_point(y0, x0, a, b, theta, t) for t in (t1, t2))
+        if np.hypot(*(p1 - p2)) < 8 or abs(np.sin(g1 - g2)) < 0.2:
+            continue
+        case = f"exact points of an ellipse rotated by {np.degrees(theta):.1f} deg"
+        out = impl.ch04.ellipse_from_two_points_rotated(p1, g1, p2, g2, theta)
+        if out is None:
+            continue                       # a degenerate pair in the rotated frame
+        close(np.asarray(out, float), [y0, x0, a, b], case, rtol=0, atol=1e-6)
+        checked += 1
+
+
+@pytest.mark.points(4)
+def test_ex4_5_rotated_ellipse_in_an_image(impl):
+    img = np.zeros((160, 160))
+    rr, cc = ellipse(70, 80, 20, 35, shape=img.shape, rotation=-np.deg2rad(30))
+    img[rr, cc] = 1.0
+    img = ndi.gaussian_filter(img, 1.0)
+    E = canny(img, sigma=1.0)
+    pts = np.argwhere(E)
+    _, phi = cvlib.edges.gradient(img)
+    case = "rendered ellipse a = 35, b = 20, rotated 30 deg, centre (70, 80)"
+    out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, 2)),
+                                                img.shape, (25, 45), (12, 30)), case, shape=(5,))
+    row0, col0, a, b, theta = out
+    model = EllipseModel.from_estimate(pts[:, ::-1].astype(float))
+    if np.hypot(row0 - 70, col0 - 80) > 1.5 or np.hypot(row0 - model.center[1], col0 - model.center[0]) > 1.5:
+        _fail(f"{case}: the centre is more than 1.5 px off")
+    if abs(a - 35) > 1.5 or abs(b - 20) > 1.5:
+        _fail(f"{case}: the semi-axes (canonical a >= b) are more than 1.5 px off")
+    err = abs((np.degrees(theta) - 30 + 90) % 180 - 90)
+    if err > 3:
+        _fail(f"{case}: the orientation is {err:.1f} deg off (mod 180; allowed 3)")
+
+
+# --- Exercise 4.6 -------------------------------------------------------------------------------------
+
+def _hexagons(seed=0):
+    img = np.full((128, 128), 0.2)
+    for r0, c0, rot in ((40, 40, 0.0), (85, 90, np.deg2rad(20))):
+        ang = np.arange(6) * np.pi / 3 + rot
+        rr, cc = polygon(r0 + 15 * np.sin(ang), c0 + 15 * np.cos(ang), img.shape)
+        img[rr, cc] = 0.8
+    return ndi.gaussian_filter(img, 1.0) + 0.03 * np.random.default_rng(seed).standard_normal(img.shape)
+
+
+@pytest.mark.points(2)
+def test_ex4_6_hexagon_rtable_has_six_orientations(impl):
+    rt = impl.ch04.hexagon_rtable(15, n_bins=72)
+    if not isinstance(rt, dict) or not {"bins", "displacements"} <= set(rt):
+        _fail("hexagon_rtable must return a dict with 'bins' and 'displacements'")
+    bins = array(rt["bins"], "hexagon R-table bins", dtype_kind="iu")
+    disp = array(rt["displacements"], "hexagon R-table displacements", shape=(len(bins), 2))
+    equal(len(np.unique(bins)), 6, "side-15 hexagon, 72 bins: the number of non-empty bins")
+    dist = np.hypot(*disp.T)
+    if dist.min() < 15 * np.sqrt(3) / 2 - 0.5 or dist.max() > 15 + 0.5:
+        _fail("side-15 hexagon: displacements must reach the centre from points on the sides")
+
+
+@pytest.mark.points(4)
+@pytest.mark.parametrize("seed", [0, 1])
+def test_ex4_6_two_hexagons_found_with_their_rotations(impl, seed):
+    case = f"two hexagons of side 15 at (40, 40) rotated 0 deg and (85, 90) rotated 20 deg (seed {seed})"
+    out = array(impl.ch04.detect_hexagons(_hexagons(seed), 15, np.deg2rad(np.arange(0, 60, 5))),
+                case, shape=(2, 3))
+    for r0, c0, rot in ((40, 40, 0.0), (85, 90, 20.0)):
+        d = np.hypot(out[:, 0] - r0, out[:, 1] - c0)
+        k = int(np.argmin(d))
+        if d[k] > 1.0:
+            _fail(f"{case}: no hexagon found within 1 px of ({r0}, {c0})")
+        err = abs((np.degrees(out[k, 2]) - rot + 30) % 60 - 30)
+        if err > 5:
+            _fail(f"{case}: the hexagon at ({r0}, {c0}) is found {err:.0f} deg from its rotation")
