@@ -67,8 +67,18 @@ def arc_allowed(s, phi, i, j, T, angle_tol=np.pi / 2):
     >>> arc_allowed(s, phi, (1, 1), (2, 1), 0.5), arc_allowed(s, phi, (1, 1), (0, 1), 0.5)
     (True, False)
     """
+    s = v.as_float_array(s, "s", ndim=2)
+    phi = v.as_float_array(phi, "phi", ndim=2)
+    v.same_shape(("s", s), ("phi", phi))
+    inside = lambda x, n: v.integer(x, n, min=0)
+    i = v.pair(i, "i", kind=inside)
+    j = v.pair(j, "j", kind=inside)
+    for name, p in (("i", i), ("j", j)):
+        if p[0] >= s.shape[0] or p[1] >= s.shape[1]:
+            raise ValueError(f"`{name}` must be a pixel of the image of shape {s.shape}, got {p}")
+    T = v.number(T, "T")
     di, dj = (j[0] - i[0], j[1] - i[1])
-    front = {tuple(d) for d in front_neighbors(phi[i] + np.pi / 2)}
+    front = {tuple(int(x) for x in d) for d in front_neighbors(phi[i] + np.pi / 2)}
     return bool((di, dj) in front and s[i] > T and s[j] > T
                 and abs(angdiff(phi[i], phi[j])) < angle_tol)
 

@@ -86,7 +86,7 @@ def streak_operations(panels):
     Ballard & Brown §4.4.2, Fig. 4.12. `panels` is a list of ``(title, before, after)`` with
     lists of (K, 2) streaks.
     """
-    fig, axes = subplots(2, len(panels), size=(3.6 * len(panels), 6.4))
+    fig, axes = subplots(2, len(panels), size=(3.6 * len(panels), 6.4), squeeze=False)
     for k, (title, before, after) in enumerate(panels):
         for row, streaks in ((0, before), (1, after)):
             ax = axes[row, k]
