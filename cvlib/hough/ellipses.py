@@ -22,6 +22,15 @@ __all__ = ["ellipse_center_from_gradient", "ellipse_center_book_form", "hough_el
 _SIGN = {"bright": 1.0, "dark": -1.0}
 
 
+def _points_phi(points, phi, min_count=1):
+    """Check edge points (N, 2) and their gradient angles (N,)."""
+    pts = v.as_points(points, "points", min_count=min_count)
+    phi = v.as_float_array(phi, "phi", ndim=1)
+    if len(phi) != len(pts):
+        raise ValueError(f"`phi` must have one entry per point ({len(pts)}), got {len(phi)}")
+    return pts, phi
+
+
 def ellipse_center_from_gradient(points, phi, a, b, polarity="bright"):
     """Centres ``(N, 2)`` (row, col) of the a-by-b ellipses through edge points with gradient phi.
 
@@ -51,10 +60,7 @@ def ellipse_center_from_gradient(points, phi, a, b, polarity="bright"):
     >>> ellipse_center_from_gradient([[10, 30]], [np.pi], a=20, b=8).tolist()   # right end
     [[10.0, 10.0]]
     """
-    pts = v.as_points(points, "points")
-    phi = v.as_float_array(phi, "phi", ndim=1)
-    if len(phi) != len(pts):
-        raise ValueError(f"`phi` must have one entry per point ({len(pts)}), got {len(phi)}")
+    pts, phi = _points_phi(points, phi)
     a, b = v.positive(a, "a"), v.positive(b, "b")
     sign = _SIGN[v.choice(polarity, "polarity", tuple(_SIGN))]
     gx, gy = np.cos(phi), np.sin(phi)
@@ -154,8 +160,7 @@ def hough_ellipse_aligned(points, phi, a_values, b_values, shape, polarity="brig
     >>> tuple(int(i) for i in np.unravel_index(np.argmax(A), A.shape)), float(A.max())
     ((1, 1, 20, 25), 60.0)
     """
-    pts = v.as_points(points, "points")
-    phi = v.as_float_array(phi, "phi", ndim=1)
+    pts, phi = _points_phi(points, phi)
     a_vals = v.as_float_array(a_values, "a_values", ndim=1)
     b_vals = v.as_float_array(b_values, "b_values", ndim=1)
     if np.any(a_vals <= 0) or np.any(b_vals <= 0):
@@ -395,10 +400,7 @@ def hough_ellipse_pairs(points, phi, shape, a_range, b_range, *, bin=1.0, max_pa
     >>> out["best"], out["votes"] >= 700
     ((30.0, 40.0, 20.0, 10.0), True)
     """
-    pts = v.as_points(points, "points", min_count=2)
-    phi = v.as_float_array(phi, "phi", ndim=1)
-    if len(phi) != len(pts):
-        raise ValueError(f"`phi` must have one entry per point ({len(pts)}), got {len(phi)}")
+    pts, phi = _points_phi(points, phi, min_count=2)
     M, N = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
     a_lo, a_hi = v.pair(a_range, "a_range")
     b_lo, b_hi = v.pair(b_range, "b_range")

@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..geometry import round_half_away
+from .lines import edge_points
 
 __all__ = ["RTable", "orientation_bin", "build_rtable", "generalized_hough", "place_model"]
 
@@ -224,14 +225,8 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     rotations = v.as_float_array(rotations, "rotations", ndim=(0, 1)).ravel()
     tol_bins = v.integer(tol_bins, "tol_bins", min=0)
     M, N = s.shape
-    rows, cols = np.nonzero(s > mag_thresh)
-    pts = np.column_stack([rows, cols]).astype(float)
-    if weights is None:
-        w = np.ones(len(pts))
-    else:
-        w = v.as_float_array(weights, "weights", ndim=2)
-        v.same_shape(("s", s), ("weights", w))
-        w = w[rows, cols]
+    pts, w = edge_points(s > mag_thresh, weights=weights)
+    rows, cols = pts.astype(int).T
     n = rtable.n_bins
     A = np.zeros((len(scales), len(rotations), M, N))
     for j, theta in enumerate(rotations):
