@@ -1,23 +1,20 @@
-"""Searching for a boundary near where it is expected (§4.2).
+"""Adjusting a priori boundaries (§4.2.1): search along the normals of a prior curve.
 
-Three methods that use a prior: refine an approximate boundary by searching along its normals
-(§4.2.1, Bolles), slide a rigid template of edge tests over the image (§4.2.2), and split a
-chord between two known boundary points recursively (§4.2.3). Points are (row, col); gradient
-angles phi follow ``cvlib.edges`` (``arctan2(gy, gx)``, toward increasing brightness).
+Also the small helpers the search uses (resampling a curve, sampling the gradient between
+pixels, fitting a circle) and :func:`curve_support`, which scores edge elements against known
+boundaries (Fig. 4.1). Points are (row, col).
 
-Ballard & Brown §4.2, Figs. 4.2-4.4.
+Ballard & Brown §4.1-§4.2.1, Figs. 4.1-4.2.
 """
 from __future__ import annotations
 
 import numpy as np
 from scipy import ndimage as ndi
 
-from . import _validate as v
-from .geometry import angdiff, wrap_angle
+from .. import _validate as v
+from ..geometry import angdiff, wrap_angle
 
-__all__ = ["resample_curve", "sample_gradient", "fit_circle", "adjust_prior",
-           "edge_template_from_mask", "edge_template_counts", "edge_template_search",
-           "divide_and_conquer", "curve_support"]
+__all__ = ["resample_curve", "sample_gradient", "fit_circle", "adjust_prior", "curve_support"]
 
 
 def resample_curve(curve, spacing, closed=False):
@@ -166,7 +163,7 @@ def adjust_prior(f=None, prior=None, *, grad=None, spacing=5.0, halfwidth=6.0, s
     >>> np.round(out["params"], 0).tolist()
     [32.0, 32.0, 20.0]
     """
-    from .edges import gradient
+    from ..edges import gradient
     if prior is None:
         raise TypeError("`prior` is required")
     if grad is None:
@@ -235,249 +232,6 @@ def adjust_prior(f=None, prior=None, *, grad=None, spacing=5.0, halfwidth=6.0, s
         out["params"] = tck
         out["curve"] = np.column_stack(splev(np.linspace(0, 1, n_curve), tck))
     return out
-
-
-def edge_template_from_mask(mask, spacing=3, mag_frac=0.3):
-    """A rigid edge template from a shape: beads (offsets) on its outline, with orientations.
-
-    Ballard & Brown §4.2.2, Fig. 4.3 (the "wire" with edge operators attached like beads).
-
-    Parameters
-    ----------
-    mask : (M, N) array_like of bool
-        The shape; its outline is traced with :func:`cvlib.contours.moore_trace`.
-    spacing : int
-        Take every `spacing`-th outline pixel as a bead.
-    mag_frac : float
-        Beads where the Sobel magnitude of the shape is below this fraction of its maximum are
-        dropped (they carry no reliable orientation).
-
-    Returns
-    -------
-    offsets : (K, 2) ndarray of int
-        Bead positions relative to the mask's centre ``((M-1)//2, (N-1)//2)``.
-    orient : (K,) ndarray
-        The gradient direction expected at each bead.
-
-    Examples
-    --------
-    >>> sq = np.zeros((9, 9), dtype=bool); sq[2:7, 2:7] = True
-    >>> off, ori = edge_template_from_mask(sq, spacing=4)
-    >>> off.shape[1], bool(np.all(np.abs(off) <= 2))
-    (2, True)
-    """
-    from .contours import moore_trace
-    from .edges import gradient
-    m = v.as_array(mask, "mask", ndim=2, dtype_kind="bui") != 0
-    spacing = v.integer(spacing, "spacing", min=1)
-    mag_frac = v.in_range(mag_frac, "mag_frac", 0, 1)
-    trace = moore_trace(m)[::spacing].astype(int)
-    s, phi = gradient(m.astype(float))
-    keep = s[tuple(trace.T)] >= mag_frac * s.max()
-    beads = trace[keep]
-    centre = np.array([(m.shape[0] - 1) // 2, (m.shape[1] - 1) // 2])
-    return beads - centre, phi[tuple(beads.T)]
-
-
-def edge_template_counts(s, phi, offsets, orient, *, mag_thresh=0.0, angle_tol=np.pi / 8,
-                         polarity=False):
-    """Match counts of a rigid edge template at every position: ``C[r, c]``.
-
-    Ballard & Brown §4.2.2 (non-linear correlation in edge space), Fig. 4.3.
-
-    Parameters
-    ----------
-    s, phi : (M, N) array_like
-        Gradient magnitude and direction.
-    offsets : (K, 2) array_like of int
-        Bead offsets (row, col) from the template's reference point.
-    orient : (K,) array_like
-        The gradient direction expected at each bead.
-    mag_thresh : float
-        A bead matches only if the edge there is stronger than this ...
-    angle_tol : float
-        ... and its orientation is within `angle_tol` of the bead's (modulo pi: the edge's
-        tangent, either contrast; modulo 2 pi with `polarity`).
-    polarity : bool
-        Require the same contrast sign.
-
-    Returns
-    -------
-    C : (M, N) ndarray of int
-        Number of beads that match when the template's reference is at (r, c). Beads that fall
-        outside the image count as misses.
-
-    Notes
-    -----
-    Steps: (1) for each bead k, the boolean image ``E_k`` of edges that would match it;
-    (2) ``C = sum_k E_k`` shifted by the bead's offset. This is a correlation of binary edge
-    masks; its non-linearity is the thresholding and the orientation gate. With
-    ``angle_tol = pi`` it is ``scipy.ndimage.correlate(s > mag_thresh, bead_mask)``.
-
-    Examples
-    --------
-    >>> s = np.zeros((5, 7)); s[2, 3] = s[2, 4] = 1
-    >>> edge_template_counts(s, np.zeros_like(s), [[0, 0], [0, 1]], [0, 0])[2].tolist()
-    [0, 0, 1, 2, 1, 0, 0]
-    """
-    s = v.as_float_array(s, "s", ndim=2)
-    phi = v.as_float_array(phi, "phi", ndim=2)
-    v.same_shape(("s", s), ("phi", phi))
-    off = v.as_array(offsets, "offsets", ndim=2, dtype_kind="iu")
-    if off.shape[1] != 2:
-        raise ValueError(f"`offsets` must have shape (K, 2), got shape {off.shape}")
-    ori = v.as_float_array(orient, "orient", ndim=1)
-    if len(ori) != len(off):
-        raise ValueError(f"`orient` must have one entry per bead ({len(off)}), got {len(ori)}")
-    mag_thresh = v.number(mag_thresh, "mag_thresh")
-    angle_tol = v.in_range(angle_tol, "angle_tol", 0, np.pi)
-    v.boolean(polarity, "polarity")
-    M, N = s.shape
-    strong = s > mag_thresh
-    C = np.zeros((M, N), dtype=np.int64)
-    for (dr, dc), theta in zip(off, ori):
-        # Step 1: the edges that match bead k.
-        diff = angdiff(phi, theta) if polarity else wrap_angle(phi - theta, np.pi)
-        E = strong & (np.abs(diff) <= angle_tol)
-        # Step 2: C[r, c] += E[r + dr, c + dc] (zero outside the image).
-        r0, r1 = max(0, -dr), min(M, M - dr)
-        c0, c1 = max(0, -dc), min(N, N - dc)
-        if r0 < r1 and c0 < c1:
-            C[r0:r1, c0:c1] += E[r0 + dr:r1 + dr, c0 + dc:c1 + dc]
-    return C
-
-
-def edge_template_search(s, phi, offsets, orient, *, count_thresh=None, scan="raster", **kw):
-    """Where the edge template matches: the first raster position, or all, best first.
-
-    Ballard & Brown §4.2.2, Fig. 4.3: "If the number of matches exceeds a threshold, the
-    boundary location is declared to be the current template location".
-
-    Parameters
-    ----------
-    count_thresh : int, optional
-        Matches needed; default ``ceil(0.7 K)`` for K beads.
-    scan : {'raster', 'all'}
-        'raster': the book's sequential search, stopping at the first position in raster order
-        whose count reaches the threshold (``None`` if none does); 'all': every such position.
-    **kw
-        Passed to :func:`edge_template_counts`.
-
-    Returns
-    -------
-    (row, col) or None, for 'raster'; (P, 3) ndarray ``[row, col, count]`` sorted by count
-    (then raster order), for 'all'.
-
-    Examples
-    --------
-    >>> s = np.zeros((5, 7)); s[2, 3] = s[2, 4] = 1
-    >>> edge_template_search(s, np.zeros_like(s), [[0, 0], [0, 1]], [0, 0])
-    (2, 3)
-    """
-    off = v.as_array(offsets, "offsets", ndim=2, dtype_kind="iu")
-    v.choice(scan, "scan", ("raster", "all"))
-    if count_thresh is None:
-        count_thresh = int(np.ceil(0.7 * len(off)))
-    count_thresh = v.integer(count_thresh, "count_thresh", min=1)
-    C = edge_template_counts(s, phi, off, orient, **kw)
-    hits = np.argwhere(C >= count_thresh)          # raster order
-    if scan == "raster":
-        return None if len(hits) == 0 else (int(hits[0, 0]), int(hits[0, 1]))
-    counts = C[tuple(hits.T)]
-    order = np.argsort(-counts, kind="stable")
-    return np.column_stack([hits[order], counts[order]])
-
-
-def divide_and_conquer(s, A, B, *, halfwidth=None, mag_thresh=0.0, min_len=4.0, max_depth=8,
-                       step=0.5, return_steps=False):
-    """Boundary points between two known boundary points, by recursive chord splitting.
-
-    Ballard & Brown §4.2.3, Fig. 4.4.
-
-    Parameters
-    ----------
-    s : (M, N) array_like
-        Edge strength (e.g. the gradient magnitude).
-    A, B : (2,) array_like
-        The known end points (row, col).
-    halfwidth : float, optional
-        Search half-length along each perpendicular; default ``0.35 |AB|`` of the chord being
-        split (an arc's sagitta is ``tan(theta/4)/2 |AB|``, so this reaches arcs up to about
-        140 degrees).
-    mag_thresh : float
-        A break point must be stronger than this, or the chord is kept.
-    min_len : float
-        Chords shorter than this (px) are not split.
-    max_depth : int
-        Recursion limit: at most ``2**max_depth + 1`` points.
-    step : float
-        Sampling step along the perpendicular (bilinear interpolation).
-    return_steps : bool
-        Also return every split, for drawing Fig. 4.4.
-
-    Returns
-    -------
-    points : (K, 2) ndarray
-        From A to B, including both.
-    steps : list of dict, only with `return_steps`
-        ``depth``, ``A``, ``B``, ``segment`` ((2, 2) the searched perpendicular), ``C`` (the
-        break point or ``None``).
-
-    Notes
-    -----
-    Steps: (1) take the perpendicular bisector of AB; (2) sample s along it over +-halfwidth
-    and let C be the maximum; (3) stop if s(C) <= mag_thresh, |AB| < min_len or the depth
-    limit is reached; (4) otherwise recurse on (A, C) and (C, B). The book leaves open where
-    along the chord to search (here: its perpendicular bisector) and what to do when the
-    maximum is not unique (here: the candidate nearest the chord's midpoint wins). Its pointer
-    to "Algorithm 8.1" refers to Chapter 8's curve splitting, outside these chapters.
-
-    Examples
-    --------
-    >>> rr, cc = np.mgrid[:40, :40]
-    >>> s = np.exp(-(np.hypot(rr - 20, cc - 20) - 15) ** 2)         # a ring of radius 15
-    >>> pts = divide_and_conquer(s, (20, 35), (5, 20), max_depth=2)
-    >>> len(pts), bool(np.all(np.abs(np.hypot(pts[:, 0] - 20, pts[:, 1] - 20) - 15) < 0.6))
-    (5, True)
-    """
-    s = v.as_float_array(s, "s", ndim=2)
-    A = np.array(v.pair(A, "A"))
-    B = np.array(v.pair(B, "B"))
-    if halfwidth is not None:
-        halfwidth = v.positive(halfwidth, "halfwidth")
-    mag_thresh = v.number(mag_thresh, "mag_thresh")
-    min_len = v.positive(min_len, "min_len", strict=False)
-    max_depth = v.integer(max_depth, "max_depth", min=0)
-    step = v.positive(step, "step")
-    v.boolean(return_steps, "return_steps")
-    steps = []
-
-    def split(P, Q, depth):
-        length = float(np.hypot(*(Q - P)))
-        if depth >= max_depth or length < min_len or length == 0:
-            return [P]
-        # Step 1: the perpendicular bisector of PQ.
-        mid = (P + Q) / 2
-        n = np.array([-(Q - P)[1], (Q - P)[0]]) / length
-        hw = 0.35 * length if halfwidth is None else halfwidth
-        t = np.arange(-hw, hw + step / 2, step)
-        # Step 2: the strongest point on it (ties: nearest the midpoint).
-        line = mid[None, :] + t[:, None] * n[None, :]
-        val = ndi.map_coordinates(s, line.T, order=1, mode="nearest")
-        order = np.argsort(np.abs(t), kind="stable")
-        k = order[np.argmax(val[order])]
-        C = line[k]
-        record = {"depth": depth, "A": P, "B": Q, "segment": line[[0, -1]], "C": None}
-        steps.append(record)
-        # Step 3: stop if too weak.
-        if val[k] <= mag_thresh:
-            return [P]
-        record["C"] = C
-        # Step 4: recurse on both halves.
-        return split(P, C, depth + 1) + split(C, Q, depth + 1)
-
-    pts = np.array(split(A, B, 0) + [B])
-    return (pts, steps) if return_steps else pts
 
 
 def curve_support(mask, curves, tol=3.0):
