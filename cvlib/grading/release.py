@@ -122,27 +122,39 @@ def _norm(line: str) -> str:
 
 
 def secret_lines(root: Path = ROOT) -> dict[str, str]:
-    """``{line: where it comes from}``: what must appear nowhere in the bundle."""
+    """``{line: where it comes from}``: what must appear nowhere in the bundle.
+
+    A line of a solution block or of a hidden test is a secret unless the public files
+    (everything tracked outside ``solutions/``, ``tests/exercises/`` and the generated
+    ``exercises/``) already have it: a generic idiom such as ``for _ in range(n_iter):`` or a
+    formula the library itself implements gives nothing away.
+    """
     import nbformat
+    lines = {_norm(x) for rel in _tracked(root) or []
+             if not rel.startswith(("tests/exercises/", "solutions/", "exercises/"))
+             and (root / rel).is_file() for x in _text_of(root / rel).splitlines()}
+    flat = "\n".join(sorted(lines))
+
+    def public(line):  # some public line has it, whole or inside
+        return line in lines or line in flat
+
     secrets = {}
     for src in sorted((root / "solutions").glob("*.py")):
         for line in exercises.solution_lines(src.read_text(encoding="utf-8"), MIN_LINE):
-            secrets[line] = f"solutions/{src.name}"
+            if not public(line):
+                secrets[line] = f"solutions/{src.name}"
     for src in sorted((root / "solutions").glob("*.ipynb")):
         for cell in nbformat.read(src, as_version=4).cells:
             text = cell.source
             if "solution-only" in (cell.get("metadata", {}).get("tags") or []):
                 text = f"{exercises.BEGIN}\n{text}\n{exercises.END}"
             for line in exercises.solution_lines(text, MIN_LINE):
-                secrets[line] = f"solutions/{src.name}"
-    # a hidden test's line is a secret unless public files have it too (imports, idioms ...)
-    public = "\n".join(_norm(x) for rel in _tracked(root) or []
-                       if not rel.startswith(("tests/exercises/", "solutions/"))
-                       and (root / rel).is_file() for x in _text_of(root / rel).splitlines())
+                if not public(line):
+                    secrets[line] = f"solutions/{src.name}"
     for src in sorted((root / "tests" / "exercises").rglob("*.py")):
         for line in src.read_text(encoding="utf-8").splitlines():
             line = _norm(line)
-            if len(line) >= MIN_LINE and not line.startswith("#") and line not in public:
+            if len(line) >= MIN_LINE and not line.startswith("#") and not public(line):
                 secrets.setdefault(line, str(src.relative_to(root)))
     return secrets
 

@@ -48,7 +48,8 @@ def test_every_solution_line_would_be_caught(bundle, tmp_path):
     out, _ = bundle
     copy = tmp_path / "copy"
     shutil.copytree(out, copy)
-    secret = sorted(exercises.solution_lines((ROOT / "solutions" / "ch02.py").read_text()))[0]
+    secret = sorted(line for line, src in release.secret_lines().items()
+                    if src == "solutions/ch02.py")[0]
     with open(copy / "cvlib" / "geometry.py", "a") as fh:
         fh.write(f"\n# {secret}\n")  # even inside a comment
     hidden = sorted(line for line, src in release.secret_lines().items()
@@ -67,6 +68,7 @@ def test_every_solution_line_would_be_caught(bundle, tmp_path):
 def test_secrets_leave_out_what_public_files_share():
     secrets = release.secret_lines()
     assert "import numpy as np" not in secrets
+    assert "for _ in range(n_iter):" not in secrets  # an idiom the library uses too
     assert "from __future__ import annotations" not in secrets
     assert any(src.startswith("solutions/") for src in secrets.values())
     assert any(src.startswith("tests/exercises/") for src in secrets.values())
