@@ -50,3 +50,26 @@ def test_time_pair_times_both_and_returns_their_answers():
 def test_results_are_strict_json():
     text = json.dumps(_jsonable({"a": [float("nan"), 1.5]}), allow_nan=False)
     assert json.loads(text) == {"a": [None, 1.5]}
+
+
+def test_report_reads_targets_off_the_results(tmp_path):
+    from bench.report import write_markdown
+    rec = dict(name="a.slow", chapter="3", size=512, cvlib_s=3.0, peer="p.fast", peer_s=1.0,
+               ratio=3.0, cpu_ratio=3.0, agreement=0.0, agreement_metric="max abs diff",
+               agrees=True, tolerance=0.0, runs=3, note="")
+    result = dict(machine=dict(cpu="cpu", cores=2, python="3.11", numpy="2", scipy="1",
+                               skimage="0.26", load_average=1.0, load_average_end=1.0),
+                  records=[rec, dict(rec, size=256, cvlib_s=0.5, peer_s=0.3, ratio=5 / 3)],
+                  exponents={"a.slow": 1.3}, peer_exponents={"a.slow": 1.0}, failed={},
+                  pending=["b.later"],
+                  notebooks=[dict(notebook="(baseline)", seconds=1.0, ok=True, baseline=True),
+                             dict(notebook="book/x.ipynb", seconds=31.0, ok=True)],
+                  grader=dict(submissions=50, jobs=2, seconds=60.0, per_minute=50.0,
+                              per_submission_s=2.4, mix={"correct": 50}, exit_code=0),
+                  seconds=100.0)
+    path = tmp_path / "RESULTS.md"
+    write_markdown(result, path, {"a.slow": {"plan": "THE PLAN"}})
+    text = path.read_text()
+    assert "0 of 1 comparisons" in text and "THE PLAN" in text and "3.0x p.fast" in text
+    assert "book/x.ipynb: 31.0 s | **no**" in text          # the notebook target is missed
+    assert "50 a minute | **no**" in text and "b.later" in text

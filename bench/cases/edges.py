@@ -121,7 +121,9 @@ CASES = [
     Case("edges.prewitt (vs OpenCV)", "cv2.filter2D", _image, _cvlib_prewitt, _cv2_prewitt,
          **exact, plan="As for Sobel: OpenCV's SIMD filter against scipy.ndimage."),
     Case("edges.gradient (Sobel magnitude)", "skimage.filters.sobel", _image, _cvlib_gradient,
-         _skimage_sobel, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
+         _skimage_sobel, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
+         plan="Two 3 x 3 correlations, then hypot and arctan2 for the direction, which "
+              "skimage.filters.sobel does not compute (magnitude only)."),
     Case("edges.roberts", "skimage.filters.roberts_pos/neg_diag", _image, _cvlib_roberts,
          _skimage_roberts, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
     Case("edges.laplacian_bb", "scipy.ndimage.laplace", _image, _cvlib_laplacian,

@@ -96,7 +96,10 @@ CASES = [
     Case("pyramids.consolidate", "skimage.transform.downscale_local_mean", _image, _consolidate,
          _downscale_local_mean, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
     Case("pyramids.consolidate (vs OpenCV)", "cv2.resize(INTER_AREA)", _image, _consolidate,
-         _cv2_area, max_abs, "max abs diff", tolerance=1e-9, chapter="3"),
+         _cv2_area, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
+         plan="Four strided numpy additions (well under a millisecond at 512²) against one SIMD "
+              "pass; a 2-3x gap on a sub-millisecond call. Nothing to gain that a reader "
+              "would notice."),
     Case("pyramids.build", "skimage.transform.downscale_local_mean, per level", _image, _build,
          _skimage_pyramid, _levels, "max abs diff (all levels)", tolerance=1e-9, chapter="3"),
     Case("pyramids.build (vs Gaussian)", "skimage.transform.pyramid_gaussian", _image, _build,
@@ -104,7 +107,9 @@ CASES = [
          note="different low-pass: Gaussian (sigma 2/3) instead of the book's 2 x 2 mean"),
     Case("pyramids.build (vs OpenCV pyrDown)", "cv2.pyrDown, per level", _image, _build,
          _cv2_pyrdown, _level1, "max abs diff, level 1 (grey levels)", chapter="3",
-         note="different low-pass: 5 x 5 binomial instead of the book's 2 x 2 mean"),
+         note="different low-pass: 5 x 5 binomial instead of the book's 2 x 2 mean",
+         plan="As for consolidate: a whole pyramid costs a few milliseconds; OpenCV's "
+              "compiled pyrDown is faster still, and computes a different filter."),
     Case("pyramid_search.binary_search_correlation", "skimage.feature.match_template + argmax",
          _search_input, _binary_search, _match_template, point_distance,
          "peak distance (px)", tolerance=0.0, error=_search_error,

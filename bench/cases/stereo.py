@@ -20,6 +20,11 @@ def _block_match(s):
     return block_match(s.left, s.right, window=WINDOW, d_min=0, d_max=D_MAX)
 
 
+def _block_ssd(s):
+    from cvlib.stereo import block_match
+    return block_match(s.left, s.right, window=WINDOW, d_min=0, d_max=D_MAX, metric="ssd")
+
+
 def _stereo_bm(s):
     import cv2
     bm = cv2.StereoBM_create(numDisparities=D_MAX + 1, blockSize=WINDOW)
@@ -65,7 +70,19 @@ CASES = [
     Case("stereo.block_match", "cv2.StereoBM (SAD, prefiltered)", _stereogram, _block_match,
          _stereo_bm, _agree, "fraction within 1 px of each other", tolerance=0.9,
          higher_is_better=True, error=_error, error_metric="bad-1 rate vs truth",
-         chapter="3", smoke_size=96, note="NCC (the book's measure) against OpenCV's SAD"),
+         chapter="3", smoke_size=96, note="NCC (the book's measure) against OpenCV's SAD",
+         plan="StereoBM sums absolute differences of uint8 pixels with SIMD and sliding sums, "
+              "multi-threaded; cvlib builds the NCC cost volume in float64 with box filters (three "
+              "per disparity, plus the normalisation), O(H W D) like StereoBM. It is more "
+              "accurate here (see the bad-1 rates) and takes about 0.5 s for 16 disparities at "
+              "512². Sharing the vertical half of the box filters between disparities would "
+              "gain about 1.5x exactly; not worth obscuring the one-box-filter-per-statistic "
+              "structure the section explains."),
+    Case("stereo.block_match (SSD)", "cv2.StereoBM (SAD, prefiltered)", _stereogram,
+         _block_ssd, _stereo_bm, _agree, "fraction within 1 px of each other",
+         tolerance=0.9, higher_is_better=True, error=_error, error_metric="bad-1 rate vs truth",
+         chapter="3", smoke_size=96, note="the closest cvlib measure to OpenCV's SAD",
+         plan="As for NCC: one box filter per disparity against OpenCV's uint8 SIMD sums."),
     Case("stereo.marr_poggio", None, _marr_poggio_input, _marr_poggio, chapter="3",
          note="Algorithm 3.2; no library peer"),
 ]
