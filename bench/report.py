@@ -98,6 +98,7 @@ def _targets(result, by_case, cases_meta) -> tuple[list[str], list[dict]]:
             plan = cases_meta.get(r["name"], {}).get("plan") or r.get("note") or ""
             lines.append(f"- **{r['name']}**: {r['ratio']:.1f}x {r['peer']}"
                          + (f" ({r['size']}²)" if r["size"] != RATIO_SIZE else "")
+                         + f" ({_f(r['cvlib_s'])} s against {_f(r['peer_s'])} s)"
                          + (f". {plan}" if plan else ""))
     return lines, slow
 
@@ -109,8 +110,18 @@ def _worst(by_case, k=10) -> list[str]:
         if r and r["peer"] and not _nan(r["ratio"]):
             rows.append(r)
     rows.sort(key=lambda r: -r["ratio"])
-    lines = [f"## Worst ratios at {RATIO_SIZE}²", "", "| algorithm | peer | ratio |", "|---|---|---|"]
-    lines += [f"| {r['name']} | {r['peer']} | {r['ratio']:.2f} |" for r in rows[:k]]
+    lines = [f"## Worst ratios at {RATIO_SIZE}²", "",
+             "| algorithm | peer | ratio | cvlib (s) | peer (s) |", "|---|---|---|---|---|"]
+    lines += [f"| {r['name']} | {r['peer']} | {r['ratio']:.2f} | {_f(r['cvlib_s'])} | "
+              f"{_f(r['peer_s'])} |" for r in rows[:k]]
+    slowest = sorted((_at(recs, RATIO_SIZE) for recs in by_case.values()),
+                     key=lambda r: -(r["cvlib_s"] if r and not _nan(r["cvlib_s"]) else 0))
+    slowest = [r for r in slowest if r and not _nan(r["cvlib_s"]) and r["cvlib_s"] >= 1.0]
+    lines += ["", f"## Slowest in absolute terms (cvlib over 1 s at {RATIO_SIZE}²)", "",
+              "What a reader waits for, whatever the peer does.", ""]
+    lines += [f"- {r['name']} ({r['size']}²): {r['cvlib_s']:.1f} s"
+              + (f"; {r['peer']}: {r['peer_s']:.2g} s" if r["peer"] else "; no peer")
+              for r in slowest] or ["None."]
     return lines
 
 

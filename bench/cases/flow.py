@@ -64,7 +64,10 @@ common = dict(agree=_agree, metric="mean EPE between them (px)", error=_error,
               error_metric="mean EPE vs truth (px)", chapter="3", smoke_size=48)
 CASES = [
     Case("flow.horn_schunck", "skimage.registration.optical_flow_ilk", _pair, _cvlib_hs, _ilk,
-         tolerance=0.1, note="different methods: Lucas-Kanade (7 px window, 10 warps)", **common),
+         tolerance=0.1, note="different methods: Lucas-Kanade (7 px window, 10 warps)",
+         plan="200 Jacobi sweeps, each two 3 x 3 correlations and five array operations (f_x/D, "
+              "f_y/D are computed once); about 1.3-2x Lucas-Kanade depending on the load, with "
+              "a similar error. The sweep count is the book's; tol= stops earlier.", **common),
     Case("flow.horn_schunck (vs TV-L1)", "skimage.registration.optical_flow_tvl1", _pair,
          _cvlib_hs, _tvl1, tolerance=0.1, note="different methods: TV-L1 with warping",
          **common),
