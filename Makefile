@@ -22,7 +22,8 @@ LAB_FLAGS := --ServerApp.root_dir=$(CURDIR) \
              $(if $(filter 0,$(shell id -u)),--allow-root) \
              $(if $(DISPLAY)$(WAYLAND_DISPLAY),,--no-browser)
 
-.PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean \
+        test-browser site
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -30,6 +31,8 @@ help:
 	@echo "make bench  benchmarks against scikit-image/scipy/OpenCV"
 	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
 	@echo "make exercises   regenerate exercises/ from solutions/"
+	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
+	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
 
 # The environment: rebuilt from scratch whenever environment.txt is newer than it.
 $(STAMP): environment.txt
@@ -60,12 +63,22 @@ test: venv
 	@mkdir -p $(CACHE)
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
 	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+	$(MAKE) --no-print-directory test-browser
 
 test-lib: venv
 	$(TEST_ENV) $(BIN)/python -m pytest tests cvlib --doctest-modules
 
 test-book: venv
 	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) book solutions -p no:cacheprovider
+
+# JupyterLab and the static site in Debian's Chromium (installed here where missing; never a
+# browser download). Screenshots in test-output/.
+test-browser: venv
+	tools/install-chromium.sh
+	$(TEST_ENV) $(BIN)/python -m pytest tests/browser -p no:cacheprovider
+
+site: venv
+	$(TEST_ENV) $(BIN)/python tools/build_site.py
 
 doctor: venv
 	$(BIN)/cvlib doctor

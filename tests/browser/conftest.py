@@ -1,0 +1,271 @@
+"""The browser tests' fixtures: one JupyterLab server and one headless Chromium per session.
+
+These tests use the book the way a student does: in JupyterLab (started as ``make lab`` starts
+it) and on the static HTML edition (``make site``), both in Debian's Chromium driven by
+Playwright. They run with ``make test-browser`` (part of ``make test``), which installs Chromium
+with ``tools/install-chromium.sh`` where it is missing; Playwright never downloads a browser.
+
+They are collected only when pytest is pointed at this folder (``pytest tests/browser``), so the
+library run ``pytest tests`` does not start a browser.
+
+Everything the server and kernels write (Jupyter runtime files, IPython and matplotlib caches)
+goes under the project's ``.cache/``; screenshots go to ``test-output/``.
+"""
+from __future__ import annotations
+
+import os
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.parse
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT
+
+LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
+
+
+def _asked_for(config) -> bool:
+    """Was pytest pointed at this folder (or a file in it)?"""
+    for arg in config.args:
+        path = Path(arg.split("::")[0]).resolve()
+        if path == HERE or HERE in path.parents:
+            return True
+    return False
+
+
+def pytest_ignore_collect(collection_path, config):
+    if HERE in Path(collection_path).resolve().parents and not _asked_for(config):
+        return True
+    return None
+
+
+# --- the JupyterLab server -----------------------------------------------------------------
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Lab:
+    """A running JupyterLab server: ``url(path)`` gives the address of a file in the project."""
+
+    def __init__(self, proc: subprocess.Popen, port: int, token: str, log: Path):
+        self.proc, self.port, self.token, self.log = proc, port, token, log
+        self.base = f"http://127.0.0.1:{port}"
+
+    def url(self, relpath: str) -> str:
+        # `?reset` starts from an empty workspace, so runs do not depend on the last one.
+        return f"{self.base}/lab/tree/{relpath}?reset&token={self.token}"
+
+    def api(self, path: str, method: str = "GET"):
+        req = urllib.request.Request(f"{self.base}/api/{path}", method=method,
+                                     headers={"Authorization": f"token {self.token}"})
+        with urllib.request.urlopen(req, timeout=10) as resp:
+            return resp.read()
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            return "\n".join(self.log.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return ""
+
+
+def _stop(proc: subprocess.Popen, lab: Lab | None) -> None:
+    """Shut the server down (its kernels too), then make sure nothing of it is left."""
+    import psutil
+    try:
+        family = psutil.Process(proc.pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        family = []
+    if proc.poll() is None and lab is not None:
+        try:
+            lab.api("shutdown", method="POST")  # shuts the kernels down, then the server
+            proc.wait(timeout=15)
+        except Exception:  # noqa: BLE001 - fall through to signals
+            pass
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=10)
+    # Kernels run in sessions of their own: end any the shutdown left behind.
+    for child in family:
+        try:
+            child.kill()
+        except psutil.NoSuchProcess:
+            pass
+    psutil.wait_procs(family, timeout=5)
+
+
+@pytest.fixture(scope="session")
+def lab():
+    """One JupyterLab server for the whole session, started the way `make lab` starts it."""
+    jupyter = ROOT / ".venv" / "bin" / "jupyter"
+    if not jupyter.exists():
+        jupyter = Path(sys.executable).with_name("jupyter")
+    env = dict(os.environ)
+    for key, value in CACHE_ENV.items():
+        env.setdefault(key, str(value))
+    for key in ("MPLCONFIGDIR", "IPYTHONDIR", "JUPYTER_RUNTIME_DIR"):
+        Path(env[key]).mkdir(parents=True, exist_ok=True)
+    env.pop("DISPLAY", None)
+    port, token = _free_port(), secrets.token_hex(16)
+    OUTPUT.mkdir(exist_ok=True)
+    log = OUTPUT / "jupyterlab.log"
+    cmd = [str(jupyter), "lab", "--no-browser", f"--ServerApp.root_dir={ROOT}",
+           "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}", "--ServerApp.port_retries=0",
+           f"--IdentityProvider.token={token}"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-root")
+    with open(log, "wb") as fh:
+        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=fh, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL, start_new_session=True)
+    server = Lab(proc, port, token, log)
+    try:
+        deadline = time.monotonic() + LAB_START_TIMEOUT
+        while True:
+            if proc.poll() is not None:
+                pytest.fail(f"JupyterLab exited with {proc.returncode}:\n{server.log_tail()}")
+            try:
+                server.api("status")
+                break
+            except OSError:
+                if time.monotonic() > deadline:
+                    pytest.fail(f"JupyterLab did not answer within {LAB_START_TIMEOUT} s:\n"
+                                f"{server.log_tail()}")
+                time.sleep(0.3)
+        yield server
+    finally:
+        _stop(proc, server)
+
+
+# --- the browser ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="session")
+def browser():
+    """Debian's Chromium, headless, with a new empty profile; one for the whole session."""
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"{CHROMIUM} is missing: run tools/install-chromium.sh (make test-browser "
+                    "does), or set CHROMIUM=/path/to/chromium")
+    from playwright.sync_api import sync_playwright
+    profile = tempfile.mkdtemp(prefix="cvlib-chromium-")
+    pw = sync_playwright().start()
+    try:
+        ctx = pw.chromium.launch_persistent_context(
+            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
+            viewport={"width": 1280, "height": 900}, device_scale_factor=1)
+        # Only this machine is reachable: a request elsewhere is refused here, in the browser,
+        # and recorded, so a page that needs the network is seen (tests check `external`).
+        ctx.external = []
+
+        def refuse(route):
+            ctx.external.append(route.request.url)
+            route.abort("blockedbyclient")
+
+        ctx.route(lambda url: not _local(url), refuse)
+        try:
+            yield ctx
+        finally:
+            ctx.close()
+    finally:
+        pw.stop()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+def _local(url: str) -> bool:
+    parts = urllib.parse.urlsplit(url)
+    return parts.scheme in ("data", "blob", "about") or parts.hostname in (
+        "127.0.0.1", "localhost", "::1")
+
+
+@pytest.fixture
+def page(browser, request):
+    """A fresh tab; on failure its screenshot is kept in test-output/ for a look."""
+    pg = browser.new_page()
+    pg.set_default_timeout(30_000)
+    problems = []
+    pg.on("pageerror", lambda exc: problems.append(str(exc)))
+    pg.page_errors = problems
+    seen = len(browser.external)
+    pg.external = lambda: browser.external[seen:]
+    yield pg
+    failed = getattr(request.node, "rep_call", None)
+    if failed is not None and failed.failed:
+        OUTPUT.mkdir(exist_ok=True)
+        try:
+            pg.screenshot(path=str(OUTPUT / f"FAILED-{_safe(request.node.name)}.png"))
+        except Exception:  # noqa: BLE001 - a screenshot is a courtesy, not the result
+            pass
+    pg.close()
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    rep = outcome.get_result()
+    setattr(item, f"rep_{rep.when}", rep)
+
+
+# --- the static site -----------------------------------------------------------------------
+
+@pytest.fixture(scope="session")
+def site():
+    """The static edition, built by tools/build_site.py and served on a loopback port.
+
+    ``CVLIB_SITE=reduced`` builds one notebook per chapter (quicker); the default builds the
+    whole book into site/_build, as `make site` does, so a later `make site` (or test run) only
+    rebuilds what changed. The build's time is printed.
+    """
+    import http.server
+    import threading
+    reduced = os.environ.get("CVLIB_SITE", "full") == "reduced"
+    out = OUTPUT / "site" if reduced else ROOT / "site"
+    cmd = [sys.executable, str(ROOT / "tools" / "build_site.py"), "--out", str(out)]
+    start = time.perf_counter()
+    proc = subprocess.run(cmd + (["--reduced"] if reduced else []), cwd=ROOT,
+                          capture_output=True, text=True)
+    seconds = time.perf_counter() - start
+    if proc.returncode:
+        pytest.fail(f"tools/build_site.py failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    print(f"\nsite: built {'reduced' if reduced else 'full'} edition in {seconds:.1f} s")
+    html = out / "_build" / "html"
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, directory=str(html), **kwargs)
+
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Quiet)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield Site(f"http://127.0.0.1:{server.server_address[1]}", html, reduced, seconds)
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+class Site:
+    def __init__(self, base: str, html: Path, reduced: bool, seconds: float):
+        self.base, self.html, self.reduced, self.seconds = base, html, reduced, seconds
+
+    def url(self, page: str) -> str:
+        return f"{self.base}/{page}"

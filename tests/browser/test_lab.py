@@ -1,0 +1,178 @@
+"""The book in JupyterLab, used as a student uses it (see conftest.py for the server and browser).
+
+- One notebook of every chapter that has landed (the first ``book/chNN_*.ipynb``): cleared, run
+  with Run > Run All Cells; no cell may show an error or stderr, every cell must run, and every
+  cell that has a stored figure must show it as a loaded image (not as ``<Figure ...>`` text).
+  A screenshot of the first figure goes to ``test-output/lab-<notebook>.png``.
+- An exercise notebook: its self-check ``cvlib.check("N.M")`` run on the stub must say it fails.
+- An interactive explorer: moving its slider must redraw the figure it drives.
+- The harness itself, on ``fixtures/harness.ipynb``: it must see a figure, an explorer, an error
+  and the cells an error leaves unexecuted, so the checks above can fail.
+
+Notebooks are found by glob, so new chapters are tested as they land.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+import labpage as lp
+from browser_env import OUTPUT, ROOT
+
+FIXTURE = "tests/browser/fixtures/harness.ipynb"
+
+
+def _chapter_notebooks() -> list[Path]:
+    """The first notebook of every chapter in book/ (chNN_*.ipynb, in book order)."""
+    first = {}
+    for path in sorted((ROOT / "book").glob("ch[0-9][0-9]_*.ipynb")):
+        first.setdefault(path.name[:4], path)
+    return list(first.values())
+
+
+def _cells_with(path: Path, test) -> list[int]:
+    return [i for i, c in enumerate(lp.stored_cells(path)) if c["type"] == "code" and test(c)]
+
+
+def _is_explorer(cell) -> bool:
+    return "nbval-ignore-output" in cell["tags"] and "cvlib.explore." in cell["source"]
+
+
+def _explorer_notebook() -> tuple[Path, int] | None:
+    for path in sorted((ROOT / "book").glob("ch[0-9][0-9]_*.ipynb")):
+        found = _cells_with(path, _is_explorer)
+        if found:
+            return path, found[0]
+    return None
+
+
+def _exercise_notebook() -> tuple[Path, int, str] | None:
+    """The first exercise notebook with a self-check cell: (path, cell index, exercise)."""
+    for path in sorted((ROOT / "exercises").glob("ch[0-9][0-9].ipynb")):
+        for i in _cells_with(path, lambda c: "cvlib.check(" in c["source"]):
+            m = re.search(r"""cvlib\.check\(\s*["'](\d+\.\d+)["']""",
+                          lp.stored_cells(path)[i]["source"])
+            if m:
+                return path, i, m.group(1)
+    return None
+
+
+def _rel(path: Path) -> str:
+    return path.relative_to(ROOT).as_posix()
+
+
+def _screenshot(page, name: str, cell_index: int | None) -> Path:
+    if cell_index is not None:
+        lp.scroll_to_cell(page, cell_index)
+    OUTPUT.mkdir(exist_ok=True)
+    shot = OUTPUT / f"lab-{name}.png"
+    page.screenshot(path=str(shot))
+    return shot
+
+
+def _move_first_slider(page, explorer) -> str:
+    """Drag the explorer's first slider by a quarter of its length; return the new value."""
+    handle = explorer.locator(".noUi-handle").first
+    track = explorer.locator(".noUi-base").first
+    handle.scroll_into_view_if_needed()
+    value, top = handle.get_attribute("aria-valuenow"), handle.get_attribute("aria-valuemax")
+    box, hb = track.bounding_box(), handle.bounding_box()
+    x0, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+    dx = box["width"] / 4 * (-1 if float(value) >= float(top) else 1)
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    page.mouse.move(x0 + dx / 2, y, steps=5)
+    page.mouse.move(x0 + dx, y, steps=5)
+    page.mouse.up()
+    page.wait_for_function("([h, v]) => h.getAttribute('aria-valuenow') !== v",
+                           arg=[handle.element_handle(), value], timeout=10_000)
+    return handle.get_attribute("aria-valuenow")
+
+
+def _explorer_redraws(page, cell_index: int) -> None:
+    cell = page.locator(".jp-Notebook .jp-Cell").nth(cell_index)
+    explorer = cell.locator(".cvlib-explorer").first
+    explorer.wait_for(timeout=30_000)
+    image = explorer.locator(".widget-output img").first
+    image.wait_for(timeout=60_000)
+    before = image.get_attribute("src")
+    value = _move_first_slider(page, explorer)
+    page.wait_for_function(
+        """([box, before]) => { const i = box.querySelector('.widget-output img');
+               return i && i.complete && i.naturalWidth > 0 && i.getAttribute('src') !== before; }""",
+        arg=[explorer.element_handle(), before], timeout=60_000, polling=250)
+    assert explorer.locator(".widget-output img").count() == 1, "the explorer shows 2+ figures"
+    assert value is not None
+
+
+# --- the harness can fail ------------------------------------------------------------------
+
+def test_the_harness_sees_figures_explorers_and_errors(lab, page):
+    path = ROOT / FIXTURE
+    lp.open_notebook(page, lab, FIXTURE)
+    lp.clear_and_run_all(page)
+    found = lp.problems(lp.cells(page), lp.stored_cells(path))
+    assert len(found) == 2, found
+    assert "cell 4" in found[0] and "ZeroDivisionError" in found[0], found
+    assert "cell 5" in found[1] and "did not run" in found[1], found
+    live = lp.cells(page)
+    assert live[2]["images"] == [True], "the figure of cell 2 did not render as an image"
+    _explorer_redraws(page, 3)
+    # a figure shown as text is caught too: pretend the file had stored one more image
+    stored = lp.stored_cells(path)
+    stored[1]["images"] = 1
+    assert any("cell 1" in p and "rendered as text" in p for p in lp.problems(live, stored))
+
+
+# --- the book -------------------------------------------------------------------------------
+
+CHAPTER_NBS = _chapter_notebooks()
+
+
+@pytest.mark.skipif(not CHAPTER_NBS, reason="no chapter notebooks in book/ yet")
+@pytest.mark.parametrize("path", CHAPTER_NBS, ids=lambda p: p.stem)
+def test_chapter_notebook_runs_in_lab_and_shows_its_figures(lab, page, path):
+    stored = lp.stored_cells(path)
+    figures = [i for i, c in enumerate(stored) if c["images"]]
+    assert figures, f"{path.name} has no stored figure to look for"
+    lp.open_notebook(page, lab, _rel(path))
+    lp.clear_and_run_all(page)
+    live = lp.cells(page)
+    shot = _screenshot(page, path.stem, figures[0])
+    assert lp.problems(live, stored) == [], f"see {shot}"
+    assert not page.page_errors, page.page_errors
+
+
+EXPLORER = _explorer_notebook()
+
+
+@pytest.mark.skipif(EXPLORER is None, reason="no explorer (nbval-ignore-output cell calling "
+                                             "cvlib.explore...) in book/ yet")
+def test_an_explorer_slider_redraws_its_figure(lab, page):
+    path, index = EXPLORER
+    lp.open_notebook(page, lab, _rel(path))
+    lp.clear_and_run_all(page)
+    assert lp.problems(lp.cells(page), lp.stored_cells(path)) == []
+    _explorer_redraws(page, index)
+    _screenshot(page, f"explorer-{path.stem}", index)
+
+
+EXERCISE = _exercise_notebook()
+
+
+@pytest.mark.skipif(EXERCISE is None, reason="no exercise notebook with a cvlib.check cell yet")
+def test_an_exercise_self_check_reports_the_unsolved_stub(lab, page):
+    path, index, exercise = EXERCISE
+    stored = lp.stored_cells(path)
+    first_code = next(i for i, c in enumerate(stored) if c["type"] == "code")
+    lp.open_notebook(page, lab, _rel(path))
+    lp.run_cell(page, first_code)  # the imports: %autoreload, cvlib, the student's chNN
+    lp.run_cell(page, index)
+    cell = lp.cells(page)[index]
+    _screenshot(page, f"exercise-{path.stem}", index)
+    assert cell["stderr"] == [], cell["stderr"]
+    text = cell["text"]
+    assert re.search(rf"Exercise {re.escape(exercise)}: 0/\d+ checks passed \(\d+ failed\)", text), text
+    assert "✗" in text and "not implemented yet" in text, text
