@@ -100,6 +100,7 @@ class Notebook:
     items: dict = field(default_factory=dict)      # "fig-2.1" -> code cell index
     captions: dict = field(default_factory=dict)   # "fig-2.1" -> "Figure 2.1 — title. caption"
     titles: dict = field(default_factory=dict)     # "fig-2.1" -> "title" (from the heading)
+    images: dict = field(default_factory=dict)     # "fig-2.1" -> base64 PNG of its first image
 
     @property
     def doc(self) -> str:
@@ -126,6 +127,10 @@ def read_notebook(path: Path) -> Notebook:
             for tag in _tags(cell):
                 if ITEM_TAG.match(tag) and tag not in info.items:
                     info.items[tag] = i
+                    png = next((o["data"]["image/png"] for o in cell.get("outputs", [])
+                                if "image/png" in o.get("data", {})), None)
+                    if png:
+                        info.images[tag] = "".join(png) if isinstance(png, list) else png
                     caption, title = _caption_above(cells, i, tag)
                     if caption:
                         info.captions[tag], info.titles[tag] = caption, title
@@ -230,11 +235,19 @@ def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict) -> str:
                 if not alt:
                     alt = f"{KIND_WORDS['fig'] + ' ' + fig[4:] if fig else 'Figure'} ({heading})"
                 meta = cell.setdefault("metadata", {})
-                meta.setdefault("mystnb", {}).setdefault("image", {})["alt"] = alt[:1000]
+                meta.setdefault("mystnb", {}).setdefault("image", {})["alt"] = _shorten(alt)
         new_cells.append(cell)
     nb["cells"] = new_cells
     nb.get("metadata", {}).pop("widgets", None)
     return json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
+
+
+def _shorten(text: str, limit: int = 700) -> str:
+    """At most `limit` characters, cut at the end of a sentence (alt texts stay readable)."""
+    if len(text) <= limit:
+        return text
+    cut = text.rfind(". ", 0, limit)
+    return text[:cut + 1] if cut > 0 else text[:limit].rstrip() + "…"
 
 
 def _label_heading(cell, ids: list[str]) -> list[str]:
@@ -268,12 +281,13 @@ def linked_files(notebooks: list[Path]) -> list[Path]:
     return sorted(found)
 
 
-def _write(path: Path, text: str) -> bool:
-    """Write `text` to `path` only if it differs (keeps Sphinx's incremental build)."""
-    if path.exists() and path.read_text(encoding="utf-8") == text:
+def _write(path: Path, content: str | bytes) -> bool:
+    """Write `content` to `path` only if it differs (keeps Sphinx's incremental build)."""
+    data = content.encode("utf-8") if isinstance(content, str) else content
+    if path.exists() and path.read_bytes() == data:
         return False
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
+    path.write_bytes(data)
     return True
 
 
@@ -336,7 +350,12 @@ def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) ->
     return "\n".join(out)
 
 
-def figures_md(notebooks: list[Notebook]) -> str:
+def _attr(text: str) -> str:
+    return text.replace("&", "&amp;").replace('"', "&quot;").replace("<", "&lt;")
+
+
+def figures_md(notebooks: list[Notebook], thumbs: dict) -> str:
+    """The figure index; `thumbs` maps item ids to thumbnail paths (relative to the page)."""
     out = ["# Figure index", "",
            "Every figure, table and algorithm of chapters 1–6, linked to the notebook cell that "
            "reproduces it. Items without a link are not covered yet.", ""]
@@ -346,21 +365,41 @@ def figures_md(notebooks: list[Notebook]) -> str:
             its = book.items(chapter=ch, kind=kind)
             if not its:
                 continue
-            out += [f"### {book.KIND_NAMES[kind].capitalize()}", "",
-                    "| | | |", "|---|---|---|"]
+            out += [f"### {book.KIND_NAMES[kind].capitalize()}", "", ":::{table}",
+                    ":class: cvlib-index", "", "| Item | | Title | Notebook |",
+                    "|---|---|---|---|"]
             for it in its:
                 word = f"{KIND_WORDS[kind]} {it.number}"
                 nb = locate(it.id, notebooks)
                 title = (nb.titles.get(it.id) if nb else None) or it.title.split(". ")[0]
                 if nb is None:
-                    out.append(f'| <span class="cvlib-missing" id="missing-{it.id}">{word}'
-                               f'</span> | {_md(title)} | <span class="cvlib-missing">not yet '
-                               f'covered</span> |')
-                else:
-                    out.append(f"| {{ref}}`{word} <{it.id}>` | {_md(title)} | "
-                               f"{{doc}}`{_md(nb.title)} <{nb.doc}>` |")
-            out.append("")
+                    out.append(f'| <span class="cvlib-missing">{word}</span> | | {_md(title)} '
+                               f'| <span class="cvlib-missing">not yet covered</span> |')
+                    continue
+                thumb = ""
+                if it.id in thumbs:
+                    alt = _md(f"Thumbnail of {word}: {title}")
+                    thumb = f'<img src="{thumbs[it.id]}" alt="{_attr(alt)}" class="cvlib-thumb">'
+                out.append(f"| {{ref}}`{word} <{it.id}>` | {thumb} | {_md(title)} | "
+                           f"{{doc}}`{_md(nb.title)} <{nb.doc}>` |")
+            out += [":::", ""]
     return "\n".join(out)
+
+
+THUMB_WIDTH = 180  # pixels; the figure index shows every figure at this width
+
+
+def thumbnail(png_base64: str) -> bytes:
+    """A small PNG of a stored figure for the figure index (deterministic bytes)."""
+    import base64
+    import io
+
+    from PIL import Image
+    img = Image.open(io.BytesIO(base64.b64decode(png_base64))).convert("RGB")
+    img.thumbnail((THUMB_WIDTH, THUMB_WIDTH * 2), Image.LANCZOS)
+    buf = io.BytesIO()
+    img.save(buf, format="PNG", optimize=True)
+    return buf.getvalue()
 
 
 # --- building ------------------------------------------------------------------------------
@@ -383,9 +422,15 @@ def stage(out: Path, reduced: bool = False) -> dict:
             nb = locate(it.id, infos)
             if nb is not None:
                 item_owner[it.id] = nb.rel
+    images, thumbs = {}, {}
+    for it_id, rel in item_owner.items():
+        info = next(i for i in infos if i.rel == rel)
+        if it_id in info.images:
+            thumbs[it_id] = f"_static/thumbs/{it_id}.png"
+            images[thumbs[it_id]] = thumbnail(info.images[it_id])
     wanted = {"_toc.yml": toc_yaml(infos, exercises, index_nb),
               "index.md": index_md(infos, exercises, reduced),
-              "figures.md": figures_md(infos)}
+              "figures.md": figures_md(infos, thumbs)}
     for info in infos:
         wanted[info.rel] = staged_notebook(info, sec_owner, item_owner)
     for path in exercises + ([index_nb] if index_nb else []):
@@ -398,10 +443,15 @@ def stage(out: Path, reduced: bool = False) -> dict:
         if path.is_file():
             wanted[path.relative_to(SITE).as_posix()] = path.read_text(encoding="utf-8")
     changed = sum(_write(src / name, text) for name, text in wanted.items())
+    changed += sum(_write(src / name, data) for name, data in images.items())
+    wanted.update(images)
+    removed = 0
     for old in src.rglob("*"):  # sources of notebooks that left the book
         if old.is_file() and old.relative_to(src).as_posix() not in wanted:
             old.unlink()
-    return {"src": src, "notebooks": len(infos), "exercises": len(exercises), "changed": changed}
+            removed += 1
+    return {"src": src, "notebooks": len(infos), "exercises": len(exercises), "changed": changed,
+            "removed": removed}
 
 
 # Sphinx warnings that mean a broken site: a reference or an image that does not resolve.
@@ -415,6 +465,9 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
     summary = stage(out, reduced)
     src = summary["src"]
     html = out / "_build" / "html"
+    if summary["removed"]:  # a page left the book: rebuild all, so no stale page stays behind
+        shutil.rmtree(html, ignore_errors=True)
+        shutil.rmtree(out / "_build" / ".doctrees", ignore_errors=True)
     jb = Path(sys.executable).with_name("jupyter-book")
     cmd = [str(jb if jb.exists() else "jupyter-book"), "build", str(src),
            "--path-output", str(out), "--builder", "html", "--keep-going"]

@@ -14,10 +14,9 @@ goes under the project's ``.cache/``; screenshots go to ``test-output/``.
 from __future__ import annotations
 
 import os
-import secrets
+import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -50,17 +49,15 @@ def pytest_ignore_collect(collection_path, config):
 
 # --- the JupyterLab server -----------------------------------------------------------------
 
-def _free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 class Lab:
     """A running JupyterLab server: ``url(path)`` gives the address of a file in the project."""
 
-    def __init__(self, proc: subprocess.Popen, port: int, token: str, log: Path):
-        self.proc, self.port, self.token, self.log = proc, port, token, log
+    def __init__(self, proc: subprocess.Popen, port: int | None, token: str | None, log: Path):
+        self.proc, self.log = proc, log
+        self.set_address(port, token)
+
+    def set_address(self, port: int | None, token: str | None) -> None:
+        self.port, self.token = port, token
         self.base = f"http://127.0.0.1:{port}"
 
     def url(self, relpath: str) -> str:
@@ -109,36 +106,57 @@ def _stop(proc: subprocess.Popen, lab: Lab | None) -> None:
     psutil.wait_procs(family, timeout=5)
 
 
+def _snapshot() -> dict:
+    """The files a Lab session could write back to: notebooks and exercise modules."""
+    files = [p for pattern in ("book/*.ipynb", "exercises/*", "solutions/*.ipynb",
+                               "tests/browser/fixtures/*.ipynb") for p in ROOT.glob(pattern)]
+    return {p: p.read_bytes() for p in files if p.is_file()}
+
+
 @pytest.fixture(scope="session")
-def lab():
-    """One JupyterLab server for the whole session, started the way `make lab` starts it."""
-    jupyter = ROOT / ".venv" / "bin" / "jupyter"
-    if not jupyter.exists():
-        jupyter = Path(sys.executable).with_name("jupyter")
+def lab(tmp_path_factory):
+    """One JupyterLab server for the whole session, started as `make lab` starts it
+    (tools/lab.py), on a free port with a token of ours.
+
+    Lab's autosave is turned off (user settings in a temporary folder), so running a notebook
+    never writes its outputs back into the book; the notebooks are compared with a snapshot
+    at the end, restored and reported if anything changed them all the same.
+    """
     env = dict(os.environ)
     for key, value in CACHE_ENV.items():
         env.setdefault(key, str(value))
     for key in ("MPLCONFIGDIR", "IPYTHONDIR", "JUPYTER_RUNTIME_DIR"):
         Path(env[key]).mkdir(parents=True, exist_ok=True)
+    settings = tmp_path_factory.mktemp("lab-user-settings")
+    (settings / "@jupyterlab" / "docmanager-extension").mkdir(parents=True)
+    (settings / "@jupyterlab" / "docmanager-extension" / "plugin.jupyterlab-settings").write_text(
+        '{"autosave": false}')
+    env["JUPYTERLAB_SETTINGS_DIR"] = str(settings)
+    env["JUPYTERLAB_WORKSPACES_DIR"] = str(tmp_path_factory.mktemp("lab-workspaces"))
     env.pop("DISPLAY", None)
-    port, token = _free_port(), secrets.token_hex(16)
+    env.pop("WAYLAND_DISPLAY", None)
     OUTPUT.mkdir(exist_ok=True)
     log = OUTPUT / "jupyterlab.log"
-    cmd = [str(jupyter), "lab", "--no-browser", f"--ServerApp.root_dir={ROOT}",
-           "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}", "--ServerApp.port_retries=0",
-           f"--IdentityProvider.token={token}"]
-    if os.geteuid() == 0:
-        cmd.append("--allow-root")
+    python = ROOT / ".venv" / "bin" / "python"
+    cmd = [str(python if python.exists() else sys.executable), str(ROOT / "tools" / "lab.py"),
+           "--no-browser"]
+    before = _snapshot()
     with open(log, "wb") as fh:
         proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=fh, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True)
-    server = Lab(proc, port, token, log)
+    server = Lab(proc, None, None, log)
     try:
         deadline = time.monotonic() + LAB_START_TIMEOUT
         while True:
             if proc.poll() is not None:
                 pytest.fail(f"JupyterLab exited with {proc.returncode}:\n{server.log_tail()}")
             try:
+                if server.token is None:  # tools/lab.py prints the URL it chose, then starts Lab
+                    m = re.search(r"http://127\.0\.0\.1:(\d+)/\S*\?token=(\w+)",
+                                  log.read_text(errors="replace"))
+                    if m is None:
+                        raise OSError("no URL yet")
+                    server.set_address(int(m.group(1)), m.group(2))
                 server.api("status")
                 break
             except OSError:
@@ -149,6 +167,12 @@ def lab():
         yield server
     finally:
         _stop(proc, server)
+        changed = [p for p, data in before.items() if not p.exists() or p.read_bytes() != data]
+        for p in changed:
+            p.write_bytes(before[p])
+        if changed:
+            pytest.fail("the Lab session changed (restored now): "
+                        + ", ".join(p.relative_to(ROOT).as_posix() for p in changed))
 
 
 # --- the browser ---------------------------------------------------------------------------

@@ -73,21 +73,29 @@ def _screenshot(page, name: str, cell_index: int | None) -> Path:
 
 
 def _move_first_slider(page, explorer) -> str:
-    """Drag the explorer's first slider by a quarter of its length; return the new value."""
+    """Move the explorer's first slider as a person would: focus its handle and press End (or
+    Home, if it is nearer the end), so the change is large enough to show; a mouse drag if
+    the keys do nothing. Return the new value."""
     handle = explorer.locator(".noUi-handle").first
-    track = explorer.locator(".noUi-base").first
-    handle.scroll_into_view_if_needed()
-    value, top = handle.get_attribute("aria-valuenow"), handle.get_attribute("aria-valuemax")
-    box, hb = track.bounding_box(), handle.bounding_box()
-    x0, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
-    dx = box["width"] / 4 * (-1 if float(value) >= float(top) else 1)
-    page.mouse.move(x0, y)
-    page.mouse.down()
-    page.mouse.move(x0 + dx / 2, y, steps=5)
-    page.mouse.move(x0 + dx, y, steps=5)
-    page.mouse.up()
-    page.wait_for_function("([h, v]) => h.getAttribute('aria-valuenow') !== v",
-                           arg=[handle.element_handle(), value], timeout=10_000)
+    handle.evaluate("e => e.scrollIntoView({block: 'center'})")
+    page.wait_for_timeout(300)
+    value = handle.get_attribute("aria-valuenow")
+    low, top = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax"))
+    key = "Home" if float(value) > (low + top) / 2 else "End"
+    handle.focus()
+    page.keyboard.press(key)
+    changed = "([h, v]) => h.getAttribute('aria-valuenow') !== v"
+    try:
+        page.wait_for_function(changed, arg=[handle.element_handle(), value], timeout=5_000)
+    except Exception:  # noqa: BLE001 - the keys did nothing: drag the handle instead
+        box, hb = explorer.locator(".noUi-base").first.bounding_box(), handle.bounding_box()
+        x0, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+        dx = box["width"] / 2 * (-1 if key == "Home" else 1)
+        page.mouse.move(x0, y)
+        page.mouse.down()
+        page.mouse.move(x0 + dx, y, steps=8)
+        page.mouse.up()
+        page.wait_for_function(changed, arg=[handle.element_handle(), value], timeout=10_000)
     return handle.get_attribute("aria-valuenow")
 
 
