@@ -47,6 +47,15 @@ def pytest_ignore_collect(collection_path, config):
     return None
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _fresh_output():
+    """Screenshots of an earlier run must not pass for this run's."""
+    OUTPUT.mkdir(exist_ok=True)
+    for old in OUTPUT.glob("*.png"):
+        old.unlink()
+    yield
+
+
 # --- the JupyterLab server -----------------------------------------------------------------
 
 class Lab:

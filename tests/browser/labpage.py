@@ -131,7 +131,12 @@ def problems(live: list[dict], stored: list[dict]) -> list[str]:
 
 
 def scroll_to_cell(page, index: int) -> None:
-    """Bring cell `index` (and the markdown above it) to the top of the notebook's view."""
-    page.locator(".jp-Notebook .jp-Cell").nth(max(index - 1, 0)).evaluate(
-        "e => e.scrollIntoView({block: 'start'})")
+    """Bring cell `index`, with the markdown cell just above it (its heading and caption), to
+    the top of the notebook's view."""
+    page.locator(".jp-Notebook .jp-Cell").nth(index).evaluate("""e => {
+        let top = e;
+        for (let k = 0, p = e.previousElementSibling; p && k < 3; k++, p = p.previousElementSibling)
+            if (p.classList.contains('jp-MarkdownCell')) { top = p; break; }
+        top.scrollIntoView({block: 'start'});
+    }""")
     page.wait_for_timeout(300)

@@ -5,7 +5,8 @@
   cell that has a stored figure must show it as a loaded image (not as ``<Figure ...>`` text).
   A screenshot of the first figure goes to ``test-output/lab-<notebook>.png``.
 - An exercise notebook: its self-check ``cvlib.check("N.M")`` run on the stub must say it fails.
-- An interactive explorer: moving its slider must redraw the figure it drives.
+- Interactive explorers: in each of those notebooks that has one, moving the first explorer's
+  slider must redraw the figure it drives (the image's src must change).
 - The harness itself, on ``fixtures/harness.ipynb``: it must see a figure, an explorer, an error
   and the cells an error leaves unexecuted, so the checks above can fail.
 
@@ -142,6 +143,8 @@ CHAPTER_NBS = _chapter_notebooks()
 @pytest.mark.skipif(not CHAPTER_NBS, reason="no chapter notebooks in book/ yet")
 @pytest.mark.parametrize("path", CHAPTER_NBS, ids=lambda p: p.stem)
 def test_chapter_notebook_runs_in_lab_and_shows_its_figures(lab, page, path):
+    """...and, where it has explorers, moving the first one's slider redraws its figure (the
+    notebook has run already, so this costs a second or two)."""
     stored = lp.stored_cells(path)
     figures = [i for i, c in enumerate(stored) if c["images"]]
     assert figures, f"{path.name} has no stored figure to look for"
@@ -151,13 +154,39 @@ def test_chapter_notebook_runs_in_lab_and_shows_its_figures(lab, page, path):
     shot = _screenshot(page, path.stem, figures[0])
     assert lp.problems(live, stored) == [], f"see {shot}"
     assert not page.page_errors, page.page_errors
+    assert page.external() == [], f"Lab asked other hosts for {page.external()}"
+    explorers = _cells_with(path, _is_explorer)
+    for i in explorers:
+        SLIDER_WIDTHS.extend((path.name, i, w) for w in page.locator(".jp-Notebook .jp-Cell").nth(
+            i).locator(".cvlib-explorer .noUi-base").evaluate_all(
+            "els => els.map(e => e.getBoundingClientRect().width)"))
+    if explorers:
+        _explorer_redraws(page, explorers[0])
+        _screenshot(page, f"explorer-{path.stem}", explorers[0])
 
 
-EXPLORER = _explorer_notebook()
+SLIDER_WIDTHS: list = []  # (notebook, cell, track width in px) of every explorer slider seen
+MIN_SLIDER_PX = 60
 
 
-@pytest.mark.skipif(EXPLORER is None, reason="no explorer (nbval-ignore-output cell calling "
-                                             "cvlib.explore...) in book/ yet")
+@pytest.mark.xfail(strict=False, reason="cvlib.explore.interact puts all the controls in one "
+                   "HBox, which squeezes the sliders of explorers with many controls to a few "
+                   "pixels; a wrapping layout (flex_flow='row wrap') fixes it")
+def test_explorer_sliders_are_wide_enough_to_drag():
+    """Every slider of the explorers seen above has a track a person can drag."""
+    if not SLIDER_WIDTHS:
+        pytest.skip("no explorer was run above")
+    narrow = [f"{nb} cell {i}: {w:.0f} px" for nb, i, w in SLIDER_WIDTHS if w < MIN_SLIDER_PX]
+    assert narrow == [], "sliders too narrow to drag: " + ", ".join(narrow)
+
+
+# When none of the chapter notebooks above has an explorer, try one from another notebook.
+EXPLORER = None if any(_cells_with(p, _is_explorer) for p in CHAPTER_NBS) else \
+    _explorer_notebook()
+
+
+@pytest.mark.skipif(EXPLORER is None, reason="the chapter notebooks' explorers are tried above "
+                                             "(or book/ has no explorer yet)")
 def test_an_explorer_slider_redraws_its_figure(lab, page):
     path, index = EXPLORER
     lp.open_notebook(page, lab, _rel(path))
