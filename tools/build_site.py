@@ -486,6 +486,13 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
     if proc.returncode or fatal or not (html / "index.html").exists():
         print(log[-4000:], file=sys.stderr)
         raise SystemExit(f"site: the build failed (see {out / '_build' / 'build.log'})")
+    # The pages' download button offers _sources/<notebook>: the project's own notebook, not
+    # the staged copy with the site's anchors in it.
+    extra = [] if reduced else exercise_notebooks() + sorted((ROOT / "book").glob("index.ipynb"))
+    for path in book_notebooks(reduced) + extra:
+        target = html / "_sources" / path.relative_to(ROOT)
+        if target.exists():
+            shutil.copyfile(path, target)
     return html
 
 

@@ -20,3 +20,7 @@ CACHE_ENV = {"MPLCONFIGDIR": CACHE / "matplotlib", "IPYTHONDIR": CACHE / "ipytho
              "JUPYTER_RUNTIME_DIR": CACHE / "jupyter" / "runtime",
              "JUPYTER_PLATFORM_DIRS": "1", "PYTHONDONTWRITEBYTECODE": "1",
              "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
+
+#: Seconds spent in the expensive steps (Lab start-up, site build, each notebook), reported at
+#: the end of the run.
+TIMINGS: dict = {}

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pytest
 
-from browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT
+from browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT, TIMINGS
 
 LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
 
@@ -154,6 +154,7 @@ def lab(tmp_path_factory):
         proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=fh, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True)
     server = Lab(proc, None, None, log)
+    started = time.monotonic()
     try:
         deadline = time.monotonic() + LAB_START_TIMEOUT
         while True:
@@ -173,6 +174,7 @@ def lab(tmp_path_factory):
                     pytest.fail(f"JupyterLab did not answer within {LAB_START_TIMEOUT} s:\n"
                                 f"{server.log_tail()}")
                 time.sleep(0.3)
+        TIMINGS["JupyterLab start-up"] = time.monotonic() - started
         yield server
     finally:
         _stop(proc, server)
@@ -276,7 +278,7 @@ def site():
     seconds = time.perf_counter() - start
     if proc.returncode:
         pytest.fail(f"tools/build_site.py failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    print(f"\nsite: built {'reduced' if reduced else 'full'} edition in {seconds:.1f} s")
+    TIMINGS[f"site build ({'reduced' if reduced else 'full'}, incremental)"] = seconds
     html = out / "_build" / "html"
 
     class Quiet(http.server.SimpleHTTPRequestHandler):
@@ -302,3 +304,10 @@ class Site:
 
     def url(self, page: str) -> str:
         return f"{self.base}/{page}"
+
+
+def pytest_terminal_summary(terminalreporter):
+    if TIMINGS:
+        terminalreporter.write_sep("-", "browser tests: timings")
+        for what, seconds in TIMINGS.items():
+            terminalreporter.write_line(f"{seconds:7.1f} s  {what}")

@@ -15,12 +15,13 @@ Notebooks are found by glob, so new chapters are tested as they land.
 from __future__ import annotations
 
 import re
+import time
 from pathlib import Path
 
 import pytest
 
 import labpage as lp
-from browser_env import OUTPUT, ROOT
+from browser_env import OUTPUT, ROOT, TIMINGS
 
 FIXTURE = "tests/browser/fixtures/harness.ipynb"
 
@@ -149,7 +150,9 @@ def test_chapter_notebook_runs_in_lab_and_shows_its_figures(lab, page, path):
     figures = [i for i, c in enumerate(stored) if c["images"]]
     assert figures, f"{path.name} has no stored figure to look for"
     lp.open_notebook(page, lab, _rel(path))
+    start = time.monotonic()
     lp.clear_and_run_all(page)
+    TIMINGS[f"Run All Cells in Lab: {path.name}"] = time.monotonic() - start
     live = lp.cells(page)
     shot = _screenshot(page, path.stem, figures[0])
     assert lp.problems(live, stored) == [], f"see {shot}"
@@ -169,11 +172,9 @@ SLIDER_WIDTHS: list = []  # (notebook, cell, track width in px) of every explore
 MIN_SLIDER_PX = 60
 
 
-@pytest.mark.xfail(strict=False, reason="cvlib.explore.interact puts all the controls in one "
-                   "HBox, which squeezes the sliders of explorers with many controls to a few "
-                   "pixels; a wrapping layout (flex_flow='row wrap') fixes it")
 def test_explorer_sliders_are_wide_enough_to_drag():
-    """Every slider of the explorers seen above has a track a person can drag."""
+    """Every slider of the explorers seen above has a track a person can drag (a row of many
+    controls can squeeze a slider to nothing; the keyboard still moves it, a mouse cannot)."""
     if not SLIDER_WIDTHS:
         pytest.skip("no explorer was run above")
     narrow = [f"{nb} cell {i}: {w:.0f} px" for nb, i, w in SLIDER_WIDTHS if w < MIN_SLIDER_PX]
