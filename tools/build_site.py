@@ -81,7 +81,7 @@ def plain(markdown: str) -> str:
 
 
 def heading_items(line: str) -> list[str]:
-    """Item ids a markdown heading line names: "### Figures 2.3 and 2.4 — ..." -> fig-2.3, fig-2.4."""
+    """Item ids a heading line names: "### Figures 2.3 and 2.4 — ..." -> fig-2.3, fig-2.4."""
     m = re.match(r"^#{1,6}\s*(Figures?|Tables?|Algorithms?)\s+([0-9.,\s&and–-]+)", line)
     if not m:
         return []
@@ -435,7 +435,8 @@ def stage(out: Path, reduced: bool = False) -> dict:
         wanted[info.rel] = staged_notebook(info, sec_owner, item_owner)
     for path in exercises + ([index_nb] if index_nb else []):
         wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
-    for path in linked_files([i.path for i in infos] + exercises + ([index_nb] if index_nb else [])):
+    pages = [i.path for i in infos] + exercises + ([index_nb] if index_nb else [])
+    for path in linked_files(pages):
         wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
     for name in ("_config.yml",):
         wanted[name] = (SITE / name).read_text(encoding="utf-8")

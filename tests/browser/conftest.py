@@ -27,7 +27,8 @@ from pathlib import Path
 
 import pytest
 
-from browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT, TIMINGS
+from .browser_env import (CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT,
+                          TIMINGS)
 
 LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
 

@@ -20,8 +20,8 @@ from pathlib import Path
 
 import pytest
 
-import labpage as lp
-from browser_env import OUTPUT, ROOT, TIMINGS
+from . import labpage as lp
+from .browser_env import OUTPUT, ROOT, TIMINGS
 
 FIXTURE = "tests/browser/fixtures/harness.ipynb"
 
@@ -111,7 +111,8 @@ def _explorer_redraws(page, cell_index: int) -> None:
     value = _move_first_slider(page, explorer)
     page.wait_for_function(
         """([box, before]) => { const i = box.querySelector('.widget-output img');
-               return i && i.complete && i.naturalWidth > 0 && i.getAttribute('src') !== before; }""",
+               return i && i.complete && i.naturalWidth > 0
+                      && i.getAttribute('src') !== before; }""",
         arg=[explorer.element_handle(), before], timeout=60_000, polling=250)
     assert explorer.locator(".widget-output img").count() == 1, "the explorer shows 2+ figures"
     assert value is not None
@@ -212,5 +213,6 @@ def test_an_exercise_self_check_reports_the_unsolved_stub(lab, page):
     _screenshot(page, f"exercise-{path.stem}", index)
     assert cell["stderr"] == [], cell["stderr"]
     text = cell["text"]
-    assert re.search(rf"Exercise {re.escape(exercise)}: 0/\d+ checks passed \(\d+ failed\)", text), text
+    verdict = rf"Exercise {re.escape(exercise)}: 0/\d+ checks passed \(\d+ failed\)"
+    assert re.search(verdict, text), text
     assert "✗" in text and "not implemented yet" in text, text

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pytest
 
-from browser_env import OUTPUT, ROOT
+from .browser_env import OUTPUT, ROOT
 from cvlib import book
 
 sys.path.insert(0, str(ROOT / "tools"))
