@@ -330,7 +330,8 @@ def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) ->
         nbs = [nb for nb in notebooks if nb.chapter == ch]
         out += [f"## Chapter {ch}: {CHAPTERS[ch]}", ""]
         if nbs:
-            out += ["Notebooks: " + "; ".join(f"{{doc}}`{nb.title} <{nb.doc}>`" for nb in nbs), ""]
+            out += ["Notebooks:", ""] + [f"- {{doc}}`{_md(nb.title)} <{nb.doc}>`" for nb in nbs]
+            out += ["", "Sections:", ""]
         else:
             out += ['<p class="cvlib-missing">No notebook yet.</p>', ""]
         for sec in book.items(chapter=ch, kind="sec"):

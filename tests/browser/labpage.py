@@ -26,14 +26,16 @@ _CELLS_JS = """() => [...document.querySelectorAll('.jp-Notebook .jp-Cell')].map
 }))"""
 
 # Done: the kernel is idle and no cell is queued ([*]); every code cell ran, or one failed
-# (Lab then leaves the cells after it unexecuted).
+# (Lab then leaves the cells after it unexecuted). A dialog ends the wait too (and fails).
 _DONE_JS = """() => {
     if (document.querySelector('.jp-Dialog')) return 'dialog';
     const ind = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) '
                                        + '.jp-Notebook-ExecutionIndicator');
     if (!ind || ind.dataset.status !== 'idle') return false;
-    const prompts = [...document.querySelectorAll('.jp-Notebook .jp-CodeCell .jp-InputPrompt')]
-        .map(p => p.textContent);
+    // (an empty code cell never runs, so it keeps its blank prompt)
+    const prompts = [...document.querySelectorAll('.jp-Notebook .jp-CodeCell')]
+        .filter(c => (c.querySelector('.cm-content') || {}).textContent.trim() !== '')
+        .map(c => c.querySelector('.jp-InputPrompt').textContent);
     if (prompts.some(p => p.includes('*'))) return false;
     const failed = document.querySelector(
         '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]') !== null;

@@ -126,8 +126,8 @@ def test_the_harness_sees_figures_explorers_and_errors(lab, page):
     lp.clear_and_run_all(page)
     found = lp.problems(lp.cells(page), lp.stored_cells(path))
     assert len(found) == 2, found
-    assert "cell 4" in found[0] and "ZeroDivisionError" in found[0], found
-    assert "cell 5" in found[1] and "did not run" in found[1], found
+    assert "cell 5" in found[0] and "ZeroDivisionError" in found[0], found
+    assert "cell 6" in found[1] and "did not run" in found[1], found
     live = lp.cells(page)
     assert live[2]["images"] == [True], "the figure of cell 2 did not render as an image"
     _explorer_redraws(page, 3)
