@@ -40,6 +40,8 @@ SITE = ROOT / "site"
 sys.path.insert(0, str(ROOT))
 
 from cvlib import book  # noqa: E402  (the registry: items, titles, what covers them)
+from cvlib.notebooks import _has_image, _tags  # noqa: E402  (cell helpers of the book's lint)
+from cvlib.notebooks import _source as _text  # noqa: E402
 
 #: The book's chapter titles (Ballard & Brown 1982); the notebooks supply everything else.
 CHAPTERS = {1: "Computer Vision", 2: "Image Formation", 3: "Early Processing",
@@ -54,19 +56,6 @@ EXPLORER_NOTE = ("Interactive explorer: its sliders need a running kernel. Open 
 
 
 # --- reading the notebooks -----------------------------------------------------------------
-
-def _text(cell) -> str:
-    src = cell.get("source", "")
-    return "".join(src) if isinstance(src, list) else src
-
-
-def _tags(cell) -> list[str]:
-    return list(cell.get("metadata", {}).get("tags") or [])
-
-
-def _has_image(cell) -> bool:
-    return any(k.startswith("image/") for o in cell.get("outputs", []) for k in o.get("data", {}))
-
 
 def plain(markdown: str) -> str:
     """Markdown/LaTeX source as plain text for alt attributes (emphasis, code, links, $ gone)."""
