@@ -462,6 +462,11 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
     jb = Path(sys.executable).with_name("jupyter-book")
     cmd = [str(jb if jb.exists() else "jupyter-book"), "build", str(src),
            "--path-output", str(out), "--builder", "html", "--keep-going"]
+    # A new table of contents changes every page's navigation: then write them all again.
+    built_toc = out / "_build" / "toc.built"
+    toc = (src / "_toc.yml").read_text(encoding="utf-8")
+    if not built_toc.exists() or built_toc.read_text(encoding="utf-8") != toc:
+        cmd.append("--all")
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     log = re.sub(r"\x1b\[[0-9;]*m", "", proc.stdout + proc.stderr)
     (out / "_build").mkdir(parents=True, exist_ok=True)
@@ -477,6 +482,7 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
     if proc.returncode or fatal or not (html / "index.html").exists():
         print(log[-4000:], file=sys.stderr)
         raise SystemExit(f"site: the build failed (see {out / '_build' / 'build.log'})")
+    built_toc.write_text(toc, encoding="utf-8")
     # The pages' download button offers _sources/<notebook>: the project's own notebook, not
     # the staged copy with the site's anchors in it.
     extra = [] if reduced else exercise_notebooks() + sorted((ROOT / "book").glob("index.ipynb"))
