@@ -8,6 +8,7 @@ port; every page reachable from the front page is visited once. The tests check 
   notebook cell tagged with that item, and the index has a row for every figure, table and
   algorithm of the registry (items not covered yet are listed as such);
 - no link on any page points to a missing page or anchor, and no image is broken;
+- every page's sidebar lists every notebook (no page is left with an old table of contents);
 - every image a notebook cell outputs has alt text, and a figure's alt text is its caption
   ("Figure N.M — title. caption");
 - the pages ask the network for nothing but MathJax (the browser refuses all other hosts).
@@ -52,7 +53,9 @@ _PAGE_JS = """() => {
             (el.compareDocumentPosition(c) & Node.DOCUMENT_POSITION_FOLLOWING));
         anchors[id] = next ? next.className : null;
     }
-    return {ids, links, images, anchors, title: document.title};
+    const nav = [...document.querySelectorAll('.bd-sidenav a[href]')]
+        .map(a => a.href.split('#')[0]).sort();
+    return {ids, links, images, anchors, nav, title: document.title};
 }"""
 
 
@@ -181,6 +184,17 @@ def test_no_link_or_image_of_the_site_is_broken(crawl):
                 broken.append(f"{url}: image {img['src']} does not load")
     assert len(pages) > 2
     assert broken == [], "\n".join(broken[:50])
+
+
+def test_every_page_navigation_lists_every_chapter_notebook(site, crawl):
+    """The sidebar is the same on every page (an incremental build can leave old pages with
+    an old table of contents) and lists every notebook built."""
+    pages = crawl["pages"]
+    front = pages[site.url("index.html")]["nav"]
+    for path in build_site.book_notebooks(reduced=site.reduced):
+        assert site.url(path.relative_to(ROOT).with_suffix(".html").as_posix()) in front
+    stale = [u for u, p in pages.items() if p["nav"] and p["nav"] != front]
+    assert stale == [], f"pages with another navigation than the front page's: {stale[:10]}"
 
 
 def test_every_figure_image_has_its_caption_as_alt_text(site, crawl, page):
