@@ -181,10 +181,23 @@ def locate_section(number: str, notebooks: list[Notebook]) -> Notebook | None:
 
 # --- staging the notebooks ----------------------------------------------------------------
 
-def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict) -> str:
+def _unlink_left_out(text: str, where: Path, left_out: set) -> str:
+    """Markdown links to notebooks that this (reduced) build leaves out become plain text."""
+    def repl(m):
+        target = (where.parent / m.group(2).split("#")[0]).resolve()
+        return m.group(1) if target in left_out else m.group(0)
+    return re.sub(r"\[([^\]]+)\]\(([^)\s]+\.ipynb(?:#[^)]*)?)\)", repl, text)
+
+
+def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict,
+                    left_out: set = frozenset()) -> str:
     """The notebook's JSON for the site: anchors, alt texts, explorer notes."""
     nb = json.loads(info.path.read_text(encoding="utf-8"))
     cells = nb.get("cells", [])
+    if left_out:
+        for cell in cells:
+            if cell.get("cell_type") == "markdown":
+                cell["source"] = _unlink_left_out(_text(cell), info.path, left_out)
     # section anchors: "(sec-2.2.1)=" on the line before the heading
     for cell in cells:
         if cell.get("cell_type") != "markdown":
@@ -421,8 +434,12 @@ def stage(out: Path, reduced: bool = False) -> dict:
     wanted = {"_toc.yml": toc_yaml(infos, exercises, index_nb),
               "index.md": index_md(infos, exercises, reduced),
               "figures.md": figures_md(infos, thumbs)}
+    left_out = set()
+    if reduced:  # the notebooks (and exercises) a reduced build leaves out: no links to them
+        left_out = ({p.resolve() for p in book_notebooks()} - {i.path.resolve() for i in infos}
+                    | {p.resolve() for p in exercise_notebooks()})
     for info in infos:
-        wanted[info.rel] = staged_notebook(info, sec_owner, item_owner)
+        wanted[info.rel] = staged_notebook(info, sec_owner, item_owner, left_out)
     for path in exercises + ([index_nb] if index_nb else []):
         wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
     pages = [i.path for i in infos] + exercises + ([index_nb] if index_nb else [])
