@@ -31,7 +31,8 @@ def _png() -> str:
 def notebook():
     """A chapter-like notebook inside the project (build_site names notebooks by their path)."""
     nb = new_notebook()
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
     image = new_output("display_data", data={"image/png": _png(), "text/plain": "<Figure>"})
     nb.cells = [
         new_markdown_cell("# Chapter 9 — A test\n\nSee [the next one](ch09_2_other.ipynb)."),
