@@ -7,6 +7,8 @@
 - An exercise notebook: its self-check ``cvlib.check("N.M")`` run on the stub must say it fails.
 - Interactive explorers: in each of those notebooks that has one, moving the first explorer's
   slider must redraw the figure it drives (the image's src must change).
+- The front page (book/index.ipynb, where `make lab` lands): every chapter notebook is a link,
+  and a click opens it in a Lab tab.
 - The harness itself, on ``fixtures/harness.ipynb``: it must see a figure, an explorer, an error
   and the cells an error leaves unexecuted, so the checks above can fail.
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import re
 import time
+import urllib.parse
 from pathlib import Path
 
 import pytest
@@ -138,6 +141,28 @@ def test_the_harness_sees_figures_explorers_and_errors(lab, page):
 
 
 # --- the book -------------------------------------------------------------------------------
+
+FRONT_PAGE = ROOT / "book" / "index.ipynb"
+
+
+@pytest.mark.skipif(not FRONT_PAGE.exists(), reason="no book/index.ipynb yet")
+def test_the_front_page_links_open_the_chapter_notebooks_in_lab(lab, page, browser):
+    """`make lab` lands on book/index.ipynb: every chapter notebook is a link there, and a
+    click on one opens it in a Lab tab (not a download, not a new browser window)."""
+    lp.open_notebook(page, lab, _rel(FRONT_PAGE))
+    hrefs = page.locator(".jp-RenderedMarkdown a[href*='.ipynb']").evaluate_all(
+        "els => els.map(a => a.getAttribute('href'))")
+    linked = {urllib.parse.urlsplit(h).path.rsplit("/", 1)[-1] for h in hrefs}
+    chapters = sorted((ROOT / "book").glob("ch[0-9][0-9]_*.ipynb"))
+    assert [p.name for p in chapters if p.name not in linked] == []
+    windows = len(browser.pages)
+    target = chapters[-1]  # the newest chapter's last notebook
+    page.locator(f".jp-RenderedMarkdown a[href*='/{target.name}']").first.click()
+    page.wait_for_selector(f".lm-DockPanel-tabBar .lm-TabBar-tabLabel:text-is('{target.name}')",
+                           timeout=30_000)
+    page.wait_for_selector(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell", timeout=30_000)
+    assert len(browser.pages) == windows, "the link opened another browser window"
+    assert page.external() == [], f"Lab asked other hosts for {page.external()}"
 
 CHAPTER_NBS = _chapter_notebooks()
 
