@@ -154,7 +154,8 @@ def secret_lines(root: Path = ROOT) -> dict[str, str]:
     for src in sorted((root / "tests" / "exercises").rglob("*.py")):
         for line in src.read_text(encoding="utf-8").splitlines():
             line = _norm(line)
-            if len(line) >= MIN_LINE and not line.startswith("#") and not public(line):
+            if len(line) >= MIN_LINE and not line.startswith(("#", "import ", "from ")) \
+                    and not public(line):
                 secrets.setdefault(line, str(src.relative_to(root)))
     return secrets
 
