@@ -132,7 +132,6 @@ def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.
         raise ValueError(f"`a_range` and `b_range` must be positive and increasing, "
                          f"got {a_range} and {b_range}")
     rng = np.random.default_rng(seed)
-    rows, cols = np.mgrid[0:H, 0:W]
     f = np.full((H, W), float(bg))
     taken = np.zeros((H, W), bool)
     placed = []
@@ -143,14 +142,18 @@ def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.
         a, b = max(a, b), min(a, b)
         theta = rng.uniform(t_lo, t_hi)
         r, c = rng.uniform(a, H - 1 - a), rng.uniform(a, W - 1 - a)
+        # work in the ellipse's bounding box (plus a 2-pixel margin for the spacing test)
+        r0, r1 = max(0, int(r - a) - 3), min(H, int(r + a) + 5)
+        c0, c1 = max(0, int(c - a) - 3), min(W, int(c + a) + 5)
+        rows, cols = np.mgrid[r0:r1, c0:c1]
         inside, u, w = _ellipse_mask(rows, cols, r, c, a, b, theta)
-        grown = ndi.binary_dilation(inside, iterations=2)
-        if not overlap and np.any(grown & taken):
+        if not overlap and np.any(inside & taken[r0:r1, c0:c1]):
             continue
-        taken |= inside
-        f[inside] = fg
+        # taken = placed ellipses grown by 2 pixels, so neighbours keep a gap
+        taken[r0:r1, c0:c1] |= ndi.binary_dilation(inside, iterations=2)
+        f[r0:r1, c0:c1][inside] = fg
         if crease:
-            f[inside & (np.abs(w) < max(0.6, 0.12 * b)) & (np.abs(u) < 0.8 * a)] = \
+            f[r0:r1, c0:c1][inside & (np.abs(w) < max(0.6, 0.12 * b)) & (np.abs(u) < 0.8 * a)] = \
                 fg + 0.6 * (bg - fg)
         placed.append((r, c, a, b, np.mod(theta + np.pi / 2, np.pi) - np.pi / 2))
     if noise:

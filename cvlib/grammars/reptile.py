@@ -51,7 +51,8 @@ def reptile_derivation(rows: int = 8, cols: int = 16, p_split: float = 0.08, see
     rows, cols : int
         Rows of diamonds at the start (rule 1) and number of columns to derive.
     p_split : float
-        Probability that a row marker applies the split rule rather than continue.
+        Probability that, in a column, one row marker (chosen at random) applies the split rule
+        instead of continue.
     seed : int
 
     Returns
@@ -74,17 +75,14 @@ def reptile_derivation(rows: int = 8, cols: int = 16, p_split: float = 0.08, see
     order = list(range(rows))          # row ids, bottom to top (rule 1)
     events, history, steps = [], [], []
     for c in range(cols):
-        applied, new_order = [], []
-        for rid in order:
-            new_order.append(rid)
-            if c > 0 and rng.random() < p_split:     # rule 3, the split (never in column 0)
-                applied.append(3)
-                new = len(order) + len(events) + 100000
-                new_order.append(new)
-                events.append((c, new))
-            else:
-                applied.append(2)                     # rule 2, continue
-        order = new_order
+        applied = [2] * len(order)                   # rule 2, continue, for every row ...
+        if c > 0 and rng.random() < p_split:         # ... but, rarely, one row splits (rule 3)
+            m = int(rng.integers(len(order)))
+            applied[m] = 3
+            new = ("new", len(events))
+            # the new row starts just above the splitting one (below it, for the top row)
+            order.insert(m + 1 if m + 1 < len(order) else m, new)
+            events.append((c, new))
         steps.append(applied)
         history.append(len(order))
     splits = sorted((c, order.index(rid)) for c, rid in events)
