@@ -22,7 +22,7 @@ from . import _validate as v
 from .geometry import image_center
 from .plane_projection import normal_from_slant_tilt, slant_tilt  # noqa: F401 (re-exported)
 
-__all__ = ["fit_ellipse_moments", "region_texels", "texel_feature_summary",
+__all__ = ["fit_ellipse_moments", "region_texels", "texel_regions", "texel_feature_summary",
            "texture_gradient_from_texels", "orientation_from_ellipse",
            "orientation_from_ellipses"]
 
@@ -321,3 +321,70 @@ def orientation_from_ellipses(texels, weights: str = "area"):
     return float(np.mod(np.angle(z) / 2, np.pi)), float(np.sum(w * slant) / np.sum(w))
 
 
+
+
+def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float = 0.05,
+                  min_solidity: float = 0.85, passes: int = 3) -> np.ndarray:
+    """Segment an image into convex, roughly uniform regions: candidate region texels.
+
+    Ballard & Brown §6.4.3, Fig. 6.21 (a grey-level region grower, then its parameters
+    "controlled so as to encourage convex regions").
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    tau : float
+        Grey-level tolerance of the region grower (:func:`cvlib.texture.grow_regions`).
+    min_area : int
+        Smaller regions are dropped.
+    max_fraction : float
+        Regions larger than this fraction of the image are background, not texels.
+    min_solidity : float
+        A region whose area over its convex hull's area is below this is grown again, inside
+        itself, with half the tolerance (up to `passes` times).
+    passes : int
+
+    Returns
+    -------
+    (H, W) int ndarray
+        Labels 1 .. n of the texel regions, 0 elsewhere.
+
+    Notes
+    -----
+    Steps: (1) grow regions on grey level; (2) drop background and tiny regions; (3) regrow
+    non-convex regions with a stricter tolerance, which separates touching texels of slightly
+    different grey; (4) relabel.
+
+    Examples
+    --------
+    >>> f = np.zeros((30, 30)); f[5:10, 5:20] = 1.0; f[15:25, 10:14] = 0.8
+    >>> np.unique(texel_regions(f, tau=0.1, max_fraction=0.2)).tolist()
+    [0, 1, 2]
+    """
+    from skimage.measure import regionprops
+    from .texture import grow_regions
+    f = v.as_image(f, "f", min_shape=(2, 2))
+    tau = v.positive(tau, "tau")
+    min_area = v.integer(min_area, "min_area", min=1)
+    max_fraction = v.in_range(max_fraction, "max_fraction", 0, 1, lo_open=True)
+    min_solidity = v.in_range(min_solidity, "min_solidity", 0, 1)
+    passes = v.integer(passes, "passes", min=0)
+    labels = grow_regions(f, tau)
+    out = np.zeros(f.shape, dtype=np.int64)
+    todo = [(labels, tau, 0)]
+    n = 0
+    while todo:
+        lab, t, depth = todo.pop()
+        for p in regionprops(lab):
+            if p.area < min_area or p.area > max_fraction * f.size:
+                continue
+            r0, c0, r1, c1 = p.bbox
+            region = lab[r0:r1, c0:c1] == p.label
+            if p.solidity < min_solidity and depth < passes:
+                sub = np.zeros(f.shape, dtype=np.int64)
+                sub[r0:r1, c0:c1] = grow_regions(f[r0:r1, c0:c1], t / 2, mask=region)
+                todo.append((sub, t / 2, depth + 1))
+                continue
+            n += 1
+            out[r0:r1, c0:c1][region] = n
+    return out

@@ -14,7 +14,7 @@ from .. import _validate as v
 from ._registry import synthetic
 
 __all__ = ["oriented_stripes", "lattice_blobs", "ellipse_field", "noise_texture",
-           "lambert_bumps", "weave"]
+           "lambert_bumps", "weave", "line_texels", "zigzag_relief"]
 
 
 def _shape(shape):
@@ -103,12 +103,15 @@ def _ellipse_mask(rows, cols, r, c, a, b, theta):
 @synthetic
 def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.0, 5.0),
                   theta_range=(0.0, np.pi), fg: float = 0.85, bg: float = 0.2,
-                  overlap: bool = False, crease: bool = False, noise: float = 0.0, seed=0):
+                  overlap: bool = False, crease: bool = False, noise: float = 0.0,
+                  fg_jitter: float = 0.0, seed=0):
     """S3: a field of random ellipses (texels of roughly constant grey level).
 
     "Coffee beans": dark creased ellipses on a light background (``fg < bg``, ``crease=True``);
     "straw": bright elongated overlapping ellipses on a dark background. Ellipses are placed by
-    rejection sampling (no overlap unless `overlap`). For Figs. 6.1, 6.3a, 6.21-6.23.
+    rejection sampling (no overlap unless `overlap`; later ellipses cover earlier ones). Each
+    ellipse's grey level is ``fg`` plus a uniform offset in ``[-fg_jitter, fg_jitter]``.
+    For Figs. 6.1, 6.3a, 6.21-6.23.
 
     Returns
     -------
@@ -151,10 +154,11 @@ def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.
             continue
         # taken = placed ellipses grown by 2 pixels, so neighbours keep a gap
         taken[r0:r1, c0:c1] |= ndi.binary_dilation(inside, iterations=2)
-        f[r0:r1, c0:c1][inside] = fg
+        grey = fg + (rng.uniform(-fg_jitter, fg_jitter) if fg_jitter else 0.0)
+        f[r0:r1, c0:c1][inside] = grey
         if crease:
             f[r0:r1, c0:c1][inside & (np.abs(w) < max(0.6, 0.12 * b)) & (np.abs(u) < 0.8 * a)] = \
-                fg + 0.6 * (bg - fg)
+                grey + 0.6 * (bg - grey)
         placed.append((r, c, a, b, np.mod(theta + np.pi / 2, np.pi) - np.pi / 2))
     if noise:
         f = f + rng.normal(0.0, v.positive(noise, "noise"), f.shape)
@@ -239,3 +243,75 @@ def weave(shape=(128, 128), period: int = 8, jitter: float = 0.0, seed=0):
     top_h = (i + j) % 2 == 0
     top, under = np.where(top_h, horizontal, vertical), np.where(top_h, vertical, horizontal)
     return 0.1 + 0.8 * np.maximum(top, 0.45 * under)
+
+
+@synthetic
+def line_texels(shape=(128, 128), n: int = 60, lengths=(6, 12), angles=(0.5, 2.1),
+                spread: float = 0.1, seed=0):
+    """Short bright line segments with two dominant orientations: the texels of Fig. 6.3b.
+
+    Returns
+    -------
+    image : (H, W) ndarray
+    segments : (n, 5) ndarray
+        ``(row, col, length, angle, family)``, angle counter-clockwise from +x (y up).
+
+    Examples
+    --------
+    >>> img, seg = line_texels((64, 64), n=10)
+    >>> img.shape, seg.shape
+    ((64, 64), (10, 5))
+    """
+    from skimage.draw import line as draw_line
+    H, W = _shape(shape)
+    n = v.integer(n, "n", min=1)
+    lo, hi = v.pair(lengths, "lengths", kind=v.positive)
+    rng = np.random.default_rng(seed)
+    f = np.zeros((H, W))
+    out = []
+    for k in range(n):
+        fam = k % len(angles)
+        ang = angles[fam] + rng.normal(0, spread)
+        L = rng.uniform(lo, hi)
+        r, c = rng.uniform(hi, H - hi), rng.uniform(hi, W - hi)
+        d = L / 2 * np.array([-np.sin(ang), np.cos(ang)])    # (row, col) half-vector
+        rr, cc = draw_line(int(round(r - d[0])), int(round(c - d[1])), int(round(r + d[0])),
+                           int(round(c + d[1])))
+        f[rr, cc] = 1.0
+        out.append((r, c, L, ang, fam))
+    return f, np.array(out)
+
+
+@synthetic
+def zigzag_relief(shape=(96, 128), period: int = 16, amplitude: int = 8, height: float = 4.0,
+                  light=(1.0, 1.0, 1.5)):
+    """Shaded zigzag (herringbone) ridges: the ambiguous texture of Fig. 6.7.
+
+    The height is a triangle wave across rows, its phase shifted by a zigzag along the columns
+    (period `period`, amplitude `amplitude` rows); the image is its Lambert shading. It repeats
+    exactly every `period` columns and `period` rows.
+
+    Returns
+    -------
+    image : (H, W) ndarray
+    height : (H, W) ndarray
+
+    Examples
+    --------
+    >>> img, z = zigzag_relief((32, 32), period=8, amplitude=4)
+    >>> bool(np.allclose(img[4:12, 8:16], img[12:20, 16:24]))   # away from the border
+    True
+    """
+    H, W = _shape(shape)
+    p = v.integer(period, "period", min=2)
+    amp = v.integer(amplitude, "amplitude", min=0)
+    rows, cols = np.mgrid[0:H, 0:W].astype(float)
+    zig = amp * (1 - np.abs((cols % p) / (p / 2) - 1))         # 0 .. amp .. 0 over a period
+    phase = ((rows + zig) % p) / p
+    z = v.positive(height, "height") * (1 - np.abs(2 * phase - 1))
+    light = v.as_float_array(light, "light", shape=(3,))
+    light = light / np.linalg.norm(light)
+    dz_r, dz_c = np.gradient(z)
+    p_, q_ = dz_c, -dz_r
+    shade = (-p_ * light[0] - q_ * light[1] + light[2]) / np.sqrt(p_ ** 2 + q_ ** 2 + 1)
+    return np.clip(shade, 0, 1), z
