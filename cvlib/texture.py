@@ -323,8 +323,9 @@ def block_features(f, features: str = "laws", block: int = 8, masks=LAWS_FIG_6_1
     f : (H, W) array_like
     features : {'laws', 'sgld'}
         Block means of Laws energies (:func:`laws_energy`), or the five SGLD features
-        (:func:`sgld_features`) of each block at d = 1, averaged over theta = 0 and pi/2, on
-        the image quantised to `levels` equal-population levels.
+        (:func:`sgld_features`) of each block at d = 1 for theta = 0 and for theta = pi/2 (ten
+        features; averaging the directions would make them blind to orientation), on the
+        image quantised to `levels` equal-population levels.
     block : int
     masks, window
         For ``'laws'``.
@@ -343,12 +344,12 @@ def block_features(f, features: str = "laws", block: int = 8, masks=LAWS_FIG_6_1
         E = laws_energy(f, masks=masks, window=window)[:nb_r * block, :nb_c * block]
         return E.reshape(nb_r, block, nb_c, block, -1).mean(axis=(1, 3))
     q = quantize(f, levels, method="equalize")[:nb_r * block, :nb_c * block]
-    out = np.zeros((nb_r, nb_c, len(SGLD_FEATURES)))
+    out = np.zeros((nb_r, nb_c, 2 * len(SGLD_FEATURES)))
     for i in range(nb_r):
         for j in range(nb_c):
             cell = q[i * block:(i + 1) * block, j * block:(j + 1) * block]
             P = sgld_stack(cell, [1], [0.0, np.pi / 2], levels=levels)
-            out[i, j] = [np.mean(fn(P)) for fn in SGLD_FEATURES.values()]
+            out[i, j] = np.concatenate([fn(P).ravel() for fn in SGLD_FEATURES.values()])
     return out
 
 

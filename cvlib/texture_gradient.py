@@ -324,7 +324,8 @@ def orientation_from_ellipses(texels, weights: str = "area"):
 
 
 def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float = 0.05,
-                  min_solidity: float = 0.85, passes: int = 3) -> np.ndarray:
+                  min_solidity: float = 0.85, passes: int = 3,
+                  connectivity: int = 4) -> np.ndarray:
     """Segment an image into convex, roughly uniform regions: candidate region texels.
 
     Ballard & Brown §6.4.3, Fig. 6.21 (a grey-level region grower, then its parameters
@@ -343,6 +344,8 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
         A region whose area over its convex hull's area is below this is grown again, inside
         itself, with half the tolerance (up to `passes` times).
     passes : int
+    connectivity : {4, 8}
+        Neighbourhood of the region grower (8 keeps thin diagonal texels in one piece).
 
     Returns
     -------
@@ -369,7 +372,7 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
     max_fraction = v.in_range(max_fraction, "max_fraction", 0, 1, lo_open=True)
     min_solidity = v.in_range(min_solidity, "min_solidity", 0, 1)
     passes = v.integer(passes, "passes", min=0)
-    labels = grow_regions(f, tau)
+    labels = grow_regions(f, tau, connectivity)
     out = np.zeros(f.shape, dtype=np.int64)
     todo = [(labels, tau, 0)]
     n = 0
@@ -382,7 +385,8 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
             region = lab[r0:r1, c0:c1] == p.label
             if p.solidity < min_solidity and depth < passes:
                 sub = np.zeros(f.shape, dtype=np.int64)
-                sub[r0:r1, c0:c1] = grow_regions(f[r0:r1, c0:c1], t / 2, mask=region)
+                sub[r0:r1, c0:c1] = grow_regions(f[r0:r1, c0:c1], t / 2, connectivity,
+                                                 mask=region)
                 todo.append((sub, t / 2, depth + 1))
                 continue
             n += 1

@@ -67,3 +67,101 @@ def test_bad_inputs():
         texture.reduce_lattice([1, 2], [2, 4])
     with pytest.raises(ValueError, match="`t1` must have shape"):
         texture.reduce_lattice([1, 2, 3], [2, 4])
+
+
+def test_grow_regions_agrees_with_connected_components_for_piecewise_constant_images():
+    from scipy import ndimage as ndi
+    rng = np.random.default_rng(3)
+    f = rng.integers(0, 4, (20, 24)).astype(float)
+    labels = texture.grow_regions(f, tau=0.5)
+    # tau below the level spacing: regions are exactly the 4-connected components of each level
+    ref = np.zeros_like(labels)
+    n = 0
+    for level in range(4):
+        lab, k = ndi.label(f == level)
+        ref[lab > 0] = lab[lab > 0] + n
+        n += k
+    assert labels.max() == n
+    pairs = set(zip(labels.ravel().tolist(), ref.ravel().tolist()))
+    assert len(pairs) == n  # a one-to-one correspondence of regions
+
+
+def test_grow_regions_respects_the_mask_and_eight_connectivity():
+    f = np.eye(5)
+    assert texture.grow_regions(f, 0.5, connectivity=8).max() == 2
+    assert texture.grow_regions(f, 0.5, connectivity=4).max() == 7
+    m = np.zeros((5, 5), bool)
+    m[:2] = True
+    lab = texture.grow_regions(np.zeros((5, 5)), 1.0, mask=m)
+    assert lab[2:].max() == 0 and np.all(lab[:2] == 1)
+
+
+def _stripes_pair():
+    from cvlib.data.textures import oriented_stripes
+    left = oriented_stripes((256, 128), period=8, angle=0.0)
+    right = oriented_stripes((256, 128), period=8, angle=np.pi / 2)
+    return np.hstack([left, right])
+
+
+def test_region_grower_separates_stripes_at_0_and_90_degrees():
+    lab = texture.texture_region_grow(_stripes_pair())
+    counts = np.sort(np.bincount(lab.ravel()))[::-1]
+    assert counts[:2].sum() >= 0.9 * lab.size
+    big = np.argsort(np.bincount(lab.ravel()))[::-1][:2]
+    cols = np.arange(256)
+    keep = np.abs(cols - 128) > 8
+    truth = np.where(cols < 128, 0, 1)[None, :].repeat(256, axis=0)
+    pred = np.where(lab == big[0], 0, np.where(lab == big[1], 1, -1))
+    # majority mapping of the two big regions
+    if np.mean(pred[:, :100] == 1) > 0.5:
+        pred = np.where(pred >= 0, 1 - pred, -1)
+    assert np.mean(pred[:, keep] == truth[:, keep]) >= 0.95
+
+
+def test_region_grower_on_a_brick_grass_gravel_paper_composite():
+    import cvlib
+    from skimage.metrics import adapted_rand_error
+    from cvlib.data.textures import lambert_bumps
+    parts = [cvlib.data.brick()[:128, :128] / 255.0, cvlib.data.grass()[:128, :128] / 255.0,
+             cvlib.data.gravel()[:128, :128] / 255.0, lambert_bumps((128, 128))]
+    comp = np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
+    truth = np.kron(np.array([[1, 2], [3, 4]]), np.ones((128, 128), int))
+    err = adapted_rand_error(truth, texture.texture_region_grow(comp, tau=1.5))[0]
+    assert err <= 0.40
+
+
+def test_region_grower_gives_one_label_on_a_constant_image_and_with_sgld_features():
+    assert np.unique(texture.texture_region_grow(np.full((64, 64), 0.3))).tolist() == [1]
+    lab = texture.texture_region_grow(_stripes_pair()[:, 64:192], features="sgld", block=16,
+                                      tau=2.0, min_size=1024)
+    left, right = np.bincount(lab[:, :40].ravel()), np.bincount(lab[:, -40:].ravel())
+    assert np.argmax(left) != np.argmax(right)
+    assert left.max() >= 0.9 * 256 * 40 and right.max() >= 0.9 * 256 * 40
+
+
+def test_correlation_length_grows_with_the_smoothing_scale():
+    from scipy import ndimage as ndi
+    noise = np.random.default_rng(0).normal(size=(256, 256))
+    lengths = [texture.correlation_length(ndi.gaussian_filter(noise, s, mode="wrap"), 24)
+               for s in (1, 2, 4)]
+    assert lengths[0] < lengths[1] < lengths[2]
+    # smoothed white noise has autocorrelation exp(-d^2 / (4 s^2)): 1/2 at d = 2 s sqrt(ln 2)
+    for s, length in zip((2, 4), lengths[1:]):
+        assert length == pytest.approx(2 * s * np.sqrt(np.log(2)), rel=0.1)
+
+
+def test_grower_bad_inputs():
+    with pytest.raises(ValueError, match="`tau`"):
+        texture.grow_regions(np.zeros((4, 4)), tau=0)
+    with pytest.raises(ValueError, match="`connectivity`"):
+        texture.grow_regions(np.zeros((4, 4)), 1.0, connectivity=6)
+    with pytest.raises(ValueError, match="same shape"):
+        texture.grow_regions(np.zeros((4, 4)), 1.0, mask=np.ones((3, 3), bool))
+    with pytest.raises(ValueError, match="`features`"):
+        texture.texture_region_grow(np.zeros((16, 16)), features="fourier")
+    with pytest.raises(ValueError, match="`block`"):
+        texture.block_features(np.zeros((16, 16)), block=1)
+    with pytest.raises(ValueError, match="`min_size`"):
+        texture.texture_region_grow(np.zeros((16, 16)), min_size=0)
+    with pytest.raises(ValueError, match="`level`"):
+        texture.correlation_length(np.zeros((16, 16)), 4, level=1.0)

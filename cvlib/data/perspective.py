@@ -204,7 +204,7 @@ def facade(shape=(512, 512), focal: float = 500.0, yaw: float = np.radians(35),
 
 
 @synthetic
-def ground_plane_texture(name: str = "gravel", shape=(256, 256), focal: float = 300.0,
+def ground_plane_texture(texture: str = "gravel", shape=(256, 256), focal: float = 300.0,
                          slant: float = np.radians(60), tilt: float = -np.pi / 2,
                          crop: int = 512, scale=None):
     """S12: a bundled texture laid on a receding ground plane (Fig. 6.2).
@@ -226,7 +226,7 @@ def ground_plane_texture(name: str = "gravel", shape=(256, 256), focal: float = 
     ((64, 64), 60)
     """
     from . import load
-    tex = np.asarray(load(name), dtype=float)
+    tex = np.asarray(load(texture), dtype=float)
     if tex.ndim == 3:
         tex = tex[..., :3].mean(axis=2)
     crop = v.integer(crop, "crop", min=8)

@@ -14,7 +14,30 @@ from .. import _validate as v
 from ._registry import synthetic
 
 __all__ = ["oriented_stripes", "lattice_blobs", "ellipse_field", "noise_texture",
-           "lambert_bumps", "weave", "line_texels", "zigzag_relief"]
+           "lambert_bumps", "weave", "line_texels", "zigzag_relief", "lambert_shading"]
+
+
+def lambert_shading(z, light=(1.0, 1.0, 1.0)):
+    """Lambert shading ``max(0, n . l)`` of a height field z[row, col] (camera frame: x right,
+    y up, z toward the viewer; l normalised).
+
+    Ballard & Brown §3.5 (reflectance), used for the "paper" of Fig. 6.1b and the relief of
+    Fig. 6.7.
+
+    Examples
+    --------
+    >>> float(lambert_shading(np.zeros((3, 3)), light=(0, 0, 2))[1, 1])
+    1.0
+    """
+    z = v.as_float_array(z, "z", ndim=2, min_shape=(2, 2))
+    light = v.as_float_array(light, "light", shape=(3,))
+    if np.linalg.norm(light) == 0:
+        raise ValueError("`light` must be a non-zero direction")
+    light = light / np.linalg.norm(light)
+    dz_drow, dz_dcol = np.gradient(z)
+    p, q = dz_dcol, -dz_drow                    # dz/dx, dz/dy with y up
+    shade = (-p * light[0] - q * light[1] + light[2]) / np.sqrt(p ** 2 + q ** 2 + 1)
+    return np.clip(shade, 0.0, 1.0)
 
 
 def _shape(shape):
@@ -201,15 +224,7 @@ def lambert_bumps(shape=(128, 128), sigma: float = 1.5, relief: float = 6.0,
     True
     """
     z = v.positive(relief, "relief") * noise_texture(shape, sigma, seed)
-    light = v.as_float_array(light, "light", shape=(3,))
-    if np.linalg.norm(light) == 0:
-        raise ValueError("`light` must be a non-zero direction")
-    light = light / np.linalg.norm(light)
-    dz_drow, dz_dcol = np.gradient(z)
-    p, q = dz_dcol, -dz_drow                    # dz/dx, dz/dy with y up
-    norm = np.sqrt(p ** 2 + q ** 2 + 1)
-    shade = (-p * light[0] - q * light[1] + light[2]) / norm
-    return np.clip(shade, 0.0, 1.0)
+    return lambert_shading(z, light)
 
 
 @synthetic
@@ -283,12 +298,13 @@ def line_texels(shape=(128, 128), n: int = 60, lengths=(6, 12), angles=(0.5, 2.1
 
 
 @synthetic
-def zigzag_relief(shape=(96, 128), period: int = 16, amplitude: int = 8, height: float = 4.0,
+def zigzag_relief(shape=(96, 128), period: int = 16, amplitude: int = 6, height: float = 4.0,
                   light=(1.0, 1.0, 1.5)):
     """Shaded zigzag (herringbone) ridges: the ambiguous texture of Fig. 6.7.
 
-    The height is a triangle wave across rows, its phase shifted by a zigzag along the columns
-    (period `period`, amplitude `amplitude` rows); the image is its Lambert shading. It repeats
+    The height is a raised cosine across rows, its phase shifted by a zigzag along the columns
+    (period `period`, amplitude `amplitude` rows): chevron-shaped ridges. The image is its
+    Lambert shading. It repeats
     exactly every `period` columns and `period` rows.
 
     Returns
@@ -308,10 +324,5 @@ def zigzag_relief(shape=(96, 128), period: int = 16, amplitude: int = 8, height:
     rows, cols = np.mgrid[0:H, 0:W].astype(float)
     zig = amp * (1 - np.abs((cols % p) / (p / 2) - 1))         # 0 .. amp .. 0 over a period
     phase = ((rows + zig) % p) / p
-    z = v.positive(height, "height") * (1 - np.abs(2 * phase - 1))
-    light = v.as_float_array(light, "light", shape=(3,))
-    light = light / np.linalg.norm(light)
-    dz_r, dz_c = np.gradient(z)
-    p_, q_ = dz_c, -dz_r
-    shade = (-p_ * light[0] - q_ * light[1] + light[2]) / np.sqrt(p_ ** 2 + q_ ** 2 + 1)
-    return np.clip(shade, 0, 1), z
+    z = v.positive(height, "height") * 0.5 * (1 - np.cos(2 * np.pi * phase))
+    return lambert_shading(z, light), z

@@ -36,10 +36,10 @@ def polygons(polys, ax=None, title=None, colors=None, edgecolor="k", linewidth=0
     return fig
 
 
-def tilings(tiling_polys: dict, ncols: int = 4, window=None):
+def tilings(tiling_polys: dict, ncols: int = 4, half: float = 4.0):
     """Fig. 6.5: one panel per tiling, titled with its vertex configuration.
 
-    ``window = (x0, y0, x1, y1)`` crops every panel to the same region of the plane.
+    Each panel shows the square of side ``2 * half`` (edge lengths) around its patch's centre.
     Ballard & Brown §6.3, Fig. 6.5.
     """
     n = len(tiling_polys)
@@ -47,15 +47,15 @@ def tilings(tiling_polys: dict, ncols: int = 4, window=None):
     fig, axes = subplots(nrows, ncols, size=(3.0 * ncols, 3.0 * nrows), squeeze=False)
     for ax, (config, polys) in zip(axes.ravel(), tiling_polys.items()):
         polygons(polys, ax, title=str(config))
-        if window is not None:
-            ax.set_xlim(window[0], window[2])
-            ax.set_ylim(window[1], window[3])
+        c = np.mean([p.mean(axis=0) for p in polys], axis=0)
+        ax.set_xlim(c[0] - half, c[0] + half)
+        ax.set_ylim(c[1] - half, c[1] + half)
     for ax in axes.ravel()[n:]:
         ax.set_axis_off()
     return fig
 
 
-def dual_overlay(cases: dict, window=None):
+def dual_overlay(cases: dict, half: float = 5.0):
     """Fig. 6.6: primitive tilings (faint) with their dual placement graphs drawn over them.
 
     ``cases[title] = (polys, (nodes, edges, faces))``. Ballard & Brown §6.3, Fig. 6.6.
@@ -65,9 +65,31 @@ def dual_overlay(cases: dict, window=None):
         polygons(polys, ax, title=title, alpha=0.45, linewidth=0.4)
         ax.add_collection(LineCollection(nodes[edges], colors="#1b1b1b", linewidths=1.2))
         ax.plot(nodes[:, 0], nodes[:, 1], "o", color="#c0392b", markersize=3)
-        if window is not None:
-            ax.set_xlim(window[0], window[2])
-            ax.set_ylim(window[1], window[3])
+        c = nodes.mean(axis=0)
+        ax.set_xlim(c[0] - half, c[0] + half)
+        ax.set_ylim(c[1] - half, c[1] + half)
+    return fig
+
+
+def ambiguous_texture(img, period, origins, primitives):
+    """Fig. 6.7: a texture with two different primitive windows outlined, and the windows.
+
+    ``origins`` are the (row, col) corners of the two ``period x period`` windows.
+    Ballard & Brown §6.3.1, Fig. 6.7.
+    """
+    fig, axes = subplots(1, 1 + len(primitives), size=(4.6 + 2.2 * len(primitives), 3.6),
+                         width_ratios=[2.2] + [1] * len(primitives))
+    axes[0].imshow(img, cmap="gray", interpolation="nearest")
+    colours = ["tab:orange", "tab:cyan"]
+    for (r, c), col in zip(origins, colours):
+        axes[0].add_patch(Rectangle((c - 0.5, r - 0.5), period, period, fill=False, ec=col,
+                                    lw=2))
+    axes[0].set_title("one texture ...")
+    axes[0].set_axis_off()
+    for ax, (title, prim), col in zip(axes[1:], primitives.items(), colours):
+        ax.imshow(prim, cmap="gray", interpolation="nearest")
+        ax.set_title(title, color=col, fontsize=10)
+        ax.set_axis_off()
     return fig
 
 
@@ -77,8 +99,13 @@ def shape_elements(shape, ax=None, title=None, marker_color="tab:red"):
     Ballard & Brown §6.3.2, Fig. 6.8.
     """
     polys = [e.points for e in shape if e.kind != "marker"]
-    fig = polygons(polys, ax, title=title) if polys else _ax(ax)[0]
-    ax = fig.axes[0] if ax is None else ax
+    fig, ax = _ax(ax)
+    if polys:
+        polygons(polys, ax)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    if title:
+        ax.set_title(title, fontsize=10)
     for e in shape:
         if e.kind == "marker":
             p, d = e.points
@@ -98,7 +125,8 @@ def shape_rules(grammar, ax_size=2.6):
         for j, side in enumerate(("lhs", "rhs")):
             ax = axes[k, j]
             shape_elements(rule[side], ax, title=f"rule {k + 1} ({rule.get('name', '')}): "
-                           + ("left" if j == 0 else "right"))
+                           + ("left side" if j == 0 else "right side")
+                           + (" (empty)" if not rule[side] else ""))
             ax.set_xlim(-1.4, 3.2)
             ax.set_ylim(-1.4, 2.8)
             ax.set_aspect("equal")
@@ -140,22 +168,35 @@ def reptile_polygons(rep, ax=None, title=None, dual=False, xmax=None):
     return fig
 
 
-def reptile_rules(rules, snapshots: dict):
-    """Fig. 6.10: the reptile grammar's rules (as text, from the data) above derivation
-    snapshots of the dual graph. ``snapshots[title] = (rep, xmax)``.
+def reptile_rules(rules, rep, split, snapshots):
+    """Fig. 6.10: the reptile grammar's row rules drawn on the dual graph, above derivation
+    snapshots.
+
+    Top: rule (2) "continue" and rule (3) "split", each as the dual graph before and after one
+    column is added (left and right of the arrow), cropped around the split's row; the
+    probabilities come from `rules`. Bottom: the texture derived up to each column in
+    `snapshots` (a tuple of x limits). `split` is ``(column, row)``.
 
     Ballard & Brown §6.3.2, Fig. 6.10.
     """
+    by_id = {r["id"]: r for r in rules}
+    c, k = split
+    h = np.sqrt(3) / 2
+    y0, y1 = (k - 2.2) * h, (k + 2.2) * h
     n = len(snapshots)
-    fig, axes = subplots(2, n, size=(4.4 * n, 6.4), squeeze=False, height_ratios=(1, 1.4))
-    for ax in axes[0]:
+    fig, axes = subplots(2, max(n, 4), size=(3.6 * max(n, 4), 6.0), squeeze=False)
+    panels = [(2, c - 4, "before"), (2, c - 3, "after"), (3, c - 0.5, "before"),
+              (3, c + 1.5, "after")]
+    for ax, (rid, x, when) in zip(axes[0], panels):
+        reptile_polygons(rep, ax, dual=True, xmax=x)
+        ax.set_xlim(x - 4, x + 0.8)
+        ax.set_ylim(y0, y1)
+        r = by_id[rid]
+        ax.set_title(f"({rid}) {r['name']}, p = {r['probability']}: {when}", fontsize=9)
+    for ax, x in zip(axes[1], snapshots):
+        reptile_polygons(rep, ax, title=f"derived up to x = {x:g}", dual=True, xmax=x)
+    for ax in axes[1, n:]:
         ax.set_axis_off()
-    text = "\n".join(f"({r['id']}) {r['name']}: {r['lhs']}  →  {r['rhs']}   [p = {r['probability']}]"
-                     for r in rules)
-    axes[0, 0].text(0.0, 0.5, "Reptile grammar on the dual graph (reconstruction):\n\n" + text,
-                    fontsize=9, va="center", family="monospace", wrap=True)
-    for ax, (title, (rep, xmax)) in zip(axes[1], snapshots.items()):
-        reptile_polygons(rep, ax, title=title, dual=True, xmax=xmax)
     return fig
 
 
@@ -277,4 +318,16 @@ def symbol_grids(arrays: dict):
                          squeeze=False, width_ratios=widths)
     for ax, (title, arr) in zip(axes[0], arrays.items()):
         symbol_grid(arr, ax, title)
+    return fig
+
+
+def reptile_figure(img, rep):
+    """Fig. 6.9: (a) the rendered reptile skin, (b) its polygons by side count with the dual.
+    Ballard & Brown §6.3.2, Fig. 6.9."""
+    fig, axes = subplots(2, 1, size=(9, 8.4))
+    axes[0].imshow(img, cmap="gray", interpolation="nearest")
+    axes[0].set_title("(a) the reptile texture")
+    axes[0].set_axis_off()
+    reptile_polygons(rep, axes[1], title="(b) scales by side count (5 red, 7 purple), with the "
+                     "rhombic dual", dual=True)
     return fig
