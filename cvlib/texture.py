@@ -20,7 +20,7 @@ from .cooccurrence import (SGLD_FEATURES, quantize, sgld, sgld_correlation,  # n
                            sgld_inertia, sgld_offset, sgld_stack)
 from .texture_laws import (LAWS_FIG_6_19, LAWS_VECTORS, LAWS_ZERO_SUM,  # noqa: F401
                            classify_pixels, equalize, interior_mask, laws_bank, laws_energy,
-                           laws_mask)
+                           laws_mask, laws_training_samples)
 from .texture_spectral import (default_radii, default_sectors, fourier_bin_masks,  # noqa: F401
                                fourier_ring_features, fourier_sector_features, power_spectrum)
 

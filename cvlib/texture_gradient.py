@@ -325,7 +325,7 @@ def orientation_from_ellipses(texels, weights: str = "area"):
 
 def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float = 0.05,
                   min_solidity: float = 0.85, passes: int = 3,
-                  connectivity: int = 4) -> np.ndarray:
+                  connectivity: int = 4, sigma: float = 0.0) -> np.ndarray:
     """Segment an image into convex, roughly uniform regions: candidate region texels.
 
     Ballard & Brown §6.4.3, Fig. 6.21 (a grey-level region grower, then its parameters
@@ -346,6 +346,9 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
     passes : int
     connectivity : {4, 8}
         Neighbourhood of the region grower (8 keeps thin diagonal texels in one piece).
+    sigma : float
+        Gaussian smoothing before growing (for natural textures whose texels are not
+        uniform in grey, e.g. ``gravel``).
 
     Returns
     -------
@@ -372,6 +375,9 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
     max_fraction = v.in_range(max_fraction, "max_fraction", 0, 1, lo_open=True)
     min_solidity = v.in_range(min_solidity, "min_solidity", 0, 1)
     passes = v.integer(passes, "passes", min=0)
+    sigma = v.positive(sigma, "sigma", strict=False)
+    if sigma > 0:
+        f = ndi.gaussian_filter(f, sigma)
     labels = grow_regions(f, tau, connectivity)
     out = np.zeros(f.shape, dtype=np.int64)
     todo = [(labels, tau, 0)]

@@ -16,7 +16,8 @@ from scipy import ndimage as ndi
 from . import _validate as v
 
 __all__ = ["LAWS_VECTORS", "LAWS_FIG_6_19", "LAWS_ZERO_SUM", "laws_mask", "laws_bank",
-           "equalize", "laws_energy", "classify_pixels", "interior_mask"]
+           "equalize", "laws_energy", "laws_training_samples", "classify_pixels",
+           "interior_mask"]
 
 #: Laws' 1-D vectors (level, edge, spot, wave, ripple), built from L3 = [1, 2, 1],
 #: E3 = [-1, 0, 1], S3 = [-1, 2, -1] by convolution: L5 = L3*L3, E5 = L3*E3, S5 = L3*S3,
@@ -175,6 +176,39 @@ def laws_energy(f, masks=LAWS_FIG_6_19, window: int = 15, preprocess="equalize",
                                                        mode=boundary)), window, mode=boundary)
         out /= np.maximum(level, np.finfo(float).tiny)[..., None]
     return out
+
+
+def laws_training_samples(train, masks=LAWS_FIG_6_19, window: int = 15, step: int = 7,
+                          preprocess=None):
+    """Feature vectors ``(X, y)`` from labelled training images, for :func:`classify_pixels`.
+
+    Each ``(image, label)`` of `train` is run through :func:`laws_energy`; pixels farther than
+    half a window from its border are sampled every `step` pixels.
+
+    Ballard & Brown §6.4.1, Fig. 6.20 (the training phase of Fig. 6.17).
+
+    Examples
+    --------
+    >>> X, y = laws_training_samples([(np.zeros((32, 32)), 1), (np.eye(32), 2)], step=9)
+    >>> X.shape, sorted(set(y.tolist()))
+    ((8, 4), [1, 2])
+    """
+    if not isinstance(train, (list, tuple)) or not train:
+        raise TypeError(f"`train` must be a non-empty list of (image, label) pairs, got "
+                        f"{v.describe(train)}")
+    step = v.integer(step, "step", min=1)
+    window = v.odd(window, "window")
+    m = window // 2
+    X, y = [], []
+    for k, item in enumerate(train):
+        if not (isinstance(item, (tuple, list)) and len(item) == 2):
+            raise TypeError(f"`train[{k}]` must be an (image, label) pair")
+        img, label = item
+        E = laws_energy(img, masks=masks, window=window, preprocess=preprocess)
+        inner = E[m:E.shape[0] - m:step, m:E.shape[1] - m:step].reshape(-1, E.shape[2])
+        X.append(inner)
+        y.append(np.full(len(inner), v.integer(label, f"train[{k}][1]")))
+    return np.concatenate(X), np.concatenate(y)
 
 
 def classify_pixels(features, train, method: str = "centroid", standardize: bool = True):

@@ -252,3 +252,25 @@ def sgld_matrices(mats: dict, title_fmt="{}"):
     """SGLD matrices as images, one panel each (§6.4.2). Ballard & Brown §6.4.2."""
     return images([np.asarray(m) for m in mats.values()],
                   [title_fmt.format(k) for k in mats], cmap="viridis", ncols=len(mats))
+
+
+def region_boundaries(img, labels, title=None, ax=None):
+    """Fig. 6.21: an image with its region boundaries drawn in colour.
+    Ballard & Brown §6.4.3, Fig. 6.21."""
+    from skimage.segmentation import find_boundaries
+    fig = image(img, ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    edges = find_boundaries(np.asarray(labels), mode="inner") & (np.asarray(labels) > 0)
+    ax.imshow(np.ma.masked_where(~edges, edges), cmap=ListedColormap(["#ffb000"]),
+              interpolation="nearest")
+    return fig
+
+
+def segmentation_and_ellipses(img, labels, texels):
+    """Figs. 6.21-6.22 side by side: (a) image, (b) region boundaries, (c) moment ellipses.
+    Ballard & Brown §6.4.3, Figs. 6.21-6.22."""
+    fig, axes = subplots(1, 3, size=(12, 4.2))
+    image(img, axes[0], title="(a) image")
+    region_boundaries(img, labels, "(b) with region boundaries", axes[1])
+    texel_ellipses(img, texels, "ellipses of the regions", axes[2])
+    return fig
