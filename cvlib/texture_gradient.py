@@ -91,7 +91,7 @@ def fit_ellipse_moments(mask) -> dict:
 def region_texels(f, labels, min_area: int = 10) -> np.ndarray:
     """Region texels: an ellipse and a mean grey level for every labelled region.
 
-    Ballard & Brown §6.4.3, Figs. 6.21-6.23 (Maleson's five ellipse parameters plus the mean
+    Ballard & Brown §6.4.3, Figs. 6.21, 6.22, 6.23 (Maleson's five ellipse parameters plus the mean
     grey level).
 
     Parameters

@@ -22,8 +22,8 @@ from scipy import ndimage as ndi
 from . import _validate as v
 from .geometry import image_center
 
-__all__ = ["segments_to_rtheta", "segment_endpoints", "invert_rtheta", "hough_points",
-           "vanishing_points", "segments_from_edges"]
+__all__ = ["segments_to_rtheta", "segment_endpoints", "line_through", "invert_rtheta",
+           "hough_points", "vanishing_points", "segments_from_edges"]
 
 
 def _segments(seg, name="segments"):
@@ -95,6 +95,29 @@ def segment_endpoints(segments):
     g = s[:, 2:]
     t = np.column_stack([g[:, 1], -g[:, 0]]) / 2
     return np.stack([s[:, :2] + t, s[:, :2] - t], axis=1)
+
+
+def line_through(points) -> np.ndarray:
+    """The total-least-squares line through points, as a segment ``(x, y, dx, dy)``.
+
+    The centre is the points' mean, (dx, dy) the line's normal scaled to the points' extent
+    along the line. Used to turn a row of texel centres into a line (Fig. 6.24c).
+    Ballard & Brown §6.5, Fig. 6.24.
+
+    Examples
+    --------
+    >>> (np.round(line_through([[0.0, 1.0], [2.0, 1.0], [4.0, 1.0]]), 6) + 0.0).tolist()
+    [2.0, 1.0, 0.0, 4.0]
+    """
+    pts = v.as_points(points, "points", min_count=2)
+    centre = pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(pts - centre)
+    t = vt[0]
+    proj = (pts - centre) @ t
+    normal = np.array([-t[1], t[0]])
+    if normal[1] < 0 or (normal[1] == 0 and normal[0] < 0):
+        normal = -normal
+    return np.concatenate([centre, (proj.max() - proj.min()) * normal])
 
 
 def invert_rtheta(a, k: float):

@@ -139,3 +139,25 @@ def test_bad_inputs():
                                      weights="length")
     with pytest.raises(TypeError, match="`texels`"):
         tg.orientation_from_ellipses([1, 2])
+
+
+def test_texel_regions_split_touching_straws():
+    # two overlapping bars of different grey: one region by grey level alone at a loose
+    # tolerance, but not convex, so the second pass separates them
+    f = np.full((60, 60), 0.1)
+    f[28:33, 5:55] = 0.8          # horizontal straw
+    f[5:55, 28:33] = 0.7          # vertical straw, on top
+    lab = tg.texel_regions(f, tau=0.3, max_fraction=0.2)
+    assert lab.max() >= 2
+    t = tg.region_texels(f, lab)
+    big = t[t["area"] > 100]
+    angles = sorted(np.round(np.degrees(np.abs(big["theta"]))).tolist())
+    assert len(big) >= 2 and angles[0] < 5 and angles[-1] > 85
+    # a convex texel is left alone: one region
+    g = np.full((40, 40), 0.1)
+    g[10:30, 15:25] = 0.9
+    assert tg.texel_regions(g, tau=0.3, max_fraction=0.5).max() == 1
+    with pytest.raises(ValueError, match="`min_solidity`"):
+        tg.texel_regions(g, min_solidity=1.5)
+    with pytest.raises(ValueError, match="`sigma`"):
+        tg.texel_regions(g, sigma=-1)

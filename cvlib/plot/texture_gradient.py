@@ -50,16 +50,18 @@ def surface_property(panels: dict, arrows: dict):
     return fig
 
 
-def orientation_methods(img, truth, texels, gradient, shape_estimate, vps):
-    """Fig. 6.24: (a) texels coloured by A^(1/3) with the gradient and the fitted horizon,
-    (b) texel ellipses, (c) the grid lines extended towards their vanishing point.
+def orientation_methods(img, texels, gradient, shape_estimate, lines, vps):
+    """Fig. 6.24: (a) texels coloured by A^(1/3) with the size gradient (arrow) and the fitted
+    horizon, (b) the texels' moment ellipses, (c) lines through rows and columns of texels,
+    extended: one family converges on its vanishing point (star), the other stays parallel.
 
+    `lines` are (x, y, dx, dy) segments (camera frame), `vps` the finite vanishing points.
     Ballard & Brown §6.5, Fig. 6.24.
     """
     fig, axes = subplots(1, 3, size=(14, 4.8))
     shape = np.shape(img)
     ax = axes[0]
-    image(img * 0.25, ax, vmin=0, vmax=1, title="(a) size: A^(1/3) and the horizon")
+    image(img * 0.25, ax, vmin=0, vmax=1, title="(a) size: A^(1/3), gradient, horizon")
     sc = ax.scatter(texels["col"], texels["row"], c=np.cbrt(texels["area"]), cmap="plasma",
                     s=18)
     fig.colorbar(sc, ax=ax, shrink=0.7, label="A^(1/3) (px)")
@@ -79,17 +81,20 @@ def orientation_methods(img, truth, texels, gradient, shape_estimate, vps):
     ax.text(4, shape[0] - 6, f"slant {np.degrees(slant):.1f}°, tilt {np.degrees(tilt):.1f}° "
             "(mod 180)", color="yellow", fontsize=8)
     ax = axes[2]
-    image(img, ax, title="(c) grid lines and vanishing point")
-    centres = _to_plot(truth["centres"], shape)
-    ax.plot(centres[:, 0], centres[:, 1], ".", color="tab:orange", markersize=3)
+    image(img, ax, title="(c) texel rows and columns, extended")
+    reach = 3 * max(shape)
+    for x, y, dx, dy in np.asarray(lines, float):
+        tvec = np.array([-dy, dx]) / np.hypot(dx, dy)
+        ends = _to_plot(np.array([[x, y] - reach * tvec, [x, y] + reach * tvec]), shape)
+        ax.plot(ends[:, 0], ends[:, 1], color="tab:cyan", lw=0.6)
+    pts = [np.array([[-0.5, -0.5], [shape[1], shape[0]]])]
     for xv in vps:
         p = _to_plot(xv, shape)[0]
-        for q in centres[::9]:
-            ax.plot([q[0], p[0]], [q[1], p[1]], color="tab:cyan", lw=0.6)
-        ax.plot(*p, "r*", markersize=12)
-    pts = np.vstack([centres] + [_to_plot(x, shape) for x in vps])
-    ax.set_xlim(min(-0.5, pts[:, 0].min() - 10), max(shape[1], pts[:, 0].max() + 10))
-    ax.set_ylim(max(shape[0], pts[:, 1].max() + 10), min(-0.5, pts[:, 1].min() - 10))
+        ax.plot(*p, "r*", markersize=14)
+        pts.append(p[None])
+    pts = np.vstack(pts)
+    ax.set_xlim(pts[:, 0].min() - 15, pts[:, 0].max() + 15)
+    ax.set_ylim(pts[:, 1].max() + 15, pts[:, 1].min() - 15)
     return fig
 
 
@@ -206,11 +211,11 @@ def second_stage(result, truths=(), directions=()):
     ax.set_title("after the k/r inversion: b points and the predicted lines")
     ax = axes[1]
     acc, thetas, rs = result["acc"], result["thetas"], result["rs"]
-    ax.imshow(acc, aspect="auto", cmap="magma", origin="lower",
+    ax.imshow(np.sqrt(acc), aspect="auto", cmap="magma", origin="lower",
               extent=(0, 180, rs[0], rs[-1]))
     for (rp, tp), inf in zip(result["peaks"], result["at_infinity"]):
         ax.plot(np.degrees(tp), rp, "c+" if not inf else "gx", markersize=14, mew=2)
     ax.set_xlabel("θ' (degrees)")
     ax.set_ylabel("r'")
-    ax.set_title("second Hough stage: accumulator and peaks")
+    ax.set_title("second Hough stage: sqrt(accumulator) and peaks (x: at infinity)")
     return fig

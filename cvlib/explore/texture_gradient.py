@@ -1,0 +1,42 @@
+"""Explorer for §6.5: the bins and constants of the two-stage Hough for vanishing points."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import interact
+
+
+def vanishing_point_hough(segments, truths=()):
+    """Kender's two-stage Hough (Eqs. 6.14-6.19): the number of theta' and r' bins, the
+    inversion constant k (as a multiple of the default) and the nearest vanishing point
+    sought; the figure shows the accumulator and the error of each recovered point."""
+    import ipywidgets as w
+    from ..plot.texture_gradient import second_stage
+    from ..vanishing_points import vanishing_points
+
+    rho = float(np.max(np.linalg.norm(np.asarray(segments)[:, :2], axis=1)))
+
+    def plot(n_theta, n_r, k_scale, rho_min, refine):
+        out = vanishing_points(segments, k=k_scale * rho ** 2, n_peaks=max(len(truths), 2),
+                               rho_min=rho_min, n_theta=n_theta, n_r=n_r, refine=refine)
+        fig = second_stage(out, truths=[t for t in truths if t is not None])
+        errs = []
+        for p, inf in zip(out["points"], out["at_infinity"]):
+            if inf:
+                errs.append("inf")
+                continue
+            finite = [t for t in truths if t is not None]
+            e = min(np.linalg.norm(p - t) / np.linalg.norm(t) for t in finite) if finite else np.nan
+            errs.append(f"{100 * e:.1f}%")
+        fig.suptitle(f"recovered: {np.round(out['points'], 1).tolist()}  errors {errs}",
+                     fontsize=9)
+        return fig
+
+    return interact(plot, n_theta=w.IntSlider(value=360, min=36, max=720, step=36,
+                                              description="θ' bins"),
+                    n_r=w.IntSlider(value=401, min=51, max=801, step=50, description="r' bins"),
+                    k_scale=w.FloatLogSlider(value=1.0, base=10, min=-1, max=1,
+                                             description="k / k0"),
+                    rho_min=w.FloatSlider(value=rho / 4, min=10, max=2 * rho,
+                                          description="nearest VP"),
+                    refine=w.Checkbox(value=True, description="refine"))
