@@ -1,0 +1,114 @@
+"""Public self-checks for the Chapter 6 exercises: properties only, never the hidden answers."""
+import numpy as np
+
+from . import public_check
+
+
+@public_check("6.1", hint="compare each window's mean of every feature with the median of the "
+                          "window means, in units of the pooled within-window SD")
+def check_resolution_diagnostics(ch06):
+    """resolution_is_appropriate returns (bool, diagnostics) and reacts to window size"""
+    rng = np.random.default_rng(11)
+    sets = [np.column_stack([rng.normal(30, 4, 25), rng.normal(1.5, 0.2, 25)]) for _ in range(4)]
+    ok, diag = ch06.resolution_is_appropriate(sets, [s[:, 0] for s in sets])
+    assert isinstance(diag, dict), "the second result must be a dict of diagnostics"
+    for key in ("min_count", "mean_area", "max_window_discrepancy"):
+        assert key in diag, f"the diagnostics need the key {key!r}"
+    assert diag["min_count"] == 25, "min_count is the number of texels in the smallest window"
+    few, _ = ch06.resolution_is_appropriate([s[:3] for s in sets], [s[:3, 0] for s in sets])
+    assert not few, "windows of 3 texels are too few for a texture (min_texels = 10)"
+
+
+@public_check("6.2", hint="in each parallel step every blank with a non-blank 4-neighbour takes "
+                          "the opposite of that neighbour's value")
+def check_parallel_board(ch06):
+    """checkerboard_parallel gives a board of alternating colours"""
+    board, steps = ch06.checkerboard_parallel(4, 5, 0, 0, 0)
+    board = np.asarray(board)
+    assert board.shape == (4, 5), f"expected a 4 x 5 board, got shape {board.shape}"
+    assert set(np.unique(board).tolist()) <= {0, 1}, "the board must hold only 0 and 1"
+    assert np.all(board[:, 1:] != board[:, :-1]) and np.all(board[1:] != board[:-1]), \
+        "neighbouring cells must differ"
+    assert board[0, 0] == 0, "the seed cell keeps the value S was rewritten to"
+    single, n = ch06.checkerboard_parallel(1, 1, 0, 0, 1)
+    assert n == 0 and np.asarray(single).tolist() == [[1]], "a 1 x 1 board needs no step"
+    verdict = ch06.parallel_suitability()
+    assert set(verdict) == {"shape", "tree", "array"}, "give a verdict for each grammar kind"
+
+
+@public_check("6.3", hint="context free: every left side is one non-terminal")
+def check_grammar_classes_shape(ch06):
+    """grammar_classes names a class for each grammar; is_context_free handles strings"""
+    classes = ch06.grammar_classes()
+    assert set(classes) == {"shape", "tree", "array"}, "give a class for each grammar kind"
+    assert set(classes.values()) <= {"context-free", "context-sensitive"}, \
+        "each class is 'context-free' or 'context-sensitive'"
+    assert ch06.is_context_free([(["A"], ["a", "A"])]) is not None
+    assert not ch06.is_context_free([(["a", "A"], ["a", "a"])]), \
+        "a rule with context on its left side is not context free"
+    assert ch06.raster_string_distance(10, (0, 0), (0, 1)) == 1, \
+        "horizontally adjacent cells are neighbours in the string"
+
+
+@public_check("6.4", hint="R-table: for each gradient-direction bin, the vectors from the "
+                          "template's edge pixels to its centre")
+def check_ght_single_texel(ch06):
+    """detect_texels_ght finds one texel placed alone on a clean background"""
+    t = np.zeros((7, 7))
+    t[1:6, 2:5] = 1.0
+    f = np.zeros((40, 40))
+    f[20:25, 11:14] = 1.0                          # a copy centred at (22, 12)
+    found = np.asarray(ch06.detect_texels_ght(f, t), float)
+    assert found.ndim == 2 and found.shape[1] == 2, "return a (k, 2) array of (row, col)"
+    assert len(found) >= 1, "the texel was not found"
+    assert np.min(np.hypot(found[:, 0] - 22, found[:, 1] - 12)) <= 1.5, \
+        "no detection within 1.5 px of the texel's centre"
+
+
+@public_check("6.5", hint="local variance over local mean squared gradient, both averaged over "
+                          "the window")
+def check_scale_map(ch06):
+    """local_scale_map is larger for coarser noise and has the image's shape"""
+    from scipy import ndimage as ndi
+    noise = np.random.default_rng(3).normal(size=(96, 96))
+    fine = np.asarray(ch06.local_scale_map(ndi.gaussian_filter(noise, 1.0)), float)
+    coarse = np.asarray(ch06.local_scale_map(ndi.gaussian_filter(noise, 3.0)), float)
+    assert fine.shape == (96, 96), f"expected shape (96, 96), got {fine.shape}"
+    assert np.median(coarse) > 1.5 * np.median(fine), \
+        "smoothing the texture more should increase its scale"
+
+
+@public_check("6.6", hint="zero-pad to n x n, |DFT|^2, fftshift; fractions of the total power")
+def check_spectral_fractions(ch06):
+    """mask_spectral_distribution returns fractions that sum to 1"""
+    mask = np.outer([1, 2, 1], [-1, 0, 1])
+    rings, sectors = ch06.mask_spectral_distribution(mask, 32)
+    assert abs(np.sum(rings) - 1) < 1e-9 and abs(np.sum(sectors) - 1) < 1e-9, \
+        "ring and sector fractions must each sum to 1"
+    assert np.all(np.asarray(rings) >= 0), "fractions are non-negative"
+    resp = np.asarray(ch06.separable_response([1, 2, 1], [1, 2, 1], 16))
+    assert resp.shape == (16, 16) and abs(resp[0, 0] - 16) < 1e-9, \
+        "the DC response of outer([1,2,1],[1,2,1]) is 4 x 4 = 16"
+
+
+@public_check("6.7", hint="A^(1/3) = alpha x + beta y + gamma; least squares with a column of ones")
+def check_area_law_and_fronto_parallel_rectification(ch06):
+    """area_law_coefficients fits exact cubes; rectifying a fronto-parallel plane changes nothing"""
+    xy = np.array([[0.0, 0.0], [10.0, 0.0], [0.0, 10.0], [5.0, 5.0]])
+    areas = (0.1 * xy[:, 0] - 0.2 * xy[:, 1] + 3.0) ** 3
+    a, b, g = ch06.area_law_coefficients(xy, areas)
+    assert np.allclose([a, b, g], [0.1, -0.2, 3.0]), "exact cubes must be fitted exactly"
+    img = np.random.default_rng(0).random((21, 21))
+    out = np.asarray(ch06.rectify_plane(img, [0.0, 0.0, 1.0], 100.0, (21, 21), 1.0))
+    assert out.shape == (21, 21), f"expected shape (21, 21), got {out.shape}"
+    assert np.allclose(out[2:-2, 2:-2], img[2:-2, 2:-2], atol=1e-6), \
+        "a plane facing the camera, at zoom 1, must come back unchanged"
+
+
+@public_check("6.8", hint="z-score the block features, guard constant features, grow over blocks")
+def check_region_grower_labels(ch06):
+    """texture_region_grow labels from 1, one label on a constant image"""
+    lab = np.asarray(ch06.texture_region_grow(np.zeros((64, 64))))
+    assert lab.shape == (64, 64), f"labels must have the image's shape, got {lab.shape}"
+    assert lab.min() >= 1, "labels start at 1"
+    assert len(np.unique(lab)) == 1, "a constant image is a single region"

@@ -1,0 +1,335 @@
+"""Hidden tests of the Chapter 6 exercises (graded against ``impl.ch06``)."""
+import numpy as np
+import pytest
+from _expect import _fail, array, close, equal, number
+from scipy import ndimage as ndi
+from scipy import stats
+
+import cvlib
+
+
+# --- Exercise 6.1 ---
+
+def _windows(seed, n_windows=6, n=30, area=40.0, shift=0.0):
+    rng = np.random.default_rng(seed)
+    sets = []
+    for k in range(n_windows):
+        a = rng.normal(area + (shift if k % 2 else 0.0), 5.0, n)
+        sets.append(np.column_stack([a, rng.normal(2.0, 0.3, n)]))
+    return sets, [s[:, 0] for s in sets]
+
+
+def _verdict(result, case):
+    if not (isinstance(result, tuple) and len(result) == 2 and isinstance(result[1], dict)):
+        _fail(f"{case}: expected a (bool, dict) pair, got {type(result).__name__}")
+    ok, diag = result
+    if not isinstance(ok, (bool, np.bool_)):
+        _fail(f"{case}: the verdict must be True or False, got {type(ok).__name__}")
+    for key in ("min_count", "mean_area", "max_window_discrepancy"):
+        if key not in diag:
+            _fail(f"{case}: the diagnostics have no {key!r}")
+    return bool(ok), diag
+
+
+@pytest.mark.points(2)
+def test_ex6_1_accepts_windows_that_look_the_same(impl):
+    for seed in range(5):
+        sets, areas = _windows(seed)
+        ok, diag = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), f"seed {seed}")
+        equal(ok, True, f"six windows of 30 texels from one distribution (seed {seed})")
+        equal(int(diag["min_count"]), 30, f"min_count of six windows of 30 texels (seed {seed})")
+        close(diag["mean_area"], np.concatenate(areas).mean(), f"mean_area (seed {seed})",
+              rtol=1e-9)
+
+
+@pytest.mark.points(1)
+def test_ex6_1_rejects_too_few_texels(impl):
+    sets, areas = _windows(1, n=2)
+    ok, _ = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), "windows of 2 texels")
+    equal(ok, False, "windows holding only 2 texels each (too close)")
+
+
+@pytest.mark.points(1)
+def test_ex6_1_rejects_blurred_texels(impl):
+    sets, areas = _windows(2, area=1.5)
+    sets = [np.column_stack([np.abs(s[:, 0]) * 0.04 + 1.0, s[:, 1]]) for s in sets]
+    areas = [s[:, 0] for s in sets]
+    ok, _ = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), "tiny texels")
+    equal(ok, False, "texels of 1-2 pixels (too far: blurred into tone)")
+
+
+@pytest.mark.points(2)
+def test_ex6_1_rejects_windows_that_differ(impl):
+    for seed in range(5):
+        sets, areas = _windows(seed, shift=25.0)
+        ok, diag = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), f"seed {seed}")
+        equal(ok, False, f"half the windows with texel areas shifted by 5 sigma (seed {seed})")
+        if not number(diag["max_window_discrepancy"], "max_window_discrepancy") > 1.0:
+            _fail(f"seed {seed}: max_window_discrepancy should exceed 1 for a 5-sigma shift")
+
+
+# --- Exercise 6.2 ---
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("shape,seed_pos,start", [((8, 8), (0, 0), 0), ((5, 7), (2, 3), 1),
+                                                  ((6, 4), (5, 0), 0), ((1, 9), (0, 4), 1)])
+def test_ex6_2_parallel_checkerboard(impl, shape, seed_pos, start):
+    out = impl.ch06.checkerboard_parallel(shape[0], shape[1], seed_pos[0], seed_pos[1], start)
+    if not (isinstance(out, tuple) and len(out) == 2):
+        _fail("checkerboard_parallel must return (array, steps)")
+    arr = array(out[0], f"the board for shape {shape}", shape=shape)
+    rows, cols = np.indices(shape)
+    expected = start ^ ((rows + cols - sum(seed_pos)) % 2)
+    close(arr, expected, f"the parallel checkerboard of shape {shape} seeded at {seed_pos}",
+          rtol=0, atol=0)
+    manhattan = max(abs(r - seed_pos[0]) + abs(c - seed_pos[1]) for r in range(shape[0])
+                    for c in range(shape[1]))
+    equal(int(number(out[1], "steps")), manhattan, f"number of parallel steps for {shape} "
+          f"seeded at {seed_pos}")
+
+
+@pytest.mark.points(1)
+def test_ex6_2_which_grammars_run_in_parallel(impl):
+    got = impl.ch06.parallel_suitability()
+    if not isinstance(got, dict) or set(got) != {"shape", "tree", "array"}:
+        _fail("parallel_suitability must return a dict with keys 'shape', 'tree', 'array'")
+    equal({k: bool(v) for k, v in got.items()}, {"shape": False, "tree": True, "array": True},
+          "the parallel suitability of shape, tree and array grammars")
+
+
+# --- Exercise 6.3 ---
+
+@pytest.mark.points(1)
+def test_ex6_3_grammar_classes(impl):
+    got = impl.ch06.grammar_classes()
+    equal(got, {"shape": "context-sensitive", "tree": "context-free",
+                "array": "context-sensitive"}, "the classes of shape, tree and array grammars")
+
+
+@pytest.mark.points(2)
+def test_ex6_3_context_free_decision(impl):
+    g = cvlib.grammars.wire_braid_window_grammar()
+    tree_rules = [([lhs], [term] + list(kids)) for lhs, alts in g.rules.items()
+                  for term, kids in alts]
+    equal(bool(impl.ch06.is_context_free(tree_rules)), True, "the wire-braid window grammar")
+    board = cvlib.grammars.checkerboard_grammar()
+    array_rules = [(list(r.lhs.ravel()), list(r.rhs.ravel())) for r in board.rules]
+    equal(bool(impl.ch06.is_context_free(array_rules)), False, "the checkerboard grammar")
+    shape_rules = [(["hexagon", "•"], ["hexagon", "hexagon", "•"])]
+    equal(bool(impl.ch06.is_context_free(shape_rules)), False, "the hexagon shape grammar")
+    equal(bool(impl.ch06.is_context_free([(["S"], ["a", "S"]), (["S"], ["a"])])), True,
+          "the string grammar S -> aS | a")
+
+
+@pytest.mark.points(1)
+def test_ex6_3_raster_strings_separate_vertical_neighbours(impl):
+    for width in (4, 16, 23):
+        equal(int(impl.ch06.raster_string_distance(width, (2, 3), (3, 3))), width,
+              f"vertically adjacent cells, width {width}")
+        equal(int(impl.ch06.raster_string_distance(width, (2, 3), (2, 2))), 1,
+              f"horizontally adjacent cells, width {width}")
+
+
+# --- Exercise 6.4 ---
+
+def _texel_scene(seed, contrast):
+    rng = np.random.default_rng(seed)
+    f = rng.normal(0, 0.05, (100, 100))
+    rows, cols = np.mgrid[0:9, 0:5]
+    template = (((rows - 4) / 4.5) ** 2 + ((cols - 2) / 2.5) ** 2 <= 1).astype(float)
+    centres = []
+    for i in range(3):
+        for j in range(3):
+            r, c = 18 + 30 * i + rng.integers(-3, 4), 18 + 30 * j + rng.integers(-3, 4)
+            f[r - 4:r + 5, c - 2:c + 3] += contrast * template
+            centres.append((r, c))
+    return f, contrast * template, np.array(centres, float)
+
+
+@pytest.mark.points(4)
+@pytest.mark.parametrize("contrast", [1.0, 0.3])
+def test_ex6_4_ght_finds_every_texel(impl, contrast):
+    from skimage.feature import match_template, peak_local_max
+    for seed in range(4):
+        f, template, centres = _texel_scene(seed, contrast)
+        # independent reference: normalised cross-correlation peaks agree with the truth
+        ncc = match_template(f, template, pad_input=True)
+        ref = peak_local_max(ncc, min_distance=4, threshold_rel=0.5, exclude_border=False)
+        assert np.max(np.min(np.linalg.norm(ref[:, None] - centres[None], axis=2), axis=0)) <= 2
+        got = np.asarray(impl.ch06.detect_texels_ght(f, template), float)
+        if got.ndim != 2 or got.shape[1] != 2:
+            _fail(f"detect_texels_ght must return a (k, 2) array, got shape {got.shape}")
+        d = np.linalg.norm(got[:, None] - centres[None], axis=2)
+        if np.any(d.min(axis=0) > 1.5):
+            _fail(f"seed {seed}, contrast {contrast}: {int(np.sum(d.min(axis=0) > 1.5))} of 9 "
+                  "texels were not found within 1.5 px")
+        if np.sum(d.min(axis=1) > 1.5) > 1:
+            _fail(f"seed {seed}, contrast {contrast}: more than one false detection")
+
+
+# --- Exercise 6.5 ---
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("slant", [50, 60, 70])
+def test_ex6_5_scale_grows_towards_the_viewer(impl, slant):
+    grass = cvlib.data.grass().astype(float) / 255
+    n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
+    img = cvlib.plane_projection.warp_to_plane(grass, n, 300.0, (256, 256))
+    m = array(impl.ch06.local_scale_map(img), f"the scale map at slant {slant}",
+              shape=img.shape)
+    valid = ndi.binary_erosion(img > 0, np.ones((33, 33)))
+    rows = [r for r in range(256) if valid[r].mean() > 0.5]
+    profile = [np.median(m[r][valid[r]]) for r in rows]
+    if not stats.spearmanr(rows, profile)[0] > 0.8:
+        _fail(f"slant {slant}: the scale does not grow steadily from far (top) to near "
+              "(bottom) rows (Spearman correlation <= 0.8)")
+
+
+@pytest.mark.points(1)
+def test_ex6_5_scale_follows_magnification(impl):
+    g = cvlib.data.grass()[:256, :256].astype(float) / 255
+    m1 = np.asarray(impl.ch06.local_scale_map(g), float)
+    m2 = np.asarray(impl.ch06.local_scale_map(ndi.zoom(g, 2, order=1)), float)
+    ratio = np.median(m2[64:448, 64:448]) / np.median(m1[32:224, 32:224])
+    if not 1.4 <= ratio <= 2.6:
+        _fail("magnifying the texture 2x should roughly double the local scale")
+
+
+# --- Exercise 6.6 ---
+
+def _dist(impl, name, n=64, **kw):
+    out = impl.ch06.mask_spectral_distribution(cvlib.texture_laws.laws_mask(name), n, **kw)
+    if not (isinstance(out, tuple) and len(out) == 2):
+        _fail("mask_spectral_distribution must return (ring_fractions, sector_fractions)")
+    return np.asarray(out[0], float), np.asarray(out[1], float)
+
+
+@pytest.mark.points(1)
+def test_ex6_6_fractions_sum_to_one(impl):
+    for name in ("L5L5", "E5L5", "R5R5", "S5W5"):
+        rings, sectors = _dist(impl, name)
+        close(rings.sum(), 1.0, f"sum of the ring fractions of {name}", rtol=1e-9)
+        close(sectors.sum(), 1.0, f"sum of the sector fractions of {name}", rtol=1e-9)
+
+
+@pytest.mark.points(2)
+def test_ex6_6_rings_level_in_ripple_out(impl):
+    lev, _ = _dist(impl, "L5L5")
+    rip, _ = _dist(impl, "R5R5")
+    equal(int(np.argmax(lev)), 0, "the ring holding most of L5L5's power")
+    equal(int(np.argmax(rip)), len(rip) - 1, "the ring holding most of R5R5's power")
+    close(lev[0], 0.746, "L5L5's innermost-ring fraction", rtol=0, atol=0.02)
+    close(rip[-1], 0.842, "R5R5's outermost-ring fraction", rtol=0, atol=0.02)
+
+
+@pytest.mark.points(2)
+def test_ex6_6_sectors_see_edge_direction(impl):
+    _, el = _dist(impl, "E5L5")
+    _, le = _dist(impl, "L5E5")
+    if not el[1] + el[2] > 0.8:
+        _fail("E5L5 (horizontal edges) should put over 80% of its power at vertical "
+              "frequencies, theta in [pi/4, 3pi/4)")
+    if not le[0] + le[3] > 0.8:
+        _fail("L5E5 (vertical edges) should put over 80% of its power at horizontal "
+              "frequencies")
+    _, rr = _dist(impl, "R5R5", n=65, edges=np.linspace(0, np.pi, 9))
+    close(rr[:4], rr[4:], "R5R5's sectors rotated by 90 degrees (odd n)", rtol=0, atol=1e-9)
+
+
+@pytest.mark.points(1)
+def test_ex6_6_separable_response(impl):
+    V = cvlib.texture_laws.LAWS_VECTORS
+    for a, b in (("E5", "S5"), ("R5", "L5")):
+        got = array(impl.ch06.separable_response(V[a], V[b], 32), f"{a}{b} response",
+                    shape=(32, 32))
+        close(got, np.abs(np.fft.fft2(np.outer(V[a], V[b]), (32, 32))), f"the response of "
+              f"{a}{b}", rtol=0, atol=1e-9)
+
+
+# --- Exercise 6.7 ---
+
+@pytest.mark.points(2)
+def test_ex6_7_area_law_gives_the_normal(impl):
+    for slant, tilt, f in [(50, 30, 500.0), (25, -120, 300.0)]:
+        n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), np.radians(tilt))
+        xy = np.random.default_rng(slant).uniform(-150, 150, (40, 2))
+        areas = 2.5 * (xy @ n[:2] + f * n[2]) ** 3
+        coef = np.asarray(impl.ch06.area_law_coefficients(xy, areas), float)
+        if coef.shape != (3,):
+            _fail("area_law_coefficients must return three numbers (alpha, beta, gamma)")
+        est = np.array([coef[0], coef[1], coef[2] / f])
+        close(est / np.linalg.norm(est), n, f"the normal from the coefficients (slant {slant})",
+              rtol=0, atol=1e-6)
+
+
+@pytest.mark.points(3)
+def test_ex6_7_rectified_texels_are_equal_circles(impl):
+    from skimage.measure import label, regionprops
+    for slant in (50, 60):
+        img, truth = cvlib.data.perspective_texels(slant=np.radians(slant), tilt=np.radians(20))
+        rect = array(impl.ch06.rectify_plane(img, truth["normal"], truth["focal"], (400, 400),
+                                             1.4), f"the rectified image (slant {slant})",
+                     shape=(400, 400))
+        props = [p for p in regionprops(label(rect > 0.5)) if p.area > 30
+                 and min(p.bbox[:2]) > 2 and max(p.bbox[2:]) < 398]
+        if len(props) < 50:
+            _fail(f"slant {slant}: fewer than 50 whole texels in the rectified view")
+        areas = np.array([p.area for p in props])
+        ratio = np.array([p.axis_minor_length / p.axis_major_length for p in props])
+        if not (areas.std() / areas.mean() < 0.05 and ratio.mean() > 0.95 and ratio.min() > 0.88):
+            _fail(f"slant {slant}: the rectified texels are not equal circles (area spread, "
+                  "or axis ratio)")
+
+
+# --- Exercise 6.8 ---
+
+def _stripes():
+    left = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=0.0)
+    right = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=np.pi / 2)
+    return np.hstack([left, right])
+
+
+@pytest.mark.points(3)
+def test_ex6_8_separates_two_stripe_textures(impl):
+    lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(256, 256),
+                dtype_kind="iu")
+    counts = np.bincount(lab.ravel())
+    big = np.argsort(counts)[::-1][:2]
+    if counts[big].sum() < 0.9 * lab.size:
+        _fail("the two largest regions should cover at least 90% of the image")
+    cols = np.arange(256)
+    keep = np.abs(cols - 128) > 8
+    left_label = np.bincount(lab[:, :100].ravel()).argmax()
+    right_label = np.bincount(lab[:, -100:].ravel()).argmax()
+    if left_label == right_label:
+        _fail("the two textures ended up in the same region")
+    pred = np.where(lab == left_label, 0, np.where(lab == right_label, 1, -1))
+    truth = (cols >= 128).astype(int)[None, :].repeat(256, axis=0)
+    if np.mean(pred[:, keep] == truth[:, keep]) < 0.95:
+        _fail("fewer than 95% of the pixels away from the boundary are in their texture's region")
+
+
+@pytest.mark.points(3)
+def test_ex6_8_four_natural_textures(impl):
+    from skimage.metrics import adapted_rand_error
+    truth = np.kron(np.array([[1, 2], [3, 4]]), np.ones((128, 128), int))
+    for off in (0, 2):
+        parts = [cvlib.data.brick()[32 * off:32 * off + 128, :128] / 255,
+                 cvlib.data.grass()[32 * off:32 * off + 128, :128] / 255,
+                 cvlib.data.gravel()[32 * off:32 * off + 128, :128] / 255,
+                 cvlib.data.lambert_bumps(shape=(128, 128), seed=off)]
+        comp = np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
+        lab = array(impl.ch06.texture_region_grow(comp), "labels", shape=(256, 256),
+                    dtype_kind="iu")
+        if lab.min() < 1:
+            _fail("labels must start at 1 (0 is not a region)")
+        if adapted_rand_error(truth, lab)[0] > 0.40:
+            _fail(f"crop offset {off}: the segmentation of brick | grass over gravel | paper "
+                  "is too far from the truth (adapted Rand error above 0.40)")
+
+
+@pytest.mark.points(1)
+def test_ex6_8_constant_image_is_one_region(impl):
+    lab = array(impl.ch06.texture_region_grow(np.full((96, 96), 0.4)), "labels", shape=(96, 96),
+                dtype_kind="iu")
+    equal(sorted(np.unique(lab).tolist()), [1], "labels of a constant image")
