@@ -68,9 +68,9 @@ def perspective_texels(shape=(256, 256), focal: float = 500.0, slant: float = np
 
     Examples
     --------
-    >>> img, truth = perspective_texels((128, 128), grid=(5, 5))
+    >>> img, truth = perspective_texels(grid=(5, 5))
     >>> img.shape, truth["centres"].shape
-    ((128, 128), (25, 2))
+    ((256, 256), (25, 2))
     """
     H, W = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=8))
     focal = v.positive(focal, "focal")

@@ -9,7 +9,14 @@ import numpy as np
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.patches import Rectangle
 
+from .. import _validate as v
 from . import subplots
+
+
+def _mapping(value, name):
+    if not isinstance(value, dict) or not value:
+        raise TypeError(f"`{name}` must be a non-empty dict, got {v.describe(value)}")
+    return value
 
 SIDE_COLOURS = {3: "#f2c14e", 4: "#5b8e7d", 5: "#d1495b", 6: "#8fb8de", 7: "#6a4c93",
                 8: "#e07a5f", 12: "#3d405b"}
@@ -22,6 +29,9 @@ def _ax(ax, size=(4, 4)):
 def polygons(polys, ax=None, title=None, colors=None, edgecolor="k", linewidth=0.6,
              alpha=1.0):
     """Draw polygons coloured by side count (or by `colors`). Ballard & Brown §6.3, Fig. 6.5."""
+    if not isinstance(polys, (list, tuple)) or not polys:
+        raise TypeError(f"`polys` must be a non-empty list of (n, 2) arrays, got "
+                        f"{v.describe(polys)}")
     fig, ax = _ax(ax)
     face = colors if colors is not None else [SIDE_COLOURS.get(len(p), "#cccccc") for p in polys]
     ax.add_collection(PolyCollection(polys, facecolors=face, edgecolors=edgecolor,
@@ -42,7 +52,8 @@ def tilings(tiling_polys: dict, ncols: int = 4, half: float = 4.0):
     Each panel shows the square of side ``2 * half`` (edge lengths) around its patch's centre.
     Ballard & Brown §6.3, Fig. 6.5.
     """
-    n = len(tiling_polys)
+    n = len(_mapping(tiling_polys, "tiling_polys"))
+    ncols = v.integer(ncols, "ncols", min=1)
     nrows = -(-n // ncols)
     fig, axes = subplots(nrows, ncols, size=(3.0 * ncols, 3.0 * nrows), squeeze=False)
     for ax, (config, polys) in zip(axes.ravel(), tiling_polys.items()):
@@ -60,7 +71,8 @@ def dual_overlay(cases: dict, half: float = 5.0):
 
     ``cases[title] = (polys, (nodes, edges, faces))``. Ballard & Brown §6.3, Fig. 6.6.
     """
-    fig, axes = subplots(1, len(cases), size=(4.6 * len(cases), 4.6), squeeze=False)
+    fig, axes = subplots(1, len(_mapping(cases, "cases")), size=(4.6 * len(cases), 4.6),
+                         squeeze=False)
     for ax, (title, (polys, (nodes, edges, _))) in zip(axes[0], cases.items()):
         polygons(polys, ax, title=title, alpha=0.45, linewidth=0.4)
         ax.add_collection(LineCollection(nodes[edges], colors="#1b1b1b", linewidths=1.2))
@@ -138,7 +150,8 @@ def recognition(cases: dict):
 
     ``cases[title] = (polys, accepted)``. Ballard & Brown §6.3.2, Fig. 6.8.
     """
-    fig, axes = subplots(1, len(cases), size=(3.1 * len(cases), 3.3), squeeze=False)
+    fig, axes = subplots(1, len(_mapping(cases, "cases")), size=(3.1 * len(cases), 3.3),
+                         squeeze=False)
     for ax, (title, (polys, ok)) in zip(axes[0], cases.items()):
         colors = ["#8fb8de" if len(p) == 6 else "#d1495b" for p in polys]
         polygons(polys, ax, title=f"{title}\nrecognized: {ok}", colors=colors)
@@ -156,8 +169,11 @@ def reptile_polygons(rep, ax=None, title=None, dual=False, xmax=None):
     scales = [rep["scales"][k] for k in keep]
     colors = [SIDE_COLOURS[len(p)] if len(p) != 6 else "#dde7f0" for p in scales]
     gaps = [g for g in rep["gaps"] if xmax is None or g[:, 0].mean() < xmax]
-    polygons(scales + gaps, ax, title=title, colors=colors + ["#333333"] * len(gaps),
-             linewidth=0.4)
+    if scales or gaps:
+        polygons(scales + gaps, ax, title=title, colors=colors + ["#333333"] * len(gaps),
+                 linewidth=0.4)
+    elif title:
+        ax.set_title(title, fontsize=10)
     if dual:
         nodes, edges = rep["dual_nodes"], rep["dual_edges"]
         ok = np.all(nodes[edges][:, :, 0] < (np.inf if xmax is None else xmax), axis=1)
@@ -274,9 +290,14 @@ def derivation_tree(tree, ax=None, title=None):
 def windows(texture, labels, size, ax=None, title=None):
     """Fig. 6.12a: a texture with its window grid and each window's label.
     Ballard & Brown §6.3.3, Fig. 6.12."""
+    size = v.integer(size, "size", min=1)
+    lab = np.asarray(labels)
+    if lab.ndim != 2 or np.shape(texture) != (lab.shape[0] * size, lab.shape[1] * size):
+        raise ValueError(f"`texture` must be `labels` ({lab.shape}) times `size` ({size}), got "
+                         f"shape {np.shape(texture)}")
     fig, ax = _ax(ax, size=(6, 4.2))
     ax.imshow(texture, cmap="gray", interpolation="nearest")
-    R, C = np.asarray(labels).shape
+    R, C = lab.shape
     for r in range(R + 1):
         ax.axhline(r * size - 0.5, color="tab:red", linewidth=0.8)
     for c in range(C + 1):
@@ -293,6 +314,9 @@ def windows(texture, labels, size, ax=None, title=None):
 def symbol_grid(array, ax=None, title=None, colors=None):
     """An array of grammar symbols drawn as a table (Fig. 6.14). Ballard & Brown §6.3.4."""
     arr = np.asarray(array)
+    if arr.ndim != 2 or arr.size == 0:
+        raise ValueError(f"`array` must be a non-empty 2-D array of symbols, got shape "
+                         f"{arr.shape}")
     fig, ax = _ax(ax, size=(0.45 * arr.shape[1] + 0.6, 0.45 * arr.shape[0] + 0.8))
     colors = colors or {"0": "#222222", "1": "#f4f4f4", "b": "#ffffff", "S": "#f2c14e",
                         "a": "#8fb8de"}
@@ -313,7 +337,7 @@ def symbol_grid(array, ax=None, title=None, colors=None):
 def symbol_grids(arrays: dict):
     """Several symbol arrays side by side (Fig. 6.14's initial, terminal and final arrays).
     Ballard & Brown §6.3.4, Fig. 6.14."""
-    widths = [np.asarray(a).shape[1] for a in arrays.values()]
+    widths = [np.asarray(a).shape[1] for a in _mapping(arrays, "arrays").values()]
     fig, axes = subplots(1, len(arrays), size=(0.42 * sum(widths) + 1.5 * len(arrays), 4.2),
                          squeeze=False, width_ratios=widths)
     for ax, (title, arr) in zip(axes[0], arrays.items()):

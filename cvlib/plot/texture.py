@@ -9,7 +9,14 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 from matplotlib.patches import Ellipse, FancyArrowPatch, FancyBboxPatch
 
+from .. import _validate as v
 from . import image, images, subplots
+
+
+def _mapping(value, name):
+    if not isinstance(value, dict) or not value:
+        raise TypeError(f"`{name}` must be a non-empty dict, got {v.describe(value)}")
+    return value
 
 CLASS_COLOURS = ListedColormap(["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"])
@@ -17,8 +24,9 @@ CLASS_COLOURS = ListedColormap(["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#94
 
 def lattice_grid(ax, t1, t2, shape, origin=(0.0, 0.0), color="tab:red", linewidth=0.8):
     """Draw the lines of the lattice ``origin + i t1 + j t2`` ((row, col) vectors) on `ax`."""
-    t1, t2 = np.asarray(t1, float), np.asarray(t2, float)
-    H, W = shape
+    t1 = v.as_float_array(t1, "t1", shape=(2,))
+    t2 = v.as_float_array(t2, "t2", shape=(2,))
+    H, W = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
     o = np.asarray(origin, float)
     n = int(2 * max(H, W) / max(1.0, min(np.hypot(*t1), np.hypot(*t2)))) + 2
     for a, b in ((t1, t2), (t2, t1)):
@@ -36,7 +44,7 @@ def resolution_grids(textures: dict, lattices: dict, maps: dict, crop: int = 96)
     ``maps[name]`` the map of :func:`cvlib.texture.displacement_dissimilarity`.
     Ballard & Brown §6.2, Fig. 6.4.
     """
-    n = len(textures)
+    n = len(_mapping(textures, "textures"))
     fig, axes = subplots(2, n, size=(3.0 * n, 6.2), squeeze=False)
     for k, (name, f) in enumerate(textures.items()):
         t1, t2, area = lattices[name]
@@ -61,7 +69,7 @@ def spectrum_bins(images_: dict, rings, sectors, ring_feats: dict, sector_feats:
     Ballard & Brown §6.4.1, Fig. 6.18.
     """
     from ..texture_spectral import power_spectrum
-    n = len(images_)
+    n = len(_mapping(images_, "images_"))
     fig, axes = subplots(n, 3, size=(10.5, 3.4 * n), squeeze=False)
     ring_id = np.zeros(rings[0].shape, int)
     for k, m in enumerate(rings):
@@ -98,7 +106,7 @@ def laws_masks(masks: dict, n_fft: int = 64, signs=None):
 
     Ballard & Brown §6.4.1, Fig. 6.19.
     """
-    names = list(masks)
+    names = list(_mapping(masks, "masks"))
     signs = signs or {}
     fig, axes = subplots(2, len(names), size=(2.8 * len(names), 5.6), squeeze=False)
     for k, name in enumerate(names):
@@ -122,8 +130,9 @@ def feature_space(panels: dict, labels, class_names, fisher: dict):
 
     ``panels[title] = (X (n, 2), (xlabel, ylabel))``. Ballard & Brown §6.4, Fig. 6.16.
     """
-    fig, axes = subplots(1, len(panels), size=(5.0 * len(panels), 4.2), squeeze=False)
-    labels = np.asarray(labels)
+    fig, axes = subplots(1, len(_mapping(panels, "panels")), size=(5.0 * len(panels), 4.2),
+                         squeeze=False)
+    labels = v.as_array(labels, "labels", ndim=1, dtype_kind="iu")
     for ax, (title, (X, (xl, yl))) in zip(axes[0], panels.items()):
         for k, name in enumerate(class_names):
             sel = labels == k
@@ -140,6 +149,10 @@ def paradigm(confusion, class_names, title="test phase: confusion matrix"):
 
     Ballard & Brown §6.4, Fig. 6.17.
     """
+    C = v.as_array(confusion, "confusion", ndim=2, dtype_kind="iu")
+    if C.shape != (len(class_names), len(class_names)):
+        raise ValueError(f"`confusion` must be {len(class_names)} x {len(class_names)} (one row "
+                         f"and column per class name), got shape {C.shape}")
     fig, (ax, ax2) = subplots(1, 2, size=(11, 4.2), width_ratios=(1.5, 1))
     ax.set_xlim(0, 10)
     ax.set_ylim(0, 6)
@@ -159,7 +172,6 @@ def paradigm(confusion, class_names, title="test phase: confusion matrix"):
         ax.add_patch(FancyArrowPatch(a, b, arrowstyle="-|>", mutation_scale=12, color="#34577f"))
     ax.text(0.2, 5.6, "training phase", fontsize=10, weight="bold")
     ax.text(0.2, 2.4, "test phase", fontsize=10, weight="bold")
-    C = np.asarray(confusion)
     ax2.imshow(C, cmap="Blues")
     for (r, c), val in np.ndenumerate(C):
         ax2.text(c, r, str(val), ha="center", va="center", fontsize=8,
@@ -177,7 +189,8 @@ def class_maps(img, truth, predictions: dict, names):
 
     Ballard & Brown §6.4.1, Fig. 6.20.
     """
-    panels = 2 + len(predictions)
+    truth = v.as_array(truth, "truth", ndim=2, dtype_kind="iu")
+    panels = 2 + len(_mapping(predictions, "predictions"))
     fig, axes = subplots(panels, 1, size=(7.5, 2.1 * panels))
     image(img, axes[0], title="(a) texture composite")
     for k, name in enumerate(names):
@@ -221,9 +234,9 @@ def feature_ranges(texel_sets: dict):
     Box plots for the linear features and a polar histogram (doubled angles folded back) of the
     orientations. Ballard & Brown §6.4.3, Fig. 6.23.
     """
+    names = list(_mapping(texel_sets, "texel_sets"))
     fig = subplots(1, 1, size=(13, 3.6))[0]
     fig.clear()
-    names = list(texel_sets)
     feats = [("a", "major axis a (px)"), ("elongation", "elongation a / b"),
              ("mean", "mean grey level")]
     for k, (key, label) in enumerate(feats):
@@ -258,6 +271,7 @@ def region_boundaries(img, labels, title=None, ax=None):
     """Fig. 6.21: an image with its region boundaries drawn in colour.
     Ballard & Brown §6.4.3, Fig. 6.21."""
     from skimage.segmentation import find_boundaries
+    labels = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     fig = image(img, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     edges = find_boundaries(np.asarray(labels), mode="inner") & (np.asarray(labels) > 0)

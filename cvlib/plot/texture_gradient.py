@@ -9,6 +9,7 @@ import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.patches import Circle, Ellipse
 
+from .. import _validate as v
 from ..geometry import image_center
 from . import image, subplots
 
@@ -38,6 +39,9 @@ def surface_property(panels: dict, arrows: dict):
 
     ``arrows[title] = tilt`` (radians, camera frame). Ballard & Brown §6.1, Fig. 6.2.
     """
+    if not isinstance(panels, dict) or not panels:
+        raise TypeError(f"`panels` must be a non-empty dict title -> image, got "
+                        f"{v.describe(panels)}")
     fig, axes = subplots(1, len(panels), size=(4.2 * len(panels), 4.3), squeeze=False)
     for ax, (title, img) in zip(axes[0], panels.items()):
         image(img, ax, title=title)
@@ -124,8 +128,8 @@ def rtheta_diagram(segment, ax=None):
     """Fig. 6.26: a line, a point x on it, its gradient g, the foot a, and r and theta.
     Ballard & Brown §6.5, Fig. 6.26 (Eqs. 6.14-6.16)."""
     from ..vanishing_points import segments_to_rtheta
+    x, y, dx, dy = v.as_float_array(segment, "segment", shape=(4,))
     fig, ax = (subplots(size=(5, 5)) if ax is None else (ax.figure, ax))
-    x, y, dx, dy = np.asarray(segment, float)
     r, theta, a = segments_to_rtheta([segment])
     a = a[0]
     t = np.array([-dy, dx]) / np.hypot(dx, dy)
@@ -190,6 +194,8 @@ def foot_points(seg_sets: dict, a_sets: dict, xv, shape):
 def second_stage(result, truths=(), directions=()):
     """Fig. 6.28: the inverted points b with the predicted lines b . x_v = k, and the
     second-stage accumulator with its peaks. Ballard & Brown §6.5, Fig. 6.28."""
+    if not isinstance(result, dict) or not {"b", "k", "acc", "peaks"} <= set(result):
+        raise TypeError("`result` must be the dict returned by vanishing_points")
     fig, axes = subplots(1, 2, size=(12, 5))
     b, k = result["b"], result["k"]
     ok = np.all(np.isfinite(b), axis=1)
