@@ -368,7 +368,7 @@ def texel_regions(f, tau: float = 0.15, min_area: int = 10, max_fraction: float 
     [0, 1, 2]
     """
     from skimage.measure import regionprops
-    from .texture import grow_regions
+    from .texture_segmentation import grow_regions
     f = v.as_image(f, "f", min_shape=(2, 2))
     tau = v.positive(tau, "tau")
     min_area = v.integer(min_area, "min_area", min=1)

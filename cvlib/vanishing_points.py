@@ -163,6 +163,13 @@ def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights
     rs : (n_r,) ndarray
         Bin centres.
 
+    Notes
+    -----
+    This is the line Hough transform of Chapter 4 (§4.2) applied to points. It is written here
+    because the Chapter 4 module ``cvlib.hough`` was not yet available; switch to its line
+    accumulator (``cvlib.hough.hough_lines`` or its point-voting core) when it is, keeping the
+    signed-r, theta in [0, pi) and odd-bin conventions used here.
+
     Examples
     --------
     >>> acc, thetas, rs = hough_points([[1.0, 2.0], [3.0, 2.0], [-4.0, 2.0]], n_theta=4, n_r=9,
@@ -339,7 +346,8 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     the edge and the threshold; (3) edge pixels grouped by orientation bin and 8-connectivity;
     (4) each group's principal axis (PCA) gives the line, its extent the length. Edge-derived
     segments are much noisier than exact ones, so vanishing points from them are good to a few
-    degrees at best.
+    degrees at best. Step (3) labels connected components with ``scipy.ndimage.label``; switch
+    to the Chapter 5 blob colouring (``cvlib.regions.blob_colouring``) when it is available.
 
     Examples
     --------

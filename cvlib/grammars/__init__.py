@@ -9,8 +9,8 @@ that a notebook can print and a test can inspect.
 
 Ballard & Brown §6.3.1-§6.3.4.
 """
-from .shape import (Element, ShapeGrammar, edited_honeycomb, hexagon_grammar,  # noqa: F401
-                    recognize_hexagonal, regular_polygon)
+from .shape import Element, ShapeGrammar, regular_polygon  # noqa: F401
+from .hexagon import edited_honeycomb, hexagon_grammar, recognize_hexagonal  # noqa: F401
 from .reptile import REPTILE_RULES, reptile, reptile_derivation  # noqa: F401
 from .tree import (TreeGrammar, embed_tree, tree_size, wire_braid,  # noqa: F401
                    wire_braid_bitmaps, wire_braid_pixel_grammar, wire_braid_window_grammar)
