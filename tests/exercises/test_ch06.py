@@ -82,9 +82,8 @@ def test_ex6_2_parallel_checkerboard(impl, shape, seed_pos, start):
     expected = start ^ ((rows + cols - sum(seed_pos)) % 2)
     close(arr, expected, f"the parallel checkerboard of shape {shape} seeded at {seed_pos}",
           rtol=0, atol=0)
-    manhattan = max(abs(r - seed_pos[0]) + abs(c - seed_pos[1]) for r in range(shape[0])
-                    for c in range(shape[1]))
-    equal(int(number(out[1], "steps")), manhattan, f"number of parallel steps for {shape} "
+    farthest = int(np.abs(np.indices(shape) - np.reshape(seed_pos, (2, 1, 1))).sum(axis=0).max())
+    equal(int(number(out[1], "steps")), farthest, f"number of parallel steps for {shape} "
           f"seeded at {seed_pos}")
 
 
@@ -270,12 +269,13 @@ def test_ex6_7_rectified_texels_are_equal_circles(impl):
         rect = array(impl.ch06.rectify_plane(img, truth["normal"], truth["focal"], (400, 400),
                                              1.4), f"the rectified image (slant {slant})",
                      shape=(400, 400))
-        props = [p for p in regionprops(label(rect > 0.5)) if p.area > 30
-                 and min(p.bbox[:2]) > 2 and max(p.bbox[2:]) < 398]
-        if len(props) < 50:
+        whole = [b for b in regionprops(label(rect > 0.5))
+                 if b.area > 30 and 2 < b.bbox[0] and 2 < b.bbox[1] and b.bbox[2] < 398
+                 and b.bbox[3] < 398]
+        if len(whole) < 50:
             _fail(f"slant {slant}: fewer than 50 whole texels in the rectified view")
-        areas = np.array([p.area for p in props])
-        ratio = np.array([p.axis_minor_length / p.axis_major_length for p in props])
+        areas = np.array([b.area for b in whole])
+        ratio = np.array([b.axis_minor_length / b.axis_major_length for b in whole])
         if not (areas.std() / areas.mean() < 0.05 and ratio.mean() > 0.95 and ratio.min() > 0.88):
             _fail(f"slant {slant}: the rectified texels are not equal circles (area spread, "
                   "or axis ratio)")
