@@ -134,11 +134,15 @@ def problems(live: list[dict], stored: list[dict]) -> list[str]:
 
 def scroll_to_cell(page, index: int) -> None:
     """Bring cell `index`, with the markdown cell just above it (its heading and caption), to
-    the top of the notebook's view."""
+    the top of the notebook's view; if its figure would then be cut off, show all of the figure
+    instead."""
     page.locator(".jp-Notebook .jp-Cell").nth(index).evaluate("""e => {
         let top = e;
         for (let k = 0, p = e.previousElementSibling; p && k < 3; k++, p = p.previousElementSibling)
             if (p.classList.contains('jp-MarkdownCell')) { top = p; break; }
         top.scrollIntoView({block: 'start'});
+        const img = e.querySelector('.jp-OutputArea-output img');  // keep the figure in view
+        if (img && img.getBoundingClientRect().bottom > window.innerHeight)
+            img.scrollIntoView({block: 'end'});
     }""")
     page.wait_for_timeout(300)
