@@ -121,9 +121,9 @@ def test_region_grower_separates_stripes_at_0_and_90_degrees():
 def test_region_grower_on_a_brick_grass_gravel_paper_composite():
     import cvlib
     from skimage.metrics import adapted_rand_error
-    from cvlib.data.textures import lambert_bumps
+    from cvlib.data.textures import paper_texture
     parts = [cvlib.data.brick()[:128, :128] / 255.0, cvlib.data.grass()[:128, :128] / 255.0,
-             cvlib.data.gravel()[:128, :128] / 255.0, lambert_bumps((128, 128))]
+             cvlib.data.gravel()[:128, :128] / 255.0, paper_texture((128, 128))]
     comp = np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
     truth = np.kron(np.array([[1, 2], [3, 4]]), np.ones((128, 128), int))
     err = adapted_rand_error(truth, texture.texture_region_grow(comp, tau=1.5))[0]

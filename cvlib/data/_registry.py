@@ -14,7 +14,12 @@ def synthetic(func):
     The generator must be deterministic for a given ``seed`` (use ``np.random.default_rng(seed)``)
     and say in its docstring which book figure it stands in for.
     """
-    _SYNTHETIC[func.__name__] = func
+    name = func.__name__
+    other = _SYNTHETIC.get(name)
+    if other is not None and other.__module__ != func.__module__:
+        raise ValueError(f"synthetic scene {name!r} is defined twice: in {other.__module__} and "
+                         f"in {func.__module__}; rename one")
+    _SYNTHETIC[name] = func
     return func
 
 

@@ -15,7 +15,7 @@ from ..grammars import herringbone, reptile
 from ..tessellations import archimedean
 from ..texture_laws import equalize
 from ._registry import synthetic
-from .textures import ellipse_field, lambert_bumps, lattice_blobs, noise_texture, oriented_stripes
+from .textures import ellipse_field, paper_texture, lattice_blobs, noise_texture, oriented_stripes
 from .textures import weave
 
 __all__ = ["tessellation_image", "reptile_image", "aerial_texture", "brodatz_composite",
@@ -122,7 +122,7 @@ COMPOSITE_SOURCES = {
     "brick": "skimage.data.brick()",
     "grass": "skimage.data.grass()",
     "gravel": "skimage.data.gravel()",
-    "paper": "S5 lambert_bumps(sigma=1.5)",
+    "paper": "S5 paper_texture(sigma=1.5)",
     "beans": "S3 ellipse_field(crease=True)",
     "weave": "S6 weave(period=8)",
     "herringbone": "A6.9 herringbone, upscaled x4, blurred, noise 0.08",
@@ -135,7 +135,7 @@ def _source(name, size, seed):
     if name in ("brick", "grass", "gravel"):
         return np.asarray(load(name), float)[:size, :size] / 255.0
     if name == "paper":
-        return lambert_bumps((size, size), sigma=1.5, seed=seed)
+        return paper_texture((size, size), sigma=1.5, seed=seed)
     if name == "beans":
         return _beans((size, size), seed)
     if name == "weave":

@@ -14,7 +14,7 @@ from .. import _validate as v
 from ._registry import synthetic
 
 __all__ = ["oriented_stripes", "lattice_blobs", "ellipse_field", "noise_texture",
-           "lambert_bumps", "weave", "line_texels", "zigzag_relief", "lambert_shading"]
+           "paper_texture", "weave", "line_texels", "zigzag_relief", "lambert_shading"]
 
 
 def lambert_shading(z, light=(1.0, 1.0, 1.0)):
@@ -208,7 +208,7 @@ def noise_texture(shape=(128, 128), sigma: float = 2.0, seed=0):
 
 
 @synthetic
-def lambert_bumps(shape=(128, 128), sigma: float = 1.5, relief: float = 6.0,
+def paper_texture(shape=(128, 128), sigma: float = 1.5, relief: float = 6.0,
                   light=(1.0, 1.0, 1.0), seed=0):
     """S5: "paper" - a Lambert-shaded random height field of pits and bumps (Fig. 6.1b).
 
@@ -219,7 +219,7 @@ def lambert_bumps(shape=(128, 128), sigma: float = 1.5, relief: float = 6.0,
 
     Examples
     --------
-    >>> f = lambert_bumps((32, 32))
+    >>> f = paper_texture((32, 32))
     >>> bool(0.0 <= f.min() and f.max() <= 1.0)
     True
     """

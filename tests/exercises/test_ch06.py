@@ -317,7 +317,7 @@ def test_ex6_8_four_natural_textures(impl):
         parts = [cvlib.data.brick()[32 * off:32 * off + 128, :128] / 255,
                  cvlib.data.grass()[32 * off:32 * off + 128, :128] / 255,
                  cvlib.data.gravel()[32 * off:32 * off + 128, :128] / 255,
-                 cvlib.data.lambert_bumps(shape=(128, 128), seed=off)]
+                 cvlib.data.paper_texture(shape=(128, 128), seed=off)]
         comp = np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
         lab = array(impl.ch06.texture_region_grow(comp), "labels", shape=(256, 256),
                     dtype_kind="iu")
