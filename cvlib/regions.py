@@ -1,0 +1,547 @@
+"""Regions: partitions, homogeneity predicates and blob colouring (Ballard & Brown §5.1-§5.2).
+
+A *region* is a set of pixels; a *partition* covers the image with disjoint, usually connected,
+regions (Eqs. 5.1-5.4). A label image ``labels[row, col]`` holds one: pixels with the same label
+form one region, so disjointness (5.4) is automatic and what remains to check is that every pixel
+is labelled (5.3) and, optionally, that each region is connected (5.2). A *homogeneity
+predicate* H (Eqs. 5.5-5.8) says whether a region is uniform enough to stand as one.
+
+Conventions (Chapter 5): 4-connectivity unless a parameter says otherwise; label 0 means
+"background" or "unassigned", and partition functions label every pixel 1..K, numbered in raster
+order of each region's first pixel. A *crack* is the unit edge between two 4-adjacent pixels
+(§3.1); region perimeters and common boundaries are counted in cracks, image-border cracks
+included.
+
+Blob colouring (Algorithm 5.1) is one raster scan with an L-shaped template plus an equivalence
+table; :func:`blob_colouring` labels binary images and :func:`grey_blob_colouring` grows regions
+of "approximately equal" grey levels.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import _validate as v
+
+__all__ = ["blob_colouring", "grey_blob_colouring", "relabel_raster", "same_partition",
+           "is_connected", "is_partition", "H_range", "H_pairs", "H_std", "H_peak",
+           "check_partition", "common_boundaries", "crack_perimeters"]
+
+
+# --- blob colouring (Algorithm 5.1) -------------------------------------------------------------
+
+def _find(parent: np.ndarray, a: int) -> int:
+    """Root of colour `a` in the equivalence forest, compressing the path on the way."""
+    root = a
+    while parent[root] != root:
+        root = parent[root]
+    while parent[a] != root:
+        parent[a], a = root, parent[a]
+    return root
+
+
+def _union(parent: np.ndarray, a: int, b: int) -> None:
+    """Record "colour a is equivalent to colour b": the larger root points to the smaller."""
+    ra, rb = _find(parent, a), _find(parent, b)
+    if ra != rb:
+        parent[max(ra, rb)] = min(ra, rb)
+
+
+def _scan(f: np.ndarray, tol: float, skip_zero: bool, eight: bool):
+    """The first pass of Algorithm 5.1: provisional colours and the equivalences found.
+
+    A neighbour "matches" x_C when it is coloured and |f(x_C) - f(neighbour)| <= tol (binary
+    images: both are 1). x_C copies the colour of the first matching neighbour of the template
+    (x_L, then x_U; with 8-connectivity also x_UL and x_UR) and every other matching neighbour's
+    colour is recorded as equivalent; with no match x_C gets a new colour k.
+    """
+    rows, cols = f.shape
+    colour = np.zeros((rows, cols), dtype=np.int64)
+    parent = np.zeros(rows * cols + 1, dtype=np.int64)   # colour -> parent colour
+    pairs = []                                           # equivalences, as recorded
+    template = [(0, -1), (-1, 0)] + ([(-1, -1), (-1, 1)] if eight else [])
+    k = 1                                                # the next new colour
+    for r in range(rows):
+        for c in range(cols):
+            if skip_zero and f[r, c] == 0:
+                continue                                 # background: not coloured
+            mine = 0
+            for dr, dc in template:
+                rn, cn = r + dr, c + dc                  # pixels outside the image count as 0
+                if rn < 0 or cn < 0 or cn >= cols or colour[rn, cn] == 0:
+                    continue
+                if abs(f[r, c] - f[rn, cn]) > tol:
+                    continue
+                if mine == 0:
+                    mine = colour[rn, cn]                # copy the neighbour's colour
+                elif colour[rn, cn] != mine and _find(parent, colour[rn, cn]) != \
+                        _find(parent, mine):
+                    pairs.append((int(mine), int(colour[rn, cn])))  # the two are equivalent
+                    _union(parent, mine, colour[rn, cn])
+            if mine == 0:                                # no match: a new colour, x_C := k
+                mine = k
+                parent[k] = k
+                k += 1
+            colour[r, c] = mine
+    return colour, parent[:k], pairs
+
+
+def _resolve(colour: np.ndarray, parent: np.ndarray) -> np.ndarray:
+    """Second pass: every colour becomes its class's root, then 1..K in raster order."""
+    roots = np.array([_find(parent, a) for a in range(len(parent))], dtype=np.int64)
+    return relabel_raster(roots[colour])
+
+
+def blob_colouring(image, connectivity: int = 4, *, return_provisional: bool = False):
+    """Label the connected blobs of 1-pixels of a binary image (blob colouring).
+
+    Ballard & Brown §5.2, Algorithm 5.1, Fig. 5.1.
+
+    Parameters
+    ----------
+    image : (M, N) array of bool or of 0/1 numbers
+        The binary image; 1 (True) pixels are object, 0 background.
+    connectivity : {4, 8}
+        4 (the book's choice) or 8 (the L-template also looks at the two upper diagonals).
+    return_provisional : bool
+        Also return the colours of the first scan and the equivalences it recorded.
+
+    Returns
+    -------
+    labels : (M, N) int64 ndarray
+        0 on the background, 1..K on the blobs, numbered in raster order of their first pixel
+        (the same numbering as ``scipy.ndimage.label``).
+    provisional : (M, N) int64 ndarray
+        Only with `return_provisional`: the colours after the first scan (one blob may carry
+        several).
+    equivalences : list of (int, int)
+        Only with `return_provisional`: the pairs of provisional colours found equivalent, in
+        the order the scan met them.
+
+    Notes
+    -----
+    Steps (x_C the current pixel, x_U the one above, x_L the one to the left; outside = 0):
+
+    1. Scan rows top to bottom, each left to right, with the L-shaped template of Fig. 5.1.
+    2. f(x_C) = 0: skip. Only x_U (only x_L) is 1: copy its colour. Both are 1: copy x_L's
+       colour and, if the two colours differ, record that they are equivalent. Neither: give
+       x_C the new colour k and increase k.
+    3. Resolve the equivalences (Exercise 5.1): the table is a union-find forest in which each
+       class's root is its smallest colour; a second pass replaces every colour by its root and
+       numbers the roots 1..K. One scan is therefore not enough on its own: a U-shaped blob gets
+       two colours whose equivalence is only known at the bottom of the U.
+
+    Departures from the printed book: in the "new colour" case the book assigns the new colour
+    to x_L; it belongs to x_C. The equivalence is recorded only when the colours differ, and
+    the book leaves its resolution open (union-find is used here).
+
+    The scan is a plain Python loop, as sequential as the book's: a 512 x 512 image takes
+    0.3-0.6 s (measured on a loaded 2-core machine), fast enough that compiling it (numba) is
+    not worth its compile time. ``scipy.ndimage.label`` does the same in C.
+
+    Examples
+    --------
+    >>> u = np.array([[1, 0, 1],
+    ...               [1, 0, 1],
+    ...               [1, 1, 1]])
+    >>> labels, provisional, equivalences = blob_colouring(u, return_provisional=True)
+    >>> provisional
+    array([[1, 0, 2],
+           [1, 0, 2],
+           [1, 1, 1]])
+    >>> equivalences
+    [(1, 2)]
+    >>> int(labels.max())
+    1
+    """
+    arr = v.as_array(image, "image", ndim=2, dtype_kind="buif")
+    if arr.dtype != bool and not np.all((arr == 0) | (arr == 1)):
+        bad = np.unique(arr[(arr != 0) & (arr != 1)])[:3]
+        raise ValueError(f"`image` must be binary (bool or 0/1), got values such as {bad.tolist()}"
+                         "; for grey-level images use grey_blob_colouring")
+    v.choice(connectivity, "connectivity", (4, 8))
+    v.boolean(return_provisional, "return_provisional")
+    f = arr.astype(np.float64)
+    colour, parent, pairs = _scan(f, 0.0, True, connectivity == 8)
+    labels = _resolve(colour, parent)
+    return (labels, colour, pairs) if return_provisional else labels
+
+
+def grey_blob_colouring(image, tol: float, connectivity: int = 4, *,
+                        return_provisional: bool = False):
+    """Grow regions of "approximately equal" grey levels with the blob-colouring scan.
+
+    Ballard & Brown §5.2 (the grey-level variant of Algorithm 5.1).
+
+    Parameters
+    ----------
+    image : (M, N) array
+        Grey levels.
+    tol : float >= 0
+        x_C joins the region of a template neighbour x_n when |f(x_C) - f(x_n)| <= tol.
+    connectivity : {4, 8}
+    return_provisional : bool
+        As in :func:`blob_colouring`.
+
+    Returns
+    -------
+    labels : (M, N) int64 ndarray
+        Every pixel labelled 1..K (raster order); each region is a connected component of the
+        graph linking neighbours whose grey levels differ by at most `tol`.
+
+    Notes
+    -----
+    The book only says that x_C joins x_U when f(x_C) is "approximately equal" to f(x_U); here
+    that means ``abs(difference) <= tol``. The test compares *neighbours*, never a region's
+    mean or seed, so a region can drift: a slow ramp whose steps are all below `tol` becomes
+    one region however large its total range (shown in the Chapter 5 notebook; this is why
+    §5.3 turns to global thresholds). ``skimage.segmentation.flood`` differs: it compares with
+    the seed value.
+
+    Examples
+    --------
+    >>> ramp = np.array([[0., 1., 2., 3., 9.]])
+    >>> grey_blob_colouring(ramp, tol=1)
+    array([[1, 1, 1, 1, 2]])
+    """
+    f = v.as_image(image, "image")
+    tol = v.positive(tol, "tol", strict=False)
+    v.choice(connectivity, "connectivity", (4, 8))
+    v.boolean(return_provisional, "return_provisional")
+    colour, parent, pairs = _scan(f, tol, False, connectivity == 8)
+    labels = _resolve(colour, parent)
+    return (labels, colour, pairs) if return_provisional else labels
+
+
+# --- label images -------------------------------------------------------------------------------
+
+def relabel_raster(labels, background: int | None = 0) -> np.ndarray:
+    """Renumber a label image 1..K in raster order of each label's first pixel.
+
+    Ballard & Brown §5.1 (the label convention of Chapter 5).
+
+    Parameters
+    ----------
+    labels : (M, N) integer array
+    background : int or None
+        This value stays 0 (None: every value is a region).
+
+    Returns
+    -------
+    (M, N) int64 ndarray
+
+    Notes
+    -----
+    ``skimage.segmentation.relabel_sequential`` keeps the order of the label *values*; this
+    function orders by position, which is what ``scipy.ndimage.label`` produces.
+
+    Examples
+    --------
+    >>> relabel_raster(np.array([[7, 7, 3], [0, 3, 3]]))
+    array([[1, 1, 2],
+           [0, 2, 2]])
+    """
+    lab = v.as_array(labels, "labels", ndim=(1, 2, 3), dtype_kind="biu")
+    flat = lab.ravel()
+    values, first, inverse = np.unique(flat, return_index=True, return_inverse=True)
+    keep = np.ones(len(values), bool) if background is None else values != background
+    order = np.argsort(first[keep], kind="stable")
+    new = np.zeros(len(values), dtype=np.int64)
+    new[np.flatnonzero(keep)[order]] = np.arange(1, keep.sum() + 1)
+    return new[inverse].reshape(lab.shape)
+
+
+def same_partition(a, b) -> bool:
+    """True when two label images describe the same partition (equal up to renaming labels).
+
+    Ballard & Brown §5.1, Eqs. 5.3-5.4 (a partition is a set of regions, not a numbering).
+
+    Examples
+    --------
+    >>> same_partition([[1, 1, 2]], [[5, 5, 0]]), same_partition([[1, 1, 2]], [[5, 6, 6]])
+    (True, False)
+    """
+    a = v.as_array(a, "a", dtype_kind="biu")
+    b = v.as_array(b, "b", dtype_kind="biu")
+    v.same_shape(("a", a), ("b", b))
+    pairs = np.unique(np.stack([a.ravel(), b.ravel()], axis=1), axis=0)
+    return len(pairs) == len(np.unique(a)) == len(np.unique(b))
+
+
+def is_connected(mask, connectivity: int = 4) -> bool:
+    """Is the set of True pixels one connected region (Eqs. 5.1-5.2)?
+
+    Ballard & Brown §5.1, Eqs. 5.1-5.2.
+
+    Notes
+    -----
+    Eq. 5.1 defines "connected" in terms of itself; it means that consecutive points of the
+    path are *adjacent* (4- or 8-neighbours). An empty set is not a region.
+
+    Examples
+    --------
+    >>> diagonal = np.eye(2, dtype=bool)
+    >>> is_connected(diagonal), is_connected(diagonal, connectivity=8)
+    (False, True)
+    """
+    m = v.as_array(mask, "mask", ndim=2, dtype_kind="b")
+    v.choice(connectivity, "connectivity", (4, 8))
+    return bool(m.any()) and int(blob_colouring(m, connectivity).max()) == 1
+
+
+def is_partition(labels, *, require_connected: bool = True, connectivity: int = 4,
+                 unassigned: int = 0) -> bool:
+    """Is a label image a partition: every pixel labelled (5.3), each region connected (5.2)?
+
+    Ballard & Brown §5.1, Eqs. 5.2-5.4.
+
+    Notes
+    -----
+    Disjointness (5.4) holds for any label image. The text says right after the definition that
+    a region "does not have to be connected"; `require_connected` makes that a choice.
+
+    Examples
+    --------
+    >>> is_partition([[1, 2, 1]]), is_partition([[1, 2, 1]], require_connected=False)
+    (False, True)
+    """
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    v.boolean(require_connected, "require_connected")
+    v.choice(connectivity, "connectivity", (4, 8))
+    if np.any(lab == unassigned):
+        return False
+    if not require_connected:
+        return True
+    return int(grey_blob_colouring(lab, 0, connectivity).max()) == len(np.unique(lab))
+
+
+# --- homogeneity predicates (Eqs. 5.5-5.8) ------------------------------------------------------
+
+class Predicate:
+    """A homogeneity predicate H: ``H(values)`` or ``H(f, region)`` returns True or False.
+
+    `region` is a boolean mask of f's shape or an array of flat pixel indices. Predicates that
+    need pixel positions (``spatial``) accept only the second form.
+    """
+    spatial = False
+
+    def __init__(self, name: str, T: float, test):
+        self.name, self.T, self._test = name, T, test
+
+    def __repr__(self):
+        return f"{self.name}(T={self.T:g})"
+
+    def __call__(self, f, region=None) -> bool:
+        f = np.asarray(f, dtype=np.float64)
+        if region is None:
+            if self.spatial:
+                raise TypeError(f"{self!r} needs pixel positions: call it as H(f, mask)")
+            return bool(self._test(f.ravel()))
+        region = np.asarray(region)
+        values = f[region] if region.dtype == bool else f.ravel()[region]
+        if values.size == 0:
+            raise ValueError("`region` must hold at least one pixel, got an empty region")
+        return bool(self._test(values)) if not self.spatial else bool(self._test(f, region))
+
+
+def H_range(T: float) -> Predicate:
+    """H(R) is true when max f - min f <= T over R (the usual split-and-merge choice).
+
+    Ballard & Brown §5.4 (a homogeneity predicate for Eqs. 5.5-5.6).
+
+    Examples
+    --------
+    >>> H_range(2)([3, 4, 5]), H_range(1)([3, 4, 5])
+    (True, False)
+    """
+    T = v.positive(T, "T", strict=False)
+    return Predicate("H_range", T, lambda x: x.max() - x.min() <= T)
+
+
+def H_std(T: float) -> Predicate:
+    """H(R) is true when the standard deviation of f over R is <= T.
+
+    Ballard & Brown §5.4 (a homogeneity predicate for Eqs. 5.5-5.6).
+
+    Examples
+    --------
+    >>> H_std(0.5)([1, 1, 2, 2])
+    True
+    """
+    T = v.positive(T, "T", strict=False)
+    return Predicate("H_std", T, lambda x: x.std() <= T)
+
+
+def _pairs_test(T):
+    def test(f, region):
+        mask = region if region.dtype == bool else np.isin(np.arange(f.size), region).reshape(
+            f.shape)
+        across = [(f[:, 1:] - f[:, :-1], mask[:, 1:] & mask[:, :-1]),
+                  (f[1:, :] - f[:-1, :], mask[1:, :] & mask[:-1, :])]
+        return all(np.all(np.abs(d[inside]) < T) for d, inside in across)
+    return test
+
+
+def H_pairs(T: float) -> Predicate:
+    """H(R) is true when every 4-adjacent pixel pair inside R has |f(x) - f(y)| < T (Eq. 5.7).
+
+    Ballard & Brown §5.4, Eq. 5.7.
+
+    Notes
+    -----
+    The printed Eq. 5.7 reads f(x) - f(y) < T; without the absolute value any decreasing pair
+    would pass. The comparison is strict, as printed.
+
+    Examples
+    --------
+    >>> f = np.array([[0., 1., 2.]])
+    >>> H_pairs(1.5)(f, f >= 0), H_pairs(1.0)(f, f >= 0)
+    (True, False)
+    """
+    T = v.positive(T, "T")
+    pred = Predicate("H_pairs", T, _pairs_test(T))
+    pred.spatial = True
+    return pred
+
+
+def H_peak(nbins: int = 64, range=None, smooth_sigma: float = 2.0,
+           min_prominence: float = 0.02) -> Predicate:
+    """H(R) is true when the histogram of R has a single significant peak (Eq. 5.8).
+
+    Ballard & Brown §5.4, Eq. 5.8.
+
+    Parameters
+    ----------
+    nbins, range
+        The histogram of the region's values (`range` defaults to the values' min and max).
+    smooth_sigma, min_prominence
+        Passed to :func:`cvlib.threshold.histogram_modes`.
+
+    Notes
+    -----
+    Eq. 5.8 calls R homogeneous when it "passes a bimodality or peak test"; for a predicate of
+    *homogeneity* that must read: no significant second peak (a bimodal region should be split).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> one = rng.normal(0, 1, 2000)
+    >>> H_peak()(one), H_peak()(np.r_[one, one + 8])
+    (True, False)
+    """
+    from .threshold import histogram_modes
+    nbins = v.integer(nbins, "nbins", min=2)
+
+    def test(x):
+        if np.ptp(x) == 0:
+            return True
+        hist, _ = np.histogram(x, bins=nbins, range=range)
+        peaks, _ = histogram_modes(hist, smooth_sigma=smooth_sigma, min_prominence=min_prominence)
+        return len(peaks) <= 1
+    return Predicate("H_peak", min_prominence, test)
+
+
+def check_partition(f, labels, H) -> dict:
+    """Check Eqs. 5.5 and 5.6 for a partition: which regions fail H, which neighbours pass it.
+
+    Ballard & Brown §5.1, Eqs. 5.5-5.6.
+
+    Returns
+    -------
+    dict
+        ``homogeneous``: True when every region satisfies H (5.5); ``inhomogeneous``: the
+        labels that fail; ``mergeable_pairs``: the adjacent pairs (i < j) whose union still
+        satisfies H, i.e. that violate (5.6).
+
+    Notes
+    -----
+    (5.6) is printed for every pair i != j; it is checked only for *adjacent* pairs, since two
+    separate objects of the same grey level are rightly two regions.
+
+    Examples
+    --------
+    >>> f = np.array([[0., 0., 5., 5.1]])
+    >>> check_partition(f, [[1, 1, 2, 3]], H_range(0.5))
+    {'homogeneous': True, 'inhomogeneous': [], 'mergeable_pairs': [(2, 3)]}
+    """
+    f = v.as_image(f, "f")
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    v.same_shape(("f", f), ("labels", lab))
+    if not callable(H):
+        raise TypeError(f"`H` must be a predicate H(f, mask), got {v.describe(H)}")
+    bad = [int(k) for k in np.unique(lab) if not H(f, lab == k)]
+    pairs = [(i, j) for (i, j) in common_boundaries(lab) if H(f, (lab == i) | (lab == j))]
+    return {"homogeneous": not bad, "inhomogeneous": bad, "mergeable_pairs": pairs}
+
+
+# --- crack statistics: common boundaries and perimeters ----------------------------------------
+
+def _crack_pairs(lab: np.ndarray):
+    """The label pairs across every vertical and horizontal crack: two (K,) arrays each."""
+    return (np.concatenate([lab[:, :-1].ravel(), lab[:-1, :].ravel()]),
+            np.concatenate([lab[:, 1:].ravel(), lab[1:, :].ravel()]))
+
+
+def common_boundaries(labels, *, outside: int | None = None) -> dict:
+    """The common boundary length I (in cracks) of every pair of 4-adjacent regions.
+
+    Ballard & Brown §5.4.2 (the I and W of Eqs. 5.11-5.12; Exercise 5.2).
+
+    Parameters
+    ----------
+    labels : (M, N) integer array
+    outside : int, optional
+        If given, the image is surrounded by a region with this label (e.g. -1), so the border
+        cracks count as boundary with it.
+
+    Returns
+    -------
+    dict
+        ``{(i, j): I}`` with i < j, sorted.
+
+    Examples
+    --------
+    >>> common_boundaries([[1, 1, 2], [3, 3, 2]])
+    {(1, 2): 1, (1, 3): 2, (2, 3): 1}
+    """
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    if outside is not None:
+        outside = v.integer(outside, "outside")
+        if np.any(lab == outside):
+            raise ValueError(f"`outside` must not be a label of the image, got {outside}")
+        lab = np.pad(lab, 1, constant_values=outside)
+    a, b = _crack_pairs(lab)
+    diff = a != b
+    if outside is not None:
+        diff &= ~((a == outside) & (b == outside))
+    pairs = np.stack([np.minimum(a, b)[diff], np.maximum(a, b)[diff]], axis=1)
+    if len(pairs) == 0:
+        return {}
+    uniq, counts = np.unique(pairs, axis=0, return_counts=True)
+    return {(int(i), int(j)): int(n) for (i, j), n in zip(uniq, counts)}
+
+
+def crack_perimeters(labels) -> dict:
+    """The perimeter of every region, in cracks, image-border cracks included.
+
+    Ballard & Brown §5.4.2 (the perimeters p_i of Eq. 5.11; Exercise 5.2).
+
+    Notes
+    -----
+    With this definition P(R_i U R_j) = P_i + P_j - 2 I exactly, I being the common boundary.
+    ``skimage.measure.perimeter`` is a different (length) estimator.
+
+    Examples
+    --------
+    >>> crack_perimeters([[1, 1, 2]])
+    {1: 6, 2: 4}
+    """
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    values = np.unique(lab)
+    sentinel = values.min() - 1
+    a, b = _crack_pairs(np.pad(lab, 1, constant_values=sentinel))
+    diff = a != b
+    sides = np.concatenate([a[diff], b[diff]])
+    sides = sides[sides != sentinel]
+    counts = np.searchsorted(values, sides)
+    per = np.bincount(counts, minlength=len(values))
+    return {int(k): int(n) for k, n in zip(values, per)}

@@ -1,0 +1,243 @@
+"""Histograms, their peaks and valleys, and the global thresholds picked from them (§5.3)."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage as ndi
+from scipy.signal import find_peaks
+
+from .. import _validate as v
+
+__all__ = ["histogram", "histogram_modes", "valley", "otsu", "apply"]
+
+
+def histogram(f, nbins: int = 256, range=None):
+    """The grey-level histogram used by every threshold here: ``(counts, bin_centers)``.
+
+    Ballard & Brown §5.3 (the histogram of Fig. 5.2).
+
+    Parameters
+    ----------
+    f : array
+        Grey levels (any shape).
+    nbins : int
+        Number of bins for float data; integer data get one bin per integer value.
+    range : (float, float), optional
+        The histogram's range (default: the data's min and max).
+
+    Examples
+    --------
+    >>> histogram(np.array([0, 1, 1, 3], dtype=np.uint8))
+    (array([1, 2, 0, 1]), array([0., 1., 2., 3.]))
+    """
+    arr = v.as_array(f, "f", dtype_kind="buif")
+    nbins = v.integer(nbins, "nbins", min=2)
+    if range is not None:
+        range = v.pair(range, "range")
+        if not range[0] < range[1]:
+            raise ValueError(f"`range` must be increasing, got {range}")
+    if arr.dtype.kind in "biu" and range is None:
+        lo = int(arr.min())
+        counts = np.bincount((arr.ravel().astype(np.int64) - lo))
+        return counts, np.arange(lo, lo + len(counts), dtype=np.float64)
+    lo, hi = (float(arr.min()), float(arr.max())) if range is None else range
+    if lo == hi:
+        lo, hi = lo - 0.5, hi + 0.5
+    counts, edges = np.histogram(arr.ravel(), bins=nbins, range=(lo, hi))
+    return counts, (edges[:-1] + edges[1:]) / 2
+
+
+def histogram_modes(hist, *, smooth_sigma: float = 2.0, min_prominence: float = 0.02):
+    """Peaks (modes) of a histogram and the valleys between consecutive peaks.
+
+    Ballard & Brown §5.3, Exercise 5.3 (a histogram-peak finder).
+
+    Parameters
+    ----------
+    hist : (B,) array
+        Counts.
+    smooth_sigma : float >= 0
+        Gaussian smoothing of the counts, in bins, before peaks are sought.
+    min_prominence : float in [0, 1]
+        A peak must stand this far (a fraction of the smoothed maximum) above the higher of the
+        two valleys that separate it from higher ground (``scipy.signal.find_peaks``'
+        prominence).
+
+    Returns
+    -------
+    peaks : (P,) int ndarray
+        Bin indices, ascending.
+    valleys : (P - 1,) int ndarray
+        Between each pair of consecutive peaks, the bin of the smoothed minimum.
+
+    Notes
+    -----
+    1. Smooth (a raw histogram has many tiny maxima).
+    2. Pad both ends with the smoothed minimum, so a mode in the first or last bin counts.
+    3. Keep the local maxima whose prominence reaches ``min_prominence * max``.
+    4. Valleys: the first minimum of the smoothed counts between consecutive peaks.
+
+    An exactly constant histogram has no peak.
+
+    Examples
+    --------
+    >>> x = np.arange(100.0)
+    >>> hist = 50 * np.exp(-(x - 20) ** 2 / 50) + 80 * np.exp(-(x - 70) ** 2 / 200)
+    >>> histogram_modes(hist)
+    (array([20, 70]), array([37]))
+    """
+    h = v.as_float_array(hist, "hist", ndim=1)
+    smooth_sigma = v.positive(smooth_sigma, "smooth_sigma", strict=False)
+    min_prominence = v.in_range(min_prominence, "min_prominence", 0, 1)
+    s = ndi.gaussian_filter1d(h, smooth_sigma, mode="nearest") if smooth_sigma > 0 else h
+    if np.ptp(s) == 0:
+        return np.array([], dtype=np.int64), np.array([], dtype=np.int64)
+    padded = np.r_[s.min(), s, s.min()]
+    peaks, _ = find_peaks(padded, prominence=max(min_prominence * s.max(), 1e-12 * s.max()))
+    peaks = peaks - 1
+    valleys = [p + int(np.argmin(s[p:q + 1])) for p, q in zip(peaks[:-1], peaks[1:])]
+    return peaks.astype(np.int64), np.array(valleys, dtype=np.int64)
+
+
+def _local_maxima(h: np.ndarray) -> list[int]:
+    """Local maxima of a smoothed histogram; a plateau counts once, at its last bin."""
+    maxima, rising = [], True
+    for i in range(len(h) - 1):
+        if rising and h[i + 1] < h[i]:
+            maxima.append(i)
+            rising = False
+        elif not rising and h[i + 1] > h[i]:
+            rising = True
+    return maxima
+
+
+def _counts(f, nbins, range):
+    """(counts, centers) of an image, or of a given ``(counts, bin_centers)`` pair."""
+    if isinstance(f, tuple) and len(f) == 2:
+        counts = v.as_float_array(f[0], "hist[0] (counts)", ndim=1)
+        centers = v.as_float_array(f[1], "hist[1] (bin centres)", ndim=1)
+        v.same_shape(("counts", counts), ("bin centres", centers))
+        return counts, centers
+    counts, centers = histogram(f, nbins, range)
+    return counts.astype(np.float64), centers
+
+
+def _valley_of_counts(h, centers, smooth="iterate", sigma=2.0, max_iter=10000):
+    if smooth == "gaussian":
+        s = ndi.gaussian_filter1d(h, sigma, mode="nearest")
+        peaks, props = find_peaks(np.r_[s.min(), s, s.min()], prominence=0)
+        if len(peaks) < 2:
+            raise ValueError("the histogram has fewer than two peaks after smoothing")
+        lo, hi = np.sort(peaks[np.argsort(props["prominences"])[-2:]] - 1)
+        return float(centers[lo + np.argmin(s[lo:hi + 1])])
+    for _ in range(max_iter):
+        h = ndi.uniform_filter1d(h, 3, mode="reflect")       # Step 2: one 3-bin mean
+        maxima = _local_maxima(h)
+        if len(maxima) < 3:
+            break
+    else:
+        raise ValueError(f"the histogram is not bimodal after `max_iter`={max_iter} "
+                         "smoothing passes")
+    if len(maxima) != 2:
+        raise ValueError(f"the histogram has {len(maxima)} peak(s) after smoothing, not 2")
+    lo, hi = maxima
+    return float(centers[lo + np.argmin(h[lo:hi + 1])])      # Step 3
+
+
+def valley(f, nbins: int = 256, *, range=None, smooth: str = "iterate", sigma: float = 2.0,
+           max_iter: int = 10000) -> float:
+    """The threshold at the valley between the two peaks of the grey-level histogram.
+
+    Ballard & Brown §5.3, Fig. 5.2.
+
+    Parameters
+    ----------
+    f : array, or tuple (counts, bin_centers)
+        Grey levels, or a histogram already computed.
+    nbins, range
+        The histogram (see :func:`histogram`).
+    smooth : {'iterate', 'gaussian'}
+        'iterate' smooths with a 3-bin mean until at most two maxima remain (the rule of
+        Prewitt and Mendelsohn, as in ``skimage.filters.threshold_minimum``); 'gaussian'
+        smooths once with a Gaussian of `sigma` bins and keeps the two most prominent peaks.
+    max_iter : int
+        Limit on the smoothing passes of 'iterate'.
+
+    Returns
+    -------
+    float
+        T, a bin centre: the object is ``f > T`` (:func:`apply`).
+
+    Notes
+    -----
+    Steps: (1) histogram; (2) smooth; (3) T = the bin centre of the first minimum between
+    the two peaks. A histogram that never becomes bimodal raises ValueError. The book only
+    says that smoothing "can help but does not guarantee" the right minimum; the iterated
+    smoothing stops as soon as the count of maxima drops below three, so a unimodal histogram
+    whose tail keeps a spurious second bump still yields a (meaningless) threshold: use
+    :func:`gaussian_mixture_threshold` to *test* bimodality. Smoothing is in float64
+    (skimage smooths in float32, which can move T by a bin on ties).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> f = np.r_[rng.normal(60, 8, 4000), rng.normal(160, 10, 6000)].clip(0, 255).round()
+    >>> 90 < valley(f.astype(np.uint8)) < 130
+    True
+    """
+    v.choice(smooth, "smooth", ("iterate", "gaussian"))
+    sigma = v.positive(sigma, "sigma")
+    max_iter = v.integer(max_iter, "max_iter", min=1)
+    h, centers = _counts(f, nbins, range)                    # Step 1
+    try:
+        return _valley_of_counts(h, centers, smooth, sigma, max_iter)
+    except ValueError as exc:
+        raise ValueError(f"`f`: {exc}") from None
+
+
+def otsu(f, nbins: int = 256, *, range=None) -> float:
+    """Otsu's threshold: the bin centre that maximises the between-class variance.
+
+    Ballard & Brown §5.3 (a reference threshold for Fig. 5.2; not in the book).
+
+    Notes
+    -----
+    For a split after bin k with class weights w0, w1 and means m0, m1 the between-class
+    variance is w0 w1 (m0 - m1)^2; the threshold is the centre of the best bin k (the object
+    is f > T).
+
+    Examples
+    --------
+    >>> otsu(np.array([1, 1, 2, 8, 9, 9], dtype=np.uint8))
+    2.0
+    """
+    w, centers = _counts(f, nbins, range)
+    return _otsu_of_counts(w, centers)
+
+
+def _otsu_of_counts(w, centers):
+    w0 = np.cumsum(w)[:-1]
+    w1 = w.sum() - w0
+    m0 = np.cumsum(w * centers)[:-1] / np.maximum(w0, 1e-300)
+    m1 = ((w * centers).sum() - np.cumsum(w * centers)[:-1]) / np.maximum(w1, 1e-300)
+    between = w0 * w1 * (m0 - m1) ** 2
+    return float(centers[int(np.argmax(between))])
+
+
+def apply(f, T: float) -> np.ndarray:
+    """The object mask of a threshold: x is object iff f(x) > T (strict, as in the book).
+
+    Ballard & Brown §5.3 (x is part of the object iff f(x) > T).
+
+    ``T`` may be a number or an array of f's shape (a spatially varying threshold).
+
+    Examples
+    --------
+    >>> apply(np.array([1, 2, 3]), 2)
+    array([False, False,  True])
+    """
+    arr = v.as_float_array(f, "f")
+    if np.ndim(T) == 0:
+        return arr > v.number(T, "T")
+    T = v.as_float_array(T, "T")
+    v.same_shape(("f", arr), ("T", T))
+    return arr > T
