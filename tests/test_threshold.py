@@ -206,3 +206,89 @@ def test_bad_input():
         T.highpass_threshold(np.ones((8, 8)), method="mean")
     with pytest.raises(ValueError, match="`sigma` must be > 0"):
         T.highpass_threshold(np.ones((8, 8)), sigma=0)
+
+
+# --- §5.3.1: recursive splitting (Algorithm 5.2) and the 3-D histogram -------------------------
+
+def iou_matches(truth, pred):
+    """For each true region, the best IoU of any predicted region."""
+    out = []
+    for t in np.unique(truth):
+        a = truth == t
+        out.append(max(np.sum(a & (pred == p)) / np.sum(a | (pred == p)) for p in np.unique(pred)))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_ohlander_recovers_the_road_scene(seed):
+    from skimage.measure import label
+    from skimage.metrics import adapted_rand_error
+    scene = cvlib.data.color_scene(seed=seed)
+    labels, log = T.ohlander(scene["image"], return_tree=True)
+    truth = label(scene["labels"], connectivity=1)   # GRASS lies on both sides of the road
+    assert adapted_rand_error(truth, labels)[0] <= 0.05
+    assert np.all(iou_matches(truth, labels) >= 0.9)
+    assert len(log) >= 2 and all(e["pieces"] >= 2 for e in log)
+    assert labels.min() == 1
+
+
+def test_ohlander_needs_recursion_on_the_quadrants():
+    from skimage.metrics import adapted_rand_error
+    scene = cvlib.data.color_scene(variant="quadrants")
+    labels, log = T.ohlander(scene["image"], return_tree=True)
+    assert labels.max() == 4 and adapted_rand_error(scene["labels"], labels)[0] <= 0.01
+    assert len(log) >= 2            # one threshold cannot isolate a quadrant in every channel
+
+
+def test_ohlander_largest_keeps_one_piece_per_split():
+    scene = cvlib.data.color_scene()
+    labels, log = T.ohlander(scene["image"], keep="largest", return_tree=True)
+    assert all(e["pieces"] == 2 for e in log)
+    assert labels.min() == 1
+
+
+def test_colour_features_against_skimage_and_closed_forms():
+    import skimage.color
+    rgb = np.random.default_rng(0).random((8, 8, 3))
+    f = T.colour_features(rgb)
+    assert np.allclose(f["I"], rgb.mean(-1))
+    assert np.allclose(f["Y"], skimage.color.rgb2yiq(rgb)[..., 0])
+    ok = np.isfinite(f["H"])
+    # hue by the arccos form of the IHS model (Ballard & Brown §2.2.5)
+    r, g, b = np.moveaxis(rgb, -1, 0)
+    theta = np.degrees(np.arccos(0.5 * ((r - g) + (r - b)) /
+                                 np.sqrt((r - g) ** 2 + (r - b) * (g - b))))
+    hue = np.where(b <= g, theta, 360 - theta)
+    assert np.allclose(f["H"][ok], hue[ok], atol=1e-6)
+    grey = T.colour_features(np.full((2, 2, 3), 0.4))
+    assert np.all(np.isnan(grey["H"])) and np.allclose(grey["S"], 0)
+
+
+def test_histogram3d_separates_what_1d_histograms_merge():
+    from skimage.metrics import adapted_rand_error
+    from scipy.signal import find_peaks
+    scene = cvlib.data.color_scene(variant="quadrants")
+    rgb = scene["image"]
+    for c in range(3):
+        h, _ = np.histogram(rgb[..., c], 64, (0, 1))
+        assert len(find_peaks(np.r_[0, h, 0], prominence=0.05 * h.max())[0]) == 2
+    labels, peaks, hist = T.histogram3d_segment(rgb)
+    assert len(peaks) == 4 and adapted_rand_error(scene["labels"], labels)[0] <= 0.02
+    assert hist.shape == (16, 16, 16)
+    conn, _, _ = T.histogram3d_segment(rgb, connected=True)
+    assert conn.max() >= 4
+
+
+def test_recursive_bad_input():
+    with pytest.raises(ValueError, match="`rgb` must have 3 channels"):
+        T.ohlander(np.zeros((8, 8, 4)))
+    with pytest.raises(ValueError, match="`features` must be one of"):
+        T.colour_features(np.zeros((4, 4, 3)), features=("R", "X"))
+    with pytest.raises(ValueError, match="`keep` must be one of"):
+        T.ohlander(np.zeros((8, 8, 3)), keep="all")
+    with pytest.raises(ValueError, match="`min_area` must be >= 1"):
+        T.ohlander(np.zeros((8, 8, 3)), min_area=0)
+    with pytest.raises(ValueError, match="no histogram mode reaches"):
+        T.histogram3d_segment(np.zeros((4, 4, 3)), min_count=1000)
+    with pytest.raises(ValueError, match="`rgb` must be 3-D"):
+        T.histogram3d_segment(np.zeros((4, 4)))
