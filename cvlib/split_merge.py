@@ -19,7 +19,7 @@ import itertools
 import numpy as np
 
 from . import _validate as v
-from .regions import H_range, Predicate, common_boundaries, relabel_raster
+from .regions import H_range, PairQueue, Predicate, common_boundaries, relabel_raster
 
 __all__ = ["quadtree", "leaf_labels", "split_and_merge", "state_space_merge"]
 
@@ -237,32 +237,11 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
         if i > 0:
             neighbours[i].add(j)
             neighbours[j].add(i)
-    version = dict.fromkeys(regions.pixels, 0)
-    heap = []
 
-    def push(i, j):
-        i, j = min(i, j), max(i, j)
-        if regions.union_ok(H, i, j):
-            diff = abs(regions.mean[i] - regions.mean[j])
-            heapq.heappush(heap, (diff, i, j, version[i], version[j]))
+    def score(i, j):        # closest means first, among pairs whose union is homogeneous
+        return abs(regions.mean[i] - regions.mean[j]) if regions.union_ok(H, i, j) else None
 
-    for i in neighbours:
-        for j in neighbours[i]:
-            if i < j:
-                push(i, j)
-    while heap:
-        _, i, j, vi, vj = heapq.heappop(heap)
-        if i not in version or j not in version or (vi, vj) != (version[i], version[j]):
-            continue                                                # a stale candidate
-        regions.merge(i, j)                                         # j joins i
-        neighbours[i] = (neighbours[i] | neighbours.pop(j)) - {i, j}
-        for k in neighbours[i]:
-            neighbours[k].discard(j)
-            neighbours[k].add(i)
-        del version[j]
-        version[i] += 1
-        for k in neighbours[i]:
-            push(i, k)
+    PairQueue(neighbours, score).run(regions.merge)
     out = np.zeros(f.size, dtype=np.int64)
     for k, idx in regions.pixels.items():
         out[idx] = k

@@ -12,6 +12,7 @@ from scipy.sparse.csgraph import connected_components
 from skimage.data import binary_blobs
 from skimage.metrics import adapted_rand_error
 
+import cvlib
 from cvlib import regions as R
 
 
@@ -250,3 +251,45 @@ def test_bad_input():
         R.common_boundaries([[1, -1]], outside=-1)
     with pytest.raises(TypeError, match="`labels`"):
         R.crack_perimeters([[1.5]])
+
+
+# --- the greedy pair queue ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("seed", range(5))
+def test_pair_queue_equals_brute_force_greedy_merging(seed):
+    rng = np.random.default_rng(seed)
+    lab = cvlib.data.voronoi_labels(shape=(40, 40), n=30, seed=seed)
+    size = {int(k): int(n) for k, n in zip(*np.unique(lab, return_counts=True))}
+    mean = {k: float(rng.random()) for k in size}
+
+    def score(i, j):
+        d = abs(mean[i] - mean[j])
+        return d if d < 0.15 else None
+
+    def merge(i, j):
+        mean[i] = (size[i] * mean[i] + size[j] * mean[j]) / (size[i] + size[j])
+        size[i] += size.pop(j)
+        mean.pop(j)
+
+    neighbours = {k: set() for k in size}
+    for i, j in R.common_boundaries(lab):
+        neighbours[i].add(j)
+        neighbours[j].add(i)
+    mean0, size0 = dict(mean), dict(size)
+    got = R.PairQueue(neighbours, score).run(merge)
+    # brute force: rescore every adjacent pair of the current partition after each merge
+    mean, size, cur, expected = mean0, size0, lab.copy(), []
+    while True:
+        cands = [(score(i, j), i, j) for i, j in R.common_boundaries(cur) if score(i, j) is not None]
+        if not cands:
+            break
+        _, i, j = min(cands)
+        expected.append((i, j))
+        merge(i, j)
+        cur[cur == j] = i
+    assert got == expected
+
+
+def test_pair_queue_bad_input():
+    with pytest.raises(TypeError, match="`score` must be callable"):
+        R.PairQueue({1: {2}, 2: {1}}, 0.5)

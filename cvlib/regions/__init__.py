@@ -1,0 +1,30 @@
+"""Regions: partitions, homogeneity predicates and blob colouring (Ballard & Brown §5.1-§5.2).
+
+A *region* is a set of pixels; a *partition* covers the image with disjoint, usually connected,
+regions (Eqs. 5.1-5.4). A label image ``labels[row, col]`` holds one: pixels with the same label
+form one region, so disjointness (5.4) is automatic and what remains to check is that every pixel
+is labelled (5.3) and, optionally, that each region is connected (5.2). A *homogeneity
+predicate* H (Eqs. 5.5-5.8) says whether a region is uniform enough to stand as one.
+
+Conventions (Chapter 5): 4-connectivity unless a parameter says otherwise; label 0 means
+"background" or "unassigned", and partition functions label every pixel 1..K, numbered in raster
+order of each region's first pixel. A *crack* is the unit edge between two 4-adjacent pixels
+(§3.1); region perimeters and common boundaries are counted in cracks, image-border cracks
+included.
+
+The package's modules: ``blobs`` (blob colouring, label images, connectivity and partitions),
+``predicates`` (homogeneity predicates, Eqs. 5.5-5.8), ``cracks`` (common boundaries, crack
+perimeters, and the greedy pair merging shared by the merging algorithms of §5.4-§5.5).
+
+Blob colouring (Algorithm 5.1) is one raster scan with an L-shaped template plus an equivalence
+table; :func:`blob_colouring` labels binary images and :func:`grey_blob_colouring` grows regions
+of "approximately equal" grey levels.
+"""
+from .blobs import (blob_colouring, grey_blob_colouring, is_connected, is_partition,
+                    relabel_raster, same_partition)
+from .cracks import PairQueue, common_boundaries, crack_perimeters
+from .predicates import H_pairs, H_peak, H_range, H_std, Predicate, check_partition
+
+__all__ = ["blob_colouring", "grey_blob_colouring", "relabel_raster", "same_partition",
+           "is_connected", "is_partition", "Predicate", "H_range", "H_pairs", "H_std", "H_peak",
+           "check_partition", "common_boundaries", "crack_perimeters", "PairQueue"]

@@ -1,0 +1,158 @@
+"""Crack statistics of a label image (common boundaries, perimeters) and greedy pair merging."""
+from __future__ import annotations
+
+import heapq
+
+import numpy as np
+
+from .. import _validate as v
+
+__all__ = ["common_boundaries", "crack_perimeters", "PairQueue"]
+
+
+def _crack_pairs(lab: np.ndarray):
+    """The label pairs across every vertical and horizontal crack: two (K,) arrays each."""
+    return (np.concatenate([lab[:, :-1].ravel(), lab[:-1, :].ravel()]),
+            np.concatenate([lab[:, 1:].ravel(), lab[1:, :].ravel()]))
+
+
+def common_boundaries(labels, *, outside: int | None = None) -> dict:
+    """The common boundary length I (in cracks) of every pair of 4-adjacent regions.
+
+    Ballard & Brown §5.4.2 (the I and W of Eqs. 5.11-5.12; Exercise 5.2).
+
+    Parameters
+    ----------
+    labels : (M, N) integer array
+    outside : int, optional
+        If given, the image is surrounded by a region with this label (e.g. -1), so the border
+        cracks count as boundary with it.
+
+    Returns
+    -------
+    dict
+        ``{(i, j): I}`` with i < j, sorted.
+
+    Examples
+    --------
+    >>> common_boundaries([[1, 1, 2], [3, 3, 2]])
+    {(1, 2): 1, (1, 3): 2, (2, 3): 1}
+    """
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    if outside is not None:
+        outside = v.integer(outside, "outside")
+        if np.any(lab == outside):
+            raise ValueError(f"`outside` must not be a label of the image, got {outside}")
+        lab = np.pad(lab, 1, constant_values=outside)
+    a, b = _crack_pairs(lab)
+    diff = a != b
+    if outside is not None:
+        diff &= ~((a == outside) & (b == outside))
+    pairs = np.stack([np.minimum(a, b)[diff], np.maximum(a, b)[diff]], axis=1)
+    if len(pairs) == 0:
+        return {}
+    uniq, counts = np.unique(pairs, axis=0, return_counts=True)
+    return {(int(i), int(j)): int(n) for (i, j), n in zip(uniq, counts)}
+
+
+def crack_perimeters(labels) -> dict:
+    """The perimeter of every region, in cracks, image-border cracks included.
+
+    Ballard & Brown §5.4.2 (the perimeters p_i of Eq. 5.11; Exercise 5.2).
+
+    Notes
+    -----
+    With this definition P(R_i U R_j) = P_i + P_j - 2 I exactly, I being the common boundary.
+    ``skimage.measure.perimeter`` is a different (length) estimator.
+
+    Examples
+    --------
+    >>> crack_perimeters([[1, 1, 2]])
+    {1: 6, 2: 4}
+    """
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    values = np.unique(lab)
+    sentinel = values.min() - 1
+    a, b = _crack_pairs(np.pad(lab, 1, constant_values=sentinel))
+    diff = a != b
+    sides = np.concatenate([a[diff], b[diff]])
+    sides = sides[sides != sentinel]
+    counts = np.searchsorted(values, sides)
+    per = np.bincount(counts, minlength=len(values))
+    return {int(k): int(n) for k, n in zip(values, per)}
+
+
+class PairQueue:
+    """Greedy merging of adjacent regions, best pair first, in a fixed deterministic order.
+
+    Ballard & Brown §5.4 (the merge loops of Algorithms 5.3, 5.4 and 5.6).
+
+    Parameters
+    ----------
+    neighbours : dict
+        ``{label: set of adjacent labels}`` (symmetric).
+    score : callable
+        ``score(i, j) -> float or None`` for i < j: None when the pair may not merge, otherwise
+        a number, *smaller first* (negate a criterion that should be largest first).
+
+    Notes
+    -----
+    :meth:`run` pushes every admissible pair, then repeatedly pops the pair with the smallest
+    (score, i, j), merges j into i (i < j) through the caller's ``merge(i, j)``, and rescores
+    the pairs of the merged region; entries of regions changed since they were scored are
+    skipped. Only pairs involving the merged region can change their score, provided the score
+    depends only on the two regions (true for every criterion of Chapter 5). This is the rule
+    "sort the candidates by (criterion, min label, max label), merge the best, recompute the
+    affected candidates".
+
+    Examples
+    --------
+    >>> means = {1: 0.0, 2: 0.1, 3: 5.0}
+    >>> q = PairQueue({1: {2}, 2: {1, 3}, 3: {2}},
+    ...               lambda i, j: abs(means[i] - means[j]) if abs(means[i] - means[j]) < 1 else None)
+    >>> q.run(lambda i, j: None)
+    [(1, 2)]
+    >>> q.neighbours
+    {1: {3}, 3: {1}}
+    """
+
+    def __init__(self, neighbours: dict, score):
+        if not callable(score):
+            raise TypeError(f"`score` must be callable, got {v.describe(score)}")
+        self.neighbours = {int(k): set(map(int, n)) for k, n in neighbours.items()}
+        self.score = score
+        self._version = dict.fromkeys(self.neighbours, 0)
+        self._heap: list = []
+
+    def _push(self, i, j):
+        i, j = min(i, j), max(i, j)
+        key = self.score(i, j)
+        if key is not None:
+            heapq.heappush(self._heap, (key, i, j, self._version[i], self._version[j]))
+
+    def run(self, merge) -> list:
+        """Merge until no pair is admissible; ``merge(i, j)`` updates the caller's statistics.
+
+        Returns the merges made, in order, as (kept, removed) pairs.
+        """
+        for i, near in self.neighbours.items():
+            for j in near:
+                if i < j:
+                    self._push(i, j)
+        done = []
+        while self._heap:
+            _, i, j, vi, vj = heapq.heappop(self._heap)
+            if (vi, vj) != (self._version.get(i), self._version.get(j)):
+                continue                                        # scored before a change
+            merge(i, j)
+            done.append((i, j))
+            near = (self.neighbours[i] | self.neighbours.pop(j)) - {i, j}
+            self.neighbours[i] = near
+            for k in near:
+                self.neighbours[k].discard(j)
+                self.neighbours[k].add(i)
+            del self._version[j]
+            self._version[i] += 1
+            for k in sorted(near):
+                self._push(i, k)
+        return done
