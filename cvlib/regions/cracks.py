@@ -11,9 +11,15 @@ __all__ = ["common_boundaries", "crack_perimeters", "PairQueue"]
 
 
 def _crack_pairs(lab: np.ndarray):
-    """The label pairs across every vertical and horizontal crack: two (K,) arrays each."""
-    return (np.concatenate([lab[:, :-1].ravel(), lab[:-1, :].ravel()]),
-            np.concatenate([lab[:, 1:].ravel(), lab[1:, :].ravel()]))
+    """The label pairs across every crack (2-D) or voxel face (3-D): two (K,) arrays.
+
+    In 2-D the vertical cracks (between columns) come first, then the horizontal ones.
+    """
+    lo = [lab[tuple(slice(None, -1) if a == ax else slice(None) for a in range(lab.ndim))]
+          for ax in reversed(range(lab.ndim))]
+    hi = [lab[tuple(slice(1, None) if a == ax else slice(None) for a in range(lab.ndim))]
+          for ax in reversed(range(lab.ndim))]
+    return np.concatenate([x.ravel() for x in lo]), np.concatenate([x.ravel() for x in hi])
 
 
 def common_boundaries(labels, *, outside: int | None = None) -> dict:
@@ -23,7 +29,7 @@ def common_boundaries(labels, *, outside: int | None = None) -> dict:
 
     Parameters
     ----------
-    labels : (M, N) integer array
+    labels : (M, N) integer array, or (P, M, N) for volumes (voxel faces instead of cracks)
     outside : int, optional
         If given, the image is surrounded by a region with this label (e.g. -1), so the border
         cracks count as boundary with it.
@@ -38,7 +44,7 @@ def common_boundaries(labels, *, outside: int | None = None) -> dict:
     >>> common_boundaries([[1, 1, 2], [3, 3, 2]])
     {(1, 2): 1, (1, 3): 2, (2, 3): 1}
     """
-    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    lab = v.as_array(labels, "labels", ndim=(2, 3), dtype_kind="iu").astype(np.int64)
     if outside is not None:
         outside = v.integer(outside, "outside")
         if np.any(lab == outside):
@@ -63,14 +69,15 @@ def crack_perimeters(labels) -> dict:
     Notes
     -----
     With this definition P(R_i U R_j) = P_i + P_j - 2 I exactly, I being the common boundary.
-    ``skimage.measure.perimeter`` is a different (length) estimator.
+    ``skimage.measure.perimeter`` is a different (length) estimator. For a (P, M, N) volume the
+    result is each region's surface area in voxel faces.
 
     Examples
     --------
     >>> crack_perimeters([[1, 1, 2]])
     {1: 6, 2: 4}
     """
-    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+    lab = v.as_array(labels, "labels", ndim=(2, 3), dtype_kind="iu").astype(np.int64)
     values = np.unique(lab)
     sentinel = values.min() - 1
     a, b = _crack_pairs(np.pad(lab, 1, constant_values=sentinel))
