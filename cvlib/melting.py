@@ -366,7 +366,7 @@ def boundary_melting(f, T1: float, T2: float = 0.5, T3: float = 0.75, *, T0: flo
     v.choice(step3, "step3", ("fraction", "count"))
     v.boolean(return_history, "return_history")
     # Step 1: atomic regions (or the literal: every weak crack removed)
-    labels = grey_blob_colouring(f, np.nextafter(T1, -np.inf) if T0 is None else T0)
+    labels = grey_blob_colouring(f, T1, strict=True) if T0 is None else grey_blob_colouring(f, T0)
     I = _symmetric(common_boundaries(labels))
     W = _symmetric(weak_counts(f, labels, T1))
     P = crack_perimeters(labels)

@@ -89,6 +89,27 @@ def test_grey_blob_colouring_equals_sparse_connected_components(seed, tol):
     assert bijective(R.grey_blob_colouring(f, tol), _similarity_components(f, tol))
 
 
+def test_colour_blob_colouring_uses_euclidean_distance_and_strictness():
+    rng = np.random.default_rng(7)
+    rgb = rng.random((16, 16, 3))
+    h, w = 16, 16
+    idx = np.arange(h * w).reshape(h, w)
+    for tol, strict in ((0.4, False), (0.4, True)):
+        rows, cols = [], []
+        for a, b, fa, fb in [(idx[:, :-1], idx[:, 1:], rgb[:, :-1], rgb[:, 1:]),
+                             (idx[:-1], idx[1:], rgb[:-1], rgb[1:])]:
+            d = np.linalg.norm(fa - fb, axis=-1)
+            keep = d < tol if strict else d <= tol
+            rows.append(a[keep])
+            cols.append(b[keep])
+        r, c = np.concatenate(rows), np.concatenate(cols)
+        ref = connected_components(coo_matrix((np.ones(len(r)), (r, c)), shape=(h * w,) * 2),
+                                   directed=False)[1].reshape(h, w)
+        assert bijective(R.grey_blob_colouring(rgb, tol, strict=strict), ref)
+    f = np.array([[0.0, 0.5]])
+    assert R.grey_blob_colouring(f, 0.5, strict=True).max() == 2
+
+
 def test_grey_blob_colouring_drifts_along_a_ramp_but_flood_does_not():
     import skimage.segmentation
     ramp = np.tile(np.linspace(0, 1, 50), (5, 1))            # steps of 0.02

@@ -28,37 +28,57 @@ def _union(parent: np.ndarray, a: int, b: int) -> None:
         parent[max(ra, rb)] = min(ra, rb)
 
 
-def _scan(f: np.ndarray, tol: float, skip_zero: bool, eight: bool):
+def _template(eight: bool):
+    """Offsets of the L-shaped template (Fig. 5.1): x_L, x_U, and with 8-connectivity x_UL, x_UR."""
+    return [(0, -1), (-1, 0)] + ([(-1, -1), (-1, 1)] if eight else [])
+
+
+def _links(f: np.ndarray, active: np.ndarray, tol: float, strict: bool, eight: bool):
+    """For each template offset, the pixels that join the neighbour at that offset.
+
+    A pixel joins a neighbour when both are active and ||f(x_C) - f(neighbour)|| <= tol (< tol
+    if `strict`); f may have channels (last axis), compared by Euclidean distance.
+    """
+    rows, cols = active.shape
+    links = []
+    for dr, dc in _template(eight):
+        ok = np.zeros((rows, cols), bool)
+        here = (slice(max(-dr, 0), rows - max(dr, 0)), slice(max(-dc, 0), cols - max(dc, 0)))
+        there = (slice(max(dr, 0), rows + min(dr, 0)), slice(max(dc, 0), cols + min(dc, 0)))
+        diff = f[here] - f[there]
+        dist = np.sqrt((diff ** 2).sum(-1)) if f.ndim == 3 else np.abs(diff)
+        ok[here] = active[here] & active[there] & ((dist < tol) if strict else (dist <= tol))
+        links.append(ok)
+    return links
+
+
+def _scan(active: np.ndarray, links: list, eight: bool):
     """The first pass of Algorithm 5.1: provisional colours and the equivalences found.
 
-    A neighbour "matches" x_C when it is coloured and |f(x_C) - f(neighbour)| <= tol (binary
-    images: both are 1). x_C copies the colour of the first matching neighbour of the template
-    (x_L, then x_U; with 8-connectivity also x_UL and x_UR) and every other matching neighbour's
-    colour is recorded as equivalent; with no match x_C gets a new colour k.
+    x_C (an active pixel) copies the colour of the first template neighbour it joins (x_L,
+    then x_U; with 8-connectivity also x_UL and x_UR); every other joined neighbour's colour is
+    recorded as equivalent; when it joins none, x_C gets a new colour k.
     """
-    rows, cols = f.shape
+    rows, cols = active.shape
     colour = np.zeros((rows, cols), dtype=np.int64)
     parent = np.zeros(rows * cols + 1, dtype=np.int64)   # colour -> parent colour
     pairs = []                                           # equivalences, as recorded
-    template = [(0, -1), (-1, 0)] + ([(-1, -1), (-1, 1)] if eight else [])
+    template = _template(eight)
     k = 1                                                # the next new colour
     for r in range(rows):
         for c in range(cols):
-            if skip_zero and f[r, c] == 0:
+            if not active[r, c]:
                 continue                                 # background: not coloured
             mine = 0
-            for dr, dc in template:
-                rn, cn = r + dr, c + dc                  # pixels outside the image count as 0
-                if rn < 0 or cn < 0 or cn >= cols or colour[rn, cn] == 0:
+            for (dr, dc), joins in zip(template, links):
+                if not joins[r, c]:                      # outside, background, or not similar
                     continue
-                if abs(f[r, c] - f[rn, cn]) > tol:
-                    continue
+                theirs = colour[r + dr, c + dc]
                 if mine == 0:
-                    mine = colour[rn, cn]                # copy the neighbour's colour
-                elif colour[rn, cn] != mine and _find(parent, colour[rn, cn]) != \
-                        _find(parent, mine):
-                    pairs.append((int(mine), int(colour[rn, cn])))  # the two are equivalent
-                    _union(parent, mine, colour[rn, cn])
+                    mine = theirs                        # copy the neighbour's colour
+                elif theirs != mine and _find(parent, theirs) != _find(parent, mine):
+                    pairs.append((int(mine), int(theirs)))   # the two colours are equivalent
+                    _union(parent, mine, theirs)
             if mine == 0:                                # no match: a new colour, x_C := k
                 mine = k
                 parent[k] = k
@@ -116,9 +136,10 @@ def blob_colouring(image, connectivity: int = 4, *, return_provisional: bool = F
     to x_L; it belongs to x_C. The equivalence is recorded only when the colours differ, and
     the book leaves its resolution open (union-find is used here).
 
-    The scan is a plain Python loop, as sequential as the book's: a 512 x 512 image takes
-    0.3-0.6 s (measured on a loaded 2-core machine), fast enough that compiling it (numba) is
-    not worth its compile time. ``scipy.ndimage.label`` does the same in C.
+    The scan is a plain Python loop, as sequential as the book's (which neighbours are 1 is
+    looked up in arrays computed beforehand): a 512 x 512 image takes about 0.3-0.6 s (measured
+    on a loaded 2-core machine), fast enough that compiling it (numba) is not worth its
+    compile time. ``scipy.ndimage.label`` does the same in C.
 
     Examples
     --------
@@ -142,13 +163,14 @@ def blob_colouring(image, connectivity: int = 4, *, return_provisional: bool = F
                          "; for grey-level images use grey_blob_colouring")
     v.choice(connectivity, "connectivity", (4, 8))
     v.boolean(return_provisional, "return_provisional")
-    f = arr.astype(np.float64)
-    colour, parent, pairs = _scan(f, 0.0, True, connectivity == 8)
+    active = arr != 0
+    links = _links(arr.astype(np.float64), active, 0, False, connectivity == 8)
+    colour, parent, pairs = _scan(active, links, connectivity == 8)
     labels = _resolve(colour, parent)
     return (labels, colour, pairs) if return_provisional else labels
 
 
-def grey_blob_colouring(image, tol: float, connectivity: int = 4, *,
+def grey_blob_colouring(image, tol: float, connectivity: int = 4, *, strict: bool = False,
                         return_provisional: bool = False):
     """Grow regions of "approximately equal" grey levels with the blob-colouring scan.
 
@@ -156,11 +178,13 @@ def grey_blob_colouring(image, tol: float, connectivity: int = 4, *,
 
     Parameters
     ----------
-    image : (M, N) array
+    image : (M, N) array, or (M, N, C) for colour (Euclidean distance between pixels)
         Grey levels.
     tol : float >= 0
         x_C joins the region of a template neighbour x_n when |f(x_C) - f(x_n)| <= tol.
     connectivity : {4, 8}
+    strict : bool
+        Join when the difference is < tol instead (the weak cracks of Eq. 5.10).
     return_provisional : bool
         As in :func:`blob_colouring`.
 
@@ -185,11 +209,14 @@ def grey_blob_colouring(image, tol: float, connectivity: int = 4, *,
     >>> grey_blob_colouring(ramp, tol=1)
     array([[1, 1, 1, 1, 2]])
     """
-    f = v.as_image(image, "image")
+    f = v.as_image(image, "image", ndim=(2, 3))
     tol = v.positive(tol, "tol", strict=False)
     v.choice(connectivity, "connectivity", (4, 8))
+    v.boolean(strict, "strict")
     v.boolean(return_provisional, "return_provisional")
-    colour, parent, pairs = _scan(f, tol, False, connectivity == 8)
+    active = np.ones(f.shape[:2], bool)
+    links = _links(f, active, tol, strict, connectivity == 8)
+    colour, parent, pairs = _scan(active, links, connectivity == 8)
     labels = _resolve(colour, parent)
     return (labels, colour, pairs) if return_provisional else labels
 
