@@ -21,8 +21,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
-from .regions import (PairQueue, blob_colouring, common_boundaries, crack_perimeters,
-                      grey_blob_colouring, relabel_raster)
+from .regions import (BoundaryStats, PairQueue, common_boundaries, grey_blob_colouring,
+                      relabel_raster)
 
 __all__ = ["PIXEL", "CRACK_BOUNDARY", "CRACK_INTERIOR", "VERTEX", "supergrid",
            "directed_cracks", "CrackBoundary", "weak_counts", "boundary_melting"]
@@ -288,14 +288,6 @@ def weak_counts(f, labels, T1: float) -> dict:
     return out
 
 
-def _symmetric(pairs: dict) -> dict:
-    table: dict = {}
-    for (i, j), n in pairs.items():
-        table.setdefault(i, {})[j] = n
-        table.setdefault(j, {})[i] = n
-    return table
-
-
 def boundary_melting(f, T1: float, T2: float = 0.5, T3: float = 0.75, *, T0: float | None = 0.0,
                      step3: str = "fraction", return_history: bool = False):
     """Region growing by boundary melting: merge regions across mostly weak boundaries.
@@ -367,10 +359,8 @@ def boundary_melting(f, T1: float, T2: float = 0.5, T3: float = 0.75, *, T0: flo
     v.boolean(return_history, "return_history")
     # Step 1: atomic regions (or the literal: every weak crack removed)
     labels = grey_blob_colouring(f, T1, strict=True) if T0 is None else grey_blob_colouring(f, T0)
-    I = _symmetric(common_boundaries(labels))
-    W = _symmetric(weak_counts(f, labels, T1))
-    P = crack_perimeters(labels)
-    parent = {k: k for k in P}
+    stats = BoundaryStats(labels, weak_counts(f, labels, T1))
+    W, I, P = stats.W, stats.I, stats.perimeter
     history: list = []
     step = [2]
 
@@ -387,25 +377,11 @@ def boundary_melting(f, T1: float, T2: float = 0.5, T3: float = 0.75, *, T0: flo
         history.append({"step": step[0], "kept": i, "removed": j, "W": W[i][j], "I": I[i][j],
                         "P_kept": P[i], "P_removed": P[j],
                         "P_union": P[i] + P[j] - 2 * I[i][j], "ratio": ratio(i, j)})
-        P[i] += P.pop(j) - 2 * I[i][j]
-        for table in (I, W):
-            del table[i][j], table[j][i]
-            for k, n in table.pop(j).items():
-                del table[k][j]
-                table[i][k] = table[k][i] = table[i].get(k, 0) + n
-        parent[j] = i
+        stats.merge(i, j)
 
-    queue = PairQueue({k: set(I.get(k, {})) for k in P}, score)
+    queue = PairQueue(stats.neighbours(), score)
     queue.run(merge)                                                # Step 2
     step[0] = 3
     PairQueue(queue.neighbours, score).run(merge)                   # Step 3
-    root = {}
-    for k in parent:
-        r = k
-        while parent[r] != r:
-            r = parent[r]
-        root[k] = r
-    keys = np.array(sorted(root))
-    final = np.array([root[k] for k in keys])[np.searchsorted(keys, labels)]
-    final = relabel_raster(final)
+    final = relabel_raster(stats.relabel(labels))
     return (final, history) if return_history else final

@@ -314,3 +314,25 @@ def test_pair_queue_equals_brute_force_greedy_merging(seed):
 def test_pair_queue_bad_input():
     with pytest.raises(TypeError, match="`score` must be callable"):
         R.PairQueue({1: {2}, 2: {1}}, 0.5)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_boundary_stats_track_a_rebuild_from_labels(seed):
+    rng = np.random.default_rng(seed)
+    lab = cvlib.data.voronoi_labels(shape=(30, 30), n=15, seed=seed)
+    weak = {p: int(rng.integers(0, n + 1)) for p, n in R.common_boundaries(lab).items()}
+    stats = R.BoundaryStats(lab, weak)
+    current = lab.copy()
+    for _ in range(8):
+        pairs = list(R.common_boundaries(current))
+        i, j = pairs[rng.integers(len(pairs))]
+        w_expected = {k: stats.W[i].get(k, 0) + stats.W[j].get(k, 0) for k in
+                      set(stats.W[i]) | set(stats.W[j]) if k not in (i, j)}
+        stats.merge(i, j)
+        current[current == j] = i
+        assert stats.perimeter == R.crack_perimeters(current)
+        assert stats.I == R.BoundaryStats(current).I
+        assert stats.area == {int(k): int(n) for k, n in zip(*np.unique(current,
+                                                                           return_counts=True))}
+        assert stats.W[i] == w_expected
+        assert np.array_equal(stats.relabel(lab), current)

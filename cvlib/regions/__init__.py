@@ -22,9 +22,9 @@ of "approximately equal" grey levels.
 """
 from .blobs import (blob_colouring, grey_blob_colouring, is_connected, is_partition,
                     relabel_raster, same_partition)
-from .cracks import PairQueue, common_boundaries, crack_perimeters
+from .cracks import BoundaryStats, PairQueue, common_boundaries, crack_perimeters
 from .predicates import H_pairs, H_peak, H_range, H_std, Predicate, check_partition
 
 __all__ = ["blob_colouring", "grey_blob_colouring", "relabel_raster", "same_partition",
            "is_connected", "is_partition", "Predicate", "H_range", "H_pairs", "H_std", "H_peak",
-           "check_partition", "common_boundaries", "crack_perimeters", "PairQueue"]
+           "check_partition", "common_boundaries", "crack_perimeters", "BoundaryStats", "PairQueue"]

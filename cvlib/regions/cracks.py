@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["common_boundaries", "crack_perimeters", "PairQueue"]
+__all__ = ["common_boundaries", "crack_perimeters", "BoundaryStats", "PairQueue"]
 
 
 def _crack_pairs(lab: np.ndarray):
@@ -87,6 +87,89 @@ def crack_perimeters(labels) -> dict:
     counts = np.searchsorted(values, sides)
     per = np.bincount(counts, minlength=len(values))
     return {int(k): int(n) for k, n in zip(values, per)}
+
+
+class BoundaryStats:
+    """Areas, perimeters and common boundaries of a partition, kept up to date under merges.
+
+    Ballard & Brown §5.4.2 (the P, I and W of Eqs. 5.11-5.12; the area and perimeter of
+    Algorithm 5.6).
+
+    Parameters
+    ----------
+    labels : (M, N) integer array
+    weak : dict, optional
+        ``{(i, j): W}`` weak-crack counts per adjacent pair (see :func:`cvlib.melting.weak_counts`).
+
+    Attributes
+    ----------
+    area, perimeter : dict
+        label -> pixels, label -> cracks (image border included).
+    I, W : dict of dict
+        ``I[i][j]`` the common boundary length, ``W[i][j]`` its weak cracks (symmetric).
+
+    Notes
+    -----
+    Merging j into i: area_i += area_j; P_i += P_j - 2 I_ij; for every other neighbour k,
+    I_ik += I_jk and W_ik += W_jk. The identity for P holds because the I_ij cracks between i
+    and j were counted once in P_i and once in P_j and are no longer boundary.
+
+    Examples
+    --------
+    >>> s = BoundaryStats([[1, 1, 2], [3, 3, 2]])
+    >>> s.merge(1, 3)
+    >>> s.area[1], s.perimeter[1], s.I[1]
+    (4, 8, {2: 2})
+    """
+
+    def __init__(self, labels, weak: dict | None = None):
+        lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu").astype(np.int64)
+        values, counts = np.unique(lab, return_counts=True)
+        self.area = {int(k): int(n) for k, n in zip(values, counts)}
+        self.perimeter = crack_perimeters(lab)
+        self.I = self._symmetric(common_boundaries(lab))
+        self.W = self._symmetric(weak if weak is not None else {})
+        for k in self.area:
+            self.I.setdefault(k, {})
+            self.W.setdefault(k, {})
+        self._merged_into: dict = {}
+
+    @staticmethod
+    def _symmetric(pairs: dict) -> dict:
+        table: dict = {}
+        for (i, j), n in pairs.items():
+            table.setdefault(i, {})[j] = n
+            table.setdefault(j, {})[i] = n
+        return table
+
+    def neighbours(self) -> dict:
+        """``{label: set of adjacent labels}``."""
+        return {k: set(near) for k, near in self.I.items()}
+
+    def relabel(self, labels) -> np.ndarray:
+        """`labels` (the image the statistics were built from) with every merge applied."""
+        lab = np.asarray(labels)
+        root = {}
+        for k in np.unique(lab).tolist():
+            r = k
+            while r in self._merged_into:
+                r = self._merged_into[r]
+            root[k] = r
+        keys = np.array(sorted(root))
+        return np.array([root[k] for k in keys.tolist()])[np.searchsorted(keys, lab)]
+
+    def merge(self, i: int, j: int) -> None:
+        """Region j joins region i."""
+        self._merged_into[j] = i
+        self.area[i] += self.area.pop(j)
+        self.perimeter[i] += self.perimeter.pop(j) - 2 * self.I[i].get(j, 0)
+        for table in (self.I, self.W):
+            table[i].pop(j, None)
+            for k, n in table.pop(j).items():
+                if k == i:
+                    continue
+                del table[k][j]
+                table[i][k] = table[k][i] = table[i].get(k, 0) + n
 
 
 class PairQueue:
