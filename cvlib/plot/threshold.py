@@ -27,7 +27,7 @@ def histogram(f, thresholds=None, ax=None, *, nbins=256, range=None, fit=None, p
     if fit is not None:
         total = counts.sum() * width
         x = np.linspace(centers[0], centers[-1], 600)
-        for k in range(2):
+        for k in (0, 1):
             dens = fit["pi"][k] * np.exp(-0.5 * ((x - fit["mu"][k]) / fit["sigma"][k]) ** 2) / (
                 np.sqrt(2 * np.pi) * fit["sigma"][k])
             ax.plot(x, total * dens, color="tab:blue", linewidth=1.2,

@@ -1,0 +1,67 @@
+"""Explorers for §5.3: a threshold on the histogram, and the subimage size of Chow-Kaneko."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def histogram_threshold(f, truth=None, *, nbins: int = 256):
+    """A slider for the threshold T, drawn on the histogram, with the mask f > T beside it.
+
+    The valley (iterated smoothing), Otsu's threshold and the two-normal crossing are marked
+    for reference; with `truth`, the title gives the fraction of pixels misclassified.
+    Ballard & Brown §5.3, Fig. 5.2.
+    """
+    import ipywidgets as w
+
+    from cvlib import threshold as T
+    from cvlib.explore import interact
+    from cvlib.plot import image, subplots
+    from cvlib.plot.threshold import histogram
+
+    f = np.asarray(f, dtype=float)
+    marks = {"valley": T.valley(f, nbins), "Otsu": T.otsu(f, nbins)}
+    try:
+        marks["two normals"] = T.gaussian_mixture_threshold(f, nbins)[0]
+    except ValueError:
+        pass
+
+    def plot(t):
+        fig, axes = subplots(1, 2, size=(10, 3.4))
+        histogram(f, {"T": t, **marks}, axes[0], nbins=nbins)
+        mask = f > t
+        title = f"f > {t:.4g}: {mask.mean():.1%} object"
+        if truth is not None:
+            title += f", {np.mean(mask != truth):.1%} wrong"
+        image(mask, axes[1], title=title)
+        return fig
+
+    lo, hi = float(f.min()), float(f.max())
+    return interact(plot, t=w.FloatSlider(value=marks["valley"], min=lo, max=hi,
+                                          step=(hi - lo) / 200, description="T"))
+
+
+def chow_kaneko(f, truth=None):
+    """Sliders for the subimage size and overlap of the spatially varying threshold.
+
+    Small subimages follow the background closely but many are not bimodal (their thresholds
+    are interpolated); large ones straddle too much of the background's variation.
+    Ballard & Brown §5.3 ([Chow and Kaneko 1972]).
+    """
+    import ipywidgets as w
+
+    from cvlib import threshold as T
+    from cvlib.explore import interact
+    from cvlib.plot.threshold import varying_threshold
+
+    f = np.asarray(f, dtype=float)
+
+    def plot(block, overlap, interp):
+        T_map, mask, info = T.chow_kaneko(f, block=(block, block), overlap=overlap,
+                                          interp=interp)
+        return varying_threshold(f, T_map, mask, info, truth=truth)
+
+    return interact(plot,
+                    block=w.IntSlider(value=32, min=16, max=128, step=8, description="block"),
+                    overlap=w.FloatSlider(value=0.5, min=0, max=0.75, step=0.25,
+                                          description="overlap"),
+                    interp=w.Dropdown(options=["bilinear", "block"], description="interp"))
