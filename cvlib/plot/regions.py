@@ -7,7 +7,8 @@ from matplotlib.patches import FancyArrowPatch, Rectangle
 from .. import _validate as v
 from . import PANEL, image, subplots
 
-__all__ = ["label_numbers", "template", "blob_colouring", "partition", "label_colours"]
+__all__ = ["label_numbers", "template", "blob_colouring", "partition", "label_colours",
+           "crack_lines"]
 
 
 def label_colours(labels, background=0, seed: int = 0):
@@ -67,18 +68,30 @@ def blob_colouring(mask, provisional, labels, equivalences, *, axes=None):
     return fig
 
 
-def partition(labels, image_=None, ax=None, *, title=None, boundary="yellow", numbers=False):
-    """A partition drawn as its region boundaries over the image (or over random colours)."""
-    from skimage.segmentation import find_boundaries
+def crack_lines(ax, labels, *, color="yellow", linewidth=1.2):
+    """Draw the boundaries of a label image along its cracks (between pixels)."""
+    from matplotlib.collections import LineCollection
+    lab = np.asarray(labels)
+    r, c = np.nonzero(lab[:, :-1] != lab[:, 1:])             # vertical cracks, right of (r, c)
+    vertical = np.stack([np.c_[c + 0.5, r - 0.5], np.c_[c + 0.5, r + 0.5]], axis=1)
+    r, c = np.nonzero(lab[:-1] != lab[1:])                    # horizontal cracks, below (r, c)
+    horizontal = np.stack([np.c_[c - 0.5, r + 0.5], np.c_[c + 0.5, r + 0.5]], axis=1)
+    ax.add_collection(LineCollection(np.concatenate([vertical, horizontal]), colors=color,
+                                     linewidths=linewidth))
+
+
+def partition(labels, image_=None, ax=None, *, title=None, boundary="yellow", numbers=False,
+              linewidth=None):
+    """A partition drawn as its region boundaries (along the cracks) over the image.
+
+    Without an image, each region gets a random colour.
+    """
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     base = label_colours(lab, background=None) if image_ is None else np.asarray(image_, float)
-    if base.ndim == 2:
-        lo, hi = base.min(), base.max()
-        base = np.repeat(((base - lo) / (hi - lo if hi > lo else 1))[..., None], 3, axis=-1)
-    shown = base.copy()
-    shown[find_boundaries(lab, mode="inner")] = {"yellow": (1, 0.9, 0), "red": (1, 0, 0),
-                                                   "white": (1, 1, 1)}.get(boundary, (1, 0.9, 0))
-    fig = image(np.clip(shown, 0, 1), ax, title=title)
+    fig = image(base, ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    width = linewidth if linewidth is not None else float(np.clip(300 / max(lab.shape), 0.4, 2))
+    crack_lines(ax, lab, color=boundary, linewidth=width)
     if numbers:
-        label_numbers(fig.axes[0] if ax is None else ax, lab, skip=None)
+        label_numbers(ax, lab, skip=None)
     return fig

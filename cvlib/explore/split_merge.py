@@ -1,0 +1,37 @@
+"""Explorer for §5.4: the homogeneity tolerance and the starting level of split and merge."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def homogeneity(f):
+    """Sliders for T and the starting block size of Algorithm 5.3, and a choice of predicate.
+
+    Small T: many small regions (every edge pixel its own); large T: regions leak across
+    weak edges. The start level changes the quadtree, and so the final merges.
+    Ballard & Brown §5.4, Algorithm 5.3.
+    """
+    import ipywidgets as w
+
+    from cvlib import regions, split_merge
+    from cvlib.explore import interact
+    from cvlib.plot.split_merge import stages
+
+    f = np.asarray(f, dtype=float)
+    side = 1 << int(np.ceil(np.log2(max(f.shape))))
+    spread = float(np.ptp(f)) or 1.0
+    predicates = {"range (max - min <= T)": regions.H_range, "std <= T / 4": lambda T:
+                  regions.H_std(T / 4), "pairs (Eq. 5.7)": regions.H_pairs}
+
+    def plot(T, start, predicate):
+        H = predicates[predicate](T)
+        leaves, split = split_merge.quadtree(f, H=H, start_level=start, return_split=True)
+        labels = split_merge.split_and_merge(f, H=H, start_level=start)
+        return stages(f, split, leaves, labels, suptitle=f"{predicate}, T = {T:.3g}")
+
+    return interact(plot,
+                    T=w.FloatSlider(value=round(0.15 * spread, 3), min=0.01 * spread,
+                                    max=0.6 * spread, step=0.01 * spread, description="T"),
+                    start=w.Dropdown(options=[2 ** k for k in range(1, int(np.log2(side)) + 1)],
+                                     value=min(16, side), description="start"),
+                    predicate=w.Dropdown(options=list(predicates), description="H"))
