@@ -1,0 +1,141 @@
+"""Figures for the region adjacency graph and its dual (§5.4.3, Figs. 5.8-5.9)."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import PANEL, image, subplots
+from .regions import label_colours, label_numbers
+
+__all__ = ["partition", "rag", "dual", "figure_5_8", "merge_before_after"]
+
+
+def _out_xy(shape):
+    h, w = shape
+    return (w - 1) / 2, -0.16 * h                      # the surrounding region, above the image
+
+
+def _anchors(labels) -> dict:
+    """A point inside each region (its pixel farthest from the region's boundary): for
+    non-convex regions the centroid can lie outside."""
+    from scipy import ndimage as ndi
+    lab = np.asarray(labels)
+    out = {}
+    for k in np.unique(lab):
+        dist = ndi.distance_transform_edt(np.pad(lab == k, 1))[1:-1, 1:-1]
+        r, c = np.unravel_index(np.argmax(dist), lab.shape)
+        out[int(k)] = (float(c), float(r))
+    return out
+
+
+def _node_xy(anchors, node, shape, outside=-1):
+    return _out_xy(shape) if node == outside else anchors[node]
+
+
+def partition(labels, ax=None, *, title="(a) partition"):
+    """Fig. 5.8 (a): the regions in colour, each numbered at a point inside it."""
+    lab = np.asarray(labels)
+    fig = image(label_colours(lab, background=None, seed=1), ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    for k, (x, y) in _anchors(lab).items():
+        ax.text(x, y, str(k), ha="center", va="center", fontsize=11, weight="bold")
+    return fig
+
+
+def rag(labels, graph, ax=None, *, title="(b) region adjacency graph", highlight=None,
+        outside=-1):
+    """Fig. 5.8 (b): the RAG drawn over the partition: a node inside each region, the
+    surrounding region above the image, an edge per adjacent pair (width ~ boundary length)."""
+    lab = np.asarray(labels)
+    anchors = _anchors(lab)
+    fig = image(label_colours(lab, background=None, seed=1) * 0.5 + 0.5, ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    longest = max((d.get("length", 1) for _, _, d in graph.edges(data=True)), default=1)
+    for a, b, d in graph.edges(data=True):
+        (x0, y0), (x1, y1) = _node_xy(anchors, a, lab.shape, outside), \
+            _node_xy(anchors, b, lab.shape, outside)
+        hot = highlight is not None and {a, b} == set(highlight)
+        ax.plot([x0, x1], [y0, y1], color="red" if hot else "black",
+                linewidth=0.8 + 2.5 * d.get("length", 1) / longest, alpha=0.8, zorder=2,
+                linestyle="--" if outside in (a, b) else "-")
+    for n in graph.nodes:
+        x, y = _node_xy(anchors, n, lab.shape, outside)
+        ax.plot(x, y, "o", markersize=16, color="white", markeredgecolor="black", zorder=3)
+        ax.text(x, y, "OUT" if n == outside else str(n), ha="center", va="center",
+                fontsize=7 if n == outside else 9, zorder=4)
+    h, w = lab.shape
+    ax.set_xlim(-0.5, w - 0.5)
+    ax.set_ylim(h - 0.5, -0.25 * h)
+    return fig
+
+
+_SEGMENT_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown",
+                    "tab:pink", "tab:gray", "tab:olive", "tab:cyan")
+
+
+def _chain_xy(cracks):
+    """The vertices of a chain of cracks, in order, as plot coordinates (x, y)."""
+    cracks = [tuple(map(tuple, c)) for c in cracks]
+    if len(cracks) == 1:
+        chain = list(cracks[0])
+    else:
+        first, second = cracks[0], cracks[1]
+        chain = [first[0] if first[0] not in second else first[1]]
+        for crack in cracks:
+            chain.append(crack[1] if crack[0] == chain[-1] else crack[0])
+    xy = np.array(chain, dtype=float)[:, ::-1] - 0.5
+    return xy[:, 0], xy[:, 1]
+
+
+def dual(labels, graph, ax=None, *, title="(c) dual graph",
+         deleted=None, removed=None, joined=None):
+    """Fig. 5.8 (c): the dual drawn on the lattice: every boundary segment along its cracks
+    (each in its own colour), junctions as dots, dummy nodes of closed loops as squares.
+
+    For Fig. 5.9: `deleted` segments (crack lists) are drawn red and dashed, `removed`
+    junctions as red crosses, `joined` segments thick."""
+    lab = np.asarray(labels)
+    fig = image(np.full(lab.shape + (3,), 0.97), ax, title=title)
+    ax = fig.axes[0] if ax is None else ax
+    for k, (_, _, d) in enumerate(sorted(graph.edges(data=True), key=lambda e: e[2]["cracks"])):
+        thick = joined is not None and any(set(d["cracks"]) == set(j) for j in joined)
+        ax.plot(*_chain_xy(d["cracks"]), color=_SEGMENT_COLOURS[k % len(_SEGMENT_COLOURS)],
+                linewidth=4.5 if thick else 2)
+    for cracks in deleted or []:
+        ax.plot(*_chain_xy(cracks), color="red", linewidth=2.5, linestyle=(0, (2, 1.5)))
+    for n, d in graph.nodes(data=True):
+        i, j = d["pos"]
+        ax.plot(j - 0.5, i - 0.5, "s" if d["dummy"] else "o", markersize=7,
+                markerfacecolor="white" if d["dummy"] else "black", markeredgecolor="black")
+    for i, j in removed or []:
+        ax.plot(j - 0.5, i - 0.5, "x", color="red", markersize=10, markeredgewidth=2)
+    h, w = lab.shape
+    ax.set_xlim(-1.5, w + 0.5)
+    ax.set_ylim(h + 0.5, -1.5)
+    return fig
+
+
+def figure_5_8(labels, graph, dual_graph):
+    """Fig. 5.8: (a) the partition, (b) its region adjacency graph, (c) the dual."""
+    fig, axes = subplots(1, 3, size=(3 * PANEL, PANEL * 1.15))
+    partition(labels, axes[0])
+    rag(labels, graph, axes[1])
+    dual(labels, dual_graph, axes[2])
+    return fig
+
+
+def merge_before_after(before, after, pair):
+    """Fig. 5.9: the RAG and the dual before and after merging `pair` (Algorithm 5.5).
+
+    `before` and `after` are :class:`cvlib.rag.RegionGraphs` (a copy taken before the merge,
+    and the merged one); the deleted segments, removed junctions and joined segments come
+    from ``after.log[-1]``."""
+    log = after.log[-1]
+    fig, axes = subplots(2, 2, size=(2 * PANEL * 1.1, 2 * PANEL * 1.1))
+    rag(before.labels(), before.rag, axes[0, 0], title=f"(a) RAG before merging {pair}",
+        highlight=pair)
+    dual(before.labels(), before.dual, axes[1, 0], title="(a) dual before (red: to delete)",
+         deleted=log["deleted"])
+    rag(after.labels(), after.rag, axes[0, 1], title=f"(b) RAG after: {pair[1]} joined {pair[0]}")
+    dual(after.labels(), after.dual, axes[1, 1], title="(b) dual after (x: removed, thick: "
+         "joined)", removed=log["removed"], joined=log["joined"])
+    return fig
