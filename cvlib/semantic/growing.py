@@ -232,7 +232,8 @@ def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float,
         label -> interpretation name.
     log : dict
         ``step1`` (regions after step 1), ``step2`` [(i, j, S)], ``step3`` [(i, j, P_false)],
-        ``step4`` [(label, interpretation, confidence)], in the order taken.
+        ``step4`` [(label, interpretation, confidence)], in the order taken; ``stages`` the
+        label images after steps 1, 2 and 3 (before the final renumbering).
 
     Notes
     -----
@@ -267,6 +268,7 @@ def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float,
     log = {"step2": [], "step3": [], "step4": []}
     lab = _weak_merge(f, lab, T1)                                   # Step 1
     log["step1"] = int(lab.max())
+    log["stages"] = [lab.copy()]
     stats = BoundaryStats(lab)
 
     def shape_score(i, j):
@@ -280,6 +282,7 @@ def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float,
     queue = PairQueue(stats.neighbours(), shape_score)             # Step 2
     queue.run(shape_merge)
     lab = stats.relabel(lab)
+    log["stages"].append(lab.copy())
     probs = {k: _check_probs(region_model(measure_region(f, lab == k)), len(names))
              for k in stats.area}
     boundary: dict = {}
@@ -304,6 +307,7 @@ def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float,
             del boundary[key]
     queue = PairQueue(queue.neighbours, semantic_score)             # Step 3
     queue.run(semantic_merge)
+    log["stages"].append(lab.copy())
     neighbours, assigned = queue.neighbours, {}
     while len(assigned) < len(probs):                               # Step 4
         k = max((x for x in probs if x not in assigned), key=lambda x: (confidence(probs[x]), -x))
