@@ -292,3 +292,51 @@ def test_recursive_bad_input():
         T.histogram3d_segment(np.zeros((4, 4, 3)), min_count=1000)
     with pytest.raises(ValueError, match="`rgb` must be 3-D"):
         T.histogram3d_segment(np.zeros((4, 4)))
+
+
+# --- §5.3.2: hierarchical refinement ------------------------------------------------------------
+
+@pytest.mark.parametrize("method", ["minimum", "otsu"])
+def test_hierarchical_refinement_on_coins_matches_direct_thresholding(method):
+    from scipy import ndimage as ndi
+    from skimage.segmentation import find_boundaries
+    coins = cvlib.data.coins().astype(float)
+    t = getattr(skimage.filters, f"threshold_{method}")(coins)
+    direct = 1 + (coins > t)
+    errors = {}
+    for band in (1, 2):
+        labels, stats = T.hierarchical_refine(coins, T=t, levels=3, band=band)
+        diff = labels != direct
+        errors[band] = diff.mean()
+        if band == 2:
+            near = ndi.distance_transform_edt(~find_boundaries(direct, mode="inner"))
+            assert diff.mean() <= 0.01 and near[diff].max() <= 2
+    assert errors[1] > errors[2]
+    for s in stats[1:]:                 # only pixels near boundaries are re-examined
+        lab = np.repeat(np.repeat(stats[stats.index(s) - 1]["labels"], 2, 0), 2, 1)
+        cracks = np.sum(lab[:, 1:] != lab[:, :-1]) + np.sum(lab[1:] != lab[:-1])
+        assert s["n_freed"] <= 3 * 2 * (2 * 2) * cracks / 2 + 100
+        assert s["freed"].shape == s["labels"].shape
+
+
+def test_hierarchical_refinement_is_exact_on_a_clean_disk_and_pads_odd_shapes():
+    r, c = np.mgrid[0:61, 0:75]
+    f = 100.0 * ((r - 30.2) ** 2 + (c - 36.7) ** 2 < 400)
+    labels, stats = T.hierarchical_refine(f, T=50, levels=4)
+    assert labels.shape == f.shape and np.array_equal(labels, 1 + (f > 50))
+    assert [s["level"] for s in stats] == [3, 2, 1, 0]
+    nm, _ = T.hierarchical_refine(f, T=50, assign="nearest_mean")
+    assert np.array_equal(nm, labels)
+    custom, _ = T.hierarchical_refine(f, T=50, segment=lambda g: 1 + (g > 50))
+    assert np.array_equal(custom, labels)
+
+
+def test_hierarchical_bad_input():
+    with pytest.raises(ValueError, match="`levels` must be >= 1"):
+        T.hierarchical_refine(np.ones((8, 8)), levels=0, T=1)
+    with pytest.raises(ValueError, match="must be at least 8 x 8"):
+        T.hierarchical_refine(np.ones((4, 8)), levels=4, T=1)
+    with pytest.raises(ValueError, match="`assign` must be one of"):
+        T.hierarchical_refine(np.ones((8, 8)), T=1, assign="mode")
+    with pytest.raises(TypeError, match="`segment` must be callable"):
+        T.hierarchical_refine(np.ones((8, 8)), T=1, segment=3)

@@ -7,7 +7,7 @@ from .. import _validate as v
 from . import PANEL, image, subplots
 
 __all__ = ["histogram", "threshold_figure", "feature_histograms", "splits", "rgb_planes",
-           "channel_histograms", "varying_threshold"]
+           "channel_histograms", "varying_threshold", "refinement"]
 
 _COLOURS = ("tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
 
@@ -162,4 +162,30 @@ def varying_threshold(f, T_map, mask, info, *, truth=None):
     if truth is not None:
         title += f": {np.mean(mask != truth):.1%} wrong"
     image(mask, axes[2], title=title)
+    return fig
+
+
+def refinement(stats, final, direct):
+    """Fig. 5.5: hierarchical refinement level by level (freed pixels in red), then the result
+    against direct thresholding at full resolution (differences in red)."""
+    n = len(stats)
+    fig, axes = subplots(2, max(n, 3), size=(PANEL * max(n, 3), 2 * PANEL * 0.85),
+                         squeeze=False)
+    for ax, s in zip(axes[0], stats):
+        lab = np.asarray(s["labels"], float)
+        shown = np.repeat(((lab - lab.min()) / max(np.ptp(lab), 1) * 0.8 + 0.1)[..., None], 3, -1)
+        if s["freed"] is not None:
+            shown[s["freed"]] = (0.9, 0.1, 0.1)
+        image(shown, ax, title=f"level {s['level']} ({lab.shape[0]} x {lab.shape[1]})"
+              + ("" if s["freed"] is None else f": {s['fraction']:.0%} freed"))
+    for ax in axes[0][n:]:
+        ax.set_axis_off()
+    diff = np.asarray(final) != np.asarray(direct)
+    image(final, axes[1][0], title="hierarchical result")
+    image(direct, axes[1][1], title="direct threshold")
+    shown = np.repeat((np.asarray(direct, float) == np.max(direct))[..., None] * 0.6, 3, -1)
+    shown[diff] = (1.0, 0.1, 0.1)
+    image(shown, axes[1][2], title=f"differences: {diff.mean():.2%} of the pixels")
+    for ax in axes[1][3:]:
+        ax.set_axis_off()
     return fig

@@ -20,10 +20,11 @@ float images get `nbins` bins over their value range. Thresholds are bin *centre
 levels, never bin indices.
 """
 from .mixture import fit_two_gaussians, gaussian_mixture_threshold
+from .pyramid import hierarchical_refine
 from .recursive import FEATURES, colour_features, histogram3d_segment, ohlander
 from .valleys import apply, histogram, histogram_modes, otsu, valley
 from .varying import chow_kaneko, highpass_threshold
 
 __all__ = ["histogram", "histogram_modes", "valley", "otsu", "apply", "fit_two_gaussians",
            "gaussian_mixture_threshold", "chow_kaneko", "highpass_threshold", "FEATURES",
-           "colour_features", "ohlander", "histogram3d_segment"]
+           "colour_features", "ohlander", "histogram3d_segment", "hierarchical_refine"]
