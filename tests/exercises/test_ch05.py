@@ -1,0 +1,356 @@
+"""Hidden tests of the Chapter 5 exercises (graded against ``impl.ch05``)."""
+import networkx as nx
+import numpy as np
+import pytest
+import scipy.ndimage as ndi
+import skimage.filters
+import skimage.graph
+from _expect import array, close, equal, number
+from scipy.optimize import minimize_scalar
+from scipy.stats import norm
+from skimage.data import binary_blobs
+
+import cvlib
+
+# --- helpers (independent of the student's code) ---------------------------------------------
+
+
+def _bijective(a, b):
+    pairs = np.unique(np.stack([np.ravel(a), np.ravel(b)], 1), axis=0)
+    return len(pairs) == len(np.unique(a)) == len(np.unique(b))
+
+
+def _partition_check(got, ref, case):
+    got = array(got, case, shape=ref.shape, dtype_kind="iu")
+    if not _bijective(got, ref):
+        pytest.fail(f"{case}: the labels do not describe the expected regions (two regions "
+                    "share a label, or one region has several)", pytrace=False)
+    if np.any((got == 0) != (ref == 0)):
+        pytest.fail(f"{case}: background pixels must be 0 and blob pixels non-zero", pytrace=False)
+
+
+def _perimeters(lab):
+    p = np.pad(lab, 1, constant_values=lab.min() - 1)
+    out = {int(k): 0 for k in np.unique(lab)}
+    for a, b in ((p[:, :-1], p[:, 1:]), (p[:-1], p[1:])):
+        for x, y in zip(a[a != b].tolist(), b[a != b].tolist()):
+            for z in (x, y):
+                if z in out:
+                    out[z] += 1
+    return out
+
+
+def _pairs(lab, f=None, T1=None):
+    common, weak = {}, {}
+    for a, b, d in ((lab[:, :-1], lab[:, 1:], None if f is None else np.abs(np.diff(f, axis=1))),
+                    (lab[:-1], lab[1:], None if f is None else np.abs(np.diff(f, axis=0)))):
+        m = a != b
+        for k, (x, y) in enumerate(zip(a[m].tolist(), b[m].tolist())):
+            key = (min(x, y), max(x, y))
+            common[key] = common.get(key, 0) + 1
+            if f is not None:
+                weak[key] = weak.get(key, 0) + int(d[m][k] < T1)
+    return common, weak
+
+
+def _dict(value, case):
+    if not isinstance(value, dict):
+        pytest.fail(f"{case}: expected a dict, got {type(value).__name__}", pytrace=False)
+    return {(tuple(int(x) for x in k) if isinstance(k, (tuple, list)) else int(k)): v
+            for k, v in value.items()}
+
+
+U_MASK = np.array([[1, 0, 0, 1, 0, 1],
+                   [1, 0, 0, 1, 0, 0],
+                   [1, 1, 1, 1, 0, 1]])
+
+
+# --- Exercise 5.1 ---------------------------------------------------------------------------
+
+@pytest.mark.points(3)
+def test_ex5_1_blob_labels_equal_connected_components(impl):
+    for k in range(20):
+        mask = binary_blobs(64, rng=k)
+        ref = ndi.label(mask)[0]
+        _partition_check(impl.ch05.blob_labels(mask.astype(int)), ref,
+                         f"blob_labels on binary_blobs(64, rng={k})")
+
+
+@pytest.mark.points(2)
+def test_ex5_1_first_pass_colours_a_u_twice(impl):
+    got = impl.ch05.blob_first_pass(U_MASK)
+    if not (isinstance(got, (tuple, list)) and len(got) == 2):
+        pytest.fail("blob_first_pass must return (provisional, equivalences)", pytrace=False)
+    prov = array(got[0], "blob_first_pass(U) provisional colours", shape=U_MASK.shape,
+                 dtype_kind="iu")
+    if np.any((prov > 0) != (U_MASK > 0)):
+        pytest.fail("blob_first_pass(U): every 1-pixel, and only those, must get a colour",
+                    pytrace=False)
+    u = ndi.label(U_MASK)[0] == 1
+    colours = set(np.unique(prov[u]).tolist())
+    equal(len(colours), 2, "blob_first_pass(U): number of first-scan colours inside the U")
+    recorded = {frozenset(map(int, p)) for p in got[1]}
+    if frozenset(colours) not in recorded:
+        pytest.fail("blob_first_pass(U): the two colours of the U must be recorded as "
+                    "equivalent", pytrace=False)
+
+
+@pytest.mark.points(2)
+def test_ex5_1_resolve_follows_chains_of_equivalences(impl):
+    prov = np.array([[1, 0, 2, 0, 3, 0, 4], [5, 0, 6, 0, 7, 0, 8]])
+    got = impl.ch05.resolve_equivalences(prov, [(2, 1), (3, 2), (7, 8), (5, 6)])
+    ref = np.array([[1, 0, 1, 0, 1, 0, 2], [3, 0, 3, 0, 4, 0, 4]])
+    _partition_check(got, ref, "resolve_equivalences with chains 1~2~3, 7~8, 5~6")
+
+
+@pytest.mark.points(1)
+def test_ex5_1_passes_needed(impl):
+    equal(int(number(impl.ch05.passes_needed(), "passes_needed()")), 2, "passes_needed()")
+
+
+# --- Exercise 5.2 ---------------------------------------------------------------------------
+
+def _voronoi(seed):
+    return cvlib.data.voronoi_labels(shape=(64, 64), n=25, seed=seed)
+
+
+def _island():
+    lab = np.ones((40, 40), int)
+    lab[12:20, 15:25] = 2
+    lab[:, 30:] = 3
+    return lab
+
+
+@pytest.mark.points(3)
+def test_ex5_2_crack_statistics(impl):
+    for seed in range(4):
+        lab = _voronoi(seed)
+        f = np.random.default_rng(seed).random(lab.shape)
+        got = impl.ch05.crack_statistics(lab, f, 0.5)
+        if not isinstance(got, dict) or not {"perimeters", "common", "weak"} <= set(got):
+            pytest.fail("crack_statistics must return a dict with 'perimeters', 'common' and "
+                        "'weak'", pytrace=False)
+        common, weak = _pairs(lab, f, 0.5)
+        case = f"crack_statistics on a Voronoi partition (seed {seed})"
+        equal(_dict(got["perimeters"], case), _perimeters(lab), case + ", perimeters")
+        equal(_dict(got["common"], case), common, case + ", common boundaries")
+        equal({k: v for k, v in _dict(got["weak"], case).items() if v}, {k: v for k, v in
+                                                                        weak.items() if v},
+              case + ", weak counts")
+
+
+@pytest.mark.points(2)
+def test_ex5_2_merged_perimeter_identity(impl):
+    checked = 0
+    for lab in (_voronoi(7), _island()):
+        P = _perimeters(lab)
+        for (i, j), I in _pairs(lab)[0].items():
+            merged = np.where(lab == j, i, lab)
+            close(impl.ch05.merged_perimeter(P[i], P[j], I), _perimeters(merged)[i],
+                  f"merged_perimeter({P[i]}, {P[j]}, {I})", rtol=0, atol=1e-9)
+            checked += 1
+    assert checked > 0
+
+
+@pytest.mark.points(3)
+def test_ex5_2_phagocyte_bound(impl):
+    checked = 0
+    for lab in [_voronoi(s) for s in range(6)] + [_island()]:
+        f = np.random.default_rng(1).random(lab.shape)
+        P = _perimeters(lab)
+        common, weak = _pairs(lab, f, 0.5)
+        if lab.max() == 3:
+            weak = common                        # the island: every crack weak, W = I = P_min
+        for (i, j), I in common.items():
+            W = weak[(i, j)]
+            if W == 0:
+                continue
+            p_min, p_max = min(P[i], P[j]), max(P[i], P[j])
+            T2 = W / p_min                       # the tightest T2 that allows this merge
+            bound = number(impl.ch05.phagocyte_bound(I, p_max, T2),
+                           f"phagocyte_bound({I}, {p_max}, {T2:.4g})")
+            close(bound, p_max + I * (1 / T2 - 2), f"phagocyte_bound({I}, {p_max}, {T2:.4g})",
+                  rtol=1e-9)
+            assert P[i] + P[j] - 2 * I <= bound + 1e-9
+            checked += 1
+    assert checked > 0
+
+
+@pytest.mark.points(1)
+def test_ex5_2_critical_T2(impl):
+    close(impl.ch05.critical_T2(), 0.5, "critical_T2()", rtol=0, atol=1e-12)
+
+
+# --- Exercise 5.3 ---------------------------------------------------------------------------
+
+def _modes(impl, hist, case, **kw):
+    got = impl.ch05.histogram_modes(hist, **kw)
+    if not (isinstance(got, (tuple, list)) and len(got) == 2):
+        pytest.fail(f"{case}: histogram_modes must return (peaks, valleys)", pytrace=False)
+    return (np.asarray(array(got[0], case + " peaks", dtype_kind="iuf"), int).ravel(),
+            np.asarray(array(got[1], case + " valleys", dtype_kind="iuf"), int).ravel())
+
+
+def _mixture(n, w, m, s, seed=0):
+    rng = np.random.default_rng(seed)
+    k = rng.choice(len(w), n, p=w)
+    return rng.normal(np.take(m, k), np.take(s, k))
+
+
+@pytest.mark.points(3)
+def test_ex5_3_three_modes(impl):
+    w, m, s = [0.3, 0.4, 0.3], [50, 120, 200], [10, 15, 12]
+    hist, _ = np.histogram(_mixture(100_000, w, m, s), 256, (0, 256))
+    peaks, valleys = _modes(impl, hist, "three-normal histogram")
+    equal(len(peaks), 3, "three-normal histogram: number of peaks")
+    if np.any(np.abs(np.sort(peaks) - m) > 3):
+        pytest.fail("three-normal histogram: a peak is more than 3 bins from its mode",
+                    pytrace=False)
+    density = lambda t: sum(a * norm.pdf(t, b, c) for a, b, c in zip(w, m, s))
+    minima = [minimize_scalar(density, bounds=b, method="bounded").x
+              for b in ((50, 120), (120, 200))]
+    equal(len(valleys), 2, "three-normal histogram: number of valleys")
+    if np.any(np.abs(np.sort(valleys) + 0.5 - minima) > 4):
+        pytest.fail("three-normal histogram: a valley is more than 4 bins from the density's "
+                    "minimum", pytrace=False)
+
+
+@pytest.mark.points(2)
+def test_ex5_3_one_and_two_modes(impl):
+    hist, _ = np.histogram(np.random.default_rng(0).normal(128, 20, 100_000), 256, (0, 256))
+    peaks, valleys = _modes(impl, hist, "one normal")
+    equal((len(peaks), len(valleys)), (1, 0), "one normal: (peaks, valleys)")
+    x = np.clip(_mixture(200_000, [0.4, 0.6], [80, 160], [12, 20]), 0, 255)
+    hist, edges = np.histogram(x, 256, (0, 256))
+    centers = (edges[:-1] + edges[1:]) / 2
+    peaks, valleys = _modes(impl, hist, "two normals")
+    equal(len(valleys), 1, "two normals: number of valleys")
+    ref = skimage.filters.threshold_minimum(hist=(hist, centers))
+    if abs(centers[valleys[0]] - ref) > 3:
+        pytest.fail("two normals: the valley is more than 3 bins from the histogram minimum",
+                    pytrace=False)
+
+
+@pytest.mark.points(1)
+def test_ex5_3_flat_histogram(impl):
+    peaks, valleys = _modes(impl, np.full(256, 100), "constant histogram")
+    equal((len(peaks), len(valleys)), (0, 0), "constant histogram: (peaks, valleys)")
+
+
+# --- Exercise 5.4 ---------------------------------------------------------------------------
+
+def _rag_sets(lab):
+    g = skimage.graph.RAG(lab, connectivity=1)
+    return {int(n): {int(m) for m in g[n]} for n in g.nodes}
+
+
+@pytest.mark.points(1)
+def test_ex5_4_neighbour_lists(impl):
+    lab = _voronoi(0)
+    got = _dict(impl.ch05.neighbour_lists(lab), "neighbour_lists")
+    equal({k: set(map(int, v)) for k, v in got.items()}, _rag_sets(lab),
+          "neighbour_lists on a Voronoi partition")
+
+
+@pytest.mark.points(4)
+def test_ex5_4_fifteen_merges(impl):
+    lab = _voronoi(0)
+    graph = nx.Graph([(int(a), int(b)) for a, b in skimage.graph.RAG(lab, connectivity=1).edges])
+    lists = impl.ch05.neighbour_lists(lab)
+    rng = np.random.default_rng(0)
+    for step in range(15):
+        edges = sorted(graph.edges)
+        i, j = sorted(edges[rng.integers(len(edges))])
+        degree = graph.degree(i) + graph.degree(j)
+        got = impl.ch05.merge_regions(lists, i, j)
+        if not (isinstance(got, (tuple, list)) and len(got) == 2):
+            pytest.fail("merge_regions must return (new_lists, touched)", pytrace=False)
+        lists, touched = got
+        lab = np.where(lab == j, i, lab)
+        graph = nx.contracted_nodes(graph, i, j, self_loops=False)
+        case = f"merge_regions, merge {step + 1} of 15 ({j} into {i})"
+        sets = {k: set(map(int, v)) for k, v in _dict(lists, case).items()}
+        equal(sets, _rag_sets(lab), case + ": neighbour lists vs the merged image")
+        equal(sets, {int(n): set(graph[n]) for n in graph.nodes}, case + ": vs the contracted "
+              "graph")
+        if int(number(touched, case + ": touched")) > degree + 2:
+            pytest.fail(f"{case}: the merge visited more lists than the neighbours of i and j",
+                        pytrace=False)
+
+
+# --- Exercise 5.5 ---------------------------------------------------------------------------
+
+@pytest.mark.points(2)
+def test_ex5_5_junction_degrees(impl):
+    quad = np.kron(np.array([[1, 2], [3, 4]]), np.ones((4, 4), int))
+    t = np.ones((8, 8), int)
+    t[4:, :4], t[4:, 4:] = 2, 3
+    for lab, ref, name in ((quad, {4: 1}, "four quadrants"), (t, {3: 1}, "a T junction")):
+        got = {k: v for k, v in _dict(impl.ch05.junction_degrees(lab), name).items() if v}
+        equal(got, ref, f"junction_degrees({name})")
+    three = total = 0
+    for seed in range(5):
+        sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
+        got = _dict(impl.ch05.junction_degrees(cvlib.data.voronoi_labels(shape=(96, 96),
+                                                                         seeds=sites)), "Voronoi")
+        three += got.get(3, 0)
+        total += got.get(3, 0) + got.get(4, 0)
+    if not total or three / total < 0.9:
+        pytest.fail("junction_degrees on digital Voronoi partitions: junctions of three "
+                    "should be at least 90% of all junctions", pytrace=False)
+
+
+@pytest.mark.points(1)
+def test_ex5_5_generic_degree(impl):
+    equal(int(number(impl.ch05.generic_junction_degree(), "generic_junction_degree()")), 3,
+          "generic_junction_degree()")
+
+
+# --- Exercises 5.6 and 5.7 ------------------------------------------------------------------
+
+@pytest.mark.points(3)
+def test_ex5_6_cell_complex_of_octants_and_columns(impl):
+    octants = np.kron(np.arange(1, 9).reshape(2, 2, 2), np.ones((8, 8, 8), int))
+    columns = np.kron(np.arange(1, 5).reshape(1, 2, 2), np.ones((6, 5, 5), int))
+    for vol, ref, name in ((octants, {"volumes": 8, "faces": 12, "curves": 6, "points": 1},
+                            "2 x 2 x 2 octants"),
+                           (columns, {"volumes": 4, "faces": 4, "curves": 1, "points": 0},
+                            "four columns")):
+        got = impl.ch05.cell_complex_3d(vol)
+        if not isinstance(got, dict):
+            pytest.fail(f"cell_complex_3d({name}) must return a dict", pytrace=False)
+        equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
+
+
+@pytest.mark.points(1)
+def test_ex5_6_needs_new_structure(impl):
+    equal(bool(impl.ch05.needs_new_structure()), True, "needs_new_structure()")
+
+
+def _faces(vol):
+    out = {}
+    for axis in range(3):
+        a, b = np.moveaxis(vol, axis, 0)[1:], np.moveaxis(vol, axis, 0)[:-1]
+        m = a != b
+        for x, y in zip(a[m].tolist(), b[m].tolist()):
+            out[(min(x, y), max(x, y))] = out.get((min(x, y), max(x, y)), 0) + 1
+    return out
+
+
+@pytest.mark.points(3)
+def test_ex5_7_volume_merges(impl):
+    rng = np.random.default_rng(0)
+    vol = np.kron(rng.permutation(27).reshape(3, 3, 3) + 1, np.ones((8, 8, 8), int))
+    adjacency = impl.ch05.volume_adjacency(vol)
+    equal(_dict(adjacency, "volume_adjacency"), _faces(vol), "volume_adjacency of 27 blocks")
+    for step in range(6):
+        pairs = sorted(_faces(vol))
+        i, j = pairs[rng.integers(len(pairs))]
+        adjacency = impl.ch05.merge_volumes(adjacency, i, j)
+        vol = np.where(vol == j, i, vol)
+        case = f"merge_volumes, merge {step + 1} of 6 ({j} into {i})"
+        got = _dict(adjacency, case)
+        ref_rag = skimage.graph.RAG(vol, connectivity=1)
+        equal(set(got), {(min(int(a), int(b)), max(int(a), int(b))) for a, b in ref_rag.edges},
+              case + ": adjacent pairs")
+        equal(got, _faces(vol), case + ": face counts")
