@@ -19,7 +19,8 @@ def melting(f):
     from cvlib.plot.regions import partition
     from cvlib.regions import grey_blob_colouring
 
-    f = np.asarray(f, dtype=float)
+    from cvlib import _validate as v
+    f = v.as_image(f, "f")
     atoms = int(grey_blob_colouring(f, 0).max())
     spread = float(np.ptp(f)) or 1.0
 

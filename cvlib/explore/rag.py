@@ -18,7 +18,11 @@ def merge_decisions(labels, f=None):
     from cvlib.plot.rag import dual, rag
     from cvlib.rag import OUT, RegionGraphs
 
-    labels = np.asarray(labels)
+    from cvlib import _validate as v
+    labels = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    if f is not None:
+        f = v.as_image(f, "f")
+        v.same_shape(("labels", labels), ("f", f))
     rules = ["longest boundary"] + ([] if f is None else ["closest means"])
 
     def choose(g, rule):

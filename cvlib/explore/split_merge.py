@@ -17,7 +17,8 @@ def homogeneity(f):
     from cvlib.explore import interact
     from cvlib.plot.split_merge import stages
 
-    f = np.asarray(f, dtype=float)
+    from cvlib import _validate as v
+    f = v.as_image(f, "f")
     side = 1 << int(np.ceil(np.log2(max(f.shape))))
     spread = float(np.ptp(f)) or 1.0
     predicates = {"range (max - min <= T)": regions.H_range, "std <= T / 4": lambda T:

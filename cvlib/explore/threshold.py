@@ -18,7 +18,8 @@ def histogram_threshold(f, truth=None, *, nbins: int = 256):
     from cvlib.plot import image, subplots
     from cvlib.plot.threshold import histogram
 
-    f = np.asarray(f, dtype=float)
+    from cvlib import _validate as v
+    f = v.as_image(f, "f")
     marks = {"valley": T.valley(f, nbins), "Otsu": T.otsu(f, nbins)}
     try:
         marks["two normals"] = T.gaussian_mixture_threshold(f, nbins)[0]
@@ -53,7 +54,8 @@ def chow_kaneko(f, truth=None):
     from cvlib.explore import interact
     from cvlib.plot.threshold import varying_threshold
 
-    f = np.asarray(f, dtype=float)
+    from cvlib import _validate as v
+    f = v.as_image(f, "f")
 
     def plot(block, overlap, interp):
         T_map, mask, info = T.chow_kaneko(f, block=(block, block), overlap=overlap,

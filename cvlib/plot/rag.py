@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _validate as v
 from . import PANEL, image, subplots
 from .regions import label_colours, label_numbers
 
@@ -18,7 +19,7 @@ def _anchors(labels) -> dict:
     """A point inside each region (its pixel farthest from the region's boundary): for
     non-convex regions the centroid can lie outside."""
     from scipy import ndimage as ndi
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     out = {}
     for k in np.unique(lab):
         dist = ndi.distance_transform_edt(np.pad(lab == k, 1))[1:-1, 1:-1]
@@ -27,13 +28,19 @@ def _anchors(labels) -> dict:
     return out
 
 
+def _graph(g, name):
+    import networkx as nx
+    if not isinstance(g, nx.Graph):
+        raise TypeError(f"`{name}` must be a networkx graph, got {v.describe(g)}")
+
+
 def _node_xy(anchors, node, shape, outside=-1):
     return _out_xy(shape) if node == outside else anchors[node]
 
 
 def partition(labels, ax=None, *, title="(a) partition"):
     """Fig. 5.8 (a): the regions in colour, each numbered at a point inside it."""
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     fig = image(label_colours(lab, background=None, seed=1), ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     for k, (x, y) in _anchors(lab).items():
@@ -45,7 +52,8 @@ def rag(labels, graph, ax=None, *, title="(b) region adjacency graph", highlight
         outside=-1):
     """Fig. 5.8 (b): the RAG drawn over the partition: a node inside each region, the
     surrounding region above the image, an edge per adjacent pair (width ~ boundary length)."""
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    _graph(graph, "graph")
     anchors = _anchors(lab)
     fig = image(label_colours(lab, background=None, seed=1) * 0.5 + 0.5, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
@@ -93,7 +101,8 @@ def dual(labels, graph, ax=None, *, title="(c) dual graph",
 
     For Fig. 5.9: `deleted` segments (crack lists) are drawn red and dashed, `removed`
     junctions as red crosses, `joined` segments thick."""
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    _graph(graph, "graph")
     fig = image(np.full(lab.shape + (3,), 0.97), ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     for k, (_, _, d) in enumerate(sorted(graph.edges(data=True), key=lambda e: e[2]["cracks"])):
@@ -129,6 +138,8 @@ def merge_before_after(before, after, pair):
     `before` and `after` are :class:`cvlib.rag.RegionGraphs` (a copy taken before the merge,
     and the merged one); the deleted segments, removed junctions and joined segments come
     from ``after.log[-1]``."""
+    if not getattr(after, "log", None):
+        raise ValueError("`after` must be a RegionGraphs that has merged at least once")
     log = after.log[-1]
     fig, axes = subplots(2, 2, size=(2 * PANEL * 1.1, 2 * PANEL * 1.1))
     rag(before.labels(), before.rag, axes[0, 0], title=f"(a) RAG before merging {pair}",

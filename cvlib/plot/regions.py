@@ -23,7 +23,7 @@ def label_colours(labels, background=0, seed: int = 0):
 
 def label_numbers(ax, labels, *, skip=0, fontsize=8, color="white"):
     """Write each pixel's label in its cell (for small label images)."""
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     for (r, c), value in np.ndenumerate(lab):
         if value != skip:
             ax.text(c, r, str(value), ha="center", va="center", fontsize=fontsize, color=color)
@@ -54,6 +54,10 @@ def template(ax=None):
 
 def blob_colouring(mask, provisional, labels, equivalences, *, axes=None):
     """Fig. 5.1: the template, the first scan's colours, and the resolved labels, numbered."""
+    mask = v.as_array(mask, "mask", ndim=2, dtype_kind="biu")
+    provisional = v.as_array(provisional, "provisional", ndim=2, dtype_kind="iu")
+    labels = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    v.same_shape(("mask", mask), ("provisional", provisional), ("labels", labels))
     if axes is None:
         fig, axes = subplots(1, 4, size=(4 * PANEL, PANEL * 0.95))
     fig = axes[0].figure
@@ -71,7 +75,7 @@ def blob_colouring(mask, provisional, labels, equivalences, *, axes=None):
 def crack_lines(ax, labels, *, color="yellow", linewidth=1.2):
     """Draw the boundaries of a label image along its cracks (between pixels)."""
     from matplotlib.collections import LineCollection
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     r, c = np.nonzero(lab[:, :-1] != lab[:, 1:])             # vertical cracks, right of (r, c)
     vertical = np.stack([np.c_[c + 0.5, r - 0.5], np.c_[c + 0.5, r + 0.5]], axis=1)
     r, c = np.nonzero(lab[:-1] != lab[1:])                    # horizontal cracks, below (r, c)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import _validate as v
 from . import PANEL, image, subplots
 from .regions import partition
 
@@ -35,6 +36,11 @@ def tree(t, ax=None, *, highlight=None, show=None, max_classes=4):
     `highlight` is a leaf path (tuple of child indices) or a measurement vector; `show` the
     class whose probability is printed in it (default: the most probable).
     """
+    from ..semantic import ClassificationTree
+    if not isinstance(t, ClassificationTree):
+        raise TypeError(f"`t` must be a ClassificationTree, got {v.describe(t)}")
+    if show is not None:
+        v.choice(show, "show", t.classes)
     if highlight is not None and not isinstance(highlight, tuple):
         highlight = t.leaf_of(highlight)
     pos: dict = {}
@@ -87,6 +93,9 @@ def tree(t, ax=None, *, highlight=None, show=None, max_classes=4):
 
 def stages(rgb, log, labels, assignment, classes, colours=None):
     """Algorithm 5.6 step by step: the regions after steps 1, 2 and 3, and the interpretation."""
+    rgb = v.as_image(rgb, "rgb", ndim=(2, 3))
+    if not isinstance(log, dict) or len(log.get("stages", [])) != 3:
+        raise ValueError("`log` must be semantic_region_growing's log (with three stages)")
     fig, axes = subplots(1, 4, size=(4 * PANEL, PANEL * 1.05))
     names = ("1. weak boundaries", "2. size and shape", "3. semantic merges")
     for ax, lab, name in zip(axes[:3], log["stages"], names):

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import Rectangle
 
+from .. import _validate as v
 from . import PANEL, image, subplots
 
 __all__ = ["quadtree", "stages", "state_space"]
@@ -14,9 +15,12 @@ def quadtree(f, leaves, ax=None, *, title=None, color="yellow", linewidth=0.6, h
 
     `highlight` is a set of leaves drawn in red (e.g. the blocks made by sibling merges).
     """
+    f = v.as_float_array(f, "f", ndim=2)
+    if not all(len(leaf) == 3 for leaf in leaves):
+        raise ValueError("`leaves` must be (row, col, size) triples")
     fig = image(f, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
-    h, w = np.shape(f)[:2]
+    h, w = f.shape
     for r, c, s in leaves:
         hot = highlight is not None and (r, c, s) in highlight
         ax.add_patch(Rectangle((c - 0.5, r - 0.5), min(s, w - c), min(s, h - r), fill=False,
@@ -43,6 +47,8 @@ def state_space(f, labels0, trace, *, n=6):
     """§5.4.1: the states a search visited (each a partition), with their objective values."""
     from .regions import partition
     from ..regions import relabel_raster
+    if not trace:
+        raise ValueError("`trace` must hold at least one (state, value) pair")
     steps = trace[:: max(1, len(trace) // n)][:n - 1] + [trace[-1]]
     fig, axes = subplots(1, len(steps), size=(PANEL * 0.8 * len(steps), PANEL * 0.85))
     lab0 = relabel_raster(np.asarray(labels0))

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import FancyArrowPatch
 
+from .. import _validate as v
 from . import PANEL, subplots
 from .regions import label_colours, partition
 
@@ -15,7 +16,7 @@ _REGION_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple
 def as_text(S) -> str:
     """The supergrid as characters: O pixel, + interior crack, | and - boundary cracks,
     . vertex (the book's "unassigned" sites)."""
-    S = np.asarray(S)
+    S = v.as_array(S, "S", ndim=2, dtype_kind="iu")
     rows = []
     for a, row in enumerate(S):
         out = []
@@ -36,7 +37,7 @@ def supergrid(labels, ax=None, *, title="supergrid"):
     """Fig. 5.6: pixel sites (O, coloured by region), crack sites (+) and vertices (dots);
     boundary cracks drawn as thick lines between their vertices."""
     from ..melting import CRACK_BOUNDARY, supergrid as grid
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     S = grid(lab)
     fig, ax = (subplots(size=(PANEL * 1.1, PANEL * 1.1)) if ax is None else (ax.figure, ax))
     values = {k: _REGION_COLOURS[n % len(_REGION_COLOURS)] for n, k in enumerate(np.unique(lab))}
@@ -71,7 +72,9 @@ def directed_cracks(labels, edges, ax=None, *, title=None, path=None):
     `edges` maps label -> directed cracks ((i0, j0), (i1, j1)) (``directed_cracks`` or
     ``CrackBoundary.edges``); `path` is a crack path (vertices) drawn dashed (a split).
     """
-    lab = np.asarray(labels)
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    if not isinstance(edges, dict):
+        raise TypeError(f"`edges` must map labels to directed cracks, got {v.describe(edges)}")
     fig, ax = (subplots(size=(PANEL, PANEL)) if ax is None else (ax.figure, ax))
     ax.imshow(label_colours(lab, background=None, seed=3) * 0.35 + 0.65,
               interpolation="nearest")
@@ -99,7 +102,10 @@ def directed_cracks(labels, edges, ax=None, *, title=None, path=None):
 def melting(f, labels1, history, *, counts=None, final=None):
     """Boundary melting over its merges: after step 1, after some merges of step 2, at the end
     of step 2, and at the end of step 3 (Algorithm 5.4)."""
-    lab = np.asarray(labels1).copy()
+    lab = v.as_array(labels1, "labels1", ndim=2, dtype_kind="iu").copy()
+    if not isinstance(history, list):
+        raise TypeError(f"`history` must be boundary_melting's list of merges, got "
+                        f"{v.describe(history)}")
     n2 = sum(1 for h in history if h["step"] == 2)
     counts = sorted({0, n2 // 2, n2, len(history)}) if counts is None else counts
     ncols = 2 if len(counts) == 4 else len(counts)

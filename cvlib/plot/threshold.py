@@ -20,6 +20,8 @@ def histogram(f, thresholds=None, ax=None, *, nbins=256, range=None, fit=None, p
     densities scaled to counts; `peaks` are grey levels marked with triangles.
     """
     from ..threshold import histogram as hist_of
+    if thresholds is not None and not isinstance(thresholds, dict):
+        raise TypeError(f"`thresholds` must be a dict name -> T, got {v.describe(thresholds)}")
     counts, centers = f if isinstance(f, tuple) else hist_of(f, nbins, range)
     fig, ax = (subplots(size=(1.6 * PANEL, PANEL)) if ax is None else (ax.figure, ax))
     width = float(np.median(np.diff(centers))) if len(centers) > 1 else 1.0
@@ -71,6 +73,8 @@ def feature_histograms(rgb, entry=None, *, features=None, nbins=64):
     """
     from ..threshold import FEATURES, colour_features
     features = FEATURES if features is None else features
+    if entry is not None and not (isinstance(entry, dict) and "region" in entry):
+        raise TypeError(f"`entry` must be one split of ohlander's log, got {v.describe(entry)}")
     feats = colour_features(rgb, features)
     region = np.ones(np.shape(rgb)[:2], bool) if entry is None else entry["region"]
     n = len(features)
@@ -97,9 +101,11 @@ def feature_histograms(rgb, entry=None, *, features=None, nbins=64):
 
 def splits(rgb, log, *, n=4):
     """Fig. 5.3 (c): the first `n` splits, each as its region with the in-range pixels lit."""
-    n = min(n, len(log))
-    fig, axes = subplots(1, max(n, 1), size=(PANEL * max(n, 1), PANEL), squeeze=False)
-    img = np.asarray(rgb, float)
+    img = v.as_image(rgb, "rgb", ndim=3, channels=3)
+    if not isinstance(log, list) or not log:
+        raise ValueError(f"`log` must be a non-empty list of splits, got {v.describe(log)}")
+    n = min(v.integer(n, "n", min=1), len(log))
+    fig, axes = subplots(1, n, size=(PANEL * n, PANEL), squeeze=False)
     for k, (ax, e) in enumerate(zip(axes.ravel(), log)):
         shown = img * 0.25
         shown[e["region"]] = img[e["region"]] * 0.6
@@ -112,9 +118,10 @@ def splits(rgb, log, *, n=4):
 
 def channel_histograms(rgb, *, nbins=64):
     """The three 1-D channel histograms of an RGB image (each shows fewer peaks than 3-D)."""
+    rgb = v.as_image(rgb, "rgb", ndim=3, channels=3)
     fig, axes = subplots(1, 3, size=(3 * PANEL, 0.7 * PANEL))
     for ax, c, name in zip(axes, range(3), ("red", "green", "blue")):
-        ax.hist(np.asarray(rgb)[..., c].ravel(), bins=nbins, range=(0, 1), color=name,
+        ax.hist(rgb[..., c].ravel(), bins=nbins, range=(0, 1), color=name,
                 alpha=0.7)
         ax.set_title(f"{name} channel", fontsize=9)
         ax.tick_params(labelsize=7)
@@ -148,6 +155,8 @@ def rgb_planes(hist, peaks=None):
 
 def varying_threshold(f, T_map, mask, info, *, truth=None):
     """Chow-Kaneko: the subimage centres (bimodal or filled), the threshold surface, f > T."""
+    f = v.as_float_array(f, "f", ndim=2)
+    v.same_shape(("f", f), ("T_map", np.asarray(T_map)), ("mask", np.asarray(mask)))
     fig, axes = subplots(1, 3, size=(3.3 * PANEL, PANEL))
     image(f, axes[0], title="image and subimage centres")
     c = info["centers"]
@@ -168,6 +177,10 @@ def varying_threshold(f, T_map, mask, info, *, truth=None):
 def refinement(stats, final, direct):
     """Fig. 5.5: hierarchical refinement level by level (freed pixels in red), then the result
     against direct thresholding at full resolution (differences in red)."""
+    if not isinstance(stats, list) or not stats:
+        raise ValueError(f"`stats` must be hierarchical_refine's list of levels, got "
+                         f"{v.describe(stats)}")
+    v.same_shape(("final", np.asarray(final)), ("direct", np.asarray(direct)))
     n = len(stats)
     fig, axes = subplots(2, max(n, 3), size=(PANEL * max(n, 3), 2 * PANEL * 0.85),
                          squeeze=False)

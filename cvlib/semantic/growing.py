@@ -173,27 +173,20 @@ def tree_models(region_tree: ClassificationTree, boundary_tree: ClassificationTr
 
 def _weak_merge(f, labels, T1):
     """Step 1: merge regions that share at least one weak crack (value difference < T1)."""
-    stats_pairs = {}
-    for la, lb, fa, fb in ((labels[:, :-1], labels[:, 1:], f[:, :-1], f[:, 1:]),
-                           (labels[:-1], labels[1:], f[:-1], f[1:])):
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    keys, lab = np.unique(labels, return_inverse=True)
+    lab = lab.reshape(labels.shape)
+    a, b = [], []
+    for la, lb, fa, fb in ((lab[:, :-1], lab[:, 1:], f[:, :-1], f[:, 1:]),
+                           (lab[:-1], lab[1:], f[:-1], f[1:])):
         d = np.linalg.norm(fa - fb, axis=-1) if f.ndim == 3 else np.abs(fa - fb)
         weak = (la != lb) & (d < T1)
-        for a, b in zip(la[weak].tolist(), lb[weak].tolist()):
-            stats_pairs[(min(a, b), max(a, b))] = True
-    parent = {int(k): int(k) for k in np.unique(labels)}
-
-    def find(a):
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-    for a, b in stats_pairs:
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[max(ra, rb)] = min(ra, rb)
-    keys = np.array(sorted(parent))
-    return relabel_raster(np.array([find(k) for k in keys.tolist()])[np.searchsorted(keys,
-                                                                                     labels)])
+        a.append(la[weak])
+        b.append(lb[weak])
+    a, b = np.concatenate(a), np.concatenate(b)
+    graph = coo_matrix((np.ones(len(a)), (a, b)), shape=(len(keys), len(keys)))
+    return relabel_raster(connected_components(graph, directed=False)[1][lab] + 1)
 
 
 def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float, c1: float,
