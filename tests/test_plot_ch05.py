@@ -69,7 +69,7 @@ def test_split_merge_figures():
     leaves, split = cvlib.split_merge.quadtree(f, T=0.1, start_level=4, return_split=True)
     labels = cvlib.split_merge.split_and_merge(f, T=0.1, start_level=4)
     fig = plot.split_merge.stages(f, split, leaves, labels)
-    assert len(fig.axes) == 3 and len(fig.axes[0].patches) == len(split)
+    assert len(fig.axes) == 3 and len(fig.axes[0].collections[0].get_paths()) == len(split)
     blocks = np.kron(np.arange(1, 5).reshape(2, 2), np.ones((16, 16), int))
     _, _, trace = cvlib.split_merge.state_space_merge(f, blocks)
     assert len(plot.split_merge.state_space(f, blocks, trace, n=3).axes) <= 3

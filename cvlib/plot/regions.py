@@ -94,7 +94,7 @@ def partition(labels, image_=None, ax=None, *, title=None, boundary="yellow", nu
     base = label_colours(lab, background=None) if image_ is None else np.asarray(image_, float)
     fig = image(base, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
-    width = linewidth if linewidth is not None else float(np.clip(300 / max(lab.shape), 0.4, 2))
+    width = linewidth if linewidth is not None else float(np.clip(200 / max(lab.shape), 0.4, 1.5))
     crack_lines(ax, lab, color=boundary, linewidth=width)
     if numbers:
         label_numbers(ax, lab, skip=None)

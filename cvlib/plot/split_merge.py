@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.patches import Rectangle
+from matplotlib.collections import PolyCollection
 
 from .. import _validate as v
 from . import PANEL, image, subplots
@@ -21,11 +21,15 @@ def quadtree(f, leaves, ax=None, *, title=None, color="yellow", linewidth=0.6, h
     fig = image(f, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     h, w = f.shape
-    for r, c, s in leaves:
-        hot = highlight is not None and (r, c, s) in highlight
-        ax.add_patch(Rectangle((c - 0.5, r - 0.5), min(s, w - c), min(s, h - r), fill=False,
-                               edgecolor="red" if hot else color,
-                               linewidth=2 * linewidth if hot else linewidth))
+    boxes, hot = [], []
+    for r, c, s in leaves:          # one polygon per leaf, clipped to the image
+        x0, y0, x1, y1 = c - 0.5, r - 0.5, min(c + s, w) - 0.5, min(r + s, h) - 0.5
+        boxes.append([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+        hot.append(highlight is not None and (r, c, s) in highlight)
+    hot = np.array(hot, bool)
+    ax.add_collection(PolyCollection(boxes, facecolors="none",
+                                     edgecolors=np.where(hot, "red", color).tolist(),
+                                     linewidths=np.where(hot, 2 * linewidth, linewidth)))
     return fig
 
 

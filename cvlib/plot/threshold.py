@@ -25,7 +25,8 @@ def histogram(f, thresholds=None, ax=None, *, nbins=256, range=None, fit=None, p
     counts, centers = f if isinstance(f, tuple) else hist_of(f, nbins, range)
     fig, ax = (subplots(size=(1.6 * PANEL, PANEL)) if ax is None else (ax.figure, ax))
     width = float(np.median(np.diff(centers))) if len(centers) > 1 else 1.0
-    ax.bar(centers, counts, width=width, color="0.6", edgecolor="none")
+    edges = np.r_[centers - width / 2, centers[-1] + width / 2]
+    ax.stairs(counts, edges, fill=True, color="0.6")
     if fit is not None:
         total = counts.sum() * width
         x = np.linspace(centers[0], centers[-1], 600)
@@ -85,7 +86,7 @@ def feature_histograms(rgb, entry=None, *, features=None, nbins=64):
         x = feats[name][region]
         x = x[np.isfinite(x)]
         lo, hi = (0, 360) if name == "H" else (np.nanmin(feats[name]), np.nanmax(feats[name]))
-        ax.hist(x, bins=nbins, range=(lo, hi), color="0.55")
+        ax.stairs(*np.histogram(x, bins=nbins, range=(lo, hi)), fill=True, color="0.55")
         chosen = entry is not None and entry["feature"] == name
         if chosen:
             t_lo, t_hi = entry["thresholds"]
@@ -121,8 +122,8 @@ def channel_histograms(rgb, *, nbins=64):
     rgb = v.as_image(rgb, "rgb", ndim=3, channels=3)
     fig, axes = subplots(1, 3, size=(3 * PANEL, 0.7 * PANEL))
     for ax, c, name in zip(axes, range(3), ("red", "green", "blue")):
-        ax.hist(rgb[..., c].ravel(), bins=nbins, range=(0, 1), color=name,
-                alpha=0.7)
+        ax.stairs(*np.histogram(rgb[..., c], bins=nbins, range=(0, 1)), fill=True, color=name,
+                  alpha=0.7)
         ax.set_title(f"{name} channel", fontsize=9)
         ax.tick_params(labelsize=7)
     return fig
