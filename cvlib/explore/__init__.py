@@ -42,7 +42,9 @@ def interact(plot, **controls):
     for c in controls.values():
         c.observe(redraw, names="value")
     redraw()
-    box = w.VBox([w.HBox(list(controls.values())), out])
+    # wrap the controls onto several rows rather than squeezing sliders to nothing
+    row = w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap"))
+    box = w.VBox([row, out])
     box.add_class("cvlib-explorer")
     return box
 
