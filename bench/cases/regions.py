@@ -127,13 +127,23 @@ CASES = [
     Case("rag.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
          _sk_rag, _edge_jaccard, "Jaccard index of the edge sets", tolerance=1.0,
          higher_is_better=True, requires=("cvlib.rag",), note="SLIC superpixels of coffee",
-         plan="Grows faster than the pixel count (the number of regions grows with the image "
-              "here): look for per-region work over the whole image in the module.", **ch5),
+         plan="Superlinear growth: every region's centroid is computed with a mask over the "
+              "whole image (coords[:, lab.ravel() == k] in region_adjacency_graph), O(regions x "
+              "pixels); np.bincount(lab.ravel(), weights=coords[i]) / area gives all centroids in "
+              "one pass. The segment count per edge (dual_graph) is the other cost.", **ch5),
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
          sizes=(128, 256, 512), requires=("cvlib.split_merge",),
-         note="Algorithm 5.3 on the camera image, T = 12; no library peer", **ch5),
+         note="Algorithm 5.3 on the camera image, T = 12; no library peer",
+         plan="Profile (256²): most of the time is the merge step's predicate on the union of "
+              "two regions, evaluated ~200 000 times with numpy reductions over the regions' "
+              "pixels. Keeping each region's min, max (or sums) and merging those makes each "
+              "test O(1) for H = max - min <= T.", **ch5),
     Case("melting.boundary_melting", None, _melting_input, _melting,
          sizes=(128, 256, 512), requires=("cvlib.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
-              "peer", **ch5),
+              "peer", plan="Cost grows about as the square of the pixel count (2-4 s at 256², "
+                           "20-90 s at 512² depending on the load): the priority queue of "
+                           "regions.cracks.run re-scores boundaries after every merge. Fine "
+                           "for the notebook's small images; a 512² image is too slow to "
+                           "explore.", **ch5),
 ]
