@@ -19,8 +19,7 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book doctor coverage exercises notebooks bench clean \
-        test-browser site
+.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"

@@ -38,8 +38,8 @@ TOP_FILES = ("environment.txt", "pyproject.toml", "tools/lab-overrides.json", "t
              "tests/nbval_sanitize.cfg")
 TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
-            "tests/test_bench.py", "cvlib/grading/")
-DROPPED_TARGETS = ("exercises", "bench", "notebooks")
+            "tests/test_bench.py", "tests/browser/", "cvlib/grading/")
+DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site")
 MIN_LINE = 20
 
 
@@ -68,12 +68,17 @@ def student_makefile(text: str) -> str:
         target = re.match(r"^([A-Za-z_-]+):", line)
         if target:
             skipping = target.group(1) in DROPPED_TARGETS
+            while skipping and lines and lines[-1].startswith("#"):
+                lines.pop()  # the comment that introduces a dropped target
         elif skipping and not (line.startswith("\t") or line.strip() == ""):
             skipping = False
         if skipping or re.search(rf"^\s*@echo \"make ({'|'.join(DROPPED_TARGETS)})", line):
             continue
         if line.startswith("NB ?=") or "regenerate exercises/" in line:
             continue
+        if line.startswith("\t") and re.search(r"\$\(MAKE\).*\b(" + "|".join(DROPPED_TARGETS)
+                                               + r")\b", line):
+            continue  # a recipe line that runs a dropped target
         line = re.sub(r"\s*\$\(wildcard solutions/\*\.ipynb\)", "", line)
         line = re.sub(r"\b(" + "|".join(DROPPED_TARGETS) + r") (?=.*\bclean\b)", "", line) \
             if line.startswith(".PHONY") else line
