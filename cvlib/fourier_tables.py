@@ -53,13 +53,13 @@ PAIRS = {
                      lambda x: np.exp(-ALPHA * x ** 2),
                      lambda u: np.sqrt(np.pi / ALPHA) * np.exp(-np.pi ** 2 * u ** 2 / ALPHA)),
     "impulse": Pair(r"\delta(x)", "1", "printed"),
-    "step": Pair(r"\mathrm{step}(x)", r"\tfrac12\delta(u)+\frac{1}{j2\pi u}", "printed",
+    "step": Pair(r"\mathrm{step}(x)", r"\frac{1}{2}\delta(u)+\frac{1}{j2\pi u}", "printed",
                  "checked through the damped step exp(-eps x) step(x) <-> 1/(eps + j 2 pi u)"),
     "comb": Pair(r"\sum_n\delta(x-nx_0)", r"\frac{1}{x_0}\sum_n\delta(u-n/x_0)", "reconstructed",
                  "from the lost Table 2.2 (cont.); used in 2.2.6"),
-    "cos": Pair(r"\cos 2\pi u_0x", r"\tfrac12[\delta(u-u_0)+\delta(u+u_0)]", "reconstructed",
+    "cos": Pair(r"\cos 2\pi u_0x", r"\frac{1}{2}[\delta(u-u_0)+\delta(u+u_0)]", "reconstructed",
                 "needed by Exercises 2.4 and 2.9"),
-    "sin": Pair(r"\sin 2\pi u_0x", r"\tfrac{1}{2j}[\delta(u-u_0)-\delta(u+u_0)]",
+    "sin": Pair(r"\sin 2\pi u_0x", r"\frac{1}{2j}[\delta(u-u_0)-\delta(u+u_0)]",
                 "reconstructed", "needed by Exercises 2.4 and 2.9"),
 }
 

@@ -76,7 +76,20 @@ def test_airy_psf_profile():
     assert np.isclose(psf.sum(), 1)
 
 
+def test_orientation_energy_follows_rotation():
+    from skimage import transform
+    img = np.zeros((128, 128))
+    img[40:90, 50:80] = 1.0
+    for angle in (0, 30, 60):
+        rot = transform.rotate(img, angle, order=1)
+        a, e = ff.orientation_energy(rot, 180)
+        top = sorted(a[np.argsort(e)[-2:]])
+        expect = sorted([angle % 180 + 0.5, (angle + 90) % 180 + 0.5])
+        assert np.allclose(top, expect, atol=2.0)
+
+
 @pytest.mark.parametrize("call, match", [
+    (lambda: ff.orientation_energy(np.ones((4, 4)), 1), "`n_bins` must be >= 2"),
     (lambda: ff.radial_frequency((0, 3)), r"`shape\[0\]` must be >= 1"),
     (lambda: ff.power_spectrum(np.ones(3)), "`img` must be 2-D"),
     (lambda: ff.power_spectrum(np.ones((3, 3)), log=1), "`log` must be True or False"),
