@@ -230,10 +230,10 @@ def blur(img, psf, mode: str = "same") -> np.ndarray:
     return np.roll(h, (-(k.shape[0] // 2), -(k.shape[1] // 2)), axis=(0, 1))
 
 
-def orientation_energy(img, n_bins: int = 180, rho_min: float = 0.02):
+def orientation_energy(img, n_bins: int = 180, rho_min: float = 0.02, rho_max: float = 0.25):
     """How the image's spectral energy is spread over orientation (0-180 degrees).
 
-    Sums |F|^2 over frequencies with rho > rho_min in bins of the angle of (u, v) with v
+    Sums |F|^2 over frequencies with rho_min < rho <= rho_max in bins of the angle of (u, v) with v
     pointing up (so an angle in the spectrum matches the direction on screen). An edge at
     angle a puts its energy at a + 90 degrees; rotating the image rotates the curve.
 
@@ -250,16 +250,18 @@ def orientation_energy(img, n_bins: int = 180, rho_min: float = 0.02):
     --------
     >>> img = np.zeros((64, 64)); img[:, 32:] = 1.0   # a vertical edge
     >>> ang, e = orientation_energy(img, 36)
-    >>> float(ang[np.argmax(e)])
-    5.0
+    >>> float(ang[np.argmax(e)])  # the bin [0, 5) degrees: along the u axis
+    2.5
     """
     img = v.as_image(img, "img")
     n_bins = v.integer(n_bins, "n_bins", min=2)
     rho_min = v.positive(rho_min, "rho_min", strict=False)
+    rho_max = v.in_range(rho_max, "rho_max", rho_min, 0.75, lo_open=True)
     p = np.abs(np.fft.fft2(img - img.mean())) ** 2
     u = np.fft.fftfreq(img.shape[1])[None, :] * np.ones((img.shape[0], 1))
     vv = -np.fft.fftfreq(img.shape[0])[:, None] * np.ones((1, img.shape[1]))
     ang = np.rad2deg(np.arctan2(vv, u)) % 180
-    keep = np.hypot(u, vv) > rho_min
+    rho = np.hypot(u, vv)
+    keep = (rho > rho_min) & (rho <= rho_max)
     e, edges = np.histogram(ang[keep], bins=n_bins, range=(0, 180), weights=p[keep])
     return (edges[:-1] + edges[1:]) / 2, e / max(e.sum(), 1e-300)

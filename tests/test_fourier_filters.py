@@ -78,14 +78,14 @@ def test_airy_psf_profile():
 
 def test_orientation_energy_follows_rotation():
     from skimage import transform
-    img = np.zeros((128, 128))
-    img[40:90, 50:80] = 1.0
+    img = np.zeros((256, 256))
+    img[80:180, 100:160] = 1.0
     for angle in (0, 30, 60):
-        rot = transform.rotate(img, angle, order=1)
-        a, e = ff.orientation_energy(rot, 180)
-        top = sorted(a[np.argsort(e)[-2:]])
-        expect = sorted([angle % 180 + 0.5, (angle + 90) % 180 + 0.5])
-        assert np.allclose(top, expect, atol=2.0)
+        rot = ndimage.gaussian_filter(transform.rotate(img, angle, order=1), 1.0)
+        a, e = ff.orientation_energy(rot, 180, rho_min=0.05)
+        d = lambda t: np.abs((a - t + 90) % 180 - 90)
+        assert min(d(angle)[np.argmax(e)], d(angle + 90)[np.argmax(e)]) < 1.5
+        assert e[(d(angle) < 5) | (d(angle + 90) < 5)].sum() > 0.5
 
 
 @pytest.mark.parametrize("call, match", [
