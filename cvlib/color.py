@@ -16,12 +16,15 @@ from scipy import linalg
 
 from . import _validate as v
 
-__all__ = ["WAVELENGTHS", "cone_sensitivities", "cie1931_cmf", "sensor_response", "metamer",
+__all__ = ["WAVELENGTHS", "LOCUS_RANGE", "cone_sensitivities", "cie1931_cmf", "sensor_response", "metamer",
            "rgb2chromaticity", "spectral_locus", "primary_weights", "xyz2srgb",
            "chromaticity_diagram"]
 
 #: The book's visible range, 400 (blue) to 700 nm (red), in 1 nm steps.
 WAVELENGTHS = np.arange(400.0, 701.0)
+
+#: Wavelengths (nm) over which the analytic CMF fit gives a faithful spectral locus.
+LOCUS_RANGE = (420.0, 650.0)
 
 
 def _wavelengths(wavelengths, name="wavelengths"):
@@ -73,7 +76,10 @@ def cie1931_cmf(wavelengths=WAVELENGTHS) -> np.ndarray:
     """The CIE 1931 colour-matching functions x-bar, y-bar, z-bar (Wyman-Sloan-Shirley fit).
 
     Piecewise-Gaussian analytic fit (Wyman, Sloan and Shirley 2013, multi-lobe version),
-    accurate to about 1% of the peak against the tabulated CIE data.
+    accurate to about 1% of the peak against the tabulated CIE data. The tiny values at the
+    ends of the spectrum are not reproduced well, so chromaticities computed from the fit are
+    reliable only between about 420 and 650 nm (:data:`LOCUS_RANGE`); beyond, the fitted locus
+    curls back toward the white point.
 
     Returns
     -------
@@ -317,7 +323,7 @@ def chromaticity_diagram(n: int = 200) -> tuple[np.ndarray, np.ndarray]:
     """
     from matplotlib.path import Path
     n = v.integer(n, "n", min=10)
-    locus = spectral_locus(np.arange(380.0, 701.0))
+    locus = spectral_locus(np.arange(LOCUS_RANGE[0], LOCUS_RANGE[1] + 1))
     xs, ys = np.linspace(0, 0.8, n), np.linspace(0.9, 0, n)
     gx, gy = np.meshgrid(xs, ys)
     inside = Path(locus).contains_points(np.column_stack([gx.ravel(), gy.ravel()]))
