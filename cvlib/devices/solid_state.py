@@ -20,7 +20,7 @@ import numpy as np
 from .. import _validate as v
 
 __all__ = ["three_phase_clock", "shift_register", "ccd_expose", "ccd_readout",
-           "stream_to_image", "cid_read"]
+           "ccd_snapshots", "stream_to_image", "cid_read"]
 
 
 def three_phase_clock(n_cells: int = 4, n_steps: int = 7):
@@ -203,6 +203,41 @@ def ccd_readout(charge, cte: float = 1.0, mode: str = "line", smear: float = 0.0
     if return_residual:
         return stream, float(store.sum() + serial.sum() + image_left.sum())
     return stream
+
+
+def ccd_snapshots(charge, cte: float = 1.0):
+    """The state of a line-transfer CCD after each line is read: for drawing Fig. 2.23.
+
+    Returns
+    -------
+    list of dict
+        One per parallel clock (plus the initial state): ``array`` (M, N) charge left in the
+        wells, ``register`` (N,) the serial register just loaded (before it is clocked out),
+        ``stream`` the output so far.
+
+    Ballard & Brown §2.3.1, Fig. 2.23.
+
+    Examples
+    --------
+    >>> snaps = ccd_snapshots(np.arange(4.0).reshape(2, 2))
+    >>> [s["stream"].tolist() for s in snaps]
+    [[], [0.0, 1.0], [0.0, 1.0, 2.0, 3.0]]
+    """
+    q = v.as_image(charge, "charge").copy()
+    cte = v.in_range(cte, "cte", 0, 1, lo_open=True)
+    m, n = q.shape
+    out = [{"array": q.copy(), "register": np.zeros(n), "stream": np.zeros(0)}]
+    stream, serial = [], np.zeros(n)
+    for _ in range(m):
+        serial += _parallel_step(q, cte)
+        loaded = serial.copy()
+        for _ in range(n):
+            moved = cte * serial
+            stream.append(moved[0])
+            serial -= moved
+            serial[:-1] += moved[1:]
+        out.append({"array": q.copy(), "register": loaded, "stream": np.array(stream)})
+    return out
 
 
 def stream_to_image(stream, shape) -> np.ndarray:

@@ -11,7 +11,7 @@ and 0.03 for a plumbicon; storage tubes (orthicon, vidicon, iconoscope) integrat
 for a whole frame, while the image dissector collects electrons from a pixel only while the
 aperture dwells on it, so its photon noise falls as 1/sqrt(dwell).
 
-Ballard & Brown §2.3.1 ("Television Imaging"), Figs. 2.19-2.21.
+Ballard & Brown §2.3.1 ("Television Imaging"), Figs. 2.19, 2.20 and 2.21.
 """
 from __future__ import annotations
 
@@ -188,7 +188,7 @@ def integration_time(kind: str, frame_time: float = 1 / 30, n_pixels: int = 525 
     """How long each pixel collects light: a whole frame in a storage tube, frame/n_pixels in a
     dissector that visits every pixel once per frame.
 
-    Ballard & Brown §2.3.1 (storage tubes vs the non-storage image dissector), Figs. 2.19-2.21.
+    Ballard & Brown §2.3.1 (storage tubes vs the non-storage image dissector), Figs. 2.19, 2.20 and 2.21.
 
     Examples
     --------

@@ -38,6 +38,7 @@ def chromaticity(primaries_nm=(650.0, 530.0, 410.0), n: int = 300):
 
     Ballard & Brown §2.2.5, Eq. (2.33), Fig. 2.7.
     """
+    primaries_nm = v.as_float_array(primaries_nm, "primaries_nm", shape=(3,))
     rgb, _ = color.chromaticity_diagram(n)
     w = np.arange(color.LOCUS_RANGE[0], color.LOCUS_RANGE[1] + 1)   # where the CMF fit is good
     loc = color.spectral_locus(w)

@@ -217,8 +217,9 @@ def depth_map(values, ax=None, *, title=None, cmap="viridis", colorbar=True, lab
     """
     arr = v.as_float_array(values, "values", ndim=2, finite=False)
     fig, ax = (subplots(size=(4.5, 3.6)) if ax is None else (ax.figure, ax))
-    shown = ax.imshow(np.ma.masked_invalid(arr), cmap=cmap, interpolation="nearest")
-    shown.cmap.set_bad("0.75")
+    from matplotlib import colormaps
+    shown = ax.imshow(np.ma.masked_invalid(arr), interpolation="nearest",
+                      cmap=colormaps[cmap].with_extremes(bad="0.75"))
     if colorbar:
         bar = fig.colorbar(shown, ax=ax, shrink=0.8)
         if label:

@@ -62,7 +62,7 @@ def connectivity(pattern=None):
     Ballard & Brown §2.2.6, Fig. 2.12.
     """
     pat = pixel_grids.paradox_pattern(5) if pattern is None else \
-        v.as_array(pattern, "pattern", ndim=2, dtype_kind="bui").astype(bool)
+        v.as_array(pattern, "pattern", ndim=2, dtype_kind="buif").astype(bool)
     fig, axes = subplots(1, 5, size=(13, 3))
     for ax, kind, title in ((axes[0], "4", "(a) 4-neighbours"), (axes[1], "8", "(b) 8-neighbours")):
         g = np.zeros((3, 3))
