@@ -9,6 +9,7 @@ from cvlib.plot import color as pcolor
 from cvlib.plot import devices as pdev
 from cvlib.plot import fourier as pfourier
 from cvlib.plot import imaging as pimaging
+from cvlib.plot import ranging as prange_mod
 from cvlib.plot import sampling as psampling
 
 
@@ -123,5 +124,28 @@ def test_device_figures_draw_their_models():
     (lambda: pdev.cid_array(np.ones((2, 2)), [5], [0]), "inside the"),
 ])
 def test_bad_input(call, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        call()
+
+
+def test_ranging_figures():
+    from cvlib.plot import ranging as prange
+    scene = cvlib.data.stripe_scene(shape=(32, 32))
+    assert isinstance(prange.stripe_arrangement(scene), Figure)
+    rc = np.array([[1.0, 2.0], [3.0, 4.0]])
+    fig = prange.stripe_labels(rc, [0, 1], (8, 8))
+    assert np.allclose(fig.axes[0].collections[0].get_offsets(), rc[:, ::-1])
+    assert isinstance(prange.points_3d(np.zeros((3, 3)), [0, 1, 2]), Figure)
+    fig = prange.intensity_and_range(np.ones((4, 4)), np.full((4, 4), np.inf))
+    assert len(fig.axes) == 3
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: prange_mod.stripe_arrangement([]), "`scene` must be a dict"),
+    (lambda: prange_mod.stripe_labels([[0, 0]], [0, 1], (4, 4)), r"`labels` must have shape"),
+    (lambda: prange_mod.points_3d(np.zeros((3, 2)), [0, 0, 0]), r"`points` must have shape \(N, 3\)"),
+    (lambda: prange_mod.intensity_and_range(np.ones((2, 2)), np.ones((3, 3))), "same shape"),
+])
+def test_bad_input_ranging(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
