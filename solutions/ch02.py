@@ -5,7 +5,8 @@ arrays - so that the grader can call it in a separate process. Units are SI (met
 docstring says otherwise. The notebook ``ch02.ipynb`` beside this file states every exercise,
 calls these functions and runs the public self-checks (``cvlib.check("2.1")``).
 
-Exercises whose number is not listed here are not written yet.
+Exercises 2.1 and 2.7 were written with the grading machinery; 2.2-2.6, 2.8 and 2.9 with the
+Chapter 2 notebooks.
 """
 import numpy as np
 
@@ -146,4 +147,353 @@ def numeric_rect_conv(dx):
     # sample i sits at (i + 1/2) dx, so output k = i + j sits at (k + 1) dx
     x = (np.arange(h.size) + 1.0) * dx
     return x, h
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.2 - opponent-process colour naming (Section 2.2.5)
+# ---------------------------------------------------------------------------------------------
+
+OPPONENT = np.array([[1.0, -2.0, 1.0], [-1.0, -1.0, 2.0], [1.0, 1.0, 1.0]])  # as printed
+
+
+def opponent(rgb):
+    """Exercise 2.2: the opponent-process components (R-G, B-Y, W-Bk) of RGB measurements.
+
+    Use the matrix as the book prints it, [[1, -2, 1], [-1, -1, 2], [1, 1, 1]], applied to
+    (R, G, B).
+
+    Parameters
+    ----------
+    rgb : (3,) or (N, 3) array_like
+
+    Returns
+    -------
+    ndarray of the same shape
+        (R-G, B-Y, W-Bk) for each colour.
+    """
+    ### BEGIN SOLUTION
+    return np.asarray(rgb, dtype=float) @ OPPONENT.T
+    ### END SOLUTION
+
+
+def name_color(opp):
+    """Exercise 2.2: the colour name of one opponent-process triple (R-G, B-Y, W-Bk).
+
+    The naming rule (the book's table of relations is lost; this one reproduces its example):
+    if max(|R-G|, |B-Y|) < 0.05 |W-Bk| the colour is 'achromatic'; otherwise, if
+    |B-Y| >= |R-G|, it is 'blue' when B-Y > 0 and 'yellow' when B-Y < 0; otherwise it is 'red'
+    when R-G > 0 and 'green' when R-G < 0.
+
+    Parameters
+    ----------
+    opp : (3,) array_like
+
+    Returns
+    -------
+    str
+        One of 'red', 'green', 'blue', 'yellow', 'achromatic'.
+    """
+    ### BEGIN SOLUTION
+    rg, by, wb = (float(v) for v in np.asarray(opp, dtype=float).ravel()[:3])
+    if max(abs(rg), abs(by)) < 0.05 * abs(wb):
+        return "achromatic"
+    if abs(by) >= abs(rg):
+        return "blue" if by > 0 else "yellow"
+    return "red" if rg > 0 else "green"
+    ### END SOLUTION
+
+
+def answers_2_2():
+    """Exercise 2.2: the perceived colours of RGB (0.2, 0.3, 0.4), (0.2, 0.3, 0) and (7, 4, 1).
+
+    Returns
+    -------
+    list of three str
+        The names, in the order (a), (b), (c).
+    """
+    ### BEGIN SOLUTION
+    return [name_color(opponent(c)) for c in ((0.2, 0.3, 0.4), (0.2, 0.3, 0.0), (7.0, 4.0, 1.0))]
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.3 - hexagonal indexing and Euclidean distance (Section 2.2.6, Fig. 2.11c)
+# ---------------------------------------------------------------------------------------------
+
+def hex_to_xy(i, j):
+    """Exercise 2.3: the centre (x, y) of the hexagonal cell with indices (i, j).
+
+    Devise your own indexing scheme: every pair of integers (i, j) must name exactly one cell,
+    and neighbouring cell centres must be 1 apart (unit spacing).
+
+    Parameters
+    ----------
+    i, j : int or int ndarray (same shape)
+
+    Returns
+    -------
+    ndarray of shape (..., 2)
+        The centres.
+    """
+    ### BEGIN SOLUTION
+    # axial coordinates: i steps along (1, 0), j along (1/2, sqrt(3)/2)
+    i = np.asarray(i, dtype=float)
+    j = np.asarray(j, dtype=float)
+    return np.stack([i + j / 2, j * np.sqrt(3) / 2], axis=-1)
+    ### END SOLUTION
+
+
+def hex_neighbors(i, j):
+    """Exercise 2.3: the indices of the six cells that share an edge with cell (i, j).
+
+    Returns
+    -------
+    int ndarray of shape (6, 2)
+        One (i, j) pair per row.
+    """
+    ### BEGIN SOLUTION
+    steps = np.array([(1, 0), (-1, 0), (0, 1), (0, -1), (1, -1), (-1, 1)])
+    return steps + np.array([int(i), int(j)])
+    ### END SOLUTION
+
+
+def hex_distance(a, b):
+    """Exercise 2.3: the Euclidean distance between the centres of cells a = (i1, j1) and
+    b = (i2, j2), computed from the indices.
+
+    Parameters
+    ----------
+    a, b : array_like of shape (2,) or (N, 2)
+
+    Returns
+    -------
+    float or ndarray of shape (N,)
+    """
+    ### BEGIN SOLUTION
+    d = np.asarray(b, dtype=float) - np.asarray(a, dtype=float)
+    di, dj = d[..., 0], d[..., 1]
+    return np.sqrt(di ** 2 + di * dj + dj ** 2)
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.4 - sampling a cosine at its own frequency (Section 2.2.6, Eqs. 2.44-2.46)
+# ---------------------------------------------------------------------------------------------
+
+def reconstruct_periodic(samples, n_out):
+    """Exercise 2.4: ideal (band-limited) reconstruction of one period of a periodic signal.
+
+    `samples` are n equally spaced samples covering exactly one period; return `n_out`
+    equally spaced values over the same period, starting at the same point, of the
+    trigonometric polynomial of lowest frequencies through the samples (the ideal low-pass
+    reconstruction of Eq. 2.46 for a periodic image). For even n, split the Nyquist component
+    equally between +n/2 and -n/2.
+
+    Parameters
+    ----------
+    samples : (n,) array_like
+    n_out : int, >= n
+
+    Returns
+    -------
+    (n_out,) ndarray
+    """
+    ### BEGIN SOLUTION
+    f = np.asarray(samples, dtype=float)
+    n = f.size
+    F = np.fft.fft(f)
+    G = np.zeros(n_out, dtype=complex)
+    half = (n + 1) // 2
+    G[:half] = F[:half]
+    G[n_out - (n - half):] = F[half:]
+    if n % 2 == 0 and n_out > n:
+        G[n // 2] = F[n // 2] / 2
+        G[n_out - n // 2] = F[n // 2] / 2
+    return np.fft.ifft(G).real * n_out / n
+    ### END SOLUTION
+
+
+def reconstructed_cosine(x, u0, x_offset):
+    """Exercise 2.4: what ideal reconstruction gives for f(x) = cos(2 pi u0 x) sampled at the
+    rate u_s = u0, the samples taken at x_offset + n / u0.
+
+    Returns
+    -------
+    ndarray shaped like `x`
+        The reconstructed function at `x` (found with the graphical method of §2.2.6).
+    """
+    ### BEGIN SOLUTION
+    # the replicas of the lines at +/- u0 fall on u = 0: only a constant survives the filter,
+    # and it equals the common value of all the samples
+    return np.full(np.shape(x), np.cos(2 * np.pi * u0 * x_offset))
+    ### END SOLUTION
+
+
+def is_reconstruction_original_2_4():
+    """Exercise 2.4: is the reconstruction equal to the original image? (True or False)"""
+    ### BEGIN SOLUTION
+    return False  # u_s = u0 < 2 u0: the cosine aliases to zero frequency
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.5 - a hexagonally band-limited spectrum (Section 2.2.6)
+# ---------------------------------------------------------------------------------------------
+
+def rect_min_rates(rho):
+    """Exercise 2.5(a): the smallest sampling frequencies (u_s, v_s) of a rectangular lattice
+    that allow a spectrum confined to the regular hexagon of circumradius `rho` (vertices at
+    0, 60, ..., 300 degrees) to be recovered: the replicas must not overlap.
+
+    Returns
+    -------
+    (float, float)
+    """
+    ### BEGIN SOLUTION
+    # the hexagon spans |u| <= rho and |v| <= (sqrt(3)/2) rho
+    return 2.0 * rho, np.sqrt(3.0) * rho
+    ### END SOLUTION
+
+
+def hex_lattice(rho):
+    """Exercise 2.5(b): two generating vectors, pi/3 apart, of the sparsest lattice of spectral
+    replicas (in the frequency plane) that do not overlap the hexagon of circumradius `rho`.
+
+    Returns
+    -------
+    (2, 2) ndarray
+        One vector (u, v) per row.
+    """
+    ### BEGIN SOLUTION
+    return np.array([[1.5 * rho, np.sqrt(3) / 2 * rho], [0.0, np.sqrt(3) * rho]])
+    ### END SOLUTION
+
+
+def density_ratio():
+    """Exercise 2.5(b): samples needed with the best hexagonal lattice divided by those needed
+    with the best rectangular lattice (the ratio of the replica-cell areas)."""
+    ### BEGIN SOLUTION
+    rho = 1.0
+    (us, vs), t = rect_min_rates(rho), hex_lattice(rho)
+    return abs(np.linalg.det(t)) / (us * vs)
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.6 - convergent stereo (Section 2.2.2, Fig. 2.3)
+# ---------------------------------------------------------------------------------------------
+
+def fixation_depth(f, d, theta):
+    """Exercise 2.6(a): the depth z of the point imaged at the origin of both converged cameras.
+
+    The cameras of Fig. 2.3 (viewpoints at x = +d and x = -d on z = f, focal length f) are each
+    turned by `theta` about their own viewpoint, in the y = 0 plane, toward the midline.
+
+    Returns
+    -------
+    float
+    """
+    ### BEGIN SOLUTION
+    return f - d / np.tan(theta)
+    ### END SOLUTION
+
+
+def converged_depth(x1, x2, f, d, theta):
+    """Exercise 2.6(b): the depth z of a point from its image coordinates in the two converged
+    cameras: x1 in the camera at +d (turned toward -x), x2 in the camera at -d (turned
+    toward +x), each measured in its own image plane from its own axis.
+
+    Parameters
+    ----------
+    x1, x2 : float or ndarray
+
+    Returns
+    -------
+    float or ndarray
+    """
+    ### BEGIN SOLUTION
+    t1 = np.tan(np.arctan(np.asarray(x1, float) / f) - theta)
+    t2 = np.tan(np.arctan(np.asarray(x2, float) / f) + theta)
+    return f - 2 * d / (t2 - t1)
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.8 - shifted and paired Rects (Section 2.2.4, Tables 2.1 and 2.2)
+# ---------------------------------------------------------------------------------------------
+
+def shift_rect(x, a, b):
+    """Exercise 2.8(a): (Rect * delta(. - a))(x) for Rect(x) = b on |x| < a, 0 elsewhere.
+
+    Returns
+    -------
+    ndarray shaped like `x` (any value exactly at the jumps)
+    """
+    ### BEGIN SOLUTION
+    x = np.asarray(x, dtype=float)
+    return np.where(np.abs(x - a) < a, b, 0.0)  # sifting: Rect moved to centre a
+    ### END SOLUTION
+
+
+def two_rect_ft(xi, a, b, c):
+    """Exercise 2.8(b): the Fourier transform of Rect(x + c) + Rect(x - c), Rect as in (a), at
+    frequencies `xi` (convention: F(u) = integral f(x) exp(-j 2 pi u x) dx).
+
+    Returns
+    -------
+    ndarray shaped like `xi` (real)
+    """
+    ### BEGIN SOLUTION
+    xi = np.asarray(xi, dtype=float)
+    return 4 * a * b * np.sinc(2 * a * xi) * np.cos(2 * np.pi * c * xi)
+    ### END SOLUTION
+
+
+# ---------------------------------------------------------------------------------------------
+# Exercise 2.9 - which images are represented by their samples (Section 2.2.6)
+# ---------------------------------------------------------------------------------------------
+
+def answers_2_9():
+    """Exercise 2.9: can each image be represented unambiguously by samples at spacing Delta?
+
+    (a) sin(pi x/Delta) / (pi x/Delta); (b) cos(pi x/(2 Delta)) cos(3 pi x/(4 Delta));
+    (c) Rect(x); (d) exp(-a x^2).
+
+    Returns
+    -------
+    list of four bool
+        In the order (a)-(d).
+    """
+    ### BEGIN SOLUTION
+    return [True, False, False, False]
+    ### END SOLUTION
+
+
+def alias_frequency_b(delta):
+    """Exercise 2.9(b): the frequency at which the too-high component of image (b) appears
+    after sampling at spacing `delta` (cycles per unit length)."""
+    ### BEGIN SOLUTION
+    # (b) = (1/2)[cos(2 pi x/(8 delta)) + cos(2 pi 5x/(8 delta))]; 5/(8 delta) is above the
+    # Nyquist 4/(8 delta) and folds to 1/delta - 5/(8 delta) = 3/(8 delta)
+    return 3.0 / (8.0 * delta)
+    ### END SOLUTION
+
+
+def aliased_version_b(x, delta):
+    """Exercise 2.9(b): the band-limited function (below 1/(2 delta)) whose samples at
+    x = n delta equal those of image (b)."""
+    ### BEGIN SOLUTION
+    x = np.asarray(x, dtype=float)
+    return 0.5 * (np.cos(2 * np.pi * x / (8 * delta)) + np.cos(2 * np.pi * 3 * x / (8 * delta)))
+    ### END SOLUTION
+
+
+def energy_above_nyquist(a, delta):
+    """Exercise 2.9(d): the fraction of the energy of exp(-a x^2) (the integral of |F|^2) that
+    lies at frequencies |u| > 1/(2 delta)."""
+    ### BEGIN SOLUTION
+    from math import erfc, pi, sqrt
+    # |F(u)|^2 = (pi/a) exp(-2 pi^2 u^2 / a): a Gaussian of standard deviation sqrt(a)/(2 pi)
+    return erfc(pi / (delta * sqrt(2 * a)))
     ### END SOLUTION

@@ -97,3 +97,169 @@ def _numeric_rect_conv_shape(ch02):
     assert np.all(np.diff(x) > 0), "x is not increasing"
     assert x[0] <= 0.05 and x[-1] >= 1.95, "x does not cover 0 < x < 2"
     assert abs(np.sum(h) * 0.05 - 1) < 0.1, "the sum of h times dx (its area) is far from 1"
+
+
+# --- Exercise 2.2: opponent-process colour naming ---------------------------------------------
+
+
+@public_check("2.2", hint="Multiply each (R, G, B) by the printed matrix: rows (1, -2, 1), "
+                          "(-1, -1, 2), (1, 1, 1). For many colours use a matrix product.")
+def _opponent_shape_and_greys(ch02):
+    """opponent keeps the shape of its input and gives greys no colour"""
+    out = np.asarray(ch02.opponent(np.full((4, 3), 0.6)), dtype=float)
+    assert out.shape == (4, 3), f"for 4 colours it returned shape {out.shape}"
+    assert np.allclose(out[:, :2], 0), "a grey (R = G = B) should have R-G = B-Y = 0"
+    assert np.allclose(out[:, 2], 1.8), "W-Bk of a grey should be R + G + B"
+
+
+@public_check("2.2", hint="Compare |B-Y| with |R-G| first; the sign of the larger one picks the "
+                          "name. Nearly colourless triples are 'achromatic'.")
+def _names_are_valid_and_scale_free(ch02):
+    """name_color returns one of the five names and does not depend on brightness"""
+    names = {"red", "green", "blue", "yellow", "achromatic"}
+    for opp in [(1.0, 0.2, 3.0), (-0.2, -1.0, 2.0), (0.0, 0.0, 1.0)]:
+        got = ch02.name_color(np.array(opp))
+        assert got in names, f"name_color({opp}) returned {got!r}"
+        assert ch02.name_color(3 * np.array(opp)) == got, f"scaling {opp} by 3 changed its name"
+    assert ch02.name_color(np.array([0.0, 0.0, 1.0])) == "achromatic", "a grey is not achromatic"
+
+
+# --- Exercise 2.3: hexagonal indexing -----------------------------------------------------------
+
+
+@public_check("2.3", hint="Axial coordinates are one choice: cell (i, j) at i*(1, 0) + "
+                          "j*(1/2, sqrt(3)/2). Every pair of integers must be a cell.")
+def _hex_shapes_and_neighbours(ch02):
+    """hex_to_xy, hex_neighbors and hex_distance have the right shapes and basic values"""
+    xy = np.asarray(ch02.hex_to_xy(np.array([0, 1]), np.array([0, 0])), dtype=float)
+    assert xy.shape == (2, 2), f"hex_to_xy of two cells returned shape {xy.shape}"
+    nb = np.asarray(ch02.hex_neighbors(1, 1))
+    assert nb.shape == (6, 2), f"hex_neighbors returned shape {nb.shape}, not (6, 2)"
+    assert len({tuple(r) for r in nb.tolist()}) == 6, "the six neighbours are not all different"
+    assert float(np.asarray(ch02.hex_distance([2, 3], [2, 3]))) == 0, "a cell's distance to itself"
+
+
+@public_check("2.3", hint="hex_distance must agree with the distance between the centres that "
+                          "hex_to_xy gives, and neighbours must be 1 apart.")
+def _hex_distance_consistent(ch02):
+    """neighbours are at distance 1 and hex_distance is symmetric"""
+    nb = np.asarray(ch02.hex_neighbors(0, 0))
+    d = np.asarray(ch02.hex_distance(np.zeros((6, 2), int), nb), dtype=float)
+    assert np.allclose(d, 1), f"distances to the neighbours are {np.round(d, 3).tolist()}"
+    a, b = np.array([[1, 2], [-3, 0]]), np.array([[4, -1], [2, 2]])
+    assert np.allclose(ch02.hex_distance(a, b), ch02.hex_distance(b, a)), "not symmetric"
+
+
+# --- Exercise 2.4: sampling a cosine at its own frequency ---------------------------------------
+
+
+@public_check("2.4", hint="Zero-pad the DFT of the samples to n_out bins (keeping the low "
+                          "frequencies at both ends), invert, and rescale by n_out / n.")
+def _reconstruction_interpolates(ch02):
+    """reconstruct_periodic returns n_out values that pass through the samples"""
+    s = np.array([1.0, 0.2, -0.4, 0.7, 0.1, -0.9])
+    out = np.asarray(ch02.reconstruct_periodic(s, 24), dtype=float)
+    assert out.shape == (24,), f"it returned shape {out.shape} for n_out = 24"
+    assert np.allclose(out[::4], s), "every 4th output value should be the original sample"
+    assert np.allclose(ch02.reconstruct_periodic(np.full(5, 2.0), 20), 2.0), "a constant stays"
+
+
+@public_check("2.4", hint="All the samples of cos(2 pi u0 x) taken one period apart are equal.")
+def _reconstructed_cosine_shape(ch02):
+    """reconstructed_cosine is shaped like x and the answer is a bool"""
+    out = np.asarray(ch02.reconstructed_cosine(np.linspace(0, 1, 7), 2.0, 0.0), dtype=float)
+    assert out.shape == (7,), f"it returned shape {out.shape}"
+    assert isinstance(ch02.is_reconstruction_original_2_4(), bool), "answer True or False"
+
+
+# --- Exercise 2.5: hexagonally band-limited spectrum --------------------------------------------
+
+
+@public_check("2.5", hint="Draw the hexagon: how wide is it along u, how tall along v?")
+def _rates_scale_with_rho(ch02):
+    """rect_min_rates is positive and proportional to rho"""
+    r1 = np.asarray(ch02.rect_min_rates(1.0), dtype=float)
+    r3 = np.asarray(ch02.rect_min_rates(3.0), dtype=float)
+    assert r1.shape == (2,) and np.all(r1 > 0), f"rect_min_rates(1) gave {r1}"
+    assert np.allclose(r3, 3 * r1), "the rates should scale with the size of the hexagon"
+
+
+@public_check("2.5", hint="Hexagons tile the plane: the replicas can touch edge to edge.")
+def _lattice_shape_and_ratio(ch02):
+    """hex_lattice has two vectors and density_ratio is below 1"""
+    t = np.asarray(ch02.hex_lattice(1.0), dtype=float)
+    assert t.shape == (2, 2), f"hex_lattice returned shape {t.shape}"
+    assert abs(np.linalg.det(t)) > 0, "the two vectors are parallel"
+    r = float(ch02.density_ratio())
+    assert 0 < r < 1, f"density_ratio() = {r}: hexagonal sampling should need fewer samples"
+
+
+# --- Exercise 2.6: convergent stereo ------------------------------------------------------------
+
+
+@public_check("2.6", hint="Without convergence (theta = 0) the answer must reduce to Eq. (2.9).")
+def _converged_limit(ch02):
+    """converged_depth with theta = 0 is the parallel-camera depth (2.9)"""
+    x1, x2, f, d = np.array([0.001, -0.002]), np.array([0.004, 0.003]), 0.02, 0.07
+    got = np.asarray(ch02.converged_depth(x1, x2, f, d, 0.0), dtype=float)
+    assert got.shape == (2,), f"it returned shape {got.shape} for two points"
+    assert np.allclose(got, f - 2 * d * f / (x2 - x1)), "theta = 0 does not give Eq. (2.9)"
+
+
+@public_check("2.6", hint="The fixated point is imaged at the origin of both images: x1 = x2 = 0.")
+def _fixation_consistent(ch02):
+    """fixation_depth lies in front of the cameras and matches converged_depth(0, 0)"""
+    f, d, theta = 0.3, 0.2, 0.15
+    z = float(ch02.fixation_depth(f, d, theta))
+    assert z < 0, f"the fixated point is at z = {z:.3g}, not in front of the cameras"
+    assert np.isclose(float(ch02.converged_depth(0.0, 0.0, f, d, theta)), z), \
+        "converged_depth(0, 0, ...) differs from fixation_depth"
+
+
+# --- Exercise 2.8: shifted and paired Rects -----------------------------------------------------
+
+
+@public_check("2.8", hint="Convolving with a shifted delta just moves the function (sifting).")
+def _shift_rect_support(ch02):
+    """shift_rect is zero well outside its support and even about x = a"""
+    a, b = 0.8, 3.0
+    far = np.asarray(ch02.shift_rect(np.array([-5.0, 10.0]), a, b), dtype=float)
+    assert np.allclose(far, 0), "shift_rect is not zero far from the pulse"
+    s = np.linspace(0.05, 2.0, 9)
+    assert np.allclose(ch02.shift_rect(a - s, a, b), ch02.shift_rect(a + s, a, b)), \
+        "shift_rect is not symmetric about x = a"
+
+
+@public_check("2.8", hint="At zero frequency the transform is the integral of the function.")
+def _two_rect_ft_properties(ch02):
+    """two_rect_ft is real, even in xi, and equals the total area at xi = 0"""
+    a, b, c = 0.3, 1.2, 0.9
+    xi = np.linspace(0.1, 3.0, 7)
+    pos = np.asarray(ch02.two_rect_ft(xi, a, b, c), dtype=float)
+    assert np.allclose(pos, np.asarray(ch02.two_rect_ft(-xi, a, b, c), dtype=float)), \
+        "the transform of an even function should be even"
+    assert np.isclose(float(np.asarray(ch02.two_rect_ft(0.0, a, b, c))), 2 * (2 * a * b)), \
+        "at xi = 0 it should be the area of the two pulses"
+
+
+# --- Exercise 2.9: sampling adequacy -----------------------------------------------------------
+
+
+@public_check("2.9", hint="An image is represented unambiguously when its spectrum vanishes "
+                          "above half the sampling frequency, 1/(2 Delta).")
+def _answers_and_alias(ch02):
+    """answers_2_9 has four booleans; the alias of (b) lies below the Nyquist frequency"""
+    ans = list(ch02.answers_2_9())
+    assert len(ans) == 4 and all(isinstance(x, (bool, np.bool_)) for x in ans), \
+        "answers_2_9() must return four True/False values"
+    delta = 0.7
+    fa = float(ch02.alias_frequency_b(delta))
+    assert 0 < fa < 1 / (2 * delta), "an alias must lie between 0 and the Nyquist frequency"
+
+
+@public_check("2.9", hint="|F(u)|^2 for exp(-a x^2) is again a Gaussian; integrate its tails.")
+def _energy_fraction_behaves(ch02):
+    """energy_above_nyquist is a fraction that shrinks with finer sampling"""
+    e = [float(ch02.energy_above_nyquist(0.8, d)) for d in (3.0, 1.5, 0.5)]
+    assert all(0 <= x <= 1 for x in e), f"fractions {e} are not in [0, 1]"
+    assert e[0] > e[1] > e[2], "finer sampling (smaller delta) should leave less energy above"
