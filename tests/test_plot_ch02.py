@@ -10,6 +10,7 @@ from cvlib.plot import devices as pdev
 from cvlib.plot import fourier as pfourier
 from cvlib.plot import imaging as pimaging
 from cvlib.plot import ranging as prange_mod
+from cvlib.plot import tomography as ptomo_mod
 from cvlib.plot import sampling as psampling
 
 
@@ -147,5 +148,29 @@ def test_ranging_figures():
     (lambda: prange_mod.intensity_and_range(np.ones((2, 2)), np.ones((3, 3))), "same shape"),
 ])
 def test_bad_input_ranging(call, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        call()
+
+
+def test_tomography_figures():
+    from cvlib.plot import tomography as ptomo
+    img = np.zeros((32, 32))
+    img[12:20, 10:18] = 1.0
+    fig = ptomo.projection_geometry(img, 30.0)
+    assert "30 deg" in fig.axes[0].get_title()
+    fig = ptomo.fourier_slice(img, 45.0)
+    a, b = fig.axes[2].lines[:2]
+    assert np.allclose(a.get_ydata(), b.get_ydata(), rtol=0.2, atol=1e-6 + 0.05 * a.get_ydata().max())
+    fig = ptomo.convolution_filter(0.5, 4)
+    x, h = fig.axes[0].lines[1].get_data()
+    assert np.allclose(h, np.abs(x) * (np.abs(x) <= 0.5) + 0.5 * (np.abs(x) > 0.5))
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: ptomo_mod.projection_geometry(np.ones(4)), "`img` must be 2-D"),
+    (lambda: ptomo_mod.fourier_slice(np.zeros((8, 8)), "a"), "`theta_deg` must be a number"),
+    (lambda: ptomo_mod.convolution_filter(0), "`omega_m` must be > 0"),
+])
+def test_bad_input_tomography(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
