@@ -211,14 +211,22 @@ def fourier_slice(img, theta_deg: float, pad: int = 2, order: int = 1):
     return omega, S, re + 1j * im
 
 
-def direct_fourier(sino, theta_deg, output_size=None, pad: int = 2) -> np.ndarray:
+def direct_fourier(sino, theta_deg, output_size=None, pad: int = 2,
+                   interp: str = "polar") -> np.ndarray:
     """Direct Fourier reconstruction: place the projections' transforms on radial lines of the
     2-D spectrum, interpolate the rest, and invert.
 
     Steps: (1) zero-pad each projection x`pad` and take its centred FFT; (2) its samples lie
     at (u, v) = w (cos theta, sin theta) (the slice theorem); (3) interpolate them onto the
-    Cartesian DFT grid (``scipy.interpolate.griddata``, linear, 0 outside); (4) inverse 2-D FFT,
-    real part, crop.
+    Cartesian DFT grid; (4) inverse 2-D FFT, real part, crop.
+
+    Parameters
+    ----------
+    interp : {'polar', 'griddata'}
+        'polar': bilinear interpolation in (w, theta) at each grid point's polar coordinates
+        (needs angles evenly spaced over [0, 180); fast); 'griddata': linear interpolation over
+        a triangulation of the polar samples (``scipy.interpolate.griddata``; any angles, slow).
+        Outside the sampled disc the spectrum is set to 0.
 
     Ballard & Brown §2.3.3 ("Fourier Algorithms", the last paragraph), Fig. 2.29.
 
@@ -232,6 +240,7 @@ def direct_fourier(sino, theta_deg, output_size=None, pad: int = 2) -> np.ndarra
     """
     g, th = _sino(sino, theta_deg)
     pad = v.integer(pad, "pad", min=1)
+    v.choice(interp, "interp", ("polar", "griddata"))
     n_det = g.shape[0]
     size = n_det if output_size is None else v.integer(output_size, "output_size", min=1)
     P = pad * n_det
@@ -239,15 +248,33 @@ def direct_fourier(sino, theta_deg, output_size=None, pad: int = 2) -> np.ndarra
     gp = np.zeros((P, th.size))
     gp[lo:lo + n_det] = g
     S = np.fft.fftshift(np.fft.fft(np.fft.ifftshift(gp, axes=0), axis=0), axes=0)
-    k = (np.arange(P) - P // 2)[:, None]
-    u, w = k * np.cos(th)[None, :], k * np.sin(th)[None, :]     # in DFT bins of the P grid
     grid_v, grid_u = np.mgrid[0:P, 0:P] - P // 2
-    pts = np.column_stack([u.ravel(), w.ravel()])
-    re = interpolate.griddata(pts, S.real.ravel(), (grid_u, -grid_v), method="linear",
-                              fill_value=0.0)
-    im = interpolate.griddata(pts, S.imag.ravel(), (grid_u, -grid_v), method="linear",
-                              fill_value=0.0)
-    f = np.fft.fftshift(np.fft.ifft2(np.fft.ifftshift(re + 1j * im))).real
+    grid_v = -grid_v                            # rows go down, v goes up
+    if interp == "polar":
+        step = np.pi / th.size
+        if th.size < 2 or not np.allclose(np.diff(th), step) or not np.isclose(th[0] % step, 0):
+            raise ValueError("interp='polar' needs `theta_deg` evenly spaced over [0, 180) "
+                             "starting at a multiple of the spacing; use interp='griddata'")
+        phi = np.arctan2(grid_v, grid_u)
+        radius = np.hypot(grid_u, grid_v) * np.where(phi < 0, -1.0, 1.0)
+        phi = np.where(phi < 0, phi + np.pi, phi) - th[0]
+        flipped = S[(P - np.arange(P)) % P, :1]   # theta_0 + pi: the column at radius -w
+        ext = np.concatenate([S, flipped], axis=1)
+        coords = [radius + P // 2, phi / step]
+        re = ndimage.map_coordinates(ext.real, coords, order=1, mode="constant", cval=0.0)
+        im = ndimage.map_coordinates(ext.imag, coords, order=1, mode="constant", cval=0.0)
+        inside = np.abs(radius) <= P // 2 - 1
+        F = np.where(inside, re + 1j * im, 0.0)
+    else:
+        k = (np.arange(P) - P // 2)[:, None]
+        pts = np.column_stack([(k * np.cos(th)[None, :]).ravel(),
+                               (k * np.sin(th)[None, :]).ravel()])
+        re = interpolate.griddata(pts, S.real.ravel(), (grid_u, grid_v), method="linear",
+                                  fill_value=0.0)
+        im = interpolate.griddata(pts, S.imag.ravel(), (grid_u, grid_v), method="linear",
+                                  fill_value=0.0)
+        F = re + 1j * im
+    f = np.fft.fftshift(np.fft.ifft2(np.fft.ifftshift(F))).real
     c0 = P // 2 - size // 2
     return f[c0:c0 + size, c0:c0 + size]
 

@@ -99,6 +99,18 @@ def test_direct_fourier_reconstructs_the_phantom(phantom):
     assert tm.compare(tm.direct_fourier(g, TH), phantom)["correlation"] > 0.9
 
 
+def test_polar_and_triangulated_interpolation_agree():
+    img = transform.resize(cvlib.data.shepp_logan_phantom(), (64, 64), order=1,
+                           anti_aliasing=False)
+    th = np.arange(0.0, 180.0, 3.0)
+    g = tm.radon(img, th)
+    a, b = tm.direct_fourier(g, th), tm.direct_fourier(g, th, interp="griddata")
+    assert tm.compare(a, b)["correlation"] > 0.999
+    uneven = np.sort(np.random.default_rng(0).uniform(0, 180, 40))
+    rec = tm.direct_fourier(tm.radon(img, uneven), uneven, interp="griddata")
+    assert tm.compare(rec, img)["correlation"] > 0.8
+
+
 def test_fourier_slice_exact_at_0_and_90_degrees(blobs):
     F = np.fft.fft2(blobs)
     assert np.allclose(np.fft.fft(blobs.sum(0)), F[0], rtol=1e-9)
@@ -135,6 +147,8 @@ def test_more_views_reduce_the_error(phantom):
     (lambda: tm.backproject(np.ones((5, 1)), [0.0], normalize="skimage"), "`normalize` must be one of"),
     (lambda: tm.fourier_slice(np.zeros((8, 8)), 0.0, pad=0), "`pad` must be >= 1"),
     (lambda: tm.direct_fourier(np.ones(5), [0.0]), "`sino` must be 2-D"),
+    (lambda: tm.direct_fourier(np.ones((5, 2)), [0.0, 7.0]), "evenly spaced"),
+    (lambda: tm.direct_fourier(np.ones((5, 2)), [0.0, 90.0], interp="nearest"), "`interp` must be one of"),
     (lambda: tm.book_filter([0.1], 0), "`omega_m` must be > 0"),
     (lambda: tm.book_filter_kernel(-1), "`n` must be >= 0"),
     (lambda: tm.ramlak_kernel(3, tau=0), "`tau` must be > 0"),
