@@ -8,8 +8,9 @@ levels are quantized to m bits.
 The sampling theorem and aliasing are in :mod:`cvlib.sampling_theorem`; tessellations,
 connectivity and distances in :mod:`cvlib.pixel_grids`.
 
-Ballard & Brown §2.2.1 (comb sampling), §2.2.6, Figs. 2.9, 2.10, Table 2.3, and the Part I
-introduction (resolution pyramids).
+Resolution pyramids (the Part I introduction) are built by :func:`cvlib.pyramids.build`.
+
+Ballard & Brown §2.2.1 (comb sampling), §2.2.6, Figs. 2.9, 2.10, Table 2.3.
 """
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from scipy import ndimage
 from . import _validate as v
 
 __all__ = ["sample", "sample2d", "downsample", "replicate", "resample_to", "quantize_codes",
-           "quantize", "storage_bytes", "pyramid"]
+           "quantize", "storage_bytes"]
 
 
 def _func(f):
@@ -249,41 +250,3 @@ def storage_bytes(N: int, m: int, packing: str = "whole") -> int:
     if m > 8:
         return N * N * (-(-m // 8))
     return -(-N * N // (8 // m))
-
-
-def pyramid(img, levels=None, method: str = "mean") -> list[np.ndarray]:
-    """A resolution pyramid: level 0 the image, each next level half the size.
-
-    Parameters
-    ----------
-    img : (M, N) array_like
-    levels : int, optional
-        Number of levels; default down to a 1-pixel side.
-    method : {'mean', 'gaussian'}
-        'mean': 2 x 2 block means (the mean grey level is kept at every level); 'gaussian':
-        blur with sigma = 1 then take every other sample.
-
-    Notes
-    -----
-    A minimal pyramid for the Part I introduction; the full treatment (Chapter 3) is in
-    :mod:`cvlib.pyramids`.
-
-    Ballard & Brown Part I introduction (resolution pyramids).
-
-    Examples
-    --------
-    >>> [p.shape for p in pyramid(np.ones((8, 8)))]
-    [(8, 8), (4, 4), (2, 2), (1, 1)]
-    """
-    img = v.as_image(img, "img")
-    v.choice(method, "method", ("mean", "gaussian"))
-    most = int(np.floor(np.log2(min(img.shape)))) + 1
-    levels = most if levels is None else v.integer(levels, "levels", min=1, max=most)
-    out = [img]
-    for _ in range(levels - 1):
-        prev = out[-1]
-        if method == "mean":
-            out.append(downsample(prev, 2, "mean"))
-        else:
-            out.append(ndimage.gaussian_filter(prev, 1.0, mode="nearest")[::2, ::2])
-    return out

@@ -1,4 +1,4 @@
-"""Sampling, resolution reduction, quantization, storage, pyramids (§2.2.6) vs skimage."""
+"""Sampling, resolution reduction, quantization and storage (§2.2.6) against skimage."""
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -79,17 +79,6 @@ def test_storage_reproduces_table_2_3():
     assert sp.storage_bytes(10, 12) == 200
 
 
-def test_pyramid_mean_levels_against_block_reduce(cam):
-    levels = sp.pyramid(cam, 5)
-    assert [p.shape[0] for p in levels] == [512, 256, 128, 64, 32]
-    assert np.allclose(levels[3], measure.block_reduce(cam.astype(float), (8, 8), np.mean))
-    assert all(np.isclose(p.mean(), cam.mean()) for p in levels)
-    g = sp.pyramid(cam, 3, "gaussian")
-    ref = list(transform.pyramid_gaussian(cam.astype(float), max_layer=2, preserve_range=True))
-    assert [a.shape for a in g] == [a.shape for a in ref]
-    assert np.corrcoef(g[2].ravel(), ref[2].ravel())[0, 1] > 0.99
-
-
 @pytest.mark.parametrize("call, match", [
     (lambda: sp.sample(3, 1.0, 2), "`f` must be a function"),
     (lambda: sp.sample(np.sin, 0, 2), "`x0` must be > 0"),
@@ -105,7 +94,6 @@ def test_pyramid_mean_levels_against_block_reduce(cam):
     (lambda: sp.quantize(np.ones(3) / 2, 2, "nearest"), "`reconstruct` must be one of"),
     (lambda: sp.storage_bytes(32, 0), "`m` must be >= 1"),
     (lambda: sp.storage_bytes(32, 2, "bitwise"), "`packing` must be one of"),
-    (lambda: sp.pyramid(np.ones((8, 8)), 9), "`levels` must be <= 4"),
 ])
 def test_bad_input(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
