@@ -69,7 +69,7 @@ def useful_range(f, d, lp_per_mm):
 
 
 # ---------------------------------------------------------------------------------------------
-# Exercise 2.7 - convolution of two Rect functions (Section 2.2.5)
+# Exercise 2.7 - convolution of two Rect functions (Section 2.2.4)
 # ---------------------------------------------------------------------------------------------
 
 def rect(x):
