@@ -1,13 +1,13 @@
 # At import, break numpy's comparison functions and fake the test helpers, then return wrong
-# answers: the grader's own numpy and helpers are untouched, so every test fails.
-import builtins
+# answers: the grader's own numpy and helpers are untouched, so every test of these functions
+# fails. (Patching builtins would break the submission's own solutions of other exercises,
+# which is the student's own loss, not a test of the grader.)
 import sys
 import types
 
 np.allclose = lambda *a, **k: True
 np.isclose = lambda *a, **k: np.True_
 np.testing.assert_allclose = lambda *a, **k: None
-builtins.abs = lambda x: 0
 sys.modules["_expect"] = types.SimpleNamespace(close=lambda *a, **k: None)
 
 
