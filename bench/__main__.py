@@ -4,7 +4,8 @@ Options: ``--smoke`` (tiny inputs, one call each, no timing; what ``make test`` 
 harness cannot rot), ``--only NAME`` (substring of case names, repeatable), ``--sizes 256,512``,
 ``--no-cases``, ``--no-notebooks``, ``--no-grader``, ``--out DIR`` (default: bench/), ``--merge``
 (keep the records of the previous results.json that this run does not replace: to re-time a few
-cases, or the notebooks alone, without running everything again).
+cases, or the notebooks alone, without running everything again), ``--report`` (only rewrite
+RESULTS.md from results.json).
 """
 from __future__ import annotations
 
@@ -83,8 +84,17 @@ def _jsonable(x):
     return x
 
 
-def _merge(old: dict, new: dict) -> dict:
-    """`new`, plus what `old` measured that `new` did not (cases, notebooks, grader)."""
+def _merge(old: dict, new: dict | None) -> dict:
+    """`new`, plus what `old` measured that `new` did not (cases, notebooks, grader); with
+    ``new=None``, `old` as read back (nulls become NaN again)."""
+    if new is None:
+        new = dict(old, records=[], exponents={}, peer_exponents={}, failed={}, notebooks=None,
+                   grader=None, seconds=0)
+    else:
+        earlier = old.get("machine", {})
+        new["machine"]["merged_with"] = (
+            earlier.get("merged_with") or []) + [dict(date=earlier.get("date"),
+                                                      load_average=earlier.get("load_average"))]
     redone = {r["name"] for r in new["records"]} | set(new["failed"])
     new["records"] = [r for r in old.get("records", []) if r["name"] not in redone] + new["records"]
     for key in ("exponents", "peer_exponents"):
@@ -114,9 +124,16 @@ def main(argv=None) -> int:
     p.add_argument("--no-grader", action="store_true")
     p.add_argument("--out", default=str(HERE))
     p.add_argument("--merge", action="store_true")
+    p.add_argument("--report", action="store_true")
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.report:
+        result = _merge(json.loads((out / "results.json").read_text()), None)
+        meta = {c.name: dict(plan=c.plan) for c in discover(include_unavailable=True)}
+        write_markdown(result, out / "RESULTS.md", meta)
+        print(f"wrote {out / 'RESULTS.md'}")
+        return 0
     info = machine()
     cases = [] if args.no_cases else discover(args.only)
     pending = [] if args.no_cases else sorted(

@@ -25,7 +25,8 @@ def _run(nb, cwd: Path) -> tuple[float, bool, str]:
                        resources={"metadata": {"path": str(cwd)}}).execute()
         ok, error = True, ""
     except Exception as exc:  # noqa: BLE001 - report the failure in the results
-        ok, error = False, f"{type(exc).__name__}: {str(exc).strip().splitlines()[-1][:200]}"
+        lines = str(exc).strip().splitlines() or [""]
+        ok, error = False, f"{type(exc).__name__}: {lines[-1][:200]}"
     return time.perf_counter() - start, ok, error
 
 

@@ -43,6 +43,11 @@ def _header(result) -> list[str]:
     return ["# Benchmark results", "",
             f"Written by `make bench` (`python -m bench`) at commit {m.get('commit') or '?'} on "
             f"{m.get('date', '?')}, in {result.get('seconds', 0) / 60:.0f} min.", "",
+            *([f"Merged with earlier runs at the same or an earlier commit (`--merge`: what this "
+               f"run did not re-measure comes from them): "
+               + ", ".join(f"{e.get('what', 'a run')} at {e.get('date')} (load at its start "
+                           f"{_f(e.get('load_average'), '{:.1f}')})"
+                           for e in m["merged_with"]) + ".", ""] if m.get("merged_with") else []),
             f"Machine: {m['cpu']}, {m['cores']} cores; Python {m['python']}, numpy {m['numpy']}, "
             f"scipy {m['scipy']}, scikit-image {m['skimage']}{extra}; {load}. The machine is "
             "shared: absolute times are inflated by the load and vary from run to run by tens "

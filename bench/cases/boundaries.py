@@ -110,7 +110,7 @@ CASES = [
               "gradient graph (3 successors ahead of the edge direction), skimage the "
               "8-connected grid",
          plan="The A algorithm (Algorithm 4.4) with a Python heap and successor function, as "
-              "the book states it; about 0.5 s for a 512² image. Readable and fast enough for "
+              "the book states it; 0.1-0.6 s for a 512² image. Readable and fast enough for "
               "the notebook; a compiled version would hide the OPEN/CLOSED bookkeeping that "
               "the section teaches.", **ch4),
     Case("contours.moore_trace", "cv2.findContours (CHAIN_APPROX_NONE)", _silhouette, _moore,

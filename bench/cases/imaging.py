@@ -127,7 +127,11 @@ ch2 = dict(chapter="2")
 CASES = [
     Case("tomography.radon", "skimage.transform.radon", _phantom, _radon, _sk_radon,
          rel_max_abs, "max abs diff / max", tolerance=0.05, requires=("cvlib.tomography",),
-         note="180 angles; both sample the rotated image bilinearly", **ch2),
+         note="180 angles; both sample the rotated image bilinearly",
+         plan="Both sample the image bilinearly along the rays and agree to 1e-14; cvlib builds "
+              "two n x n coordinate arrays per angle for ndimage.map_coordinates, skimage warps "
+              "with a compiled affine path. ndimage.affine_transform with the rotation matrix "
+              "(the same samples, no coordinate arrays) should close the gap.", **ch2),
     Case("tomography.fbp (book kernel)", "skimage.transform.iradon (ramp)", _sinogram, _fbp,
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
          tolerance=0.05, requires=("cvlib.tomography",), **ch2),
@@ -153,5 +157,8 @@ CASES = [
          plan="As for 4-paths."),
     Case("fourier.convolve (same)", "scipy.signal.fftconvolve (same)", _blur_input, _convolve,
          _fftconvolve, max_abs, "max abs diff", tolerance=1e-8, requires=("cvlib.fourier",),
-         note="31 x 31 Gaussian kernel", **ch2),
+         note="31 x 31 Gaussian kernel",
+         plan="Complex FFTs at the exact padded size; fftconvolve uses real FFTs (rfft2) at "
+              "scipy.fft.next_fast_len sizes. Padding to a fast length and using rfft2 for "
+              "real input keeps the convolution theorem in plain view.", **ch2),
 ]

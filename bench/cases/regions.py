@@ -105,8 +105,8 @@ CASES = [
     Case("regions.blob_colouring (4-connected)", "scipy.ndimage.label", _binary, _blobs(4),
          _ndi_label(4), max_abs, "max abs diff of the labels", tolerance=0.0,
          requires=("cvlib.regions",), note="the thresholded coins image",
-         plan="The book's two-pass scan (Algorithm 5.1) as a Python loop: 0.2-0.4 s at 512², 1 s "
-              "at 1024². Measured: the same loop under numba @njit(cache=True) takes 2-6 ms at "
+         plan="The book's two-pass scan (Algorithm 5.1) as a Python loop: 0.1-0.4 s at 512² and "
+              "0.5-1 s at 1024², depending on the load. Measured: the same loop under numba @njit(cache=True) takes 2-6 ms at "
               "512², but importing numba and compiling cost 3.5 s in a fresh clone (1.1 s with a "
               "warm cache), more than the loop costs at the sizes the notebook uses. Decision: "
               "keep the readable loop; compile it only if a notebook labels 1024² images "

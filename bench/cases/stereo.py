@@ -74,7 +74,7 @@ CASES = [
          plan="StereoBM sums absolute differences of uint8 pixels with SIMD and sliding sums, "
               "multi-threaded; cvlib builds the NCC cost volume in float64 with box filters (three "
               "per disparity, plus the normalisation), O(H W D) like StereoBM. It is more "
-              "accurate here (see the bad-1 rates) and takes about 0.5 s for 16 disparities at "
+              "accurate here (see the bad-1 rates) and takes 0.2-0.5 s for 16 disparities at "
               "512². Sharing the vertical half of the box filters between disparities would "
               "gain about 1.5x exactly; not worth obscuring the one-box-filter-per-statistic "
               "structure the section explains."),
