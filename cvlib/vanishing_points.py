@@ -21,6 +21,7 @@ from scipy import ndimage as ndi
 
 from . import _validate as v
 from .geometry import image_center
+from .hough import hough_lines, line_peaks
 
 __all__ = ["segments_to_rtheta", "segment_endpoints", "line_through", "invert_rtheta",
            "hough_points", "vanishing_points", "segments_from_edges"]
@@ -143,7 +144,7 @@ def invert_rtheta(a, k: float):
 def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights=None):
     """Second Hough stage: each point votes along ``x cos t + y sin t = r`` (Eq. 6.17).
 
-    Ballard & Brown §6.5, Eq. 6.17, Fig. 6.28 (the line Hough of §4.2 on points).
+    Ballard & Brown §6.5, Eq. 6.17, Fig. 6.28 (the line Hough of §4.3 on points).
 
     Parameters
     ----------
@@ -165,10 +166,10 @@ def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights
 
     Notes
     -----
-    This is the line Hough transform of Chapter 4 (§4.2) applied to points. It is written here
-    because the Chapter 4 module ``cvlib.hough`` was not yet available; switch to its line
-    accumulator (``cvlib.hough.hough_lines`` or its point-voting core) when it is, keeping the
-    signed-r, theta in [0, pi) and odd-bin conventions used here.
+    The line Hough transform of Chapter 4 applied to points: :func:`cvlib.hough.hough_lines`
+    does the voting (``rho = x cos t + y sin t``, each point's sinusoid rounded to the nearest
+    rho bin), on the grid of Eq. 6.17's b points: theta in [0, pi) and an odd number of rho bins
+    over [-r_max, r_max], so that r = 0 (a vanishing point at infinity) is a bin centre.
 
     Examples
     --------
@@ -188,33 +189,10 @@ def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights
         r_max = float(np.max(np.linalg.norm(pts, axis=1))) if len(pts) else 1.0
     r_max = v.positive(r_max, "r_max") if r_max > 0 else 1.0
     thetas = np.arange(n_theta) * np.pi / n_theta
-    rs = np.linspace(-r_max, r_max, n_r)
-    step = rs[1] - rs[0]
-    r = pts[:, :1] * np.cos(thetas) + pts[:, 1:] * np.sin(thetas)        # (N, n_theta)
-    idx = np.rint((r + r_max) / step).astype(np.int64)
-    ok = (idx >= 0) & (idx < n_r)
-    cols = np.broadcast_to(np.arange(n_theta), idx.shape)
-    acc = np.zeros(n_r * n_theta)
-    np.add.at(acc, (idx * n_theta + cols)[ok], np.broadcast_to(w[:, None], idx.shape)[ok])
-    return acc.reshape(n_r, n_theta), thetas, rs
-
-
-def _peaks(acc, n_peaks, size_r, size_t):
-    """Largest cells with non-maximum suppression; theta wraps with r -> -r."""
-    A = acc.copy()
-    n_r, n_t = A.shape
-    out = []
-    for _ in range(n_peaks):
-        r, t = np.unravel_index(np.argmax(A), A.shape)
-        if A[r, t] <= 0:
-            break
-        out.append((r, t))
-        for dt in range(-size_t, size_t + 1):
-            tt, rr = t + dt, r
-            if tt < 0 or tt >= n_t:        # wrap: (r, t) ~ (-r, t + pi)
-                tt, rr = tt % n_t, n_r - 1 - r
-            A[max(0, rr - size_r):rr + size_r + 1, tt] = 0
-    return out
+    # cvlib.hough takes (row, col) points and rho = col cos t + row sin t: pass (y, x).
+    acc, _, rs = hough_lines(points=pts[:, ::-1], theta=thetas, weights=w,
+                             rho=np.linspace(-r_max, r_max, n_r))
+    return acc, thetas, rs
 
 
 def vanishing_points(segments, k=None, n_peaks: int = 2, refine: bool = True, rho_min=None,
@@ -287,11 +265,13 @@ def vanishing_points(segments, k=None, n_peaks: int = 2, refine: bool = True, rh
     w = np.hypot(s[:, 2], s[:, 3])
     acc, thetas, rs = hough_points(b[keep], n_theta, n_r, r_max=k / rho_min, weights=w[keep])
     step = rs[1] - rs[0]
-    found = _peaks(acc, n_peaks, max(2, n_r // 100), max(2, n_theta // 36))
+    # Step 4: cvlib.hough.line_peaks (its suppression wraps theta with r -> -r).
+    _, found_t, found_r = line_peaks(acc, thetas, rs, min_distance=max(2, n_r // 100),
+                                     min_angle=max(2, n_theta // 36), threshold=0,
+                                     num_peaks=n_peaks)
     idx = np.nonzero(keep)[0]
     points, infinite, peaks, members = [], [], [], []
-    for ri, ti in found:
-        rp, tp = rs[ri], thetas[ti]
+    for rp, tp in zip(found_r, found_t):
         u = np.array([np.cos(tp), np.sin(tp)])
         near = idx[np.abs(b[keep] @ u - rp) <= 1.5 * step]
         at_inf = abs(rp) <= 1.5 * step

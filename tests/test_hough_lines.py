@@ -62,6 +62,24 @@ def test_coarser_rho_bins_merge_neighbouring_fine_bins():
     assert np.array_equal(H2[:, j], np.bincount(idx, minlength=len(rho2)))
 
 
+def test_explicit_rho_grid_votes_each_point_into_its_nearest_bin():
+    rng = np.random.default_rng(6)
+    pts = rng.normal(0, 40, (200, 2))                 # sub-pixel, negative coordinates too
+    theta = np.linspace(0, np.pi, 90, endpoint=False)
+    grid = np.linspace(-150, 150, 61)                 # step 5, zero a bin centre
+    H, _, rho = hough.hough_lines(points=pts, theta=theta, rho=grid)
+    assert H.shape == (61, 90) and np.array_equal(rho, grid)
+    r = pts[:, 1, None] * np.cos(theta) + pts[:, 0, None] * np.sin(theta)
+    nearest = np.argmin(np.abs(r[..., None] - grid), axis=-1)      # brute force
+    inside = np.abs(r) <= 152.5
+    for j in range(90):
+        assert np.array_equal(H[:, j], np.bincount(nearest[inside[:, j], j], minlength=61))
+    # the image's own grid, given explicitly, reproduces the default accumulator
+    img = _random_line_image(rng)
+    H0, _, rho0 = hough.hough_lines(img)
+    assert np.array_equal(hough.hough_lines(img, rho=rho0)[0], H0)
+
+
 def test_weighted_votes_sum_the_weights():
     rng = np.random.default_rng(3)
     img = rng.random((30, 40)) < 0.1
@@ -164,6 +182,8 @@ def test_accumulator_peaks_nd_and_wrap():
     (lambda: hough.hough_lines(np.ones((4, 4)), points=[[0, 0]]), ValueError, "exactly one"),
     (lambda: hough.hough_lines(np.ones((4, 4)), theta="x"), TypeError, "`theta`"),
     (lambda: hough.hough_lines(np.ones((4, 4)), rho_step=0), ValueError, "`rho_step`"),
+    (lambda: hough.hough_lines(np.ones((4, 4)), rho=[0, 1, 3]), ValueError,
+     "`rho` must be a uniform"),
     (lambda: hough.hough_lines(points=[[0, 0, 0]]), ValueError, r"`points` must have shape"),
     (lambda: hough.hough_lines(points=[[0, 0]], weights=[1, 2]), ValueError, "`weights`"),
     (lambda: hough.line_peaks(np.ones((3, 4)), np.zeros(4), np.zeros(2)), ValueError, "`H`"),

@@ -64,7 +64,18 @@ def _vote_2d(shape, rows_idx, cols_idx, w):
     return np.bincount(flat, weights=w[ok], minlength=shape[0] * shape[1]).reshape(shape)
 
 
-def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None, rho_step=1.0):
+def _uniform_grid(values, name):
+    """A uniform increasing grid of at least two values (bin centres), checked."""
+    g = v.as_float_array(values, name, ndim=1, min_shape=(2,))
+    step = g[1] - g[0]
+    if not step > 0 or not np.allclose(np.diff(g), step, rtol=1e-6, atol=1e-9):
+        raise ValueError(f"`{name}` must be a uniform increasing grid, got steps "
+                         f"{np.unique(np.round(np.diff(g), 9))[:4].tolist()}")
+    return g
+
+
+def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None, rho_step=1.0,
+                rho=None):
     """Hough transform for lines in normal form: ``H[rho_index, theta_index]``.
 
     Ballard & Brown §4.3 (the normal parameterisation after Algorithm 4.1), Fig. 4.5.
@@ -84,14 +95,20 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
         Image shape for `points` (sets the rho range); default: the points' bounding box.
     rho_step : float
         Width of the rho bins in pixels (default 1, as scikit-image).
+    rho : (R,) array_like, optional
+        Instead of `shape` and `rho_step`: the rho bin centres, a uniform increasing grid (for
+        points that are not pixels, e.g. the second stage of
+        :func:`cvlib.vanishing_points.vanishing_points`). Votes outside it are dropped.
 
     Returns
     -------
     H : (2D + 1, T) ndarray
-        Votes (uint64 without weights, float64 with). Row ``i`` is ``rho = (i - D) rho_step``.
+        Votes (uint64 without weights, float64 with). Row ``i`` is ``rho = (i - D) rho_step``
+        (with `rho` given: ``(len(rho), T)``, row ``i`` is ``rho[i]``).
     theta : (T,) ndarray
     rho : (2D + 1,) ndarray
-        ``rho_step * np.linspace(-D, D, 2D + 1)`` with ``D = ceil(hypot(M, N) / rho_step)``.
+        ``rho_step * np.linspace(-D, D, 2D + 1)`` with ``D = ceil(hypot(M, N) / rho_step)``
+        (or the given `rho`).
 
     Notes
     -----
@@ -114,28 +131,36 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
     if theta is None:
         theta = np.linspace(-np.pi / 2, np.pi / 2, 180, endpoint=False)
     theta = v.as_float_array(theta, "theta", ndim=1)
-    if edges is not None:
-        shape = np.shape(edges)
-    elif shape is None:
-        shape = (int(np.ceil(pts[:, 0].max())) + 1, int(np.ceil(pts[:, 1].max())) + 1) \
-            if len(pts) else (1, 1)
+    if rho is not None:
+        # An explicit grid: bin i is centred on rho[i]; i0 is the bin nearest rho = 0.
+        rho = _uniform_grid(rho, "rho")
+        rho_step = (rho[-1] - rho[0]) / (len(rho) - 1)
+        i0 = int(np.argmin(np.abs(rho)))
+        ref = rho[i0]
     else:
-        shape = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
-    rho_step = v.positive(rho_step, "rho_step")
-    D = int(np.ceil(np.hypot(shape[0], shape[1]) / rho_step))
-    H = np.zeros((2 * D + 1, len(theta)))
+        if edges is not None:
+            shape = np.shape(edges)
+        elif shape is None:
+            shape = (int(np.ceil(pts[:, 0].max())) + 1, int(np.ceil(pts[:, 1].max())) + 1) \
+                if len(pts) else (1, 1)
+        else:
+            shape = v.pair(shape, "shape", kind=lambda x, n: v.integer(x, n, min=1))
+        rho_step = v.positive(rho_step, "rho_step")
+        D = int(np.ceil(np.hypot(shape[0], shape[1]) / rho_step))
+        rho, i0, ref = rho_step * np.linspace(-D, D, 2 * D + 1), D, 0.0
+    H = np.zeros((len(rho), len(theta)))
     cos_t, sin_t = np.cos(theta), np.sin(theta)
     cols = np.broadcast_to(np.arange(len(theta)), (min(len(pts), _CHUNK), len(theta)))
     for start in range(0, len(pts), _CHUNK):
         y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
         # Steps 1-2: the sinusoid of each point, rounded to rho bins.
-        rho_idx = round_half_away((np.outer(x, cos_t) + np.outer(y, sin_t)) / rho_step) + D
+        rho_idx = round_half_away((np.outer(x, cos_t) + np.outer(y, sin_t) - ref) / rho_step) + i0
         # Step 3: vote.
         wk = np.repeat(w[start:start + _CHUNK], len(theta))
         H += _vote_2d(H.shape, rho_idx.ravel(), cols[:len(y)].ravel(), wk)
     if weights is None:
         H = H.astype(np.uint64)
-    return H, theta, rho_step * np.linspace(-D, D, 2 * D + 1)
+    return H, theta, rho
 
 
 def line_peaks(H, theta, rho, *, min_distance=9, min_angle=10, threshold=None,
