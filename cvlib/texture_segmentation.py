@@ -13,6 +13,7 @@ from scipy import ndimage as ndi
 
 from . import _validate as v
 from .cooccurrence import SGLD_FEATURES, quantize, sgld_stack
+from .regions import PairQueue, common_boundaries
 from .texture_laws import LAWS_FIG_6_19, laws_energy
 
 __all__ = ["grow_regions", "block_features", "texture_region_grow"]
@@ -41,9 +42,13 @@ def grow_regions(features, tau: float, connectivity: int = 4, mask=None) -> np.n
 
     Notes
     -----
-    Written here because the Chapter 5 region module (``cvlib.regions``) was not yet
-    available; switch to its region grower (Algorithm 5.1) when it is. The loop is inherently
-    sequential; grey-level images take a fast path on plain floats (0.2 s for 256 x 256 here).
+    Not the grey-level blob colouring of Chapter 5 (:func:`cvlib.regions.grey_blob_colouring`,
+    Algorithm 5.1), on purpose: that one joins a pixel to a *neighbour* whose value is close, so
+    a region can drift along a slow ramp or a soft texel border until it swallows the
+    background; this one compares each candidate with the region's *running mean*, which stops
+    the drift and works on feature vectors (Laws energies, SGLD features). The breadth-first loop
+    is inherently sequential; grey-level images take a fast path on plain floats (0.2 s for
+    256 x 256 here).
 
     Examples
     --------
@@ -94,21 +99,40 @@ def grow_regions(features, tau: float, connectivity: int = 4, mask=None) -> np.n
 
 
 def _merge_small(labels, feats, min_cells):
-    """Merge regions with fewer than `min_cells` cells into their most similar neighbour."""
-    labels = labels.copy()
-    while True:
-        ids, counts = np.unique(labels, return_counts=True)
-        small = ids[counts < min_cells]
-        if len(small) == 0 or len(ids) == 1:
-            return labels
-        means = {i: feats[labels == i].mean(axis=0) for i in ids}
-        k = small[np.argmin(counts[np.isin(ids, small)])]
-        ring = ndi.binary_dilation(labels == k) & (labels != k)
-        nbrs = np.unique(labels[ring])
-        if len(nbrs) == 0:
-            return labels
-        best = min(nbrs, key=lambda j: np.linalg.norm(means[j] - means[k]))
-        labels[labels == k] = best
+    """Merge regions with fewer than `min_cells` cells into their most similar neighbour.
+
+    The greedy merge loop of Chapter 5 (:class:`cvlib.regions.PairQueue`): the smallest region
+    first (ties: the one whose first cell comes first in raster order), into the 4-adjacent
+    region whose mean feature vector is closest; repeated until no region is small (or a small
+    region has no neighbour). A merged region keeps the smaller label.
+    """
+    ids, area = np.unique(labels, return_counts=True)
+    flat = np.searchsorted(ids, labels).ravel()
+    F = feats.reshape(len(flat), -1)
+    sums = np.stack([np.bincount(flat, F[:, k], len(ids)) for k in range(F.shape[1])], axis=1)
+    area = dict(zip(ids.tolist(), area.tolist()))
+    total = dict(zip(ids.tolist(), sums))
+    neighbours = {k: set() for k in area}
+    for i, j in common_boundaries(labels):
+        neighbours[i].add(j)
+        neighbours[j].add(i)
+
+    def score(i, j):        # the smallest region first (ties: raster order), its closest neighbour
+        small = min((area[i], i), (area[j], j))
+        if small[0] >= min_cells:
+            return None
+        return small, float(np.linalg.norm(total[i] / area[i] - total[j] / area[j]))
+
+    def merge(i, j):
+        area[i] += area.pop(j)
+        total[i] = total[i] + total.pop(j)
+
+    root = {k: k for k in area}
+    for i, j in PairQueue(neighbours, score).run(merge):
+        for k, r in root.items():
+            if r == j:
+                root[k] = i
+    return np.array([root[k] for k in ids.tolist()])[np.searchsorted(ids, labels)]
 
 
 def block_features(f, features: str = "laws", block: int = 8, masks=LAWS_FIG_6_19,

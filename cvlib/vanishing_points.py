@@ -22,6 +22,7 @@ from scipy import ndimage as ndi
 from . import _validate as v
 from .geometry import image_center
 from .hough import hough_lines, line_peaks
+from .regions import blob_colouring
 
 __all__ = ["segments_to_rtheta", "segment_endpoints", "line_through", "invert_rtheta",
            "hough_points", "vanishing_points", "segments_from_edges"]
@@ -326,8 +327,8 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     the edge and the threshold; (3) edge pixels grouped by orientation bin and 8-connectivity;
     (4) each group's principal axis (PCA) gives the line, its extent the length. Edge-derived
     segments are much noisier than exact ones, so vanishing points from them are good to a few
-    degrees at best. Step (3) labels connected components with ``scipy.ndimage.label``; switch
-    to the Chapter 5 blob colouring (``cvlib.regions.blob_colouring``) when it is available.
+    degrees at best. Step (3) labels the connected components by the blob colouring of Chapter 5
+    (:func:`cvlib.regions.blob_colouring`, Algorithm 5.1).
 
     Examples
     --------
@@ -363,8 +364,8 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     for k in range(n_bins):
         # neighbouring bins join, so a segment on a bin border is not cut in two
         sel = edge & ((orient == k) | (orient == (k + 1) % n_bins))
-        lab, n = ndi.label(sel, structure=np.ones((3, 3)))
-        for j in range(1, n + 1):
+        lab = blob_colouring(sel, connectivity=8)
+        for j in range(1, int(lab.max()) + 1):
             rr, cc_ = np.nonzero(lab == j)
             if len(rr) < min_len or not np.any(orient[rr, cc_] == k):
                 continue

@@ -201,7 +201,8 @@ def grey_blob_colouring(image, tol: float, connectivity: int = 4, *, strict: boo
     mean or seed, so a region can drift: a slow ramp whose steps are all below `tol` becomes
     one region however large its total range (shown in the Chapter 5 notebook; this is why
     §5.3 turns to global thresholds). ``skimage.segmentation.flood`` differs: it compares with
-    the seed value.
+    the seed value; :func:`cvlib.texture.grow_regions` (Chapter 6) with the region's running
+    mean, which is what texel and texture segmentation need.
 
     Examples
     --------
