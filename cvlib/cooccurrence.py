@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
+from . import histograms
 
 __all__ = ["quantize", "sgld_offset", "sgld", "sgld_stack", "sgld_energy", "sgld_entropy",
            "sgld_correlation", "sgld_inertia", "sgld_homogeneity", "sgld_features",
@@ -44,6 +45,14 @@ def quantize(f, levels: int, method: str = "uniform", value_range=None):
     -------
     (H, W) int64 ndarray with values in ``[0, levels)``.
 
+    Notes
+    -----
+    'uniform' is :func:`cvlib.histograms.quantize` (Chapter 3). 'equalize' is not
+    :func:`cvlib.histograms.equalize`, which maps a level to its cumulative fraction C(p) (the
+    top level always becomes the top level, and a sparse histogram leaves output levels
+    unused); SGLD matrices need every one of the `levels` bins populated alike, so here a value
+    goes to the bin of its *mid-rank* fraction, ``floor(levels (C(p) - h(p) / 2))``.
+
     Examples
     --------
     >>> quantize(np.array([[0.0, 0.24], [0.5, 1.0]]), 4, value_range=(0, 1)).tolist()
@@ -55,16 +64,13 @@ def quantize(f, levels: int, method: str = "uniform", value_range=None):
     levels = v.integer(levels, "levels", min=1)
     v.choice(method, "method", ("uniform", "equalize"))
     if method == "uniform":
-        lo, hi = (f.min(), f.max()) if value_range is None else \
-            v.pair(value_range, "value_range")
-        if hi <= lo:
+        if levels == 1:
             return np.zeros(f.shape, dtype=np.int64)
-        q = np.floor((f - lo) / (hi - lo) * levels)
-    else:
-        values, inverse, counts = np.unique(f, return_inverse=True, return_counts=True)
-        below = np.cumsum(counts) - counts
-        mid = (below + counts / 2) / f.size           # mid-rank cdf of each distinct value
-        q = np.floor(mid[inverse.reshape(f.shape)] * levels)
+        return histograms.quantize(f, levels, value_range)
+    values, inverse, counts = np.unique(f, return_inverse=True, return_counts=True)
+    below = np.cumsum(counts) - counts
+    mid = (below + counts / 2) / f.size           # mid-rank cdf of each distinct value
+    q = np.floor(mid[inverse.reshape(f.shape)] * levels)
     return np.clip(q, 0, levels - 1).astype(np.int64)
 
 

@@ -1,7 +1,13 @@
 """Grey-level histograms and histogram equalisation: Ballard & Brown §3.2.2.
 
-Images here are integer grey levels 0..M-1 (``levels = M``, 256 for uint8). A float image must be
-quantised first (:func:`quantize`), so that "grey level p" has a meaning.
+The one histogram and the one equalisation of the library; later chapters call them
+(``cvlib.threshold.histogram`` in Chapter 5, ``cvlib.texture_laws.equalize`` in Chapter 6).
+
+Two binnings: ``binning='levels'`` (the book's, the default) counts integer grey levels 0..M-1
+(``levels = M``, 256 for uint8); a float image must be quantised first (:func:`quantize`), so that
+"grey level p" has a meaning. ``binning='data'`` uses the bins of
+``skimage.exposure.histogram``: one bin per integer value from the image's minimum to its
+maximum, or ``levels`` equal bins over the data's range for float images.
 """
 from __future__ import annotations
 
@@ -50,34 +56,70 @@ def quantize(f, levels: int = 256, value_range=None):
     return np.clip(q, 0, levels - 1)
 
 
-def histogram(f, levels: int = 256, normalize: bool = False):
+def histogram(f, levels: int = 256, normalize: bool = False, *, binning: str = "levels",
+              range=None):
     """The grey-level histogram h(p): how many pixels (or what fraction) have level p.
 
     Ballard & Brown §3.2.2, Fig. 3.5.
 
     Parameters
     ----------
-    f : array_like of int
-        Grey levels in [0, levels-1] (bool and unsigned/signed integer dtypes).
+    f : array_like
+        ``binning='levels'``: integer grey levels in [0, levels-1] (bool and unsigned/signed
+        integer dtypes). ``binning='data'``: any real image.
     levels : int
-        M, the number of grey levels.
+        M, the number of grey levels; with ``binning='data'`` the number of bins of a float
+        image (or of any image when `range` is given).
     normalize : bool
         Return fractions (summing to 1) instead of counts.
+    binning : {'levels', 'data'}
+        ``'levels'``: one bin per grey level 0..M-1. ``'data'``: the bins of
+        ``skimage.exposure.histogram`` - integer (and bool) images one bin per integer from
+        their minimum to their maximum, float images `levels` equal bins over [min, max]
+        (widened by 0.5 on each side when the image is constant).
+    range : (float, float), optional
+        Only with ``binning='data'``: the bins' range instead of the data's.
 
     Returns
     -------
-    (levels,) ndarray
-        ``h[p]``; int64 counts, or float64 fractions.
+    h : (levels,) ndarray
+        With ``binning='levels'``: ``h[p]``, int64 counts or float64 fractions.
+    (h, centers) : tuple of (B,) ndarrays
+        With ``binning='data'``: the counts (or fractions) and the bin centres (float64).
 
     Examples
     --------
     >>> histogram([[0, 1, 1], [3, 3, 3]], levels=4)
     array([1, 2, 0, 3])
+    >>> histogram(np.array([2, 3, 3, 5], dtype=np.uint8), binning="data")
+    (array([1, 2, 0, 1]), array([2., 3., 4., 5.]))
     """
-    f, levels = _levels_image(f, levels)
+    v.choice(binning, "binning", ("levels", "data"))
     v.boolean(normalize, "normalize")
-    h = np.bincount(f.ravel(), minlength=levels)
-    return h / f.size if normalize else h
+    if binning == "levels":
+        if range is not None:
+            raise ValueError("`range` is only for binning='data' (binning='levels' counts the "
+                             f"levels 0..levels-1), got range={range!r}")
+        f, levels = _levels_image(f, levels)
+        h = np.bincount(f.ravel(), minlength=levels)
+        return h / f.size if normalize else h
+    arr = v.as_array(f, "f", dtype_kind="buif")
+    levels = v.integer(levels, "levels", min=2)
+    if range is not None:
+        range = v.pair(range, "range")
+        if not range[0] < range[1]:
+            raise ValueError(f"`range` must be increasing, got {range}")
+    if arr.dtype.kind in "biu" and range is None:
+        lo = int(arr.min())
+        counts = np.bincount((arr.ravel().astype(np.int64) - lo))
+        centers = np.arange(lo, lo + len(counts), dtype=np.float64)
+    else:
+        lo, hi = (float(arr.min()), float(arr.max())) if range is None else range
+        if lo == hi:
+            lo, hi = lo - 0.5, hi + 0.5
+        counts, edges = np.histogram(arr.ravel(), bins=levels, range=(lo, hi))
+        centers = (edges[:-1] + edges[1:]) / 2
+    return (counts / arr.size if normalize else counts), centers
 
 
 def cumulative_histogram(f, levels: int = 256):
@@ -144,23 +186,29 @@ def equalize_map(f, levels: int = 256, method: str = "book"):
 
 
 def equalize(f, levels: int = 256, method: str = "book"):
-    """Histogram-equalise an integer grey-level image.
+    """Histogram-equalise an image: every grey level is replaced by its cumulative fraction.
 
     Ballard & Brown §3.2.2, Fig. 3.6(b).
 
     Parameters
     ----------
-    f : array_like of int
-        Grey levels in [0, levels-1].
+    f : array_like
+        Integer grey levels in [0, levels-1] for 'book' and 'opencv'; any real image for
+        'skimage'.
     levels : int
-        M.
-    method : {'book', 'opencv'}
-        See :func:`equalize_map`.
+        M (for 'skimage': the number of bins of a float image, see :func:`histogram`).
+    method : {'book', 'opencv', 'skimage'}
+        'book' and 'opencv': the lookup table of :func:`equalize_map`. 'skimage': the same
+        mapping q(p) = C(p) unscaled and unrounded, as ``skimage.exposure.equalize_hist``: the
+        cumulative histogram of the ``binning='data'`` bins, interpolated linearly between bin
+        centres (for an integer image, exactly C at each level). The preprocessing of Laws'
+        texture energies (§6.4.1) uses it.
 
     Returns
     -------
     ndarray
-        ``lut[f]``, uint8 when ``levels <= 256``, else int64.
+        'book'/'opencv': ``lut[f]``, uint8 when ``levels <= 256``, else int64. 'skimage':
+        float64 in (0, 1].
 
     Notes
     -----
@@ -172,7 +220,14 @@ def equalize(f, levels: int = 256, method: str = "book"):
     --------
     >>> equalize([[0, 0, 1, 3]], levels=4).tolist()
     [[2, 2, 2, 3]]
+    >>> equalize(np.array([[0, 0], [1, 3]], dtype=np.uint8), method="skimage").tolist()
+    [[0.5, 0.5], [0.75, 1.0]]
     """
+    v.choice(method, "method", ("book", "opencv", "skimage"))
+    if method == "skimage":
+        g = v.as_array(f, "f", ndim=(1, 2, 3), dtype_kind="buif")
+        counts, centers = histogram(g, levels, binning="data")
+        return np.interp(g.astype(np.float64), centers, np.cumsum(counts) / g.size)
     lut = equalize_map(f, levels, method)
     f, levels = _levels_image(f, levels)
     return lut[f].astype(np.uint8 if levels <= 256 else np.int64)

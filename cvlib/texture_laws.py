@@ -14,6 +14,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .histograms import equalize as equalize_hist
 
 __all__ = ["LAWS_VECTORS", "LAWS_FIG_6_19", "LAWS_ZERO_SUM", "laws_mask", "laws_bank",
            "equalize", "laws_energy", "laws_training_samples", "classify_pixels",
@@ -87,7 +88,8 @@ def equalize(f, nbins: int = 256):
 
     The same algorithm as :func:`skimage.exposure.equalize_hist`: the cumulative histogram,
     evaluated at each pixel by linear interpolation between bin centres. Integer images use one
-    bin per integer value, float images `nbins` bins over [min, max].
+    bin per integer value, float images `nbins` bins over [min, max]. It is the equalisation of
+    Chapter 3, :func:`cvlib.histograms.equalize` with ``method='skimage'``, for 2-D images.
 
     Ballard & Brown §6.4.1 (with §3.2).
 
@@ -96,18 +98,9 @@ def equalize(f, nbins: int = 256):
     >>> equalize(np.array([[0, 0], [1, 3]], dtype=np.uint8)).tolist()
     [[0.5, 0.5], [0.75, 1.0]]
     """
-    integer = isinstance(f, np.ndarray) and f.dtype.kind in "ui"
-    g = v.as_image(f, "f")
+    v.as_image(f, "f")
     nbins = v.integer(nbins, "nbins", min=2)
-    if integer:
-        lo, hi = int(g.min()), int(g.max())
-        hist = np.bincount((g - lo).astype(np.int64).ravel(), minlength=hi - lo + 1)
-        centres = np.arange(lo, hi + 1, dtype=float)
-    else:
-        hist, bin_edges = np.histogram(g, bins=nbins, range=(g.min(), g.max()))
-        centres = (bin_edges[:-1] + bin_edges[1:]) / 2
-    cdf = np.cumsum(hist) / g.size
-    return np.interp(g, centres, cdf)
+    return equalize_hist(f, nbins, method="skimage")
 
 
 def laws_energy(f, masks=LAWS_FIG_6_19, window: int = 15, preprocess="equalize",

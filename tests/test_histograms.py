@@ -21,6 +21,32 @@ def test_histogram_equals_bincount_and_skimage(name):
 
 
 @pytest.mark.parametrize("name", IMAGES)
+def test_data_binning_equals_skimage_histogram_on_integer_and_float_images(name):
+    f = IMAGES[name]
+    for img, nbins in ((f, 256), (f / 255.0, 64), (f[40:60, 40:60].astype(np.int16) - 300, 8)):
+        counts, centres = hist.histogram(img, nbins, binning="data")
+        ref_counts, ref_centres = exposure.histogram(img, nbins)
+        assert np.array_equal(counts, ref_counts) and np.allclose(centres, ref_centres)
+    fractions, _ = hist.histogram(f / 255.0, 32, binning="data", normalize=True)
+    assert np.isclose(fractions.sum(), 1.0)
+    counts, centres = hist.histogram(f, 4, binning="data", range=(0, 256))
+    assert np.array_equal(counts, [np.sum((f >= 64 * k) & (f < 64 * k + 64)) for k in range(4)])
+
+
+@pytest.mark.parametrize("name", IMAGES)
+def test_skimage_method_equals_equalize_hist_and_is_the_unrounded_book_mapping(name):
+    f = IMAGES[name]
+    assert np.allclose(hist.equalize(f, method="skimage"), exposure.equalize_hist(f), atol=1e-7)
+    g = f / 255.0 + 0.01 * np.random.default_rng(0).random(f.shape)
+    assert np.allclose(hist.equalize(g, 100, method="skimage"),
+                       exposure.equalize_hist(g, 100), atol=1e-12)
+    # on integer levels it is C(p) itself: the book's lookup table before scaling and rounding
+    c = hist.cumulative_histogram(f)
+    assert np.allclose(hist.equalize(f, method="skimage"), c[f])
+    assert np.array_equal(hist.equalize(f), np.floor(255 * c[f] + 0.5).astype(np.uint8))
+
+
+@pytest.mark.parametrize("name", IMAGES)
 def test_book_equalisation_is_skimage_cdf_rounded(name):
     f = IMAGES[name]
     q = hist.equalize(f).astype(float)
@@ -80,3 +106,11 @@ def test_bad_input():
         hist.quantize([np.nan, 1.0])
     with pytest.raises(ValueError, match="`f` must be 1-D or 2-D or 3-D"):
         hist.equalize(np.zeros((1, 1, 1, 1), dtype=np.uint8))
+    with pytest.raises(ValueError, match="`binning` must be one of"):
+        hist.histogram([0, 1], binning="auto")
+    with pytest.raises(ValueError, match="`range` is only for binning='data'"):
+        hist.histogram([0, 1], range=(0, 1))
+    with pytest.raises(ValueError, match="`range` must be increasing"):
+        hist.histogram([0.5, 1.5], binning="data", range=(2, 1))
+    with pytest.raises(TypeError, match="`f` must have a numeric dtype"):
+        hist.equalize(np.array(["a"]), method="skimage")

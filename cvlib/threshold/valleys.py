@@ -6,6 +6,7 @@ from scipy import ndimage as ndi
 from scipy.signal import find_peaks
 
 from .. import _validate as v
+from .. import histograms
 
 __all__ = ["histogram", "histogram_modes", "valley", "otsu", "apply"]
 
@@ -24,26 +25,18 @@ def histogram(f, nbins: int = 256, range=None):
     range : (float, float), optional
         The histogram's range (default: the data's min and max).
 
+    Notes
+    -----
+    The histogram of Chapter 3, :func:`cvlib.histograms.histogram` with ``binning='data'``
+    (the bins of ``skimage.exposure.histogram``), under the names Chapter 5 uses.
+
     Examples
     --------
     >>> histogram(np.array([0, 1, 1, 3], dtype=np.uint8))
     (array([1, 2, 0, 1]), array([0., 1., 2., 3.]))
     """
-    arr = v.as_array(f, "f", dtype_kind="buif")
     nbins = v.integer(nbins, "nbins", min=2)
-    if range is not None:
-        range = v.pair(range, "range")
-        if not range[0] < range[1]:
-            raise ValueError(f"`range` must be increasing, got {range}")
-    if arr.dtype.kind in "biu" and range is None:
-        lo = int(arr.min())
-        counts = np.bincount((arr.ravel().astype(np.int64) - lo))
-        return counts, np.arange(lo, lo + len(counts), dtype=np.float64)
-    lo, hi = (float(arr.min()), float(arr.max())) if range is None else range
-    if lo == hi:
-        lo, hi = lo - 0.5, hi + 0.5
-    counts, edges = np.histogram(arr.ravel(), bins=nbins, range=(lo, hi))
-    return counts, (edges[:-1] + edges[1:]) / 2
+    return histograms.histogram(f, nbins, binning="data", range=range)
 
 
 def histogram_modes(hist, *, smooth_sigma: float = 2.0, min_prominence: float = 0.02):
