@@ -18,10 +18,11 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .geometry import wrap_angle
 
 __all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient",
            "difference_gradient", "crack_edges", "render_cracks", "laplacian_bb",
-           "gradient_laplacian_edges", "threshold"]
+           "gradient_laplacian_edges", "threshold", "nonmax_suppression"]
 
 # Further operators of §3.3 live in topic modules: cvlib.edge_templates (Kirsch, compass,
 # Frei-Chen), cvlib.edge_models (step-edge model, Eq. 3.25, model-directed detection),
@@ -393,3 +394,43 @@ def threshold(mag, T=None, percentile=None):
     if percentile is not None:
         T = np.percentile(mag, v.in_range(percentile, "percentile", 0, 100))
     return mag > v.number(T, "T")
+
+
+def nonmax_suppression(mag, phi, T: float = 0.0):
+    """Thin a gradient image: pixels above `T` whose magnitude is a maximum across the edge.
+
+    Ballard & Brown §3.3 (not in the book: the usual thinning of a gradient magnitude; the
+    strokes of §4.4.2 and the edge segments of §6.5 use it).
+
+    Parameters
+    ----------
+    mag, phi : (M, N) array_like
+        Gradient magnitude and direction (:func:`magnitude_direction`).
+    T : float
+        Keep only ``mag > T``.
+
+    Notes
+    -----
+    phi is quantised to the nearest of 0, 45, 90, 135 degrees (mod 180); a pixel is kept when
+    its magnitude is >= the neighbour ahead along that direction and > the one behind (so a
+    two-pixel plateau keeps one pixel). Outside the image counts as 0.
+
+    Examples
+    --------
+    >>> s = np.array([[0, 1, 3, 1, 0]] * 3, float)
+    >>> nonmax_suppression(s, np.zeros_like(s), 0.5)[1].tolist()
+    [False, False, True, False, False]
+    """
+    s = v.as_float_array(mag, "mag", ndim=2)
+    phi = v.as_float_array(phi, "phi", ndim=2)
+    v.same_shape(("mag", s), ("phi", phi))
+    T = v.number(T, "T")
+    k = (np.round(wrap_angle(phi, np.pi) / (np.pi / 4)).astype(int)) % 4   # 0, 45, 90, 135 deg
+    pad = np.pad(s, 1)
+    keep = s > T
+    for j, (dr, dc) in enumerate([(0, 1), (1, 1), (1, 0), (1, -1)]):
+        ahead = pad[1 + dr:pad.shape[0] - 1 + dr, 1 + dc:pad.shape[1] - 1 + dc]
+        behind = pad[1 - dr:pad.shape[0] - 1 - dr, 1 - dc:pad.shape[1] - 1 - dc]
+        sel = k == j
+        keep[sel] &= (s[sel] >= ahead[sel]) & (s[sel] > behind[sel])
+    return keep

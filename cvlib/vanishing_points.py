@@ -20,6 +20,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .edges import nonmax_suppression, sobel
 from .geometry import image_center
 from .hough import hough_lines, line_peaks
 from .regions import blob_colouring
@@ -324,11 +325,12 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     Notes
     -----
     Steps: (1) ``cvlib.edges.sobel`` of the smoothed image; (2) non-maximum suppression across
-    the edge and the threshold; (3) edge pixels grouped by orientation bin and 8-connectivity;
-    (4) each group's principal axis (PCA) gives the line, its extent the length. Edge-derived
-    segments are much noisier than exact ones, so vanishing points from them are good to a few
-    degrees at best. Step (3) labels the connected components by the blob colouring of Chapter 5
-    (:func:`cvlib.regions.blob_colouring`, Algorithm 5.1).
+    the edge (:func:`cvlib.edges.nonmax_suppression`) and the threshold; (3) edge pixels
+    grouped by orientation bin and 8-connectivity, the components labelled by the blob
+    colouring of Chapter 5 (:func:`cvlib.regions.blob_colouring`, Algorithm 5.1); (4) each
+    group's principal axis (PCA) gives the line, its extent the length. Edge-derived segments
+    are much noisier than exact ones, so vanishing points from them are good to a few degrees
+    at best.
 
     Examples
     --------
@@ -337,7 +339,6 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     >>> len(seg), bool(abs(seg[0, 0]) <= 0.5), bool(abs(seg[0, 3]) < 1e-6 < seg[0, 2]), float(seg[0, 2])
     (1, True, True, 40.0)
     """
-    from .edges import sobel
     f = v.as_image(f, "f", min_shape=(3, 3))
     sigma = v.positive(sigma, "sigma", strict=False)
     threshold = v.in_range(threshold, "threshold", 0, 1)
@@ -349,14 +350,9 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     mag = np.hypot(gx, gy)
     if mag.max() == 0:
         return np.zeros((0, 4))
-    # Step 2: thin across the edge (compare with the two neighbours along the gradient).
+    # Step 2: thin across the edge (cvlib.edges.nonmax_suppression) and threshold.
     ang = np.arctan2(gy, gx)
-    dr, dc = np.rint(np.sin(ang)).astype(int), np.rint(np.cos(ang)).astype(int)
-    rows, cols = np.indices(f.shape)
-    pad = np.pad(mag, 1)
-    ahead = pad[rows + 1 + dr, cols + 1 + dc]
-    behind = pad[rows + 1 - dr, cols + 1 - dc]
-    edge = (mag >= ahead) & (mag > behind) & (mag > threshold * mag.max())
+    edge = nonmax_suppression(mag, ang, threshold * mag.max())
     # Step 3: split by orientation and connectivity.
     orient = np.floor(np.mod(ang, np.pi) / np.pi * n_bins).astype(int) % n_bins
     cr, cc = image_center(f.shape)

@@ -99,6 +99,39 @@ def test_prewitt_and_roberts_magnitude_match_skimage_scaling():
     assert np.allclose(filters.roberts(f)[:-1, :-1], rmag / np.sqrt(2))
 
 
+def _nms_brute_force(mag, phi, T):
+    """Pixel by pixel: the neighbours along the gradient direction rounded to 45 degrees."""
+    keep = np.zeros(mag.shape, bool)
+    M, N = mag.shape
+    at = lambda r, c: mag[r, c] if 0 <= r < M and 0 <= c < N else 0.0  # noqa: E731
+    for r in range(M):
+        for c in range(N):
+            a = np.round(np.degrees(phi[r, c]) / 45.0) * 45.0 % 180.0    # 0, 45, 90 or 135
+            dr, dc = int(np.rint(np.sin(np.radians(a)))), int(np.rint(np.cos(np.radians(a))))
+            keep[r, c] = (mag[r, c] > T and mag[r, c] >= at(r + dr, c + dc)
+                          and mag[r, c] > at(r - dr, c - dc))
+    return keep
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_nonmax_suppression_agrees_with_a_pixel_loop(seed):
+    rng = np.random.default_rng(seed)
+    f = ndi.gaussian_filter(rng.random((24, 30)), 1.5)
+    mag, phi = edges.magnitude_direction(*edges.sobel(f))
+    T = np.percentile(mag, 30)
+    assert np.array_equal(edges.nonmax_suppression(mag, phi, T), _nms_brute_force(mag, phi, T))
+
+
+def test_nonmax_suppression_leaves_a_one_pixel_line_on_a_blurred_oblique_step():
+    rows, cols = np.mgrid[0:60, 0:60].astype(float)
+    f = ndi.gaussian_filter(((cols - 30) * np.cos(0.3) + (rows - 30) * np.sin(0.3) > 0) * 1.0, 2)
+    mag, phi = edges.magnitude_direction(*edges.sobel(f))
+    thin = edges.nonmax_suppression(mag, phi, 0.2 * mag.max())[5:-5, 5:-5]
+    assert np.all(thin.sum(axis=1) == 1)                     # one pixel per row across the edge
+    d = ((cols - 30) * np.cos(0.3) + (rows - 30) * np.sin(0.3))[5:-5, 5:-5][thin]
+    assert np.max(np.abs(d)) <= 1.0                          # on the step, within a pixel
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="`mode` must be one of"):
         edges.prewitt(np.zeros((3, 3)), mode="same")
@@ -120,3 +153,7 @@ def test_bad_input():
         edges.threshold(np.zeros((3, 3)))
     with pytest.raises(ValueError, match="`percentile` must be in"):
         edges.threshold(np.zeros((3, 3)), percentile=120)
+    with pytest.raises(ValueError, match="must have the same shape"):
+        edges.nonmax_suppression(np.zeros((3, 3)), np.zeros((3, 4)))
+    with pytest.raises(TypeError, match="`T` must be a number"):
+        edges.nonmax_suppression(np.zeros((3, 3)), np.zeros((3, 3)), T="x")

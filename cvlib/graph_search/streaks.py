@@ -15,6 +15,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..geometry import angdiff, wrap_angle
+from ..edges import nonmax_suppression
 from .graph import front_neighbors
 
 __all__ = ["stroke_mask", "ramer_streaks", "streak_direction", "delete_short",
@@ -26,7 +27,8 @@ def stroke_mask(s, phi, thresh):
     """Strokes: pixels whose magnitude exceeds `thresh` and is a maximum across the edge.
 
     Non-maximum suppression along the gradient direction (quantised to 4 directions), the
-    usual thinning of a gradient image. A substitute for Hueckel strokes (§4.4.2, Fig. 4.13b).
+    usual thinning of a gradient image: :func:`cvlib.edges.nonmax_suppression` of Chapter 3.
+    A substitute for Hueckel strokes (§4.4.2, Fig. 4.13b).
 
     Examples
     --------
@@ -37,17 +39,7 @@ def stroke_mask(s, phi, thresh):
     s = v.as_float_array(s, "s", ndim=2)
     phi = v.as_float_array(phi, "phi", ndim=2)
     v.same_shape(("s", s), ("phi", phi))
-    thresh = v.number(thresh, "thresh")
-    k = (np.round(wrap_angle(phi, np.pi) / (np.pi / 4)).astype(int)) % 4   # 0, 45, 90, 135 deg
-    offsets = [(0, 1), (1, 1), (1, 0), (1, -1)]
-    pad = np.pad(s, 1)
-    keep = s > thresh
-    for j, (dr, dc) in enumerate(offsets):
-        a = pad[1 + dr:pad.shape[0] - 1 + dr, 1 + dc:pad.shape[1] - 1 + dc]
-        b = pad[1 - dr:pad.shape[0] - 1 - dr, 1 - dc:pad.shape[1] - 1 - dc]
-        sel = k == j
-        keep[sel] &= (s[sel] >= a[sel]) & (s[sel] > b[sel])
-    return keep
+    return nonmax_suppression(s, phi, v.number(thresh, "thresh"))
 
 
 def _grow(s, phi, usable, start, backward, angle_tol):
