@@ -169,7 +169,7 @@ def ssd_map(f, t, mode: str = "valid"):
     return np.maximum(d2, 0.0)  # rounding can leave -1e-13 where the match is exact
 
 
-def ncc_map(f, t, eps: float = 1e-12, method: str = "direct"):
+def ncc_map(f, t, eps: float = 1e-12, method: str = "direct", centred: bool = True):
     """Normalised correlation N(y) of the template with every image patch (valid offsets).
 
     Ballard & Brown §3.2.1, Eqs. 3.4-3.6, Figs. 3.3 and 3.4.
@@ -184,6 +184,10 @@ def ncc_map(f, t, eps: float = 1e-12, method: str = "direct"):
         Where ``sigma(q1) sigma(q2) < eps`` (a flat patch) the result is 0.
     method : {'direct', 'fft'}
         How the correlation in the numerator is computed (see :func:`correlate_map`).
+    centred : bool
+        False: the uncentred form ``E(q1 q2) / sqrt(E(q1^2) E(q2^2))`` (a cosine similarity, in
+        [0, 1] for non-negative data; the template function g of §4.5.3, Fig. 4.17, as
+        printed), which a bright patch can fool; `eps` then applies to the root-mean-squares.
 
     Returns
     -------
@@ -213,13 +217,18 @@ def ncc_map(f, t, eps: float = 1e-12, method: str = "direct"):
     """
     f, t = _pair_args(f, t, "valid")
     eps = v.positive(eps, "eps", strict=False)
+    v.boolean(centred, "centred")
     h, w = t.shape
     npix = h * w
-    f = f - f.mean()  # N is offset-invariant; centring keeps the window sums well conditioned
-    tz = t - t.mean()
+    if centred:
+        f = f - f.mean()  # N is offset-invariant; centring keeps the window sums well conditioned
+        tz = t - t.mean()
+        mean_f = _box_sum(f, h, w) / npix
+        var_f = np.maximum(_box_sum(f ** 2, h, w) / npix - mean_f ** 2, 0.0)
+    else:
+        tz = t
+        var_f = np.maximum(_box_sum(f ** 2, h, w) / npix, 0.0)
     sigma_t = np.sqrt(np.mean(tz ** 2))
-    mean_f = _box_sum(f, h, w) / npix
-    var_f = np.maximum(_box_sum(f ** 2, h, w) / npix - mean_f ** 2, 0.0)
     numerator = correlate_map(f, tz, method=method) / npix
     denom = np.sqrt(var_f) * sigma_t
     out = np.zeros_like(numerator)

@@ -91,6 +91,19 @@ def test_ncc_equals_skimage_match_template(rand, method):
     assert np.allclose(cor.ncc_map(f, t, method=method), match_template(f, t), atol=1e-9)
 
 
+@pytest.mark.parametrize("method", ["direct", "fft"])
+def test_uncentred_ncc_is_the_cosine_of_patch_and_template(rand, method):
+    f, t = rand
+    h, w = t.shape
+    patches = np.lib.stride_tricks.sliding_window_view(f, t.shape).reshape(-1, h * w)
+    cosine = patches @ t.ravel() / (np.linalg.norm(patches, axis=1) * np.linalg.norm(t))
+    n = cor.ncc_map(f, t, method=method, centred=False)
+    assert np.allclose(n.ravel(), cosine, atol=1e-9)
+    # a brighter copy of the patch still scores 1: gain-invariant, but not offset-invariant
+    assert np.isclose(cor.ncc_map(3 * f[:h, :w], t, centred=False)[0, 0], cosine[0])
+    assert not np.isclose(cor.ncc_map(f[:h, :w] + 5, t, centred=False)[0, 0], cosine[0])
+
+
 def test_ncc_on_a_real_image_finds_the_cropped_patch():
     import cvlib
     img = cvlib.data.camera().astype(float)[100:260, 150:330]
@@ -215,6 +228,8 @@ def test_bad_input():
         cor.ncc_map(np.zeros(5), np.ones((2, 2)))
     with pytest.raises(ValueError, match="`eps` must be >= 0"):
         cor.ncc_map(f, np.ones((2, 2)), eps=-1)
+    with pytest.raises(TypeError, match="`centred`"):
+        cor.ncc_map(f, np.ones((2, 2)), centred="no")
     with pytest.raises(ValueError, match="`kind` must be one of"):
         cor.argbest(f, kind="best")
     with pytest.raises(ValueError, match="`sigma_f` must be > 0"):

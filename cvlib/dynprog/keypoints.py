@@ -11,9 +11,9 @@ Ballard & Brown §4.5.3, Fig. 4.17.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage as ndi
 
 from .. import _validate as v
+from ..correlation import ncc_map
 from ..geometry import angdiff
 from ..hough.peaks import accumulator_peaks
 from .serial import parts_and_relations
@@ -38,6 +38,13 @@ def template_score(f, T, method="book"):
         ``skimage.feature.match_template``), which separates a structure from a merely
         bright area much better.
 
+    Notes
+    -----
+    The normalised correlation of Chapter 3, :func:`cvlib.correlation.ncc_map` (``centred=False``
+    for 'book'), on the image padded by repeating its border, so that the map has f's shape
+    and ``g[r, c]`` scores the template centred on ``(r, c)`` (for an even side the centre is
+    the element after the middle, as ``scipy.ndimage.correlate``).
+
     Examples
     --------
     >>> f = np.zeros((9, 9)); f[3:6, 3:6] = 1
@@ -48,18 +55,9 @@ def template_score(f, T, method="book"):
     f = v.as_image(f, "f")
     T = v.as_float_array(T, "T", ndim=2)
     v.choice(method, "method", ("book", "centred"))
-    ones = np.ones(T.shape)
-    n = T.size
-    if method == "centred":
-        T = T - T.mean()
-        mean = ndi.correlate(f, ones, mode="nearest") / n
-        num = ndi.correlate(f, T, mode="nearest")
-        var = ndi.correlate(f * f, ones, mode="nearest") - n * mean ** 2
-    else:
-        num = ndi.correlate(f, T, mode="nearest")
-        var = ndi.correlate(f * f, ones, mode="nearest")
-    den = np.linalg.norm(T) * np.sqrt(np.clip(var, 0, None))
-    return np.where(den > 1e-12, num / np.maximum(den, 1e-12), 0.0)
+    m, n = T.shape
+    padded = np.pad(f, ((m // 2, m - 1 - m // 2), (n // 2, n - 1 - n // 2)), mode="edge")
+    return ncc_map(padded, T, centred=method == "centred")
 
 
 def keypoint_templates(images, keypoints, size=15):
