@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
+from .correlation import ncc_map, ssd_map
 from .pyramids import book_order, build
 
 __all__ = ["match_scores", "binary_search_correlation", "edge_operator", "hierarchical_edges"]
@@ -44,14 +45,8 @@ def match_scores(region, window, metric: str = "ncc") -> np.ndarray:
     if window.shape[0] > region.shape[0] or window.shape[1] > region.shape[1]:
         raise ValueError(f"`window` {window.shape} must fit inside `region` {region.shape}")
     metric = v.choice(metric, "metric", ("ncc", "ssd"))
-    patches = np.lib.stride_tricks.sliding_window_view(region, window.shape)
-    if metric == "ssd":
-        return ((patches - window) ** 2).sum(axis=(2, 3))
-    pz = patches - patches.mean(axis=(2, 3), keepdims=True)
-    wz = window - window.mean()
-    num = (pz * wz).sum(axis=(2, 3))
-    den = np.sqrt((pz * pz).sum(axis=(2, 3)) * (wz * wz).sum())
-    return np.where(den > 1e-12, num / np.where(den > 1e-12, den, 1.0), 0.0)
+    # The measures of §3.2.1: cvlib.correlation's normalised correlation and squared distance.
+    return ncc_map(region, window) if metric == "ncc" else ssd_map(region, window)
 
 
 def binary_search_correlation(reference, feature_rc, image, n: int = 16, metric: str = "ncc"):
