@@ -17,7 +17,7 @@ import numpy as np
 from . import _validate as v
 
 __all__ = ["angdiff", "wrap_angle", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
-           "similarity_matrix", "apply_matrix", "warp_nearest"]
+           "similarity_matrix", "apply_matrix", "warp_nearest", "ellipse_from_moments"]
 
 
 def angdiff(a, b):
@@ -151,3 +151,42 @@ def warp_nearest(labels, matrix, shape=None):
     rr, cc = np.mgrid[0:shape[0], 0:shape[1]]
     src = inv @ np.stack([cc.ravel(), rr.ravel(), np.ones(cc.size)])
     return ndi.map_coordinates(labels, [src[1], src[0]], order=0, mode="nearest").reshape(shape)
+
+
+def ellipse_from_moments(m00, sx, sy, sxx, syy, sxy):
+    """The ellipse with a point set's second moments: centre, full axes and orientation.
+
+    The one moment ellipse of the library (Ballard & Brown Appendix 1; used for ships and organs
+    in §1.1 and for region texels in §6.4.3). The moments are raw sums over the points (x, y):
+    ``m00 = sum 1``, ``sx = sum x``, ``sxx = sum x^2``, ``sxy = sum x y``, ...; scalars, or arrays
+    holding many regions at once (e.g. from ``np.bincount`` over a label image).
+
+    Returns
+    -------
+    xbar, ybar : float or ndarray
+        The centroid.
+    a, b : float or ndarray
+        Full major and minor axis lengths ``4 sqrt(lambda_1) >= 4 sqrt(lambda_2)``, lambda the
+        eigenvalues of the covariance (as ``skimage.measure.regionprops``' ``axis_major_length``;
+        a solid ellipse with semi-axes A, B gives a = 2A, b = 2B).
+    theta : float or ndarray
+        The major axis's angle in (-pi/2, pi/2], from the x axis toward the y axis:
+        ``atan2(2 mu11, mu20 - mu02) / 2``. With x = col, y = row it is an image angle (clockwise
+        on screen); in a camera frame (y up) it is counter-clockwise. A circle gives 0.
+
+    Examples
+    --------
+    >>> x, y = np.array([0.0, 2.0, 4.0, 2.0]), np.array([0.0, 1.0, 2.0, 1.0])   # along y = x / 2
+    >>> xbar, ybar, a, b, theta = ellipse_from_moments(4, x.sum(), y.sum(), (x * x).sum(),
+    ...                                                (y * y).sum(), (x * y).sum())
+    >>> float(xbar), float(ybar), round(float(b), 12), round(float(np.tan(theta)), 12)
+    (2.0, 1.0, 0.0, 0.5)
+    """
+    xbar, ybar = sx / m00, sy / m00
+    mu20, mu02, mu11 = sxx / m00 - xbar ** 2, syy / m00 - ybar ** 2, sxy / m00 - xbar * ybar
+    half = np.sqrt(((mu20 - mu02) / 2) ** 2 + mu11 ** 2)
+    lam1 = (mu20 + mu02) / 2 + half
+    lam2 = np.maximum((mu20 + mu02) / 2 - half, 0.0)
+    theta = 0.5 * np.arctan2(2 * mu11, mu20 - mu02)
+    theta = np.where(theta <= -np.pi / 2 + 1e-15, theta + np.pi, theta)
+    return xbar, ybar, 4 * np.sqrt(lam1), 4 * np.sqrt(lam2), theta

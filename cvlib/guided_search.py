@@ -22,7 +22,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
-from .geometry import angdiff, similarity_matrix, warp_nearest
+from .geometry import angdiff, ellipse_from_moments, similarity_matrix, warp_nearest
 
 __all__ = ["land_evidence", "classify_scene", "register_map", "attention", "find_ships", "score_detections",
            "KIDNEY_MODEL", "find_organs", "ellipse_of_region"]
@@ -176,13 +176,18 @@ def attention(labels, band: float = 15.0):
 def ellipse_of_region(region) -> dict:
     """Centre, semi-axes and image angle of a ``skimage.measure.regionprops`` region.
 
-    skimage's ``orientation`` is measured from the row axis toward the column axis; the image
-    angle used throughout cvlib is measured from +col toward +row, hence ``pi/2 - orientation``.
+    The moment ellipse of :func:`cvlib.geometry.ellipse_from_moments` fitted to the region's
+    pixels, with x = col and y = row, so that the angle is an image angle (from +col toward
+    +row), here in [0, pi). It equals the ellipse of skimage's ``axis_major_length``,
+    ``axis_minor_length`` and ``pi/2 - orientation`` (skimage measures ``orientation`` from the
+    row axis), except for a circle, whose angle is 0 here (pi/4 in skimage).
     """
-    return dict(centre=tuple(float(x) for x in region.centroid),
-                semi_axes=(region.axis_major_length / 2, region.axis_minor_length / 2),
-                angle=float(np.pi / 2 - region.orientation), area=int(region.area),
-                bbox=tuple(int(b) for b in region.bbox))
+    rr, cc = region.coords.T.astype(float)
+    _, _, a, b, theta = ellipse_from_moments(len(rr), cc.sum(), rr.sum(), (cc * cc).sum(),
+                                             (rr * rr).sum(), (cc * rr).sum())
+    return dict(centre=(float(rr.mean()), float(cc.mean())),
+                semi_axes=(float(a) / 2, float(b) / 2), angle=float(theta % np.pi),
+                area=int(region.area), bbox=tuple(int(k) for k in region.bbox))
 
 
 def find_ships(image, labels, band: float = 15.0, excess: float = 80.0,

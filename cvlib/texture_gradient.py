@@ -19,7 +19,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
-from .geometry import image_center
+from .geometry import ellipse_from_moments, image_center
 from .plane_projection import normal_from_slant_tilt, slant_tilt  # noqa: F401 (re-exported)
 
 __all__ = ["fit_ellipse_moments", "region_texels", "texel_regions", "texel_feature_summary",
@@ -27,18 +27,6 @@ __all__ = ["fit_ellipse_moments", "region_texels", "texel_regions", "texel_featu
            "orientation_from_ellipses"]
 
 TEXEL_FIELDS = ("xc", "yc", "a", "b", "theta", "mean", "area", "row", "col")
-
-
-def _ellipse_from_moments(m00, mx, my, mxx, myy, mxy):
-    """(a, b, theta) full axes and orientation from raw moment sums (camera frame)."""
-    xbar, ybar = mx / m00, my / m00
-    mu20, mu02, mu11 = mxx / m00 - xbar ** 2, myy / m00 - ybar ** 2, mxy / m00 - xbar * ybar
-    half = np.sqrt(((mu20 - mu02) / 2) ** 2 + mu11 ** 2)
-    lam1 = (mu20 + mu02) / 2 + half
-    lam2 = np.maximum((mu20 + mu02) / 2 - half, 0.0)
-    theta = 0.5 * np.arctan2(2 * mu11, mu20 - mu02)
-    theta = np.where(theta <= -np.pi / 2 + 1e-15, theta + np.pi, theta)
-    return xbar, ybar, 4 * np.sqrt(lam1), 4 * np.sqrt(lam2), theta
 
 
 def fit_ellipse_moments(mask) -> dict:
@@ -81,8 +69,8 @@ def fit_ellipse_moments(mask) -> dict:
     rr, cc = np.nonzero(m)
     cr, ccen = image_center(m.shape)
     x, y = cc - ccen, cr - rr
-    xc, yc, a, b, theta = _ellipse_from_moments(len(x), x.sum(), y.sum(), (x * x).sum(),
-                                                (y * y).sum(), (x * y).sum())
+    xc, yc, a, b, theta = ellipse_from_moments(len(x), x.sum(), y.sum(), (x * x).sum(),
+                                               (y * y).sum(), (x * y).sum())
     return {"xc": float(xc), "yc": float(yc), "a": float(a), "b": float(b),
             "theta": float(theta), "area": int(len(x)), "row": float(rr.mean()),
             "col": float(cc.mean())}
@@ -131,8 +119,8 @@ def region_texels(f, labels, min_area: int = 10) -> np.ndarray:
     m00 = np.bincount(flat, minlength=n).astype(float)
     keep = np.nonzero(m00 >= min_area)[0]
     keep = keep[keep > 0]
-    xc, yc, a, b, theta = _ellipse_from_moments(m00[keep], s(x)[keep], s(y)[keep],
-                                                s(x * x)[keep], s(y * y)[keep], s(x * y)[keep])
+    xc, yc, a, b, theta = ellipse_from_moments(m00[keep], s(x)[keep], s(y)[keep],
+                                               s(x * x)[keep], s(y * y)[keep], s(x * y)[keep])
     dtype = [(k, float) for k in TEXEL_FIELDS] + [("label", np.int64)]
     out = np.zeros(len(keep), dtype=dtype)
     out["xc"], out["yc"], out["a"], out["b"], out["theta"] = xc, yc, a, b, theta

@@ -56,3 +56,38 @@ def test_similarity_moves_points_as_it_says():
     m = g.similarity_matrix(90, shape=(11, 11))
     # +90 degrees turns +col toward +row about the centre (5, 5): (5, 9) -> (9, 5)
     assert np.allclose(g.apply_matrix(m, [[5, 9]]), [[9, 5]])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_ellipse_from_moments_equals_skimage_regionprops(seed):
+    from scipy import ndimage as ndi
+    from skimage.measure import label, regionprops
+    rng = np.random.default_rng(seed)
+    lab = label(ndi.gaussian_filter(rng.random((120, 120)), 3) > 0.52)
+    for r in regionprops(lab):
+        if r.area < 5:
+            continue
+        rows, cols = r.coords.T.astype(float)
+        xbar, ybar, a, b, theta = g.ellipse_from_moments(
+            len(rows), cols.sum(), rows.sum(), (cols ** 2).sum(), (rows ** 2).sum(),
+            (cols * rows).sum())
+        assert np.allclose([ybar, xbar], r.centroid)
+        assert np.isclose(a, r.axis_major_length) and np.isclose(b, r.axis_minor_length)
+        assert -np.pi / 2 < theta <= np.pi / 2
+        if a - b > 1e-6:      # skimage measures orientation from the row axis
+            assert np.isclose(np.cos(2 * (theta - (np.pi / 2 - r.orientation))), 1.0)
+
+
+def test_ellipse_from_moments_of_a_solid_ellipse_and_many_regions_at_once():
+    rows, cols = np.mgrid[0:81, 0:121].astype(float)
+    t = np.radians(30)
+    u, w = (cols - 60) * np.cos(t) + (rows - 40) * np.sin(t), -(cols - 60) * np.sin(t) + \
+        (rows - 40) * np.cos(t)
+    inside = (u / 40) ** 2 + (w / 15) ** 2 <= 1
+    x, y = cols[inside], rows[inside]
+    one = g.ellipse_from_moments(len(x), x.sum(), y.sum(), (x * x).sum(), (y * y).sum(),
+                                 (x * y).sum())
+    assert np.allclose(one, (60, 40, 80, 30, t), atol=0.3)   # full axes 2A, 2B; image angle
+    many = g.ellipse_from_moments(*(np.array([q, q]) for q in (len(x), x.sum(), y.sum(),
+                                  (x * x).sum(), (y * y).sum(), (x * y).sum())))
+    assert np.allclose(np.array(many)[:, 0], one) and np.allclose(np.array(many)[:, 1], one)
