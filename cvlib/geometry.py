@@ -17,7 +17,8 @@ import numpy as np
 from . import _validate as v
 
 __all__ = ["angdiff", "wrap_angle", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
-           "similarity_matrix", "apply_matrix", "warp_nearest", "ellipse_from_moments"]
+           "similarity_matrix", "apply_matrix", "warp_nearest", "ellipse_from_moments",
+           "rotated_coordinates", "ellipse_mask"]
 
 
 def angdiff(a, b):
@@ -190,3 +191,41 @@ def ellipse_from_moments(m00, sx, sy, sxx, syy, sxy):
     theta = 0.5 * np.arctan2(2 * mu11, mu20 - mu02)
     theta = np.where(theta <= -np.pi / 2 + 1e-15, theta + np.pi, theta)
     return xbar, ybar, 4 * np.sqrt(lam1), 4 * np.sqrt(lam2), theta
+
+
+def rotated_coordinates(rows, cols, centre, angle: float):
+    """Coordinates (along, across) of pixels in a frame at `centre` turned by an image angle.
+
+    ``along = dc cos(angle) + dr sin(angle)`` is measured in the direction `angle` (from +col
+    toward +row, clockwise on screen) and ``across = -dc sin(angle) + dr cos(angle)`` 90 degrees
+    clockwise from it, with ``dr = rows - centre[0]``, ``dc = cols - centre[1]``. The synthetic
+    scenes draw their ellipses (ships, organs, cells, texels) with it.
+
+    Examples
+    --------
+    >>> u, w = rotated_coordinates(np.array([2.0]), np.array([1.0]), (0.0, 1.0), np.pi / 2)
+    >>> round(float(u[0]), 12), round(float(w[0]), 12)
+    (2.0, 0.0)
+    """
+    dr = np.asarray(rows, dtype=float) - centre[0]
+    dc = np.asarray(cols, dtype=float) - centre[1]
+    return dc * np.cos(angle) + dr * np.sin(angle), -dc * np.sin(angle) + dr * np.cos(angle)
+
+
+def ellipse_mask(shape, centre, semi_axes, angle: float = 0.0) -> np.ndarray:
+    """Boolean mask of the pixels inside an ellipse.
+
+    `centre` is (row, col), ``semi_axes = (along, across)`` the semi-axis in the direction of
+    the image angle `angle` and the one across it (:func:`rotated_coordinates`); with
+    ``angle = 0`` the first runs along the columns.
+
+    Examples
+    --------
+    >>> ellipse_mask((3, 5), (1, 2), (2, 1)).astype(int)
+    array([[0, 0, 1, 0, 0],
+           [1, 1, 1, 1, 1],
+           [0, 0, 1, 0, 0]])
+    """
+    rr, cc = np.mgrid[0:shape[0], 0:shape[1]].astype(float)
+    along, across = rotated_coordinates(rr, cc, centre, angle)
+    return (along / semi_axes[0]) ** 2 + (across / semi_axes[1]) ** 2 <= 1.0

@@ -91,3 +91,24 @@ def test_ellipse_from_moments_of_a_solid_ellipse_and_many_regions_at_once():
     many = g.ellipse_from_moments(*(np.array([q, q]) for q in (len(x), x.sum(), y.sum(),
                                   (x * x).sum(), (y * y).sum(), (x * y).sum())))
     assert np.allclose(np.array(many)[:, 0], one) and np.allclose(np.array(many)[:, 1], one)
+
+
+@given(st.floats(-4, 4))
+def test_rotated_coordinates_are_a_rotation_into_the_angle(angle):
+    rows, cols = np.mgrid[0:9, 0:11].astype(float)
+    u, w = g.rotated_coordinates(rows, cols, (4.0, 5.0), angle)
+    assert np.allclose(u ** 2 + w ** 2, (rows - 4) ** 2 + (cols - 5) ** 2)
+    # the point 3 px from the centre in the image direction `angle` is (3, 0)
+    p = (4 + 3 * np.sin(angle), 5 + 3 * np.cos(angle))
+    assert np.allclose(g.rotated_coordinates(p[0], p[1], (4.0, 5.0), angle), (3, 0), atol=1e-12)
+
+
+def test_ellipse_mask_area_extent_and_orientation():
+    m = g.ellipse_mask((101, 121), (50, 60), (40, 15), np.radians(30))
+    assert abs(m.sum() - np.pi * 40 * 15) < 2 * np.pi * 40            # area within a perimeter
+    rows, cols = np.nonzero(m)
+    along = (cols - 60) * np.cos(np.radians(30)) + (rows - 50) * np.sin(np.radians(30))
+    assert along.max() <= 40 and along.max() > 39                    # the major semi-axis
+    assert np.array_equal(g.ellipse_mask((101, 121), (50, 60), (40, 15), np.radians(210)), m)
+    assert np.array_equal(g.ellipse_mask((5, 7), (2, 3), (3, 1)),
+                          g.ellipse_mask((5, 7), (2, 3), (1, 3), np.pi / 2))

@@ -11,20 +11,12 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from ..geometry import ellipse_mask
 from ._registry import synthetic
 
 #: Densities (arbitrary units, water-like soft tissue = 1.0).
 DENSITY = {"body": 1.0, "liver": 1.12, "kidney": 1.45, "aorta": 1.45, "bone": 2.0,
            "canal": 1.0, "gas": 0.15}
-
-
-def _ellipse(shape, centre, semi_axes, angle):
-    """Boolean mask; `semi_axes` = (along `angle`, across), angle an image angle (radians)."""
-    rr, cc = np.mgrid[0:shape[0], 0:shape[1]].astype(float)
-    dr, dc = rr - centre[0], cc - centre[1]
-    along = dc * np.cos(angle) + dr * np.sin(angle)
-    across = -dc * np.sin(angle) + dr * np.cos(angle)
-    return (along / semi_axes[0]) ** 2 + (across / semi_axes[1]) ** 2 <= 1.0
 
 
 @synthetic
@@ -71,15 +63,15 @@ def abdomen_phantom(size: int = 256, seed: int = 0):
     for name in ("body", "liver", "kidney_right", "kidney_left", "aorta"):
         o = organs[name]
         density = DENSITY[name.split("_")[0]]
-        image[_ellipse(shape, o["centre"], o["semi_axes"], o["angle"])] = density
-    image[_ellipse(shape, organs["vertebra"]["centre"], organs["vertebra"]["semi_axes"], 0.0)] = \
+        image[ellipse_mask(shape, o["centre"], o["semi_axes"], o["angle"])] = density
+    image[ellipse_mask(shape, organs["vertebra"]["centre"], organs["vertebra"]["semi_axes"])] = \
         DENSITY["bone"]
-    image[_ellipse(shape, organs["spinal_canal"]["centre"],
-                   organs["spinal_canal"]["semi_axes"], 0.0)] = DENSITY["canal"]
+    image[ellipse_mask(shape, organs["spinal_canal"]["centre"],
+                       organs["spinal_canal"]["semi_axes"])] = DENSITY["canal"]
     for _ in range(5):  # bowel gas, in front of the spine, away from the organs
         centre = (c + rng.uniform(-60, 10) * s, c + rng.uniform(-10, 70) * s)
-        gas = _ellipse(shape, centre, (rng.uniform(3, 7) * s, rng.uniform(2, 5) * s),
-                       rng.uniform(0, np.pi))
+        gas = ellipse_mask(shape, centre, (rng.uniform(3, 7) * s, rng.uniform(2, 5) * s),
+                           rng.uniform(0, np.pi))
         image[gas & (image == DENSITY["body"])] = DENSITY["gas"]
     organs = {k: dict(centre=tuple(map(float, o["centre"])),
                       semi_axes=tuple(map(float, o["semi_axes"])), angle=float(o["angle"]))

@@ -11,6 +11,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
+from ..geometry import rotated_coordinates
 from ._registry import synthetic
 from .shapes import polygon_mask
 
@@ -69,8 +70,7 @@ def cells_scene(shape=(128, 128), n=5, seed=0, sigma=1.5, noise=0.04):
     arc = (np.pi / 6, np.pi / 2)
     for k, (c, ax, ang) in enumerate(zip(centres, axes, angles)):
         y, x = rr - c[0], cc - c[1]
-        u = x * np.cos(ang) + y * np.sin(ang)
-        w = -x * np.sin(ang) + y * np.cos(ang)
+        u, w = rotated_coordinates(rr, cc, c, ang)
         inside = (u / ax[0]) ** 2 + (w / ax[1]) ** 2 <= 1
         nucleus = (u / (0.4 * ax[0])) ** 2 + (w / (0.4 * ax[1])) ** 2 <= 1
         labels[inside & (labels == 0)] = k + 1

@@ -13,6 +13,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
+from ..geometry import ellipse_mask
 from ._registry import synthetic
 from .shapes import polygon_mask
 
@@ -25,11 +26,6 @@ def _segment_mask(shape, p0, p1, half_width):
     d = np.subtract(p1, p0, dtype=float)
     t = np.clip(((rr - p0[0]) * d[0] + (cc - p0[1]) * d[1]) / (d @ d), 0, 1)
     return np.hypot(rr - (p0[0] + t * d[0]), cc - (p0[1] + t * d[1])) <= half_width
-
-
-def _ellipse_mask(shape, centre, semi):
-    rr, cc = np.mgrid[:shape[0], :shape[1]].astype(float)
-    return ((rr - centre[0]) / semi[0]) ** 2 + ((cc - centre[1]) / semi[1]) ** 2 <= 1
 
 
 @synthetic
@@ -78,10 +74,10 @@ def chest_radiograph(shape=(256, 256), seed=0, nodules=(), ribs=9, jitter=3.0, s
     rng = np.random.default_rng(seed)
     S = (256, 256)
     rr, cc = np.mgrid[:256, :256].astype(float)
-    body = _ellipse_mask(S, (128, 128), (120, 115))
+    body = ellipse_mask(S, (128, 128), (115, 120))
     img = np.full(S, 0.05)
     img[body] = 0.55
-    img[_ellipse_mask(S, (150, 128), (65, 16))] = 0.7                  # mediastinum
+    img[ellipse_mask(S, (150, 128), (16, 65))] = 0.7                  # mediastinum
     img[(rr - 172) ** 2 + (cc - 146) ** 2 <= 30 ** 2] = 0.7            # heart
     img[(cc >= 120) & (cc <= 136) & body] = 0.8                        # spine
     # the lung fields: polygons through Chien and Fu's five key points (patient's right lung,

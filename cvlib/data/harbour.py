@@ -12,7 +12,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import similarity_matrix, warp_nearest
+from ..geometry import rotated_coordinates, similarity_matrix, warp_nearest
 from ._registry import synthetic
 
 WATER, LAND, DOCK = 0, 1, 2
@@ -45,12 +45,6 @@ def _window(shape, centre, radius):
     r1, c1 = int(min(centre[0] + radius + 1, shape[0])), int(min(centre[1] + radius + 1, shape[1]))
     rr, cc = np.mgrid[r0:r1, c0:c1]
     return (slice(r0, r1), slice(c0, c1)), rr - centre[0], cc - centre[1]
-
-
-def _ellipse_mask(dr, dc, length, width, angle):
-    along = dc * np.cos(angle) + dr * np.sin(angle)
-    across = -dc * np.sin(angle) + dr * np.cos(angle)
-    return (along / (length / 2)) ** 2 + (across / (width / 2)) ** 2 <= 1.0
 
 
 def _wake(dr, dc, length, angle, reach=45):
@@ -149,7 +143,8 @@ def harbour_scene(shape=(384, 512), seed: int = 0, angle: float = 3.0, shift=(6.
         win, dr, dc = _window((rows, cols), s["centre"], 60)
         if not s["moored"]:
             image[win] += 40 * _wake(dr, dc, s["length"], s["angle"]) * (labels[win] == WATER)
-        hull = _ellipse_mask(dr, dc, s["length"], s["width"], s["angle"])
+        along, across = rotated_coordinates(dr, dc, (0.0, 0.0), s["angle"])
+        hull = (along / (s["length"] / 2)) ** 2 + (across / (s["width"] / 2)) ** 2 <= 1.0
         image[win] = np.where(hull, 215 + rng.normal(0, 4, hull.shape), image[win])
     image = image + rng.normal(0, 3.0, (rows, cols))
     return dict(image=np.clip(image, 0, 255).astype(np.uint8), map_labels=map_labels,

@@ -10,6 +10,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
+from ..geometry import ellipse_mask
 from ._registry import synthetic
 
 __all__ = ["POND", "SMALL_BLOB", "polygon_mask", "blurred_disk", "ellipse_scene", "pond_scene",
@@ -99,11 +100,7 @@ def ellipse_scene(shape=(128, 128), center=(64.0, 60.0), a=30.0, b=18.0, theta=0
     r0, c0 = v.pair(center, "center")
     a, b = v.positive(a, "a"), v.positive(b, "b")
     theta = v.number(theta, "theta")
-    rr, cc = np.mgrid[:M, :N].astype(float)
-    x, y = cc - c0, rr - r0
-    u = x * np.cos(theta) + y * np.sin(theta)
-    w = -x * np.sin(theta) + y * np.cos(theta)
-    img = np.where((u / a) ** 2 + (w / b) ** 2 <= 1, float(inside), float(outside))
+    img = np.where(ellipse_mask((M, N), (r0, c0), (a, b), theta), float(inside), float(outside))
     return _finish(img, v.positive(sigma, "sigma", strict=False),
                    v.positive(noise, "noise", strict=False), np.random.default_rng(seed))
 

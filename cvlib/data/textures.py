@@ -11,6 +11,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
+from ..geometry import rotated_coordinates
 from ._registry import synthetic
 
 __all__ = ["oriented_stripes", "lattice_blobs", "ellipse_field", "noise_texture",
@@ -115,14 +116,6 @@ def lattice_blobs(shape=(256, 256), t1=(0, 12), t2=(10, 5), radius: float = 3.0,
     return f
 
 
-def _ellipse_mask(rows, cols, r, c, a, b, theta):
-    """Pixels inside the ellipse (semi-axes a >= b, major axis at theta CCW from +x)."""
-    x, y = cols - c, -(rows - r)
-    u = x * np.cos(theta) + y * np.sin(theta)
-    w = -x * np.sin(theta) + y * np.cos(theta)
-    return (u / a) ** 2 + (w / b) ** 2 <= 1.0, u, w
-
-
 @synthetic
 def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.0, 5.0),
                   theta_range=(0.0, np.pi), fg: float = 0.85, bg: float = 0.2,
@@ -172,7 +165,9 @@ def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.
         r0, r1 = max(0, int(r - a) - 3), min(H, int(r + a) + 5)
         c0, c1 = max(0, int(c - a) - 3), min(W, int(c + a) + 5)
         rows, cols = np.mgrid[r0:r1, c0:c1]
-        inside, u, w = _ellipse_mask(rows, cols, r, c, a, b, theta)
+        # theta is counter-clockwise from +x (y up): the image angle -theta
+        u, w = rotated_coordinates(rows, cols, (r, c), -theta)
+        inside = (u / a) ** 2 + (w / b) ** 2 <= 1.0
         if not overlap and np.any(inside & taken[r0:r1, c0:c1]):
             continue
         # taken = placed ellipses grown by 2 pixels, so neighbours keep a gap
