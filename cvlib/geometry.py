@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["angdiff", "wrap_angle", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
+__all__ = ["angdiff", "wrap_angle", "circular_mean", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
            "similarity_matrix", "apply_matrix", "warp_nearest", "ellipse_from_moments",
            "rotated_coordinates", "ellipse_mask"]
 
@@ -39,6 +39,18 @@ def wrap_angle(a, period: float = 2 * np.pi):
     """Wrap angles into [-period/2, period/2) (use ``period=np.pi`` for undirected lines)."""
     period = v.positive(period, "period")
     return (np.asarray(a, dtype=float) + period / 2) % period - period / 2
+
+
+def circular_mean(a, axis=None):
+    """The mean direction of angles (radians): ``atan2(mean sin a, mean cos a)``, in (-pi, pi].
+
+    Examples
+    --------
+    >>> round(abs(float(np.degrees(circular_mean([np.pi - 0.1, -np.pi + 0.1])))), 9)  # not 0
+    180.0
+    """
+    a = np.asarray(a, dtype=float)
+    return np.arctan2(np.sin(a).mean(axis=axis), np.cos(a).mean(axis=axis))
 
 
 def round_half_away(x):

@@ -1,7 +1,7 @@
 """cvlib.geometry: angle arithmetic and coordinate frames."""
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from cvlib import geometry as g
 
@@ -112,3 +112,16 @@ def test_ellipse_mask_area_extent_and_orientation():
     assert np.array_equal(g.ellipse_mask((101, 121), (50, 60), (40, 15), np.radians(210)), m)
     assert np.array_equal(g.ellipse_mask((5, 7), (2, 3), (3, 1)),
                           g.ellipse_mask((5, 7), (2, 3), (1, 3), np.pi / 2))
+
+
+@settings(deadline=None)
+@given(st.lists(st.floats(-10, 10), min_size=1, max_size=20))
+def test_circular_mean_equals_scipy_circmean(angles):
+    from scipy.stats import circmean
+    a = np.array(angles)
+    if np.hypot(np.sin(a).mean(), np.cos(a).mean()) < 1e-6:
+        return                                    # no mean direction
+    m = g.circular_mean(a)
+    assert np.isclose(np.cos(m - circmean(a, high=np.pi, low=-np.pi)), 1.0)
+    both = g.circular_mean(np.stack([a, a + 1]), axis=1)          # one mean per row
+    assert np.allclose(np.cos(both - [m, m + 1]), 1.0) and np.all(np.abs(both) <= np.pi)

@@ -11,7 +11,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import rotated_coordinates
+from ..geometry import rotated_coordinates, wrap_angle
 from ._registry import synthetic
 
 __all__ = ["oriented_stripes", "lattice_blobs", "ellipse_field", "noise_texture",
@@ -177,7 +177,7 @@ def ellipse_field(shape=(128, 128), n: int = 40, a_range=(5.0, 8.0), b_range=(3.
         if crease:
             f[r0:r1, c0:c1][inside & (np.abs(w) < max(0.6, 0.12 * b)) & (np.abs(u) < 0.8 * a)] = \
                 grey + 0.6 * (bg - grey)
-        placed.append((r, c, a, b, np.mod(theta + np.pi / 2, np.pi) - np.pi / 2))
+        placed.append((r, c, a, b, float(wrap_angle(theta, np.pi))))
     if noise:
         f = f + rng.normal(0.0, v.positive(noise, "noise"), f.shape)
     return f, np.array(placed)

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..correlation import ncc_map
-from ..geometry import angdiff
+from ..geometry import angdiff, circular_mean
 from ..hough.peaks import accumulator_peaks
 from .serial import parts_and_relations
 
@@ -110,7 +110,7 @@ def relation_angles(keypoints):
     pts = [v.as_points(p, "keypoints") for p in keypoints]
     d = np.array([np.diff(p, axis=0) for p in pts])           # (examples, K - 1, 2)
     ang = np.arctan2(d[..., 0], d[..., 1])
-    return np.arctan2(np.sin(ang).mean(axis=0), np.cos(ang).mean(axis=0))
+    return circular_mean(ang, axis=0)
 
 
 def locate_keypoints(f, templates, expected_angles, *, L=5, lam=1.0, method="centred",

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from ..geometry import circular_mean
 from ..regions import BoundaryStats, PairQueue, common_boundaries, relabel_raster
 from .rules import confidence, p_false, shape_merge_score, update_neighbor
 from .trees import ClassificationTree, pair_classes
@@ -49,7 +50,7 @@ def measure_region(f, mask) -> np.ndarray:
     hue = hue[np.isfinite(hue)]
     if hue.size == 0:
         return np.array([intensity, np.nan])
-    angle = np.arctan2(np.sin(np.radians(hue)).mean(), np.cos(np.radians(hue)).mean())
+    angle = circular_mean(np.radians(hue))
     return np.array([intensity, np.degrees(angle) % 360])
 
 
