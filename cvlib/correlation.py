@@ -22,8 +22,8 @@ from scipy import ndimage as ndi
 
 from . import _validate as v
 
-__all__ = ["ssd_map", "correlate_map", "ncc_map", "argbest", "best_matches", "expected_ncc",
-           "moravec", "interest_points"]
+__all__ = ["ssd_map", "correlate_map", "ncc_map", "local_mean_std", "argbest", "best_matches",
+           "expected_ncc", "moravec", "interest_points"]
 
 MODES = ("valid", "full", "periodic")
 
@@ -235,6 +235,37 @@ def ncc_map(f, t, eps: float = 1e-12, method: str = "direct", centred: bool = Tr
     ok = denom > eps
     out[ok] = numerator[ok] / denom[ok]
     return np.clip(out, -1.0, 1.0)
+
+
+def local_mean_std(f, window: int):
+    """Mean and (population) standard deviation of f in the window around every pixel.
+
+    Ballard & Brown §3.2.1 (the E(q1) and sigma(q1) of Eq. 3.5, for a window centred on each
+    pixel; texture as local contrast in §1.1).
+
+    Parameters
+    ----------
+    f : (H, W) array_like
+    window : int
+        Odd side of the square window; the image is reflected at its borders (scipy's
+        ``uniform_filter``), so the maps have f's shape. (:func:`ncc_map` uses the same
+        statistics at valid offsets only, from an integral image.)
+
+    Returns
+    -------
+    mean, std : (H, W) ndarrays
+
+    Examples
+    --------
+    >>> mean, std = local_mean_std(np.tile([0.0, 2.0], (5, 3)), 3)     # columns 0, 2, 0, 2, ...
+    >>> round(float(mean[2, 2]), 6), round(float(std[2, 2]), 6)        # window: 2, 0, 2
+    (1.333333, 0.942809)
+    """
+    f = v.as_image(f, "f")
+    window = v.odd(window, "window")
+    mean = ndi.uniform_filter(f, window)
+    sq = ndi.uniform_filter(f * f, window)
+    return mean, np.sqrt(np.maximum(sq - mean * mean, 0.0))
 
 
 def argbest(score, kind: str = "max"):

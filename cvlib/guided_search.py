@@ -22,18 +22,13 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .correlation import local_mean_std
 from .geometry import angdiff, ellipse_from_moments, similarity_matrix, warp_nearest
 
 __all__ = ["land_evidence", "classify_scene", "register_map", "attention", "find_ships", "score_detections",
            "KIDNEY_MODEL", "find_organs", "ellipse_of_region"]
 
 WATER, LAND, DOCK = 0, 1, 2
-
-
-def _local_std(image, window):
-    mean = ndi.uniform_filter(image, window)
-    sq = ndi.uniform_filter(image * image, window)
-    return np.sqrt(np.maximum(sq - mean * mean, 0.0))
 
 
 def land_evidence(image, window: int = 9):
@@ -54,7 +49,7 @@ def land_evidence(image, window: int = 9):
     from skimage.filters import threshold_otsu
     image = v.as_image(image, "image", min_shape=(8, 8))
     window = v.odd(window, "window", min=3)
-    std = _local_std(image, window)
+    std = local_mean_std(image, window)[1]
     log_std = np.log1p(std)
     textured = log_std > threshold_otsu(log_std)
     # The window spreads texture half its width into smooth water: erode that margin back.

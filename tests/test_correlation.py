@@ -250,3 +250,13 @@ def test_bad_input():
         cor.interest_points(f, keep_fraction=0.0)
     with pytest.raises(TypeError, match="`T` must be a number"):
         cor.interest_points(f, T="high")
+
+
+def test_local_mean_std_equals_the_statistics_of_each_reflected_window():
+    f = np.random.default_rng(3).random((9, 11))
+    mean, std = cor.local_mean_std(f, 5)
+    padded = np.pad(f, 2, mode="symmetric")                 # scipy's "reflect"
+    win = np.lib.stride_tricks.sliding_window_view(padded, (5, 5))
+    assert np.allclose(mean, win.mean(axis=(2, 3))) and np.allclose(std, win.std(axis=(2, 3)))
+    with pytest.raises(ValueError, match="`window` must be odd"):
+        cor.local_mean_std(f, 4)
