@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
-from .edges import crack_edges
+from .edges import _check_cracks, crack_edges
 
 __all__ = ["TABLE_3_1", "UPDATE", "vertex_confidences", "vertex_type", "vertex_neighbours",
            "edge_types", "relax_step", "relax", "thin_cracks"]
@@ -86,15 +86,6 @@ def vertex_type(a, b, c, q: float = 0.1):
     """
     t = np.argmax(vertex_confidences(a, b, c, q), axis=0)
     return int(t) if t.ndim == 0 else t
-
-
-def _check_cracks(Hc, Vc):
-    Hc = v.as_float_array(Hc, "Hc", ndim=2)
-    Vc = v.as_float_array(Vc, "Vc", ndim=2)
-    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
-        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
-                         f"{Hc.shape} and {Vc.shape}")
-    return Hc, Vc
 
 
 def vertex_neighbours(Hc, Vc):

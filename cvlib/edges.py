@@ -249,6 +249,16 @@ def crack_edges(f, signed: bool = False):
     return (hc, vc) if signed else (np.abs(hc), np.abs(vc))
 
 
+def _check_cracks(Hc, Vc):
+    """Crack strengths (Hc between rows, Vc between columns) of one image, as float arrays."""
+    Hc = v.as_float_array(Hc, "Hc", ndim=2)
+    Vc = v.as_float_array(Vc, "Vc", ndim=2)
+    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
+        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
+                         f"{Hc.shape} and {Vc.shape}")
+    return Hc, Vc
+
+
 def render_cracks(Hc, Vc, scale: int = 4):
     """Draw crack values on an upsampled pixel lattice, for display (Fig. 3.12).
 
@@ -274,11 +284,7 @@ def render_cracks(Hc, Vc, scale: int = 4):
     >>> render_cracks(np.zeros((1, 2)), np.array([[3.0], [0.0]]), scale=2)[:, 2].tolist()
     [3.0, 3.0, 3.0, 0.0, 0.0]
     """
-    Hc = v.as_float_array(Hc, "Hc", ndim=2)
-    Vc = v.as_float_array(Vc, "Vc", ndim=2)
-    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
-        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
-                         f"{Hc.shape} and {Vc.shape}")
+    Hc, Vc = _check_cracks(Hc, Vc)
     s = v.integer(scale, "scale", min=2)
     H, W = Vc.shape[0], Hc.shape[1]
     out = np.zeros((H * s + 1, W * s + 1))

@@ -285,11 +285,8 @@ def hough_line_mc(edges=None, m_values=None, c_values=None, *, points=None, weig
         raise TypeError("`m_values` and `c_values` are required")
     pts, w = edge_points(edges, points, weights)
     m = v.as_float_array(m_values, "m_values", ndim=1)
-    c = v.as_float_array(c_values, "c_values", ndim=1, min_shape=(2,))
+    c = _uniform_grid(c_values, "c_values")
     step = c[1] - c[0]
-    if not step > 0 or not np.allclose(np.diff(c), step, rtol=1e-6, atol=1e-9):
-        raise ValueError("`c_values` must be a uniform increasing grid, got steps "
-                         f"{np.unique(np.round(np.diff(c), 9))[:4].tolist()}")
     A = np.zeros((len(c), len(m)))
     m_idx = np.broadcast_to(np.arange(len(m)), (min(len(pts), _CHUNK), len(m)))
     for start in range(0, len(pts), _CHUNK):
