@@ -29,7 +29,10 @@ def colour_features(rgb, features=FEATURES) -> dict:
     dict
         name -> (M, N) float64. I = (R + G + B) / 3; S = 1 - min(R, G, B) / I;
         H = atan2(sqrt(3) (G - B), 2R - G - B) in degrees [0, 360), NaN where S < 0.02 (hue is
-        undefined on the grey axis); Y, I_yiq, Q by the NTSC matrix (``skimage.color.rgb2yiq``).
+        undefined on the grey axis); Y, I_yiq, Q by the NTSC matrix. Saturation, hue and YIQ
+        are Chapter 2's (:mod:`cvlib.color_spaces`, Eqs. 2.35-2.36 with the hue corrected);
+        intensity here is the mean of R, G, B rather than their sum (2.34), so that all
+        three channels and I share one scale.
 
     Examples
     --------
@@ -41,13 +44,13 @@ def colour_features(rgb, features=FEATURES) -> dict:
     names = list(features)
     for name in names:
         v.choice(name, "features", FEATURES)
+    from cvlib import color_spaces  # Chapter 2's colour transforms (§2.2.5)
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
     intensity = (r + g + b) / 3
-    sat = np.where(intensity > 0, 1 - img.min(-1) / np.maximum(intensity, 1e-12), 0.0)
-    hue = np.degrees(np.arctan2(np.sqrt(3) * (g - b), 2 * r - g - b)) % 360
+    sat = color_spaces.saturation(img)
+    hue = np.degrees(color_spaces.hue(img)) % 360
     hue[sat < 0.02] = np.nan
-    from skimage.color import rgb2yiq
-    yiq = rgb2yiq(img)
+    yiq = color_spaces.rgb2yiq(img, coeffs="ntsc")
     all_features = {"R": r, "G": g, "B": b, "I": intensity, "H": hue, "S": sat,
                     "Y": yiq[..., 0], "I_yiq": yiq[..., 1], "Q": yiq[..., 2]}
     return {name: np.array(all_features[name], dtype=np.float64) for name in names}
