@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validate as v
-from .edges import _check_cracks, crack_edges
+from .cracks import _check_cracks, crack_edges
 
 __all__ = ["TABLE_3_1", "UPDATE", "vertex_confidences", "vertex_type", "vertex_neighbours",
            "edge_types", "relax_step", "relax", "thin_cracks"]
