@@ -18,10 +18,11 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .geometry import wrap_angle
 
 __all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient",
            "difference_gradient", "crack_edges", "render_cracks", "laplacian_bb",
-           "gradient_laplacian_edges", "threshold"]
+           "gradient_laplacian_edges", "threshold", "nonmax_suppression"]
 
 # Further operators of §3.3 live in topic modules: cvlib.edge_templates (Kirsch, compass,
 # Frei-Chen), cvlib.edge_models (step-edge model, Eq. 3.25, model-directed detection),
@@ -208,88 +209,6 @@ def difference_gradient(f, span: int = 1):
     return np.hypot(d1, d2), np.arctan2(d2, d1)
 
 
-def crack_edges(f, signed: bool = False):
-    """Crack edges: differences between 4-adjacent pixels, on the cracks between them.
-
-    Ballard & Brown §3.3.1, Fig. 3.12 (the edges used by Algorithm 3.1).
-
-    Parameters
-    ----------
-    f : (H, W) array_like
-    signed : bool
-        Keep the sign (second pixel minus first) instead of the magnitude.
-
-    Returns
-    -------
-    Hc : (H-1, W) ndarray
-        ``|f[r+1, c] - f[r, c]|``: the horizontal crack under pixel (r, c), from lattice vertex
-        (r+1, c) to (r+1, c+1).
-    Vc : (H, W-1) ndarray
-        ``|f[r, c+1] - f[r, c]|``: the vertical crack right of pixel (r, c), from vertex
-        (r, c+1) to (r+1, c+1).
-
-    Notes
-    -----
-    Lattice vertex (i, j), 0 <= i <= H, 0 <= j <= W, is the pixel corner at the top-left of
-    pixel (i, j); the cracks meeting there are Hc[i-1, j-1] (left), Hc[i-1, j] (right),
-    Vc[i-1, j-1] (up) and Vc[i, j-1] (down), where those exist. Orientations are multiples of
-    pi/2: crude, but the cracks separate regions exactly. Computed in float (a uint8 difference
-    would wrap around).
-
-    Examples
-    --------
-    >>> Hc, Vc = crack_edges([[0, 0, 5], [0, 0, 5]])
-    >>> Hc.tolist(), Vc.tolist()
-    ([[0.0, 0.0, 0.0]], [[0.0, 5.0], [0.0, 5.0]])
-    """
-    f = v.as_image(f, "f", min_shape=(2, 2))
-    v.boolean(signed, "signed")
-    hc, vc = np.diff(f, axis=0), np.diff(f, axis=1)
-    return (hc, vc) if signed else (np.abs(hc), np.abs(vc))
-
-
-def render_cracks(Hc, Vc, scale: int = 4):
-    """Draw crack values on an upsampled pixel lattice, for display (Fig. 3.12).
-
-    Ballard & Brown §3.3.1, Fig. 3.12.
-
-    Parameters
-    ----------
-    Hc : (H-1, W) array_like
-    Vc : (H, W-1) array_like
-        As returned by :func:`crack_edges` (or confidences from edge relaxation).
-    scale : int
-        Lattice spacing in output pixels (>= 2).
-
-    Returns
-    -------
-    (H*scale + 1, W*scale + 1) ndarray
-        Zero except on the cracks, which carry their value (the larger one where two meet at
-        a vertex). Lattice vertex (i, j) is output pixel (i*scale, j*scale), so pixel (r, c) of
-        the image covers output rows r*scale..(r+1)*scale.
-
-    Examples
-    --------
-    >>> render_cracks(np.zeros((1, 2)), np.array([[3.0], [0.0]]), scale=2)[:, 2].tolist()
-    [3.0, 3.0, 3.0, 0.0, 0.0]
-    """
-    Hc = v.as_float_array(Hc, "Hc", ndim=2)
-    Vc = v.as_float_array(Vc, "Vc", ndim=2)
-    if (Hc.shape[0] + 1, Hc.shape[1] - 1) != Vc.shape:
-        raise ValueError(f"`Hc` (H-1, W) and `Vc` (H, W-1) must come from one image, got shapes "
-                         f"{Hc.shape} and {Vc.shape}")
-    s = v.integer(scale, "scale", min=2)
-    H, W = Vc.shape[0], Hc.shape[1]
-    out = np.zeros((H * s + 1, W * s + 1))
-    for r, c in np.argwhere(Hc != 0):
-        seg = out[(r + 1) * s, c * s:(c + 1) * s + 1]
-        np.maximum(seg, Hc[r, c], out=seg)
-    for r, c in np.argwhere(Vc != 0):
-        seg = out[r * s:(r + 1) * s + 1, (c + 1) * s]
-        np.maximum(seg, Vc[r, c], out=seg)
-    return out
-
-
 def laplacian_bb(f, mode: str = "reflect"):
     """The book's discrete Laplacian L = f - (1/4)(sum of the 4 neighbours) (Eq. 3.26).
 
@@ -393,3 +312,47 @@ def threshold(mag, T=None, percentile=None):
     if percentile is not None:
         T = np.percentile(mag, v.in_range(percentile, "percentile", 0, 100))
     return mag > v.number(T, "T")
+
+
+def nonmax_suppression(mag, phi, T: float = 0.0):
+    """Thin a gradient image: pixels above `T` whose magnitude is a maximum across the edge.
+
+    Ballard & Brown §3.3 (not in the book: the usual thinning of a gradient magnitude; the
+    strokes of §4.4.2 and the edge segments of §6.5 use it).
+
+    Parameters
+    ----------
+    mag, phi : (M, N) array_like
+        Gradient magnitude and direction (:func:`magnitude_direction`).
+    T : float
+        Keep only ``mag > T``.
+
+    Notes
+    -----
+    phi is quantised to the nearest of 0, 45, 90, 135 degrees (mod 180); a pixel is kept when
+    its magnitude is >= the neighbour ahead along that direction and > the one behind (so a
+    two-pixel plateau keeps one pixel). Outside the image counts as 0.
+
+    Examples
+    --------
+    >>> s = np.array([[0, 1, 3, 1, 0]] * 3, float)
+    >>> nonmax_suppression(s, np.zeros_like(s), 0.5)[1].tolist()
+    [False, False, True, False, False]
+    """
+    s = v.as_float_array(mag, "mag", ndim=2)
+    phi = v.as_float_array(phi, "phi", ndim=2)
+    v.same_shape(("mag", s), ("phi", phi))
+    T = v.number(T, "T")
+    k = (np.round(wrap_angle(phi, np.pi) / (np.pi / 4)).astype(int)) % 4   # 0, 45, 90, 135 deg
+    pad = np.pad(s, 1)
+    keep = s > T
+    for j, (dr, dc) in enumerate([(0, 1), (1, 1), (1, 0), (1, -1)]):
+        ahead = pad[1 + dr:pad.shape[0] - 1 + dr, 1 + dc:pad.shape[1] - 1 + dc]
+        behind = pad[1 - dr:pad.shape[0] - 1 - dr, 1 - dc:pad.shape[1] - 1 - dc]
+        sel = k == j
+        keep[sel] &= (s[sel] >= ahead[sel]) & (s[sel] > behind[sel])
+    return keep
+
+
+# Crack edges live in their own module; these names stay importable from here.
+from .cracks import _check_cracks, crack_edges, render_cracks  # noqa: E402,F401

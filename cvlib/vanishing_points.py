@@ -20,7 +20,10 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
+from .edges import nonmax_suppression, sobel
 from .geometry import image_center
+from .hough import hough_lines, line_peaks
+from .regions import blob_colouring
 
 __all__ = ["segments_to_rtheta", "segment_endpoints", "line_through", "invert_rtheta",
            "hough_points", "vanishing_points", "segments_from_edges"]
@@ -143,7 +146,7 @@ def invert_rtheta(a, k: float):
 def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights=None):
     """Second Hough stage: each point votes along ``x cos t + y sin t = r`` (Eq. 6.17).
 
-    Ballard & Brown §6.5, Eq. 6.17, Fig. 6.28 (the line Hough of §4.2 on points).
+    Ballard & Brown §6.5, Eq. 6.17, Fig. 6.28 (the line Hough of §4.3 on points).
 
     Parameters
     ----------
@@ -165,10 +168,10 @@ def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights
 
     Notes
     -----
-    This is the line Hough transform of Chapter 4 (§4.2) applied to points. It is written here
-    because the Chapter 4 module ``cvlib.hough`` was not yet available; switch to its line
-    accumulator (``cvlib.hough.hough_lines`` or its point-voting core) when it is, keeping the
-    signed-r, theta in [0, pi) and odd-bin conventions used here.
+    The line Hough transform of Chapter 4 applied to points: :func:`cvlib.hough.hough_lines`
+    does the voting (``rho = x cos t + y sin t``, each point's sinusoid rounded to the nearest
+    rho bin), on the grid of Eq. 6.17's b points: theta in [0, pi) and an odd number of rho bins
+    over [-r_max, r_max], so that r = 0 (a vanishing point at infinity) is a bin centre.
 
     Examples
     --------
@@ -188,33 +191,10 @@ def hough_points(points, n_theta: int = 360, n_r: int = 401, r_max=None, weights
         r_max = float(np.max(np.linalg.norm(pts, axis=1))) if len(pts) else 1.0
     r_max = v.positive(r_max, "r_max") if r_max > 0 else 1.0
     thetas = np.arange(n_theta) * np.pi / n_theta
-    rs = np.linspace(-r_max, r_max, n_r)
-    step = rs[1] - rs[0]
-    r = pts[:, :1] * np.cos(thetas) + pts[:, 1:] * np.sin(thetas)        # (N, n_theta)
-    idx = np.rint((r + r_max) / step).astype(np.int64)
-    ok = (idx >= 0) & (idx < n_r)
-    cols = np.broadcast_to(np.arange(n_theta), idx.shape)
-    acc = np.zeros(n_r * n_theta)
-    np.add.at(acc, (idx * n_theta + cols)[ok], np.broadcast_to(w[:, None], idx.shape)[ok])
-    return acc.reshape(n_r, n_theta), thetas, rs
-
-
-def _peaks(acc, n_peaks, size_r, size_t):
-    """Largest cells with non-maximum suppression; theta wraps with r -> -r."""
-    A = acc.copy()
-    n_r, n_t = A.shape
-    out = []
-    for _ in range(n_peaks):
-        r, t = np.unravel_index(np.argmax(A), A.shape)
-        if A[r, t] <= 0:
-            break
-        out.append((r, t))
-        for dt in range(-size_t, size_t + 1):
-            tt, rr = t + dt, r
-            if tt < 0 or tt >= n_t:        # wrap: (r, t) ~ (-r, t + pi)
-                tt, rr = tt % n_t, n_r - 1 - r
-            A[max(0, rr - size_r):rr + size_r + 1, tt] = 0
-    return out
+    # cvlib.hough takes (row, col) points and rho = col cos t + row sin t: pass (y, x).
+    acc, _, rs = hough_lines(points=pts[:, ::-1], theta=thetas, weights=w,
+                             rho=np.linspace(-r_max, r_max, n_r))
+    return acc, thetas, rs
 
 
 def vanishing_points(segments, k=None, n_peaks: int = 2, refine: bool = True, rho_min=None,
@@ -287,11 +267,13 @@ def vanishing_points(segments, k=None, n_peaks: int = 2, refine: bool = True, rh
     w = np.hypot(s[:, 2], s[:, 3])
     acc, thetas, rs = hough_points(b[keep], n_theta, n_r, r_max=k / rho_min, weights=w[keep])
     step = rs[1] - rs[0]
-    found = _peaks(acc, n_peaks, max(2, n_r // 100), max(2, n_theta // 36))
+    # Step 4: cvlib.hough.line_peaks (its suppression wraps theta with r -> -r).
+    _, found_t, found_r = line_peaks(acc, thetas, rs, min_distance=max(2, n_r // 100),
+                                     min_angle=max(2, n_theta // 36), threshold=0,
+                                     num_peaks=n_peaks)
     idx = np.nonzero(keep)[0]
     points, infinite, peaks, members = [], [], [], []
-    for ri, ti in found:
-        rp, tp = rs[ri], thetas[ti]
+    for rp, tp in zip(found_r, found_t):
         u = np.array([np.cos(tp), np.sin(tp)])
         near = idx[np.abs(b[keep] @ u - rp) <= 1.5 * step]
         at_inf = abs(rp) <= 1.5 * step
@@ -343,11 +325,12 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     Notes
     -----
     Steps: (1) ``cvlib.edges.sobel`` of the smoothed image; (2) non-maximum suppression across
-    the edge and the threshold; (3) edge pixels grouped by orientation bin and 8-connectivity;
-    (4) each group's principal axis (PCA) gives the line, its extent the length. Edge-derived
-    segments are much noisier than exact ones, so vanishing points from them are good to a few
-    degrees at best. Step (3) labels connected components with ``scipy.ndimage.label``; switch
-    to the Chapter 5 blob colouring (``cvlib.regions.blob_colouring``) when it is available.
+    the edge (:func:`cvlib.edges.nonmax_suppression`) and the threshold; (3) edge pixels
+    grouped by orientation bin and 8-connectivity, the components labelled by the blob
+    colouring of Chapter 5 (:func:`cvlib.regions.blob_colouring`, Algorithm 5.1); (4) each
+    group's principal axis (PCA) gives the line, its extent the length. Edge-derived segments
+    are much noisier than exact ones, so vanishing points from them are good to a few degrees
+    at best.
 
     Examples
     --------
@@ -356,7 +339,6 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     >>> len(seg), bool(abs(seg[0, 0]) <= 0.5), bool(abs(seg[0, 3]) < 1e-6 < seg[0, 2]), float(seg[0, 2])
     (1, True, True, 40.0)
     """
-    from .edges import sobel
     f = v.as_image(f, "f", min_shape=(3, 3))
     sigma = v.positive(sigma, "sigma", strict=False)
     threshold = v.in_range(threshold, "threshold", 0, 1)
@@ -368,14 +350,9 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     mag = np.hypot(gx, gy)
     if mag.max() == 0:
         return np.zeros((0, 4))
-    # Step 2: thin across the edge (compare with the two neighbours along the gradient).
+    # Step 2: thin across the edge (cvlib.edges.nonmax_suppression) and threshold.
     ang = np.arctan2(gy, gx)
-    dr, dc = np.rint(np.sin(ang)).astype(int), np.rint(np.cos(ang)).astype(int)
-    rows, cols = np.indices(f.shape)
-    pad = np.pad(mag, 1)
-    ahead = pad[rows + 1 + dr, cols + 1 + dc]
-    behind = pad[rows + 1 - dr, cols + 1 - dc]
-    edge = (mag >= ahead) & (mag > behind) & (mag > threshold * mag.max())
+    edge = nonmax_suppression(mag, ang, threshold * mag.max())
     # Step 3: split by orientation and connectivity.
     orient = np.floor(np.mod(ang, np.pi) / np.pi * n_bins).astype(int) % n_bins
     cr, cc = image_center(f.shape)
@@ -383,8 +360,8 @@ def segments_from_edges(f, sigma: float = 1.0, threshold: float = 0.2, min_len: 
     for k in range(n_bins):
         # neighbouring bins join, so a segment on a bin border is not cut in two
         sel = edge & ((orient == k) | (orient == (k + 1) % n_bins))
-        lab, n = ndi.label(sel, structure=np.ones((3, 3)))
-        for j in range(1, n + 1):
+        lab = blob_colouring(sel, connectivity=8)
+        for j in range(1, int(lab.max()) + 1):
             rr, cc_ = np.nonzero(lab == j)
             if len(rr) < min_len or not np.any(orient[rr, cc_] == k):
                 continue

@@ -1,7 +1,7 @@
 """cvlib.geometry: angle arithmetic and coordinate frames."""
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from cvlib import geometry as g
 
@@ -56,3 +56,72 @@ def test_similarity_moves_points_as_it_says():
     m = g.similarity_matrix(90, shape=(11, 11))
     # +90 degrees turns +col toward +row about the centre (5, 5): (5, 9) -> (9, 5)
     assert np.allclose(g.apply_matrix(m, [[5, 9]]), [[9, 5]])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_ellipse_from_moments_equals_skimage_regionprops(seed):
+    from scipy import ndimage as ndi
+    from skimage.measure import label, regionprops
+    rng = np.random.default_rng(seed)
+    lab = label(ndi.gaussian_filter(rng.random((120, 120)), 3) > 0.52)
+    for r in regionprops(lab):
+        if r.area < 5:
+            continue
+        rows, cols = r.coords.T.astype(float)
+        xbar, ybar, a, b, theta = g.ellipse_from_moments(
+            len(rows), cols.sum(), rows.sum(), (cols ** 2).sum(), (rows ** 2).sum(),
+            (cols * rows).sum())
+        assert np.allclose([ybar, xbar], r.centroid)
+        assert np.isclose(a, r.axis_major_length) and np.isclose(b, r.axis_minor_length)
+        assert -np.pi / 2 < theta <= np.pi / 2
+        if a - b > 1e-6:      # skimage measures orientation from the row axis
+            assert np.isclose(np.cos(2 * (theta - (np.pi / 2 - r.orientation))), 1.0)
+
+
+def test_ellipse_from_moments_of_a_solid_ellipse_and_many_regions_at_once():
+    rows, cols = np.mgrid[0:81, 0:121].astype(float)
+    t = np.radians(30)
+    u, w = (cols - 60) * np.cos(t) + (rows - 40) * np.sin(t), -(cols - 60) * np.sin(t) + \
+        (rows - 40) * np.cos(t)
+    inside = (u / 40) ** 2 + (w / 15) ** 2 <= 1
+    x, y = cols[inside], rows[inside]
+    one = g.ellipse_from_moments(len(x), x.sum(), y.sum(), (x * x).sum(), (y * y).sum(),
+                                 (x * y).sum())
+    assert np.allclose(one, (60, 40, 80, 30, t), atol=0.3)   # full axes 2A, 2B; image angle
+    many = g.ellipse_from_moments(*(np.array([q, q]) for q in (len(x), x.sum(), y.sum(),
+                                  (x * x).sum(), (y * y).sum(), (x * y).sum())))
+    assert np.allclose(np.array(many)[:, 0], one) and np.allclose(np.array(many)[:, 1], one)
+
+
+@given(st.floats(-4, 4))
+def test_rotated_coordinates_are_a_rotation_into_the_angle(angle):
+    rows, cols = np.mgrid[0:9, 0:11].astype(float)
+    u, w = g.rotated_coordinates(rows, cols, (4.0, 5.0), angle)
+    assert np.allclose(u ** 2 + w ** 2, (rows - 4) ** 2 + (cols - 5) ** 2)
+    # the point 3 px from the centre in the image direction `angle` is (3, 0)
+    p = (4 + 3 * np.sin(angle), 5 + 3 * np.cos(angle))
+    assert np.allclose(g.rotated_coordinates(p[0], p[1], (4.0, 5.0), angle), (3, 0), atol=1e-12)
+
+
+def test_ellipse_mask_area_extent_and_orientation():
+    m = g.ellipse_mask((101, 121), (50, 60), (40, 15), np.radians(30))
+    assert abs(m.sum() - np.pi * 40 * 15) < 2 * np.pi * 40            # area within a perimeter
+    rows, cols = np.nonzero(m)
+    along = (cols - 60) * np.cos(np.radians(30)) + (rows - 50) * np.sin(np.radians(30))
+    assert along.max() <= 40 and along.max() > 39                    # the major semi-axis
+    assert np.array_equal(g.ellipse_mask((101, 121), (50, 60), (40, 15), np.radians(210)), m)
+    assert np.array_equal(g.ellipse_mask((5, 7), (2, 3), (3, 1)),
+                          g.ellipse_mask((5, 7), (2, 3), (1, 3), np.pi / 2))
+
+
+@settings(deadline=None)
+@given(st.lists(st.floats(-10, 10), min_size=1, max_size=20))
+def test_circular_mean_equals_scipy_circmean(angles):
+    from scipy.stats import circmean
+    a = np.array(angles)
+    if np.hypot(np.sin(a).mean(), np.cos(a).mean()) < 1e-6:
+        return                                    # no mean direction
+    m = g.circular_mean(a)
+    assert np.isclose(np.cos(m - circmean(a, high=np.pi, low=-np.pi)), 1.0)
+    both = g.circular_mean(np.stack([a, a + 1]), axis=1)          # one mean per row
+    assert np.allclose(np.cos(both - [m, m + 1]), 1.0) and np.all(np.abs(both) <= np.pi)
