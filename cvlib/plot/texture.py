@@ -191,7 +191,11 @@ def class_maps(img, truth, predictions: dict, names):
     """
     truth = v.as_array(truth, "truth", ndim=2, dtype_kind="iu")
     panels = 2 + len(_mapping(predictions, "predictions"))
-    fig, axes = subplots(panels, 1, size=(7.5, 2.1 * panels))
+    rows = (panels + 1) // 2
+    fig, axes = subplots(rows, 2, size=(11, 2.9 * rows), squeeze=False)
+    axes = axes.ravel()
+    for ax in axes[panels:]:
+        ax.set_axis_off()
     image(img, axes[0], title="(a) texture composite")
     for k, name in enumerate(names):
         r, c = np.argwhere(np.asarray(truth) == k + 1).mean(axis=0)
