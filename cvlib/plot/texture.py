@@ -195,7 +195,7 @@ def class_maps(img, truth, predictions: dict, names):
     fig, axes = subplots(rows, 2, size=(11, 2.9 * rows), squeeze=False)
     axes = axes.ravel()
     for ax in axes[panels:]:
-        ax.set_axis_off()
+        ax.remove()
     image(img, axes[0], title="(a) texture composite")
     for k, name in enumerate(names):
         r, c = np.argwhere(np.asarray(truth) == k + 1).mean(axis=0)
