@@ -194,13 +194,18 @@ class GradingPlugin:
         impl = RemoteImpl(sandbox)
         session.config.cvlib_grading_impl = impl
         try:
-            for item in session.items:
+            items = session.items
+            for i, item in enumerate(items):
+                # The real next item, so that a module's fixtures (the hidden tests' reference
+                # computations) are set up once per submission, not once per test; after the
+                # submission's last test everything is torn down, so no fixture outlives it.
+                nextitem = items[i + 1] if i + 1 < len(items) else None
                 exercise, title = _describe(item)
                 test = TestResult(item.name, exercise, title, _points(item))
                 impl.begin_test()
                 if hasattr(item, "_cvlib_exc"):
                     del item._cvlib_exc
-                reports = runtestprotocol(item, log=False, nextitem=None)
+                reports = runtestprotocol(item, log=False, nextitem=nextitem)
                 failed = [r for r in reports if not r.passed and not
                           (r.when == "teardown" and r.skipped)]
                 if not failed and any(r.when == "call" and r.passed for r in reports):
