@@ -1,9 +1,12 @@
 """Assertions for the hidden tests whose failure messages are written for the student.
 
 A message says what was checked, in which case, and how the answer is off (wrong shape, wrong
-type, not close), but never what the expected answer is.
+type, not close), but never what the expected answer is. :func:`reference` memoises an expensive
+expected value for the whole grading process.
 """
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 import pytest
@@ -61,3 +64,28 @@ def equal(actual, expected, case: str):
     """`actual` must equal `expected` exactly (strings, ints, tuples ...)."""
     if actual != expected:
         _fail(f"{case}: the result is not the expected answer (got {actual!r})")
+
+
+def _frozen(value):
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
+    elif isinstance(value, tuple):
+        for v in value:
+            _frozen(v)
+    return value
+
+
+def reference(func):
+    """Memoise a reference computation: a pure function of hashable plain arguments (numbers,
+    tuples, strings; a value taken from a student's result is converted to float first).
+
+    The grader runs the same hidden tests on every submission in one process, so an expected
+    value that costs time (an optimisation, a brute force, a fine grid) is computed once, not
+    once per submission. The arrays in the result (also inside tuples) are made read-only, so no
+    test can change what the next test or the next submission gets.
+    """
+    @functools.lru_cache(maxsize=256)
+    @functools.wraps(func)
+    def memo(*args):
+        return _frozen(func(*args))
+    return memo

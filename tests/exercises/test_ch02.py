@@ -8,7 +8,7 @@ self-contained block; other exercises' blocks are added below without touching t
 import numpy as np
 import pytest
 
-from _expect import array, close, number
+from _expect import array, close, number, reference
 
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.1 - binocular range
@@ -291,19 +291,29 @@ def _hexagon_mask(u, v, rho):
     return (np.abs(v) < h) & (np.sqrt(3) * np.abs(u) + np.abs(v) < np.sqrt(3) * rho)
 
 
+@reference
 def _overlap_area(t1, t2, rho, n=1001):
-    """Area where the hexagon meets one of its replicas shifted by small lattice combinations."""
+    """Area where the hexagon meets one of its replicas shifted by small lattice combinations.
+
+    Only shifts shorter than 2 rho can overlap (both hexagons lie strictly inside their
+    circumcircles of radius rho), so the others are skipped. `t1`, `t2` are tuples of floats.
+    """
     u, v = np.meshgrid(np.linspace(-1.2 * rho, 1.2 * rho, n), np.linspace(-1.2 * rho, 1.2 * rho, n))
     cell = (2.4 * rho / (n - 1)) ** 2
     base = _hexagon_mask(u, v, rho)
     area = 0.0
     for a in range(-2, 3):
         for b in range(-2, 3):
-            if a == b == 0:
-                continue
             s = a * np.asarray(t1) + b * np.asarray(t2)
+            if a == b == 0 or not np.hypot(*s) < 2 * rho:
+                continue
             area += np.count_nonzero(base & _hexagon_mask(u - s[0], v - s[1], rho)) * cell
     return area
+
+
+def _lattice(t, scale=1.0):
+    """Two lattice vectors as tuples of floats (hashable, for the memoised overlap area)."""
+    return tuple(tuple(float(scale * x) for x in row) for row in np.asarray(t, float))
 
 
 @pytest.mark.points(2)
@@ -313,9 +323,9 @@ def test_ex2_5_rectangular_rates(impl):
         got = impl.ch02.rect_min_rates(rho)
         close(got, [2 * rho, np.sqrt(3) * rho], f"rect_min_rates({rho})", rtol=1e-12)
     us, vs = (float(x) for x in impl.ch02.rect_min_rates(1.0))
-    if _overlap_area((us, 0), (0, vs), 1.0) > 1e-9:
+    if _overlap_area((us, 0.0), (0.0, vs), 1.0) > 1e-9:
         pytest.fail("rect_min_rates(1): the replicas on that lattice overlap", pytrace=False)
-    if _overlap_area((0.95 * us, 0), (0, 0.95 * vs), 1.0) == 0:
+    if _overlap_area((0.95 * us, 0.0), (0.0, 0.95 * vs), 1.0) == 0:
         pytest.fail("rect_min_rates(1): 5% lower rates would still not make the replicas "
                     "overlap, so the rates are not the smallest", pytrace=False)
 
@@ -330,10 +340,10 @@ def test_ex2_5_hexagonal_lattice(impl):
               rtol=1e-9)
         cos = abs(t[0] @ t[1]) / np.prod(np.hypot(*t.T))
         close(cos, 0.5, f"hex_lattice({rho}): the angle between the vectors", rtol=1e-9)
-    t = np.asarray(impl.ch02.hex_lattice(1.0), float)
-    if _overlap_area(t[0], t[1], 1.0) > 1e-9:
+    t = _lattice(array(impl.ch02.hex_lattice(1.0), "hex_lattice(1.0)", shape=(2, 2)))
+    if _overlap_area(*t, 1.0) > 1e-9:
         pytest.fail("hex_lattice(1): the replicas on that lattice overlap", pytrace=False)
-    if _overlap_area(0.95 * t[0], 0.95 * t[1], 1.0) == 0:
+    if _overlap_area(*_lattice(t, 0.95), 1.0) == 0:
         pytest.fail("hex_lattice(1): a 5% smaller lattice would still not overlap, so it is "
                     "not the sparsest", pytrace=False)
 

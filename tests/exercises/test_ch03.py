@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 # --- Exercises 3.1-3.3 ---
-from _expect import array, close
+from _expect import array, close, reference
 
 import cvlib
 from cvlib.data.step_edges import step_edge, step_volume
@@ -321,11 +321,25 @@ def test_ex3_5_flow_upsample(impl):
           "a linear flow field carried down one level, v (interior)", atol=1e-9)
 
 
-@pytest.fixture(scope="module")
-def big_motion():
+@reference
+def _big_motion():
     tex = ndi.gaussian_filter(np.random.default_rng(0).normal(size=(128, 128)), 3)
     tex = (tex - tex.min()) / (tex.max() - tex.min())
     return tex, ndi.shift(tex, (-3.0, 4.0), order=3, mode="wrap")     # (u, v) = (4, -3)
+
+
+@reference
+def _single_level_error():
+    """Mean flow error of plain (one-level) Horn-Schunck on the large motion (interior)."""
+    f0, f1 = _big_motion()
+    us, vs = cvlib.flow.horn_schunck(f0, f1, lam=0.1, n_iter=300)
+    inner = (slice(16, -16), slice(16, -16))
+    return float(np.hypot(us - 4.0, vs + 3.0)[inner].mean())
+
+
+@pytest.fixture(scope="module")
+def big_motion():
+    return tuple(a.copy() for a in _big_motion())
 
 
 @pytest.mark.points(4)
@@ -339,8 +353,7 @@ def test_ex3_5_pyramid_recovers_a_large_motion(impl, big_motion):
     close(u[inner].mean(), 4.0, case + ", mean u over the interior", rtol=0.1)
     close(v[inner].mean(), -3.0, case + ", mean v over the interior", rtol=0.1)
     pyramid_error = np.hypot(u - 4.0, v + 3.0)[inner].mean()
-    us, vs = cvlib.flow.horn_schunck(f0, f1, lam=0.1, n_iter=300)
-    single_error = np.hypot(us - 4.0, vs + 3.0)[inner].mean()
+    single_error = _single_level_error()
     if not single_error >= 2 * pyramid_error:
         pytest.fail(f"{case}: the pyramid is not clearly better than one level (mean error "
                     f"{pyramid_error:.3f} px against {single_error:.3f} px)", pytrace=False)
@@ -413,6 +426,7 @@ def test_ex3_6_specular_share_increases_at_the_mirror(impl):
 # smoothness terms as sparse difference operators D, so that S = |D p|^2 + |D q|^2 and
 # dS/dp = 2 D^T D p.
 
+@reference
 def _operators(n, smooth):
     from scipy import sparse
     idx = np.arange(n * n).reshape(n, n)
@@ -431,7 +445,10 @@ def _operators(n, smooth):
                 cols.append(idx[i + di, j + dj])
                 vals.append(w)
             k += 1
-    return sparse.csr_matrix((vals, (rows, cols)), shape=(k, n * n))
+    D = sparse.csr_matrix((vals, (rows, cols)), shape=(k, n * n))
+    for part in (D.data, D.indices, D.indptr):  # shared by every call: read-only
+        part.setflags(write=False)
+    return D
 
 
 def _ref_energy(p, q, I, lam, ps, qs, smooth):
@@ -518,9 +535,9 @@ def test_ex3_7_gradient_descent_decreases_the_energy(impl, lam):
                         "the energy does not decrease at every step", pytrace=False)
 
 
-@pytest.fixture(scope="module", params=["gradient", "laplacian"])
-def minimiser(request):
-    smooth = request.param
+@reference
+def _minimiser(smooth):
+    """The minimiser of the reference energy on field 3 (computed once per grading process)."""
     p, q, I = _field(3)
     inside = _interior()
 
@@ -538,7 +555,13 @@ def minimiser(request):
     res = optimize.minimize(fun, x0, jac=True, method="L-BFGS-B",
                             options={"gtol": 1e-10, "ftol": 1e-15, "maxiter": 20000,
                                      "maxcor": 30})
-    return smooth, I, *unpack(res.x)
+    return (I, *unpack(res.x))
+
+
+@pytest.fixture(scope="module", params=["gradient", "laplacian"])
+def minimiser(request):
+    smooth = request.param
+    return smooth, *(a.copy() for a in _minimiser(smooth))
 
 
 @pytest.mark.points(3)

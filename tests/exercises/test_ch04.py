@@ -12,7 +12,7 @@ from skimage.transform import hough_circle
 
 import cvlib
 
-from _expect import array, close, equal, number
+from _expect import array, close, equal, number, reference
 
 
 def _fail(msg):
@@ -128,20 +128,30 @@ def test_ex4_2_parabola_rendered_with_sobel_slopes(impl):
 
 # --- Exercise 4.3 -------------------------------------------------------------------------------------
 
+def _cycle_tables(seed):
+    rng = np.random.default_rng(100 + seed)
+    return [rng.integers(-9, 10, (4, 4)).astype(float) for _ in range(6)]
+
+
+@reference
+def _cycle_brute_force(seed):
+    """The best total of the random cycle `seed`, by trying all 4^6 assignments."""
+    tables = _cycle_tables(seed)
+    return max(sum(tables[n][x[n], x[(n + 1) % 6]] for n in range(6))
+               for x in itertools.product(range(4), repeat=6))
+
+
 @pytest.mark.points(4)
 @pytest.mark.parametrize("seed", range(10))
 def test_ex4_3_cycle_equals_brute_force(impl, seed):
-    rng = np.random.default_rng(100 + seed)
-    tables = [rng.integers(-9, 10, (4, 4)).astype(float) for _ in range(6)]
+    tables = _cycle_tables(seed)
     case = f"random cycle of 6 variables with 4 values (seed {seed})"
     out = impl.ch04.dp_cycle(tables)
     if not isinstance(out, (tuple, list)) or len(out) != 2:
         _fail(f"{case}: dp_cycle must return (value, assignment)")
     value = number(out[0], case + ", value")
     assign = array(out[1], case + ", assignment", shape=(6,), dtype_kind="iu")
-    brute = max(sum(tables[n][x[n], x[(n + 1) % 6]] for n in range(6))
-                for x in itertools.product(range(4), repeat=6))
-    close(value, brute, case + ", value")
+    close(value, _cycle_brute_force(seed), case + ", value")
     close(sum(tables[n][assign[n], assign[(n + 1) % 6]] for n in range(6)), value,
           case + ", value of the returned assignment")
 
@@ -253,8 +263,11 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl):
     pts = np.argwhere(E)
     _, phi = cvlib.edges.gradient(img)
     case = "rendered ellipse a = 35, b = 20, rotated 30 deg, centre (70, 80)"
+    # 4000 of the 17578 pairs: enough for the right bin to win by far (checked for 20 seeds
+    # of the pair sampling), and a fifth of the votes
     out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, 2)),
-                                                img.shape, (25, 45), (12, 30)), case, shape=(5,))
+                                                img.shape, (25, 45), (12, 30), max_pairs=4000),
+                case, shape=(5,))
     row0, col0, a, b, theta = out
     model = EllipseModel.from_estimate(pts[:, ::-1].astype(float))
     if np.hypot(row0 - 70, col0 - 80) > 1.5 or np.hypot(row0 - model.center[1], col0 - model.center[0]) > 1.5:
