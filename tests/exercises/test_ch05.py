@@ -5,7 +5,7 @@ import pytest
 import scipy.ndimage as ndi
 import skimage.filters
 import skimage.graph
-from _expect import array, close, equal, number
+from _expect import array, close, equal, number, reference
 from scipy.optimize import minimize_scalar
 from scipy.stats import norm
 from skimage.data import binary_blobs
@@ -45,11 +45,12 @@ def _pairs(lab, f=None, T1=None):
     for a, b, d in ((lab[:, :-1], lab[:, 1:], None if f is None else np.abs(np.diff(f, axis=1))),
                     (lab[:-1], lab[1:], None if f is None else np.abs(np.diff(f, axis=0)))):
         m = a != b
+        dm = None if d is None else d[m]
         for k, (x, y) in enumerate(zip(a[m].tolist(), b[m].tolist())):
             key = (min(x, y), max(x, y))
             common[key] = common.get(key, 0) + 1
             if f is not None:
-                weak[key] = weak.get(key, 0) + int(d[m][k] < T1)
+                weak[key] = weak.get(key, 0) + int(dm[k] < T1)
     return common, weak
 
 
@@ -67,11 +68,16 @@ U_MASK = np.array([[1, 0, 0, 1, 0, 1],
 
 # --- Exercise 5.1 ---------------------------------------------------------------------------
 
+@reference
+def _blobs(k):
+    mask = binary_blobs(64, rng=k)
+    return mask, ndi.label(mask)[0]
+
+
 @pytest.mark.points(3)
 def test_ex5_1_blob_labels_equal_connected_components(impl):
     for k in range(20):
-        mask = binary_blobs(64, rng=k)
-        ref = ndi.label(mask)[0]
+        mask, ref = _blobs(k)
         _partition_check(impl.ch05.blob_labels(mask.astype(int)), ref,
                          f"blob_labels on binary_blobs(64, rng={k})")
 
@@ -152,9 +158,10 @@ def test_ex5_2_merged_perimeter_identity(impl):
     assert checked > 0
 
 
-@pytest.mark.points(3)
-def test_ex5_2_phagocyte_bound(impl):
-    checked = 0
+@reference
+def _phagocyte_cases():
+    """(I, P_i, P_j, T2) for every pair with weak cracks: the tightest T2 allowing the merge."""
+    cases = []
     for lab in [_voronoi(s) for s in range(6)] + [_island()]:
         f = np.random.default_rng(1).random(lab.shape)
         P = _perimeters(lab)
@@ -165,14 +172,21 @@ def test_ex5_2_phagocyte_bound(impl):
             W = weak[(i, j)]
             if W == 0:
                 continue
-            p_min, p_max = min(P[i], P[j]), max(P[i], P[j])
-            T2 = W / p_min                       # the tightest T2 that allows this merge
-            bound = number(impl.ch05.phagocyte_bound(I, p_max, T2),
-                           f"phagocyte_bound({I}, {p_max}, {T2:.4g})")
-            close(bound, p_max + I * (1 / T2 - 2), f"phagocyte_bound({I}, {p_max}, {T2:.4g})",
-                  rtol=1e-9)
-            assert P[i] + P[j] - 2 * I <= bound + 1e-9
-            checked += 1
+            cases.append((I, P[i], P[j], W / min(P[i], P[j])))
+    return tuple(cases)
+
+
+@pytest.mark.points(3)
+def test_ex5_2_phagocyte_bound(impl):
+    checked = 0
+    for I, Pi, Pj, T2 in _phagocyte_cases():
+        p_max = max(Pi, Pj)
+        bound = number(impl.ch05.phagocyte_bound(I, p_max, T2),
+                       f"phagocyte_bound({I}, {p_max}, {T2:.4g})")
+        close(bound, p_max + I * (1 / T2 - 2), f"phagocyte_bound({I}, {p_max}, {T2:.4g})",
+              rtol=1e-9)
+        assert Pi + Pj - 2 * I <= bound + 1e-9
+        checked += 1
     assert checked > 0
 
 
@@ -252,27 +266,41 @@ def test_ex5_4_neighbour_lists(impl):
           "neighbour_lists on a Voronoi partition")
 
 
-@pytest.mark.points(4)
-def test_ex5_4_fifteen_merges(impl):
+def _frozen_sets(sets):
+    return {int(k): frozenset(int(x) for x in v) for k, v in sets.items()}
+
+
+@reference
+def _fifteen_merges():
+    """The 15 random merges of the Voronoi partition 0: (i, j, degree, neighbour sets from the
+    merged image's RAG, from the contracted graph) for each."""
     lab = _voronoi(0)
     graph = nx.Graph([(int(a), int(b)) for a, b in skimage.graph.RAG(lab, connectivity=1).edges])
-    lists = impl.ch05.neighbour_lists(lab)
     rng = np.random.default_rng(0)
-    for step in range(15):
+    steps = []
+    for _ in range(15):
         edges = sorted(graph.edges)
         i, j = sorted(edges[rng.integers(len(edges))])
         degree = graph.degree(i) + graph.degree(j)
+        lab = np.where(lab == j, i, lab)
+        graph = nx.contracted_nodes(graph, i, j, self_loops=False)
+        steps.append((i, j, degree, _frozen_sets(_rag_sets(lab)),
+                      _frozen_sets({int(n): set(graph[n]) for n in graph.nodes})))
+    return tuple(steps)
+
+
+@pytest.mark.points(4)
+def test_ex5_4_fifteen_merges(impl):
+    lists = impl.ch05.neighbour_lists(_voronoi(0))
+    for step, (i, j, degree, rag_sets, graph_sets) in enumerate(_fifteen_merges()):
         got = impl.ch05.merge_regions(lists, i, j)
         if not (isinstance(got, (tuple, list)) and len(got) == 2):
             pytest.fail("merge_regions must return (new_lists, touched)", pytrace=False)
         lists, touched = got
-        lab = np.where(lab == j, i, lab)
-        graph = nx.contracted_nodes(graph, i, j, self_loops=False)
         case = f"merge_regions, merge {step + 1} of 15 ({j} into {i})"
         sets = {k: set(map(int, v)) for k, v in _dict(lists, case).items()}
-        equal(sets, _rag_sets(lab), case + ": neighbour lists vs the merged image")
-        equal(sets, {int(n): set(graph[n]) for n in graph.nodes}, case + ": vs the contracted "
-              "graph")
+        equal(sets, rag_sets, case + ": neighbour lists vs the merged image")
+        equal(sets, graph_sets, case + ": vs the contracted graph")
         if int(number(touched, case + ": touched")) > degree + 2:
             pytest.fail(f"{case}: the merge visited more lists than the neighbours of i and j",
                         pytrace=False)
@@ -337,20 +365,31 @@ def _faces(vol):
     return out
 
 
-@pytest.mark.points(3)
-def test_ex5_7_volume_merges(impl):
+@reference
+def _volume_merges():
+    """27 blocks and 6 random merges: (volume, its faces, and per merge (i, j, adjacent pairs
+    from the merged volume's RAG, face counts))."""
     rng = np.random.default_rng(0)
     vol = np.kron(rng.permutation(27).reshape(3, 3, 3) + 1, np.ones((8, 8, 8), int))
-    adjacency = impl.ch05.volume_adjacency(vol)
-    equal(_dict(adjacency, "volume_adjacency"), _faces(vol), "volume_adjacency of 27 blocks")
-    for step in range(6):
+    start, faces, steps = vol, _faces(vol), []
+    for _ in range(6):
         pairs = sorted(_faces(vol))
         i, j = pairs[rng.integers(len(pairs))]
-        adjacency = impl.ch05.merge_volumes(adjacency, i, j)
         vol = np.where(vol == j, i, vol)
+        ref_rag = skimage.graph.RAG(vol, connectivity=1)
+        steps.append((i, j, frozenset((min(int(a), int(b)), max(int(a), int(b)))
+                                      for a, b in ref_rag.edges), _faces(vol)))
+    return start, faces, tuple(steps)
+
+
+@pytest.mark.points(3)
+def test_ex5_7_volume_merges(impl):
+    vol, faces, steps = _volume_merges()
+    adjacency = impl.ch05.volume_adjacency(vol.copy())
+    equal(_dict(adjacency, "volume_adjacency"), faces, "volume_adjacency of 27 blocks")
+    for step, (i, j, pairs, step_faces) in enumerate(steps):
+        adjacency = impl.ch05.merge_volumes(adjacency, i, j)
         case = f"merge_volumes, merge {step + 1} of 6 ({j} into {i})"
         got = _dict(adjacency, case)
-        ref_rag = skimage.graph.RAG(vol, connectivity=1)
-        equal(set(got), {(min(int(a), int(b)), max(int(a), int(b))) for a, b in ref_rag.edges},
-              case + ": adjacent pairs")
-        equal(got, _faces(vol), case + ": face counts")
+        equal(set(got), pairs, case + ": adjacent pairs")
+        equal(got, step_faces, case + ": face counts")

@@ -1,7 +1,7 @@
 """Hidden tests of the Chapter 6 exercises (graded against ``impl.ch06``)."""
 import numpy as np
 import pytest
-from _expect import _fail, array, close, equal, number
+from _expect import _fail, array, close, equal, number, reference
 from scipy import ndimage as ndi
 from scipy import stats
 
@@ -145,17 +145,24 @@ def _texel_scene(seed, contrast):
     return f, contrast * template, np.array(centres, float)
 
 
+@reference
+def _checked_texel_scene(seed, contrast):
+    """The scene, once its texels are confirmed by an independent reference."""
+    from skimage.feature import match_template, peak_local_max
+    f, template, centres = _texel_scene(seed, contrast)
+    # independent reference: normalised cross-correlation peaks agree with the truth
+    ncc = match_template(f, template, pad_input=True)
+    ref = peak_local_max(ncc, min_distance=4, threshold_rel=0.5, exclude_border=False)
+    assert np.max(np.min(np.linalg.norm(ref[:, None] - centres[None], axis=2), axis=0)) <= 2
+    return f, template, centres
+
+
 @pytest.mark.points(4)
 @pytest.mark.parametrize("contrast", [1.0, 0.3])
 def test_ex6_4_ght_finds_every_texel(impl, contrast):
-    from skimage.feature import match_template, peak_local_max
     for seed in range(4):
-        f, template, centres = _texel_scene(seed, contrast)
-        # independent reference: normalised cross-correlation peaks agree with the truth
-        ncc = match_template(f, template, pad_input=True)
-        ref = peak_local_max(ncc, min_distance=4, threshold_rel=0.5, exclude_border=False)
-        assert np.max(np.min(np.linalg.norm(ref[:, None] - centres[None], axis=2), axis=0)) <= 2
-        got = np.asarray(impl.ch06.detect_texels_ght(f, template), float)
+        f, template, centres = _checked_texel_scene(seed, contrast)
+        got = np.asarray(impl.ch06.detect_texels_ght(f.copy(), template.copy()), float)
         if got.ndim != 2 or got.shape[1] != 2:
             _fail(f"detect_texels_ght must return a (k, 2) array, got shape {got.shape}")
         d = np.linalg.norm(got[:, None] - centres[None], axis=2)
@@ -168,16 +175,26 @@ def test_ex6_4_ght_finds_every_texel(impl, contrast):
 
 # --- Exercise 6.5 ---
 
+@reference
+def _grass():
+    return cvlib.data.grass().astype(float) / 255
+
+
+@reference
+def _slanted_grass(slant):
+    """Grass on a plane slanted by `slant` degrees, where it is valid, and the rows measured."""
+    n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
+    img = cvlib.plane_projection.warp_to_plane(_grass().copy(), n, 300.0, (256, 256))
+    valid = ndi.binary_erosion(img > 0, np.ones((33, 33)))
+    return img, valid, tuple(r for r in range(256) if valid[r].mean() > 0.5)
+
+
 @pytest.mark.points(2)
 @pytest.mark.parametrize("slant", [50, 60, 70])
 def test_ex6_5_scale_grows_towards_the_viewer(impl, slant):
-    grass = cvlib.data.grass().astype(float) / 255
-    n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
-    img = cvlib.plane_projection.warp_to_plane(grass, n, 300.0, (256, 256))
-    m = array(impl.ch06.local_scale_map(img), f"the scale map at slant {slant}",
+    img, valid, rows = _slanted_grass(slant)
+    m = array(impl.ch06.local_scale_map(img.copy()), f"the scale map at slant {slant}",
               shape=img.shape)
-    valid = ndi.binary_erosion(img > 0, np.ones((33, 33)))
-    rows = [r for r in range(256) if valid[r].mean() > 0.5]
     profile = [np.median(m[r][valid[r]]) for r in rows]
     if not stats.spearmanr(rows, profile)[0] > 0.8:
         _fail(f"slant {slant}: the scale does not grow steadily from far (top) to near "
@@ -186,7 +203,7 @@ def test_ex6_5_scale_grows_towards_the_viewer(impl, slant):
 
 @pytest.mark.points(1)
 def test_ex6_5_scale_follows_magnification(impl):
-    g = cvlib.data.grass()[:256, :256].astype(float) / 255
+    g = _grass()[:256, :256].copy()
     m1 = np.asarray(impl.ch06.local_scale_map(g), float)
     m2 = np.asarray(impl.ch06.local_scale_map(ndi.zoom(g, 2, order=1)), float)
     ratio = np.median(m2[64:448, 64:448]) / np.median(m1[32:224, 32:224])
@@ -261,14 +278,19 @@ def test_ex6_7_area_law_gives_the_normal(impl):
               rtol=0, atol=1e-6)
 
 
+@reference
+def _perspective_texels(slant):
+    img, truth = cvlib.data.perspective_texels(slant=np.radians(slant), tilt=np.radians(20))
+    return img, np.asarray(truth["normal"], float), truth["focal"]
+
+
 @pytest.mark.points(3)
 def test_ex6_7_rectified_texels_are_equal_circles(impl):
     from skimage.measure import label, regionprops
     for slant in (50, 60):
-        img, truth = cvlib.data.perspective_texels(slant=np.radians(slant), tilt=np.radians(20))
-        rect = array(impl.ch06.rectify_plane(img, truth["normal"], truth["focal"], (400, 400),
-                                             1.4), f"the rectified image (slant {slant})",
-                     shape=(400, 400))
+        img, normal, focal = _perspective_texels(slant)
+        rect = array(impl.ch06.rectify_plane(img.copy(), normal.copy(), focal, (400, 400), 1.4),
+                     f"the rectified image (slant {slant})", shape=(400, 400))
         whole = [b for b in regionprops(label(rect > 0.5))
                  if b.area > 30 and 2 < b.bbox[0] and 2 < b.bbox[1] and b.bbox[2] < 398
                  and b.bbox[3] < 398]
@@ -309,17 +331,23 @@ def test_ex6_8_separates_two_stripe_textures(impl):
         _fail("fewer than 95% of the pixels away from the boundary are in their texture's region")
 
 
+@reference
+def _four_textures(off):
+    """Brick | grass over gravel | paper, 128 x 128 each, cropped at offset 32 * off."""
+    parts = [cvlib.data.brick()[32 * off:32 * off + 128, :128] / 255,
+             cvlib.data.grass()[32 * off:32 * off + 128, :128] / 255,
+             cvlib.data.gravel()[32 * off:32 * off + 128, :128] / 255,
+             cvlib.data.paper_texture(shape=(128, 128), seed=off)]
+    return np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
+
+
 @pytest.mark.points(3)
 def test_ex6_8_four_natural_textures(impl):
     from skimage.metrics import adapted_rand_error
     truth = np.kron(np.array([[1, 2], [3, 4]]), np.ones((128, 128), int))
     for off in (0, 2):
-        parts = [cvlib.data.brick()[32 * off:32 * off + 128, :128] / 255,
-                 cvlib.data.grass()[32 * off:32 * off + 128, :128] / 255,
-                 cvlib.data.gravel()[32 * off:32 * off + 128, :128] / 255,
-                 cvlib.data.paper_texture(shape=(128, 128), seed=off)]
-        comp = np.block([[parts[0], parts[1]], [parts[2], parts[3]]])
-        lab = array(impl.ch06.texture_region_grow(comp), "labels", shape=(256, 256),
+        lab = array(impl.ch06.texture_region_grow(_four_textures(off).copy()), "labels",
+                    shape=(256, 256),
                     dtype_kind="iu")
         if lab.min() < 1:
             _fail("labels must start at 1 (0 is not a region)")
