@@ -19,6 +19,7 @@ import io
 import json
 import os
 import resource
+import signal
 import sys
 import traceback
 import types
@@ -186,6 +187,10 @@ def serve(cfg, proto):
     req, resp, sub = cfg["req_fd"], cfg["resp_fd"], cfg["sub"]
     max_bytes, out_limit = cfg["max_bytes"], cfg["output_limit"]
     modules, me = {}, os.getpid()
+    # In a pid namespace the worker may signal every process in it but init (pid 1): after each
+    # request, whatever the student's code forked and left running is killed, so that a fork
+    # bomb's survivors or a lingering child cannot eat the CPU of the tests that follow.
+    sweep = os.kill if cfg["mode"] in ("full", "userns") else None
     proto.write_frame(resp, {"ok": True, "ready": True, "uid": os.getuid(),
                              "pid": os.getpid(), "cwd": os.getcwd()})
     while True:
@@ -240,6 +245,11 @@ def serve(cfg, proto):
             if os.getpid() != me:  # a process the student forked got back here: it must not
                 os._exit(0)        # answer for the worker
             sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
+        if sweep is not None:
+            try:
+                sweep(-1, signal.SIGKILL)
+            except OSError:  # nothing left to kill
+                pass
         _reap()
         reply["seq"] = msg.get("seq")
         reply["output"], reply["output_chars"] = cap.text(), cap.total
