@@ -224,8 +224,11 @@ class GradingPlugin:
 
 
 def pytest_args(test_files) -> list[str]:
+    # nbval (notebooks; importing it loads Jupyter, 1.2 s of every grading process's start)
+    # and xdist play no part in grading
     return [str(f) for f in test_files] + [
         "-p", "no:cacheprovider", "-p", "no:terminal", "-p", "no:warnings",
+        "-p", "no:nbval", "-p", "no:xdist", "-p", "no:xdist.looponfail",
         "-o", "addopts=", "--rootdir", str(ROOT), "-c", str(ROOT / "pyproject.toml")]
 
 
