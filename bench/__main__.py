@@ -2,7 +2,9 @@
 
 Options: ``--smoke`` (tiny inputs, one call each, no timing; what ``make test`` runs so the
 harness cannot rot), ``--only NAME`` (substring of case names, repeatable), ``--sizes 256,512``,
-``--no-cases``, ``--no-notebooks``, ``--no-grader``, ``--out DIR`` (default: bench/), ``--merge``
+``--no-cases``, ``--no-notebooks``, ``--no-grader``, ``--grader-chapters all,2`` (grade the class
+on the whole book, ``all``, the default, and/or on single chapters: per-chapter throughput, as
+a course grades one chapter per assignment), ``--out DIR`` (default: bench/), ``--merge``
 (keep the records of the previous results.json that this run does not replace: to re-time a few
 cases, or the notebooks alone, without running everything again), ``--report`` (only rewrite
 RESULTS.md from results.json).
@@ -85,11 +87,11 @@ def _jsonable(x):
 
 
 def _merge(old: dict, new: dict | None) -> dict:
-    """`new`, plus what `old` measured that `new` did not (cases, notebooks, grader); with
+    """`new`, plus what `old` measured that `new` did not (cases, notebooks, graders); with
     ``new=None``, `old` as read back (nulls become NaN again)."""
     if new is None:
         new = dict(old, records=[], exponents={}, peer_exponents={}, failed={}, notebooks=None,
-                   grader=None, seconds=0)
+                   grader=None, grader_chapters=None, seconds=0)
     else:
         earlier = old.get("machine", {})
         new["machine"]["merged_with"] = (
@@ -104,6 +106,8 @@ def _merge(old: dict, new: dict | None) -> dict:
     for key in ("notebooks", "grader"):
         if not new[key]:
             new[key] = old.get(key)
+    new["grader_chapters"] = {**(old.get("grader_chapters") or {}),
+                              **(new.get("grader_chapters") or {})} or None
     new["records"] = [{k: (math.nan if v is None and k in _FLOATS else v) for k, v in r.items()}
                       for r in new["records"]]
     new["seconds"] += old.get("seconds", 0)
@@ -122,6 +126,8 @@ def main(argv=None) -> int:
     p.add_argument("--no-cases", action="store_true")
     p.add_argument("--no-notebooks", action="store_true")
     p.add_argument("--no-grader", action="store_true")
+    p.add_argument("--grader-chapters", default="all",
+                   help="comma-separated: 'all' (every chapter) and/or chapter numbers")
     p.add_argument("--out", default=str(HERE))
     p.add_argument("--merge", action="store_true")
     p.add_argument("--report", action="store_true")
@@ -156,11 +162,16 @@ def main(argv=None) -> int:
         exponents[case.name] = None if args.smoke else exponent(recs)
         peer_exponents[case.name] = None if args.smoke else exponent(recs, "peer_s")
     notebooks = [] if (args.smoke or args.no_notebooks) else time_notebooks()
-    grader = None if (args.smoke or args.no_grader) else grader_throughput()
+    wanted = [w.strip() for w in args.grader_chapters.split(",") if w.strip()]
+    run_grader = not (args.smoke or args.no_grader)
+    grader = grader_throughput() if run_grader and "all" in wanted else None
+    grader_chapters = {w: grader_throughput(chapter=int(w)) for w in wanted
+                       if w != "all" and run_grader} or None
     info["load_average_end"] = load_average()
     result = dict(machine=info, records=records, exponents=exponents,
                   peer_exponents=peer_exponents, failed=failed, pending=pending,
-                  notebooks=notebooks, grader=grader, seconds=time.perf_counter() - started)
+                  notebooks=notebooks, grader=grader, grader_chapters=grader_chapters,
+                  seconds=time.perf_counter() - started)
     if args.merge and (out / "results.json").exists():
         result = _merge(json.loads((out / "results.json").read_text()), result)
     (out / "results.json").write_text(json.dumps(_jsonable(result), indent=1) + "\n")

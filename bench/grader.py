@@ -6,10 +6,16 @@ ones from the corpus (time-outs, crashes, fork and memory bombs, escape attempts
 what the sandbox lets it cost). Every corpus case holds ``ch02.py``; the other chapters'
 solutions are added, so that each student is graded on the whole book so far.
 
+With ``chapter=N`` the class is graded on one chapter (``--chapters N``), as a course grades an
+assignment: every student folder holds only ``chNN.py`` (the solution, the stub, or the corpus
+case; the corpus is written against Chapter 2, so N = 2 is the chapter where its hostile acts
+land).
+
 Reported: wall clock, submissions a minute, grading-process time per submission (wall clock x
 jobs / submissions), the grader's own ``execution_time`` per kind of submission, and the
 *per-submission overhead*: the execution time of a correct submission minus the time the same
-hidden tests take when pytest runs them in-process on the solutions (no sandbox, no worker).
+hidden tests take when pytest runs them in-process on the solutions (no sandbox, no worker;
+the second of two runs in one process, so that memoised references are warm in both).
 """
 from __future__ import annotations
 
@@ -33,12 +39,16 @@ HOSTILE = ("loop_in_call", "sleep_in_call", "fork_bomb", "memory_bomb_numpy", "s
 MIX = dict(correct=30, wrong=10, hostile=10)
 
 
-def _solution_files():
-    return sorted((ROOT / "solutions").glob("ch[0-9][0-9].py"))
+def _solution_files(chapter=None):
+    files = sorted((ROOT / "solutions").glob("ch[0-9][0-9].py"))
+    return [f for f in files if chapter is None or f.name == f"ch{int(chapter):02d}.py"]
 
 
-def build_class(folder: Path, mix=MIX) -> dict:
-    """Write the class into `folder` (one subfolder per student); return {student: kind}."""
+def build_class(folder: Path, mix=MIX, chapter=None) -> dict:
+    """Write the class into `folder` (one subfolder per student); return {student: kind}.
+
+    With `chapter`, each folder holds only that chapter's file (corpus cases hold ``ch02.py``).
+    """
     from cvlib.grading import corpus
     pool = Path(tempfile.mkdtemp(dir=folder.parent))
     corpus.build(pool)
@@ -48,9 +58,13 @@ def build_class(folder: Path, mix=MIX) -> dict:
         dest = folder / name
         if source is not None:
             shutil.copytree(source, dest, symlinks=True)
+            if chapter is not None:  # keep only the graded chapter's file
+                for f in dest.glob("ch[0-9][0-9].py"):
+                    if f.name != f"ch{int(chapter):02d}.py":
+                        f.unlink()
         else:
             dest.mkdir()
-        for f in _solution_files() if name != "wrong_empty" else []:
+        for f in _solution_files(chapter) if name != "wrong_empty" else []:
             src = ROOT / "exercises" / f.name if stubs else f
             if not (dest / f.name).exists() and not (dest / f.name).is_symlink():
                 shutil.copy(src, dest / f.name)
@@ -72,12 +86,20 @@ def build_class(folder: Path, mix=MIX) -> dict:
     return kinds
 
 
-def _in_process_seconds(tmp: Path) -> float | None:
-    """Time pytest reports for the hidden tests run in-process on the solutions."""
+def _in_process_seconds(tmp: Path, chapter=None) -> float | None:
+    """Time pytest reports for the hidden tests run in-process on the solutions.
+
+    The tests run twice in one process and the second run is timed: the grader computes the
+    hidden tests' memoised references once per grading process, not once per submission.
+    """
     xml = tmp / "junit.xml"
-    subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
-                    str(ROOT / "tests" / "exercises"), f"--junitxml={xml}"],
-                   capture_output=True, text=True, cwd=ROOT)
+    target = ROOT / "tests" / "exercises"
+    if chapter is not None:
+        target = target / f"test_ch{int(chapter):02d}.py"
+    args = ["-q", "-p", "no:cacheprovider", "-p", "no:nbval", str(target)]
+    code = (f"import pytest, sys; pytest.main({args!r}); "
+            f"sys.exit(pytest.main({args + [f'--junitxml={xml}']!r}))")
+    subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     try:
         suite = ET.parse(xml).getroot()
         suite = suite if suite.tag == "testsuite" else suite.find("testsuite")
@@ -86,7 +108,8 @@ def _in_process_seconds(tmp: Path) -> float | None:
         return None
 
 
-def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
+def grader_throughput(n: int = 50, jobs: int = 2, chapter: int | None = None) -> dict | None:
+    """Grade a class of `n` with `jobs` grading processes, on every chapter or on `chapter`."""
     try:
         import cvlib.grading  # noqa: F401
         from cvlib.grading import corpus  # noqa: F401
@@ -98,11 +121,13 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
         tmp = Path(tmp)
         subs, out = tmp / "subs", tmp / "out"
         subs.mkdir()
-        kinds = build_class(subs, mix)
-        print(f"    grading {len(kinds)} submissions with --jobs {jobs} ...", flush=True)
+        kinds = build_class(subs, mix, chapter)
+        what = "every chapter" if chapter is None else f"Chapter {int(chapter)} only"
+        print(f"    grading {len(kinds)} submissions ({what}) with --jobs {jobs} ...", flush=True)
+        only = [] if chapter is None else ["--chapters", str(int(chapter))]
         start = time.perf_counter()
         proc = subprocess.run([sys.executable, "-m", "cvlib", "grade", "--batch", str(subs),
-                               "--out", str(out), "--jobs", str(jobs), "--no-progress"],
+                               "--out", str(out), "--jobs", str(jobs), "--no-progress"] + only,
                               capture_output=True, text=True, cwd=ROOT)
         seconds = time.perf_counter() - start
         per_kind, isolation, scores, empty_s = {}, set(), {}, None
@@ -115,7 +140,7 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
                     empty_s = float(data.get("execution_time", 0.0))
                 isolation.add((data.get("extra_data") or {}).get("isolation"))
                 scores.setdefault(kind, []).append(data.get("score"))
-        in_process = _in_process_seconds(tmp)
+        in_process = _in_process_seconds(tmp, chapter)
     count = len(kinds)
     per_minute = count / seconds * 60
     exec_median = {k: statistics.median(v) for k, v in per_kind.items()}
@@ -130,12 +155,13 @@ def grader_throughput(n: int = 50, jobs: int = 2) -> dict | None:
                for kind, v in per_kind.items()]
     if empty_s is not None:
         details.append(f"an empty submission (no student code runs, no worker starts): "
-                       f"{empty_s:.1f} s: the cost of the hidden tests' own fixtures and "
-                       "reference computations in the grading process")
+                       f"{empty_s:.1f} s: the cost of running the hidden tests' own code in the "
+                       "grading process")
     if in_process is not None:
-        details.append(f"the hidden tests run in-process on the solutions (pytest, no sandbox): "
-                       f"{in_process:.1f} s")
-    return dict(submissions=count, jobs=jobs, seconds=seconds, per_minute=per_minute,
+        details.append(f"the hidden tests run in-process on the solutions (pytest, no sandbox, "
+                       f"references warm): {in_process:.1f} s")
+    return dict(submissions=count, jobs=jobs, chapter=chapter, seconds=seconds,
+                per_minute=per_minute,
                 per_submission_s=seconds * jobs / count, mix=mix, exit_code=proc.returncode,
                 isolation=", ".join(sorted(str(i) for i in isolation)),
                 execution_median_s=exec_median, in_process_s=in_process, overhead_s=overhead,

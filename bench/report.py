@@ -91,6 +91,10 @@ def _targets(result, by_case, cases_meta) -> tuple[list[str], list[dict]]:
                      f"| {g['per_minute']:.0f} a minute | {_mark(g['per_minute'] >= GRADER_TARGET)} |")
     else:
         lines.append("| grader throughput | not measured (no `cvlib.grading` yet) | — |")
+    for ch, gc in sorted((result.get("grader_chapters") or {}).items()):
+        lines.append(f"| grading one chapter (Chapter {ch}) >= {GRADER_TARGET:.0f} a minute "
+                     f"(--jobs {gc['jobs']}) | {gc['per_minute']:.0f} a minute | "
+                     f"{_mark(gc['per_minute'] >= GRADER_TARGET)} |")
     disagree = [r for recs in by_case.values() for r in recs if r.get("agrees") is False]
     lines += ["", f"Answers that do not agree within the case's tolerance: "
               + (", ".join(f"{r['name']} at {r['size']}² ({r['agreement_metric']} "
@@ -195,12 +199,22 @@ def _notebooks(result) -> list[str]:
 
 
 def _grader(result) -> list[str]:
-    g = result.get("grader")
+    lines = _grader_run(result.get("grader"), "## Grader", "")
+    if not lines and result.get("grader_chapters"):
+        lines = ["", "## Grader"]
+    for ch, g in sorted((result.get("grader_chapters") or {}).items()):
+        lines += _grader_run(g, f"### Grading one chapter (Chapter {ch})",
+                             f" --chapters {ch}")
+    return lines
+
+
+def _grader_run(g, title, options) -> list[str]:
     if not g:
         return []
     mix = ", ".join(f"{v} {k}" for k, v in g["mix"].items())
-    lines = ["", "## Grader", "",
-             f"`cvlib grade --batch --jobs {g['jobs']}` on {g['submissions']} submissions ({mix}): "
+    lines = ["", title, "",
+             f"`cvlib grade --batch --jobs {g['jobs']}{options}` on {g['submissions']} "
+             f"submissions ({mix}): "
              f"{g['seconds']:.1f} s wall clock, **{g['per_minute']:.0f} submissions a minute** "
              f"(target >= {GRADER_TARGET:.0f}); {g['per_submission_s']:.2f} s of grading-process "
              f"time per submission (wall clock x jobs / submissions); exit code {g['exit_code']}."]

@@ -66,6 +66,9 @@ def test_report_reads_targets_off_the_results(tmp_path):
                              dict(notebook="book/x.ipynb", seconds=31.0, ok=True)],
                   grader=dict(submissions=50, jobs=2, seconds=60.0, per_minute=50.0,
                               per_submission_s=2.4, mix={"correct": 50}, exit_code=0),
+                  grader_chapters={"2": dict(submissions=50, jobs=2, seconds=30.0,
+                                             per_minute=100.0, per_submission_s=1.2,
+                                             mix={"correct": 50}, exit_code=0)},
                   seconds=100.0)
     path = tmp_path / "RESULTS.md"
     write_markdown(result, path, {"a.slow": {"plan": "THE PLAN"}})
@@ -73,3 +76,5 @@ def test_report_reads_targets_off_the_results(tmp_path):
     assert "0 of 1 comparisons" in text and "THE PLAN" in text and "3.0x p.fast" in text
     assert "book/x.ipynb: 31.0 s | **no**" in text          # the notebook target is missed
     assert "50 a minute | **no**" in text and "b.later" in text
+    assert "one chapter (Chapter 2) >= 60 a minute (--jobs 2) | 100 a minute | yes" in text
+    assert "--jobs 2 --chapters 2` on 50 submissions" in text
