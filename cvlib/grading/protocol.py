@@ -33,6 +33,7 @@ import io
 import json
 import math
 import os
+import re
 import struct
 
 import numpy as np
@@ -52,6 +53,29 @@ def _npy(arr: np.ndarray) -> bytes:
     buf = io.BytesIO()
     np.save(buf, arr, allow_pickle=False)
     return buf.getvalue()
+
+
+# The header np.save writes for a C-ordered array of booleans or numbers (format 1.0).
+_PLAIN_NPY = re.compile(rb"\{'descr': '([<>|][biufc][0-9]{1,2})', 'fortran_order': False, "
+                        rb"'shape': \(((?:[0-9]{1,18}, ?)*(?:[0-9]{1,18})?)\), \} *\n")
+
+
+def _load_npy(data: bytes) -> np.ndarray:
+    """An array from .npy bytes: the header :func:`_npy` writes for a C-ordered numeric array
+    is read directly (``np.load`` parses it with ``ast``, the larger part of a small call's
+    cost); anything else, or any mismatch, goes through ``np.load(allow_pickle=False)``."""
+    if data[:8] == b"\x93NUMPY\x01\x00":
+        end = 10 + int.from_bytes(data[8:10], "little")
+        m = _PLAIN_NPY.fullmatch(data, 10, end)
+        try:
+            dtype = np.dtype(m.group(1).decode("ascii")) if m else None
+        except TypeError:  # not a dtype ('<i3'): np.load below refuses it
+            dtype = None
+        if dtype is not None:
+            shape = tuple(int(x) for x in m.group(2).split(b",") if x.strip())
+            if len(data) - end == math.prod(shape) * dtype.itemsize:
+                return np.frombuffer(data, dtype, offset=end).reshape(shape).copy()
+    return np.load(io.BytesIO(data), allow_pickle=False)
 
 
 def encode(value):
@@ -123,7 +147,7 @@ def decode(header, blobs: list[bytes]):
             return out
         if tag in ("__ndarray__", "__scalar__"):
             try:
-                arr = np.load(io.BytesIO(blob(body)), allow_pickle=False)
+                arr = _load_npy(blob(body))
             except (ValueError, OSError, EOFError) as exc:
                 raise ProtocolError(f"bad array data: {exc}") from None
             return arr[()] if tag == "__scalar__" else arr

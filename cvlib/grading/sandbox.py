@@ -18,6 +18,7 @@ limits, run in a scratch working directory, and exchange only plain data (``prot
 """
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import select
@@ -35,6 +36,7 @@ from .staging import WARNINGS, Limits, Staging, copy_student_cvlib, isolation  #
 HERE = Path(__file__).resolve().parent
 CHILD = HERE / "_child.py"
 EXIT_DISCONNECTED = 70  # as in _child.py
+F_SETPIPE_SZ = getattr(fcntl, "F_SETPIPE_SZ", 1031)
 
 @dataclass
 class Reply:
@@ -92,6 +94,11 @@ class Worker:
     def start(self):
         req_r, req_w = os.pipe()
         resp_r, resp_w = os.pipe()
+        for fd in (req_w, resp_w):  # 1 MB pipes: an image crosses in a few writes, not dozens
+            try:
+                fcntl.fcntl(fd, F_SETPIPE_SZ, 1 << 20)
+            except OSError:  # above /proc/sys/fs/pipe-max-size: keep the default
+                pass
         cfg = self.staging.config(self.base, req_r, resp_w)
         self.stderr = tempfile.TemporaryFile()
         cmd = self.staging.command() + [self.staging.python, "-I", "-S", "-B", str(CHILD),

@@ -74,6 +74,32 @@ def test_pickled_arrays_are_never_loaded():
         protocol.decode({"__ndarray__": 0}, [buf.getvalue()])
 
 
+@settings(max_examples=200, deadline=None)
+@given(hnp.arrays(hnp.scalar_dtypes(), hnp.array_shapes(min_dims=0, max_dims=4, max_side=5)))
+def test_the_fast_npy_reader_agrees_with_np_load(arr):
+    import io
+    data = protocol._npy(arr)
+    fast, ref = protocol._load_npy(data), np.load(io.BytesIO(data), allow_pickle=False)
+    assert _same(fast, ref) and fast.flags.writeable
+
+
+def _npy_bytes(header: bytes, body: bytes) -> bytes:
+    header = header.ljust(118) + b"\n"
+    return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header + body
+
+
+@pytest.mark.parametrize("header, body", [
+    (b"{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }", bytes(16)),   # too short
+    (b"{'descr': '<i3', 'fortran_order': False, 'shape': (2,), }", bytes(6)),    # no such dtype
+    (b"{'descr': '|O', 'fortran_order': False, 'shape': (1,), }", bytes(8)),     # objects
+    (b"{'descr': '<f8', 'fortran_order': False, 'shape': (99999999999, 99999999999), }",
+     bytes(8)),
+])
+def test_malformed_npy_blobs_are_refused(header, body):
+    with pytest.raises(protocol.ProtocolError):
+        protocol.decode({"__ndarray__": 0}, [_npy_bytes(header, body)])
+
+
 def test_oversized_frames_are_refused_before_reading_them():
     r, w = os.pipe()
     try:
