@@ -16,7 +16,11 @@ import cvlib
 
 
 def _bijective(a, b):
-    pairs = np.unique(np.stack([np.ravel(a), np.ravel(b)], 1), axis=0)
+    a, b = np.ravel(a), np.ravel(b)
+    if a.size and min(a.min(), b.min()) >= 0 and max(a.max(), b.max()) < 2 ** 31:  # one int64
+        pairs = np.unique((a.astype(np.int64) << 32) | b.astype(np.int64))
+    else:
+        pairs = np.unique(np.stack([a, b], 1), axis=0)
     return len(pairs) == len(np.unique(a)) == len(np.unique(b))
 
 
