@@ -188,6 +188,47 @@ def test_melting_bookkeeping_and_fixed_point(seed):
     assert all(W[(i, j)] / min(P[i], P[j]) < T2 for i, j in W)
 
 
+def naive_melting(f, T1, T2, T3, step3):
+    """Algorithm 5.4 by brute force: after every merge, recount W, I and P from the label image
+    and rescan every adjacent pair for the largest ratio (ties: smaller labels first)."""
+    lab = R.grey_blob_colouring(f, 0)
+    merges = []
+    for step, T in ((2, T2), (3, T3)):
+        while True:
+            W, I, P = M.weak_counts(f, lab, T1), R.common_boundaries(lab), R.crack_perimeters(lab)
+            if step == 2:
+                ratios = {p: W[p] / min(P[p[0]], P[p[1]]) for p in I}
+            else:
+                ratios = {p: W[p] / I[p] if step3 == "fraction" else float(W[p]) for p in I}
+            admissible = [(-r, i, j) for (i, j), r in ratios.items() if r >= T]
+            if not admissible:
+                break
+            _, i, j = min(admissible)
+            merges.append((step, i, j))
+            lab[lab == j] = i
+    return R.relabel_raster(lab), merges
+
+
+def blocks(seed):
+    rng = np.random.default_rng(seed)
+    return np.round(np.kron(rng.random((5, 5)), np.ones((5, 5))) * 4 + rng.normal(0, 0.4, (25, 25)))
+
+
+@pytest.mark.parametrize("f, T2, T3, step3", [
+    (blocks(0), 0.5, 0.75, "fraction"), (blocks(1), 0.5, 0.75, "fraction"),
+    (blocks(2), 0.5, 3, "count"),
+    # pixel noise, low T2: merges that shrink P_i change the ratio of neighbours with
+    # new P_i < P_k < old P_i (skipping those rescores changes the order here)
+    (np.round(np.random.default_rng(8).random((16, 16)) * 3), 0.2, 0.75, "fraction")])
+def test_melting_merges_as_the_brute_force_rescan(f, T2, T3, step3):
+    """The queue rescores only the boundaries a merge changed: same merges, same order."""
+    expected, merges = naive_melting(f, 1.5, T2, T3, step3)
+    labels, history = M.boundary_melting(f, 1.5, T2, T3, step3=step3, return_history=True)
+    assert [(h["step"], h["kept"], h["removed"]) for h in history] == merges
+    assert len(merges) > 20 and {2, 3} <= {m[0] for m in merges}
+    np.testing.assert_array_equal(labels, expected)
+
+
 def test_step3_count_is_the_literal_eq_5_12():
     f = cvlib.data.camera()[200:232, 200:232].astype(float)
     labels, history = M.boundary_melting(f, 8, 0.5, 3, step3="count", return_history=True)

@@ -141,9 +141,12 @@ CASES = [
     Case("melting.boundary_melting", None, _melting_input, _melting,
          sizes=(128, 256, 512), requires=("cvlib.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
-              "peer", plan="Cost grows about as the square of the pixel count (2-4 s at 256², "
-                           "20-90 s at 512² depending on the load): the priority queue of "
-                           "regions.cracks.run re-scores boundaries after every merge. Fine "
-                           "for the notebook's small images; a 512² image is too slow to "
-                           "explore.", **ch5),
+              "peer", plan="The merge loop rescored every boundary of the merged region "
+                           "after each merge, and a region that has grown has hundreds of "
+                           "neighbours: 38 s at 512² (loaded machine; 16 s in the run before). "
+                           "Now the queue keeps each pair's current heap entry and rescores "
+                           "only the boundaries a merge changed (j's old ones, and in step 2 "
+                           "those whose min(P_i, P_k) moved): 2.8 s at 512², 0.7 s at 256², "
+                           "the same merges in the same order (tested against a brute-force "
+                           "rescan).", **ch5),
 ]

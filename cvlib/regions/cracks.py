@@ -189,11 +189,18 @@ class PairQueue:
     -----
     :meth:`run` pushes every admissible pair, then repeatedly pops the pair with the smallest
     (score, i, j), merges j into i (i < j) through the caller's ``merge(i, j)``, and rescores
-    the pairs of the merged region; entries of regions changed since they were scored are
-    skipped. Only pairs involving the merged region can change their score, provided the score
-    depends only on the two regions (true for every criterion of Chapter 5). This is the rule
-    "sort the candidates by (criterion, min label, max label), merge the best, recompute the
-    affected candidates".
+    the pairs of the merged region. Only pairs involving the merged region can change their
+    score, provided the score depends only on the two regions (true for every criterion of
+    Chapter 5). This is the rule "sort the candidates by (criterion, min label, max label),
+    merge the best, recompute the affected candidates".
+
+    Each pair's current heap entry is remembered; a popped entry that is no longer its pair's
+    current one (scored before a change, or the pair is gone) is skipped, and a rescored pair
+    whose score did not change keeps its entry. A region that has grown large has hundreds of
+    neighbours, and rescoring them all after each of its merges makes the run grow as the
+    square of the image: ``merge`` may therefore return the neighbours whose score it may have
+    changed, and only those (and j's old neighbours, whose pairs are new) are rescored.
+    Boundary melting at 512² took 16-38 s rescoring everything, about 3 s so.
 
     Examples
     --------
@@ -211,17 +218,27 @@ class PairQueue:
             raise TypeError(f"`score` must be callable, got {v.describe(score)}")
         self.neighbours = {int(k): set(map(int, n)) for k, n in neighbours.items()}
         self.score = score
-        self._version = dict.fromkeys(self.neighbours, 0)
+        self._entry: dict = {}          # (i, j) -> its current heap entry (score, i, j)
         self._heap: list = []
 
     def _push(self, i, j):
         i, j = min(i, j), max(i, j)
         key = self.score(i, j)
-        if key is not None:
-            heapq.heappush(self._heap, (key, i, j, self._version[i], self._version[j]))
+        old = self._entry.get((i, j))
+        if old is not None and old[0] == key:
+            return                                              # unchanged: keep its entry
+        if key is None:
+            self._entry.pop((i, j), None)
+        else:
+            self._entry[(i, j)] = entry = (key, i, j)
+            heapq.heappush(self._heap, entry)
 
     def run(self, merge) -> list:
         """Merge until no pair is admissible; ``merge(i, j)`` updates the caller's statistics.
+
+        ``merge`` may return the neighbours k of the merged region whose score with it may have
+        changed besides those of j's old neighbours (which are always rescored); None, or no
+        return value, rescores every neighbour.
 
         Returns the merges made, in order, as (kept, removed) pairs.
         """
@@ -231,18 +248,22 @@ class PairQueue:
                     self._push(i, j)
         done = []
         while self._heap:
-            _, i, j, vi, vj = heapq.heappop(self._heap)
-            if (vi, vj) != (self._version.get(i), self._version.get(j)):
+            entry = heapq.heappop(self._heap)
+            _, i, j = entry
+            if self._entry.get((i, j)) is not entry:
                 continue                                        # scored before a change
-            merge(i, j)
+            changed = merge(i, j)
             done.append((i, j))
-            near = (self.neighbours[i] | self.neighbours.pop(j)) - {i, j}
-            self.neighbours[i] = near
-            for k in near:
+            del self._entry[(i, j)]
+            moved = self.neighbours.pop(j) - {i}                # j's neighbours now touch i
+            for k in moved:
+                self._entry.pop((min(j, k), max(j, k)), None)
                 self.neighbours[k].discard(j)
                 self.neighbours[k].add(i)
-            del self._version[j]
-            self._version[i] += 1
-            for k in sorted(near):
+            self.neighbours[i] |= moved
+            self.neighbours[i].discard(j)
+            rescore = self.neighbours[i] if changed is None else \
+                (moved | set(changed)) & self.neighbours[i]
+            for k in sorted(rescore):
                 self._push(i, k)
         return done
