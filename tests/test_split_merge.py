@@ -104,6 +104,25 @@ def test_other_predicates():
         assert not any(H(f, (labels == i) | (labels == j)) for i, j in R.common_boundaries(labels))
 
 
+@pytest.mark.parametrize("seed", range(3))
+def test_range_summary_gives_the_pixel_tests_answers(seed):
+    """H_range tests unions from the regions' (min, max); a predicate without that summary
+    tests the union's pixels. Same merges, same partition."""
+    rng = np.random.default_rng(seed)
+    f = np.round(np.kron(rng.random((6, 6)), np.ones((8, 8))) * 20 + rng.normal(0, 2, (48, 48)))
+    fast = R.H_range(6.0)
+    slow = R.Predicate("H_range", 6.0, lambda x: x.max() - x.min() <= 6.0)
+    assert fast.summary is not None and slow.summary is None
+    mask = rng.random(f.shape) > 0.1
+    for kwargs in ({}, {"start_level": 8}, {"mask": mask}):
+        np.testing.assert_array_equal(SM.split_and_merge(f, H=fast, **kwargs),
+                                      SM.split_and_merge(f, H=slow, **kwargs))
+    x, y = rng.normal(0, 3, 40), rng.normal(1, 3, 25)
+    for T in (4.0, 8.0, 12.0, 16.0):
+        H = R.H_range(T)
+        assert H.holds(H.combine(H.summary(x), H.summary(y))) == H(np.r_[x, y])
+
+
 # --- §5.4.1 state space -----------------------------------------------------------------------
 
 def set_partitions(items):

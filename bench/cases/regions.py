@@ -134,10 +134,13 @@ CASES = [
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
          sizes=(128, 256, 512), requires=("cvlib.split_merge",),
          note="Algorithm 5.3 on the camera image, T = 12; no library peer",
-         plan="Profile (256²): most of the time is the merge step's predicate on the union of "
-              "two regions, evaluated ~200 000 times with numpy reductions over the regions' "
-              "pixels. Keeping each region's min, max (or sums) and merging those makes each "
-              "test O(1) for H = max - min <= T.", **ch5),
+         plan="The merge step tests the union of two regions ~800 000 times at 512². It did "
+              "so with numpy reductions over the union's pixels (7.6 s at 512²); H_range now "
+              "carries an exact O(1) summary (min, max) that two regions combine, and a merge "
+              "appends index arrays instead of copying them: 4.8 s at 512², 1.1 s at 256², "
+              "the same partition. What is left is the priority queue's Python bookkeeping "
+              "(~12 rescored pairs per merge, 65 000 merges) and the split phase (~1.5 s).",
+              **ch5),
     Case("melting.boundary_melting", None, _melting_input, _melting,
          sizes=(128, 256, 512), requires=("cvlib.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "

@@ -200,7 +200,7 @@ class PairQueue:
     neighbours, and rescoring them all after each of its merges makes the run grow as the
     square of the image: ``merge`` may therefore return the neighbours whose score it may have
     changed, and only those (and j's old neighbours, whose pairs are new) are rescored.
-    Boundary melting at 512² took 16-38 s rescoring everything, about 3 s so.
+    Boundary melting at 512² took 16-38 s rescoring everything, about 3 s rescoring only those.
 
     Examples
     --------

@@ -14,8 +14,14 @@ class Predicate:
 
     `region` is a boolean mask of f's shape or an array of flat pixel indices. Predicates that
     need pixel positions (``spatial``) accept only the second form.
+
+    A predicate may also carry a *summary* of a region's values that two summaries combine
+    into their union's: ``summary(values)``, ``combine(s, t)`` and ``holds(s)``, so that a
+    merge loop can test the union of two regions in O(1) instead of visiting their pixels
+    (:func:`H_range`: the min and the max). It must give exactly the answer of ``H(values)``.
     """
     spatial = False
+    summary = combine = holds = None
 
     def __init__(self, name: str, T: float, test):
         self.name, self.T, self._test = name, T, test
@@ -47,7 +53,12 @@ def H_range(T: float) -> Predicate:
     (True, False)
     """
     T = v.positive(T, "T", strict=False)
-    return Predicate("H_range", T, lambda x: x.max() - x.min() <= T)
+    pred = Predicate("H_range", T, lambda x: x.max() - x.min() <= T)
+    # the union's min and max are the min of the mins and the max of the maxes: exact
+    pred.summary = lambda x: (float(x.min()), float(x.max()))
+    pred.combine = lambda s, t: (min(s[0], t[0]), max(s[1], t[1]))
+    pred.holds = lambda s: s[1] - s[0] <= T
+    return pred
 
 
 def H_std(T: float) -> Predicate:
