@@ -64,7 +64,8 @@ def round_half_away(x):
     [-3, -1, 1, 2, 3]
     """
     x = np.asarray(x, dtype=float)
-    return (np.sign(x) * np.floor(np.abs(x) + 0.5)).astype(np.int64)
+    # add a half with the sign of x, then cut toward zero: sign(x) floor(|x| + 1/2), exactly
+    return np.trunc(x + np.copysign(0.5, x)).astype(np.int64)
 
 
 def image_center(shape) -> tuple[float, float]:

@@ -102,13 +102,6 @@ def circle_template(R, distinct=False):
     return (K > 0).astype(np.int64) if distinct else K
 
 
-def _vote_stack(shape, k_idx, rows, cols, w):
-    """Accumulate votes at (k, row, col) into a zero array of `shape`; outside votes dropped."""
-    ok = (rows >= 0) & (rows < shape[1]) & (cols >= 0) & (cols < shape[2])
-    flat = (k_idx[ok] * shape[1] + rows[ok]) * shape[2] + cols[ok]
-    return np.bincount(flat, weights=w[ok], minlength=int(np.prod(shape))).reshape(shape)
-
-
 def hough_circle(edges, radii, *, normalize=False, full_output=False):
     """Circle Hough without the gradient: every edge point votes on a ring (a cone in a, b, r).
 
@@ -156,16 +149,21 @@ def hough_circle(edges, radii, *, normalize=False, full_output=False):
     pad = int(r.max()) if full_output else 0
     rows, cols = np.nonzero(e)
     shape = (len(r), e.shape[0] + 2 * pad, e.shape[1] + 2 * pad)
-    A = np.zeros(shape)
+    A = np.zeros(shape, dtype=float if normalize else np.int64)
+    # Votes go to an array padded by the largest radius, where none can fall outside, then
+    # the part that is kept is cut out: no range test. A cell is a flat index there, so the
+    # vote p + d is the sum of the flat indices of p and of d.
+    P = int(r.max())
+    Mp, Np = e.shape[0] + 2 * P, e.shape[1] + 2 * P
+    p_flat = (rows + P) * Np + (cols + P)
+    keep = (slice(P - pad, Mp - P + pad), slice(P - pad, Np - P + pad))
     for k, R in enumerate(r):
         off = bresenham_circle(R)                          # Step 1
-        vr = (rows[:, None] + off[None, :, 0]).ravel() + pad   # Step 2
-        vc = (cols[:, None] + off[None, :, 1]).ravel() + pad
-        A[k] = _vote_stack((1,) + shape[1:], np.zeros(len(vr), dtype=int), vr, vc,
-                           np.ones(len(vr)))[0]
+        votes = p_flat[:, None] + (off[:, 0] * Np + off[:, 1])[None, :]     # Step 2: p + d
+        A[k] = np.bincount(votes.ravel(), minlength=Mp * Np).reshape(Mp, Np)[keep]
         if normalize:
             A[k] /= len(off)
-    return A if normalize else A.astype(np.int64)
+    return A
 
 
 def hough_circle_by_convolution(edges, radii):
@@ -265,25 +263,27 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
     n_dir = v.integer(n_dir, "n_dir", min=1)
     rows, cols = np.nonzero(s > mag_thresh)
     sv, ph = s[rows, cols], phi[rows, cols]
-    w = np.ones(len(sv)) if weight == "unit" else (sv if weight == "magnitude" else
-                                                    np.asarray(weight(sv), dtype=float))
+    w = None if weight == "unit" else (sv if weight == "magnitude" else
+                                       np.asarray(weight(sv), dtype=float))
     offsets = np.linspace(-dphi, dphi, n_dir) if n_dir > 1 else np.zeros(1)
     beta = (ph[:, None] + offsets[None, :]).ravel()            # (P * n_dir,)
     owner = np.repeat(np.arange(len(sv)), n_dir)               # which edge pixel cast it
     pr, pc = rows[owner], cols[owner]
     signs = {"bright": (1,), "dark": (-1,), "both": (1, -1)}[polarity]
+    sin_b, cos_b = np.sin(beta), np.cos(beta)
     M, N = s.shape
     A = np.zeros((len(r),) + s.shape)
     for k, R in enumerate(r):
         for sign in signs:
-            vr = round_half_away(pr + sign * R * np.sin(beta))
-            vc = round_half_away(pc + sign * R * np.cos(beta))
+            vr = round_half_away(pr + sign * R * sin_b)
+            vc = round_half_away(pc + sign * R * cos_b)
             ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
             # one vote per cell of each pixel's arc: along the arc, consecutive samples that
             # round to the same cell count once
             cell, who = vr[ok] * N + vc[ok], owner[ok]
             new = np.r_[True, (cell[1:] != cell[:-1]) | (who[1:] != who[:-1])]
-            A[k] += np.bincount(cell[new], weights=w[who[new]], minlength=M * N).reshape(M, N)
+            wk = None if weight == "unit" else w[who[new]]     # unit votes: a plain count
+            A[k] += np.bincount(cell[new], weights=wk, minlength=M * N).reshape(M, N)
     return A
 
 

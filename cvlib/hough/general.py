@@ -203,6 +203,10 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     r(phi), correct only for theta = 0. Step 2.2a's "x + r phi cos..." in the scan means
     ``x + r(phi) cos[alpha(phi)]``.
 
+    The votes of all the table's bins are collected and counted with one ``np.bincount`` per
+    rotation (one per bin cost a pass over the whole accumulator each). With `weights` the
+    sums are the same up to rounding (they are added in another order).
+
     Examples
     --------
     >>> sq = np.zeros((20, 20)); sq[5:15, 5:15] = 1
@@ -232,6 +236,7 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     for j, theta in enumerate(rotations):
         # Step 2: the table is read at phi - theta.
         bins = orientation_bin(phi[rows, cols] - theta, n)
+        cells, cell_w = [], []            # the votes (cells of A[:, j]) of every bin and scale
         for k in range(n):
             if len(rtable.entries[k]) == 0:
                 continue
@@ -245,10 +250,15 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
                 target = pts[near, None, :] + S * d[None, :, :]
                 vr = round_half_away(target[..., 0]).ravel()
                 vc = round_half_away(target[..., 1]).ravel()
-                wk = np.repeat(w[near], len(d))
                 ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
-                A[i, j] += np.bincount(vr[ok] * N + vc[ok], weights=wk[ok],
-                                       minlength=M * N).reshape(M, N)
+                cells.append((i * M + vr[ok]) * N + vc[ok])
+                if weights is not None:
+                    cell_w.append(np.repeat(w[near], len(d))[ok])
+        # all the votes for this rotation counted at once (unit votes: a plain count)
+        if cells:
+            A[:, j] = np.bincount(np.concatenate(cells),
+                                  weights=np.concatenate(cell_w) if weights is not None else None,
+                                  minlength=len(scales) * M * N).reshape(len(scales), M, N)
     return A
 
 

@@ -57,11 +57,21 @@ def edge_points(edges=None, points=None, weights=None):
     return pts, w
 
 
-def _vote_2d(shape, rows_idx, cols_idx, w):
-    """Add `w` at (rows_idx, cols_idx) of a zero array of `shape`; out-of-range votes dropped."""
-    ok = (rows_idx >= 0) & (rows_idx < shape[0]) & (cols_idx >= 0) & (cols_idx < shape[1])
-    flat = rows_idx[ok] * shape[1] + cols_idx[ok]
-    return np.bincount(flat, weights=w[ok], minlength=shape[0] * shape[1]).reshape(shape)
+def _vote_2d(shape, rows_idx, cols, w=None):
+    """Votes at (rows_idx[k, t], cols[t]) of a zero array of `shape`; out-of-range rows dropped.
+
+    `rows_idx` is (K, T), one row index per point and parameter value t = 0..T-1 (`cols`, the
+    column index of each). `w` is one weight per point (K,), or None for one vote each (an
+    int64 count, exact, and faster than bincount with unit weights).
+    """
+    flat = rows_idx * shape[1] + cols                      # the flattened bin of each vote
+    if w is not None:
+        w = np.broadcast_to(w[:, None], rows_idx.shape)
+    if rows_idx.size and (rows_idx.min() < 0 or rows_idx.max() >= shape[0]):
+        ok = (rows_idx >= 0) & (rows_idx < shape[0])       # only when some vote falls outside
+        flat, w = flat[ok], None if w is None else w[ok]
+    return np.bincount(flat.ravel(), weights=None if w is None else w.ravel(),
+                       minlength=shape[0] * shape[1]).reshape(shape)
 
 
 def _uniform_grid(values, name):
@@ -148,16 +158,15 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
         rho_step = v.positive(rho_step, "rho_step")
         D = int(np.ceil(np.hypot(shape[0], shape[1]) / rho_step))
         rho, i0, ref = rho_step * np.linspace(-D, D, 2 * D + 1), D, 0.0
-    H = np.zeros((len(rho), len(theta)))
+    H = np.zeros((len(rho), len(theta)), dtype=np.int64 if weights is None else float)
     cos_t, sin_t = np.cos(theta), np.sin(theta)
-    cols = np.broadcast_to(np.arange(len(theta)), (min(len(pts), _CHUNK), len(theta)))
     for start in range(0, len(pts), _CHUNK):
         y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
         # Steps 1-2: the sinusoid of each point, rounded to rho bins.
         rho_idx = round_half_away((np.outer(x, cos_t) + np.outer(y, sin_t) - ref) / rho_step) + i0
         # Step 3: vote.
-        wk = np.repeat(w[start:start + _CHUNK], len(theta))
-        H += _vote_2d(H.shape, rho_idx.ravel(), cols[:len(y)].ravel(), wk)
+        H += _vote_2d(H.shape, rho_idx, np.arange(len(theta)),
+                      None if weights is None else w[start:start + _CHUNK])
     if weights is None:
         H = H.astype(np.uint64)
     return H, theta, rho
@@ -287,15 +296,14 @@ def hough_line_mc(edges=None, m_values=None, c_values=None, *, points=None, weig
     m = v.as_float_array(m_values, "m_values", ndim=1)
     c = _uniform_grid(c_values, "c_values")
     step = c[1] - c[0]
-    A = np.zeros((len(c), len(m)))
-    m_idx = np.broadcast_to(np.arange(len(m)), (min(len(pts), _CHUNK), len(m)))
+    A = np.zeros((len(c), len(m)), dtype=np.int64 if weights is None else float)
     for start in range(0, len(pts), _CHUNK):
         y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]
         # Step 3: c = -m x + y for every m, to the nearest c bin.
         c_idx = round_half_away((y[:, None] - np.outer(x, m) - c[0]) / step)
-        wk = np.repeat(w[start:start + _CHUNK], len(m))
-        A += _vote_2d(A.shape, c_idx.ravel(), m_idx[:len(y)].ravel(), wk)
-    return A.astype(np.int64) if weights is None else A
+        A += _vote_2d(A.shape, c_idx, np.arange(len(m)),
+                      None if weights is None else w[start:start + _CHUNK])
+    return A
 
 
 def line_mc_peaks(A, m_values, c_values, *, min_distance=1, threshold=None, num_peaks=np.inf):
