@@ -19,6 +19,7 @@ zeros. Nothing is rescaled: uint8 data stays in 0-255 units, as float64.
 from __future__ import annotations
 
 import numpy as np
+from scipy import fft as sfft
 from scipy import ndimage as ndi
 
 from . import _validate as v
@@ -50,11 +51,12 @@ def _shift_multiply_add(f, t, out_shape):
     return out
 
 
-def _periodic_fft(f, t):
-    """Periodic correlation of `f` with `t` (zero-padded to f's shape) through the FFT."""
-    tp = np.zeros_like(f)
-    tp[:t.shape[0], :t.shape[1]] = t
-    return np.real(np.fft.ifft2(np.fft.fft2(f) * np.conj(np.fft.fft2(tp))))
+def _periodic_fft(f, t, shape=None):
+    """Periodic correlation of `f` with `t` (both zero-padded to `shape`, default f's) through
+    the FFT: F^-1[F conj(T)]. Real arrays, so the real transforms (half the spectrum)."""
+    shape = f.shape if shape is None else shape
+    F, T = sfft.rfft2(f, shape), sfft.rfft2(t, shape)
+    return sfft.irfft2(F * np.conj(T), shape)
 
 
 def correlate_map(f, t, mode: str = "valid", method: str = "direct"):
@@ -86,7 +88,8 @@ def correlate_map(f, t, mode: str = "valid", method: str = "direct"):
     -----
     Correlation is convolution with the reflected template t'(x) = t(-x), so its transform
     is ``F(u) conj(T(u))``. The transform route is periodic; padding both arrays with zeros to
-    (H+h-1, W+w-1) before transforming makes it aperiodic, as the book notes. The direct
+    (H+h-1, W+w-1) before transforming makes it aperiodic, as the book notes (here to the next
+    fast FFT length above that, with real transforms: the same up to rounding). The direct
     route costs O(n^2 m^2) for an n x n image and m x m template; the FFT route O(n^2 log n).
 
     Examples
@@ -112,9 +115,10 @@ def correlate_map(f, t, mode: str = "valid", method: str = "direct"):
     out_shape = (f.shape[0] - h + 1, f.shape[1] - w + 1)
     if method == "direct":
         return _shift_multiply_add(f, t, out_shape)
-    # Aperiodic through the FFT: pad to (H + h - 1, W + w - 1) so nothing wraps onto the result.
-    padded = np.pad(f, ((0, h - 1), (0, w - 1)))
-    return _periodic_fft(padded, t)[:out_shape[0], :out_shape[1]]
+    # Aperiodic through the FFT: pad to at least (H + h - 1, W + w - 1) so nothing wraps onto
+    # the result; a fast FFT length (small prime factors) at or above that does as well.
+    size = [sfft.next_fast_len(n + m - 1, real=True) for n, m in zip(f.shape, t.shape)]
+    return _periodic_fft(f, t, size)[:out_shape[0], :out_shape[1]]
 
 
 def _box_sum(f, h, w):

@@ -81,13 +81,15 @@ def radon(img, theta_deg=np.arange(180.0), circle: bool = True) -> np.ndarray:
     th = _theta(theta_deg)
     n = f.shape[0]
     c = n // 2
-    s = np.arange(n) - c
-    t = np.arange(n) - c
     out = np.empty((n, th.size))
     for k, a in enumerate(th):
-        x = s[:, None] * np.cos(a) - t[None, :] * np.sin(a)
-        y = s[:, None] * np.sin(a) + t[None, :] * np.cos(a)
-        vals = ndimage.map_coordinates(f, [c - y, c + x], order=1, mode="constant", cval=0.0)
+        # The sample of ray s = i - c at t = j - c: (x, y) = s (cos, sin) + t (-sin, cos), at
+        # (row, col) = (c - y, c + x), an affine map of (i, j) that ndimage applies itself.
+        cos_a, sin_a = np.cos(a), np.sin(a)
+        rot = np.array([[-sin_a, -cos_a], [cos_a, -sin_a]])
+        offset = np.array([c, c]) - rot @ np.array([c, c])
+        vals = ndimage.affine_transform(f, rot, offset, output_shape=(n, n), order=1,
+                                        mode="constant", cval=0.0)
         out[:, k] = vals.sum(axis=1)
     return out
 

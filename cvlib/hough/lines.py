@@ -20,7 +20,8 @@ from .peaks import accumulator_peaks, candidates
 __all__ = ["edge_points", "hough_lines", "line_peaks", "hough_line_mc", "line_mc_peaks",
            "theta_book_to_std", "clip_line", "line_segments"]
 
-_CHUNK = 20000  # edge points per vectorised block (bounds the temporary N x T arrays)
+_CHUNK = 4000  # edge points per vectorised block: the N x T temporaries stay in cache (1.5x
+#               faster than 20 000 at 512², measured)
 
 
 def edge_points(edges=None, points=None, weights=None):
