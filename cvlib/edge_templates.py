@@ -70,7 +70,11 @@ def kirsch(f, absolute: bool = False):
     With the neighbours A0..A7 clockwise from the top-left, S_k = A_k + A_k+1 + A_k+2 and T_k
     the sum of the other five (indices mod 8). Eq. 3.27 as printed, max[1, max_k sum_{k-1}^{k+1}
     f(x_k)], lost the weights 5 and -3, the T_k term and the absolute value: it just sums three
-    neighbours. The corrected formula is computed here as eight mask correlations.
+    neighbours. The corrected formula is computed here as written: the eight neighbour images
+    A_j (the image shifted, borders reflected as ``scipy.ndimage``'s 'reflect'), S_k from
+    three of them and T_k = (A_0 + ... + A_7) - S_k. This is the correlation with
+    ``kirsch_masks()[k]`` (equal for integer images, to rounding otherwise) at half the cost of
+    eight 3 x 3 correlations.
 
     Examples
     --------
@@ -81,7 +85,15 @@ def kirsch(f, absolute: bool = False):
     """
     f = v.as_image(f, "f")
     v.boolean(absolute, "absolute")
-    responses = np.stack([ndi.correlate(f, m, mode="reflect") for m in kirsch_masks()])
+    H, W = f.shape
+    p = np.pad(f, 1, mode="symmetric")                 # = ndimage's 'reflect'
+    A = [p[1 + dr:1 + dr + H, 1 + dc:1 + dc + W] for dr, dc in KIRSCH_RING]   # A_j(x)
+    ring = sum(A)
+    responses = []
+    for k in range(8):
+        S = A[k] + A[(k + 1) % 8] + A[(k + 2) % 8]
+        responses.append(5 * S - 3 * (ring - S))       # 5 S_k - 3 T_k
+    responses = np.stack(responses)
     if absolute:
         responses = np.abs(responses)
     k = np.argmax(responses, axis=0)

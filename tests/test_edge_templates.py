@@ -42,6 +42,19 @@ def test_kirsch_equals_the_ring_formula(absolute):
     assert np.allclose(mag, bm) and np.array_equal(k, bk)
 
 
+@pytest.mark.parametrize("absolute", [False, True])
+def test_kirsch_equals_the_eight_mask_correlations(absolute):
+    """The printed masks, correlated by scipy.ndimage: exact on integers, to rounding else."""
+    rng = np.random.default_rng(3)
+    for f, tol in ((rng.integers(0, 256, (40, 50)).astype(float), 0.0),
+                   (rng.normal(0, 30, (40, 50)), 1e-12)):
+        r = np.stack([ndi.correlate(f, m, mode="reflect") for m in KIRSCH_PRINTED.astype(float)])
+        r = np.abs(r) if absolute else r
+        mag, k = et.kirsch(f, absolute=absolute)
+        assert np.max(np.abs(mag - np.maximum(1.0, r.max(0)))) <= tol * np.abs(r).max()
+        assert np.array_equal(k, np.argmax(r, axis=0))
+
+
 def test_kirsch_exact_step_cases():
     h = 2.5
     a = np.zeros((3, 3)); a[:, 2] = h          # left, centre 0; right h
