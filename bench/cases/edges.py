@@ -114,8 +114,10 @@ CASES = [
     Case("edges.sobel", "scipy.ndimage.sobel", _image, _cvlib_sobel, _scipy_sobel, **exact),
     Case("edges.sobel (vs OpenCV)", "cv2.Sobel", _image, _cvlib_sobel, _cv2_sobel, **exact,
          plan="OpenCV runs a separable, SIMD, multi-threaded filter; cvlib correlates the "
-              "printed 3 x 3 mask with scipy.ndimage (as fast as scipy.ndimage.sobel). Two "
-              "1-D passes (ndimage.correlate1d) would gain about 2x; the rest is OpenCV's SIMD."),
+              "printed 3 x 3 mask with scipy.ndimage (as fast as scipy.ndimage.sobel). "
+              "Measured: two 1-D passes per derivative (ndimage.correlate1d, four in all) "
+              "take 7 ms at 512² against 3.7 ms for the two 3 x 3 correlations, so the "
+              "printed mask stays; the gap is OpenCV's SIMD."),
     Case("edges.prewitt", "scipy.ndimage.prewitt", _image, _cvlib_prewitt, _scipy_prewitt,
          **exact),
     Case("edges.prewitt (vs OpenCV)", "cv2.filter2D", _image, _cvlib_prewitt, _cv2_prewitt,
@@ -133,8 +135,10 @@ CASES = [
                                        "scipy.ndimage.correlate."),
     Case("edge_templates.kirsch", "cv2.filter2D x 8 masks + max", _image, _cvlib_kirsch,
          _cv2_kirsch, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
-         plan="Eight scipy.ndimage correlations against eight OpenCV SIMD ones: the same "
-              "algorithm, OpenCV's faster filter."),
+         plan="Eight scipy.ndimage correlations (0.031 s at 512², 4.3x) are now 5 S_k - 3 T_k "
+              "from the eight neighbour images, Eq. 3.27 as written (exact on integer "
+              "images): 0.024-0.025 s, 3.3x. The rest is the 8-deep stack and its argmax "
+              "against OpenCV's SIMD filters."),
     Case("edge_relaxation.relax (5 iterations)", None, _relax_input, _relax, chapter="3",
          note="Algorithm 3.1; no library peer"),
 ]

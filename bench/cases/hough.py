@@ -155,20 +155,25 @@ CASES = [
          _sk_hough_line, _accumulators, "max abs diff of the accumulators", tolerance=0.0,
          note="Canny edges of the camera image; 180 angles, 1 px rho bins",
          plan="skimage's hough_line is a compiled loop; cvlib computes the (points x angles) "
-              "rho array and bincounts it, with about 20 full passes over it (outer products, "
-              "half-away rounding, a range mask that cannot fail, repeated unit weights, a "
-              "weighted bincount). Counting votes with an unweighted bincount when there are no "
-              "weights and dropping the mask should gain 2-3x without changing a vote.", **ch4),
+              "rho array and bincounts it. It made about 20 full passes over that array (0.22-0.27 s, "
+              "17x); now unit votes are an unweighted bincount, the range mask is built only "
+              "when a min/max test finds a vote outside, half-away rounding takes three "
+              "passes, and the points go in blocks of 4000 whose temporaries stay in cache: "
+              "0.08 s at 512², 5.8-6.1x, the same accumulator. The rest is numpy's passes "
+              "(outer products, rounding, flat index) against one compiled loop.", **ch4),
     Case("hough.hough_lines (vs OpenCV)", "cv2.HoughLines (strongest line)", _line_edges,
          _cvlib_best_line, _cv2_best_line, point_distance,
          "distance between the strongest lines (px, degrees)", tolerance=1.5,
-         note="OpenCV also extracts the peaks", plan="As for hough_lines.", **ch4),
+         note="OpenCV also extracts the peaks", plan="As for hough_lines (22x before, 8.3-8.6x "
+         "now).", **ch4),
     Case("hough.hough_circle", "skimage.transform.hough_circle", _coin_edges, _hough_circle,
          _sk_hough_circle, max_abs, "max abs diff of the accumulators", tolerance=1e-9,
          note="Canny edges of the coins image, 7 radii",
-         plan="One weighted bincount over the whole image per radius, with unit weights; an "
-              "unweighted bincount (or np.add.at on a small window) per radius should close "
-              "most of the gap to skimage's compiled loop.", **ch4),
+         plan="It made one weighted bincount (unit weights) and a range mask per radius: 2.3 s "
+              "at 512², 20x. Now the votes go into an array padded by the largest radius, "
+              "where none can fall outside, as the flat index of the pixel plus that of the "
+              "offset, counted with an unweighted bincount: 0.31-0.35 s, 2.7-3.0x, the same "
+              "accumulator.", **ch4),
     Case("hough.hough_circle_gradient + detect_circles", "cv2.HoughCircles (HOUGH_GRADIENT)",
          _disks, _gradient_circles, _cv2_circles, point_distance,
          "Hausdorff distance between the centre sets (px)", tolerance=3.0,
@@ -180,12 +185,16 @@ CASES = [
               "OpenCV's HOUGH_GRADIENT votes for centres along the gradient lines once, then "
               "picks each centre's radius from a histogram: O(edges x R). The notebook uses a "
               "handful of radii; a two-stage variant would be a different algorithm (an "
-              "exercise, not a replacement).", **ch4),
+              "exercise, not a replacement). Unit votes are now an unweighted count and the "
+              "ray directions' sines and cosines are computed once: 0.48 -> 0.42 s at 512² "
+              "(35x in this run, 30-40x before).", **ch4),
     Case("hough.generalized_hough", "cv2.GeneralizedHoughBallard", _ghough_input,
          _cvlib_ghough, _cv2_ghough, point_distance, "distance between the peaks (px)",
          tolerance=2.0, error=_ghough_error, error_metric="distance to the true reference (px)",
          smoke_size=128, note="a 64 x 64 model (box and disk) in a noisy image",
-         plan="One full-image bincount per R-table bin (64 of them); OpenCV votes in a compiled "
-              "loop. Accumulating the votes of all bins and one bincount at the end would "
-              "remove most of the full-image passes.", **ch4),
+         plan="It made one full-image bincount per R-table bin (64 of them): 0.016 s, 16-17x. "
+              "Now the votes of all the bins are collected and counted once per rotation: "
+              "0.012 s, 12x, the same accumulator. What is left is the loop over the "
+              "R-table rows (Algorithm 4.3's own loop, ~50 small numpy calls per row) "
+              "against OpenCV's compiled voting.", **ch4),
 ]

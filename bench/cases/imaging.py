@@ -128,10 +128,12 @@ CASES = [
     Case("tomography.radon", "skimage.transform.radon", _phantom, _radon, _sk_radon,
          rel_max_abs, "max abs diff / max", tolerance=0.05, requires=("cvlib.tomography",),
          note="180 angles; both sample the rotated image bilinearly",
-         plan="Both sample the image bilinearly along the rays and agree to 1e-14; cvlib builds "
-              "two n x n coordinate arrays per angle for ndimage.map_coordinates, skimage warps "
-              "with a compiled affine path. ndimage.affine_transform with the rotation matrix "
-              "(the same samples, no coordinate arrays) should close the gap.", **ch2),
+         plan="Both sample the image bilinearly along the rays and agree to 2e-14. cvlib built "
+              "two n x n coordinate arrays per angle for ndimage.map_coordinates (1.3 s at "
+              "512², 2.5x); it now hands the rotation matrix to ndimage.affine_transform: "
+              "1.2-1.25 s, 2.3x. The rest is ndimage's general spline interpolation "
+              "(~6.5 ms per 512² sampling) against skimage's compiled bilinear warp; the "
+              "'grid-constant' mode is slower still.", **ch2),
     Case("tomography.fbp (book kernel)", "skimage.transform.iradon (ramp)", _sinogram, _fbp,
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
          tolerance=0.05, requires=("cvlib.tomography",), **ch2),
@@ -158,7 +160,7 @@ CASES = [
     Case("fourier.convolve (same)", "scipy.signal.fftconvolve (same)", _blur_input, _convolve,
          _fftconvolve, max_abs, "max abs diff", tolerance=1e-8, requires=("cvlib.fourier",),
          note="31 x 31 Gaussian kernel",
-         plan="Complex FFTs at the exact padded size; fftconvolve uses real FFTs (rfft2) at "
-              "scipy.fft.next_fast_len sizes. Padding to a fast length and using rfft2 for "
-              "real input keeps the convolution theorem in plain view.", **ch2),
+         plan="Was complex FFTs at the exact padded size (0.044 s, 6.9x); now real FFTs "
+              "(rfftn) at scipy.fft.next_fast_len sizes, as fftconvolve: 0.005 s, 0.9x, "
+              "the same result to rounding.", **ch2),
 ]

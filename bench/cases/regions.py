@@ -137,7 +137,7 @@ CASES = [
          plan="The merge step tests the union of two regions ~800 000 times at 512². It did "
               "so with numpy reductions over the union's pixels (7.6 s at 512²); H_range now "
               "carries an exact O(1) summary (min, max) that two regions combine, and a merge "
-              "appends index arrays instead of copying them: 4.8 s at 512², 1.1 s at 256², "
+              "appends index arrays instead of copying them: 4.8-5.1 s at 512², 1.1 s at 256², "
               "the same partition. What is left is the priority queue's Python bookkeeping "
               "(~12 rescored pairs per merge, 65 000 merges) and the split phase (~1.5 s).",
               **ch5),
@@ -149,7 +149,7 @@ CASES = [
                            "neighbours: 38 s at 512² (loaded machine; 16 s in the run before). "
                            "Now the queue keeps each pair's current heap entry and rescores "
                            "only the boundaries a merge changed (j's old ones, and in step 2 "
-                           "those whose min(P_i, P_k) moved): 2.8 s at 512², 0.7 s at 256², "
+                           "those whose min(P_i, P_k) moved): 1.7-2.8 s at 512², 0.3-0.7 s at 256², "
                            "the same merges in the same order (tested against a brute-force "
                            "rescan).", **ch5),
 ]
