@@ -146,10 +146,10 @@ CASES = [
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
               "peer", plan="The merge loop rescored every boundary of the merged region "
                            "after each merge, and a region that has grown has hundreds of "
-                           "neighbours: 38 s at 512² (loaded machine; 16 s in the run before). "
+                           "neighbours: 17 s at 512² at load 0.3 (38 s at load 3.5). "
                            "Now the queue keeps each pair's current heap entry and rescores "
                            "only the boundaries a merge changed (j's old ones, and in step 2 "
-                           "those whose min(P_i, P_k) moved): 1.7-2.8 s at 512², 0.3-0.7 s at 256², "
+                           "those whose min(P_i, P_k) moved): 1.7 s at 512² (2.8 s at load 3.5), 0.3 s at 256², "
                            "the same merges in the same order (tested against a brute-force "
                            "rescan).", **ch5),
 ]
