@@ -134,16 +134,22 @@ CASES = [
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
          sizes=(128, 256, 512), requires=("cvlib.split_merge",),
          note="Algorithm 5.3 on the camera image, T = 12; no library peer",
-         plan="Profile (256²): most of the time is the merge step's predicate on the union of "
-              "two regions, evaluated ~200 000 times with numpy reductions over the regions' "
-              "pixels. Keeping each region's min, max (or sums) and merging those makes each "
-              "test O(1) for H = max - min <= T.", **ch5),
+         plan="The merge step tests the union of two regions ~800 000 times at 512². It did "
+              "so with numpy reductions over the union's pixels (7.6 s at 512²); H_range now "
+              "carries an exact O(1) summary (min, max) that two regions combine, and a merge "
+              "appends index arrays instead of copying them: 4.8-5.1 s at 512², 1.1 s at 256², "
+              "the same partition. What is left is the priority queue's Python bookkeeping "
+              "(~12 rescored pairs per merge, 65 000 merges) and the split phase (~1.5 s).",
+              **ch5),
     Case("melting.boundary_melting", None, _melting_input, _melting,
          sizes=(128, 256, 512), requires=("cvlib.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
-              "peer", plan="Cost grows about as the square of the pixel count (2-4 s at 256², "
-                           "20-90 s at 512² depending on the load): the priority queue of "
-                           "regions.cracks.run re-scores boundaries after every merge. Fine "
-                           "for the notebook's small images; a 512² image is too slow to "
-                           "explore.", **ch5),
+              "peer", plan="The merge loop rescored every boundary of the merged region "
+                           "after each merge, and a region that has grown has hundreds of "
+                           "neighbours: 17 s at 512² at load 0.3 (38 s at load 3.5). "
+                           "Now the queue keeps each pair's current heap entry and rescores "
+                           "only the boundaries a merge changed (j's old ones, and in step 2 "
+                           "those whose min(P_i, P_k) moved): 1.7 s at 512² (2.8 s at load 3.5), 0.3 s at 256², "
+                           "the same merges in the same order (tested against a brute-force "
+                           "rescan).", **ch5),
 ]
