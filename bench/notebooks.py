@@ -18,11 +18,10 @@ IMPORTS = "import numpy as np\nimport cvlib\nrng = np.random.default_rng(0)"
 
 
 def _run(nb, cwd: Path) -> tuple[float, bool, str]:
-    from nbclient import NotebookClient
+    from cvlib.notebooks import notebook_client
     start = time.perf_counter()
     try:
-        NotebookClient(nb, timeout=600, kernel_name="python3",
-                       resources={"metadata": {"path": str(cwd)}}).execute()
+        notebook_client(nb, cwd, timeout=600).execute()
         ok, error = True, ""
     except Exception as exc:  # noqa: BLE001 - report the failure in the results
         lines = str(exc).strip().splitlines() or [""]

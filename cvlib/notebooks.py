@@ -47,17 +47,54 @@ def _has_text(cell) -> bool:
     return False
 
 
+SHELL_POLL_SLICE = 0.25  # seconds
+
+
+def notebook_client(nb, cwd, *, timeout: int = 600, kernel_name: str = "python3"):
+    """An ``nbclient.NotebookClient`` for `nb`, run in folder `cwd`, that reads replies promptly.
+
+    nbclient waits for each cell's reply with one ``poll`` of the shell socket lasting the
+    whole cell timeout. Under asyncio, zmq's edge-triggered notification is sometimes missed
+    after a burst of widget messages: the reply then sits in the socket until the poll times
+    out (measured here: 1 run in 3 of ch03_2 stalled for exactly the 600 s timeout, then went
+    on as if nothing had happened). Polling in short slices until the same deadline re-checks
+    the socket every `SHELL_POLL_SLICE` seconds; timeouts and errors are unchanged.
+    """
+    from queue import Empty
+
+    from nbclient import NotebookClient
+
+    class _Client(NotebookClient):
+        async def async_start_new_kernel_client(self):
+            kc = await super().async_start_new_kernel_client()
+            channel = kc.shell_channel
+            whole = channel.get_msg
+
+            async def get_msg(timeout=None):
+                deadline = None if timeout is None else time.monotonic() + timeout
+                while True:
+                    left = SHELL_POLL_SLICE if deadline is None else deadline - time.monotonic()
+                    try:
+                        return await whole(timeout=max(0.0, min(SHELL_POLL_SLICE, left)))
+                    except Empty:
+                        if deadline is not None and time.monotonic() >= deadline:
+                            raise
+
+            channel.get_msg = get_msg
+            return kc
+
+    return _Client(nb, timeout=timeout, kernel_name=kernel_name,
+                   resources={"metadata": {"path": str(cwd)}})
+
+
 def execute(path, timeout: int = 600, kernel_name: str = "python3") -> float:
     """Execute the notebook at `path` in place (working directory: its folder); return seconds."""
     import nbformat
-    from nbclient import NotebookClient
     path = Path(path)
     nb = nbformat.read(path, as_version=4)
     nb.metadata["kernelspec"] = dict(KERNELSPEC)
     start = time.perf_counter()
-    client = NotebookClient(nb, timeout=timeout, kernel_name=kernel_name,
-                            resources={"metadata": {"path": str(path.parent)}})
-    client.execute()
+    notebook_client(nb, path.parent, timeout=timeout, kernel_name=kernel_name).execute()
     seconds = time.perf_counter() - start
     for cell in nb.cells:
         cell.get("metadata", {}).pop("execution", None)

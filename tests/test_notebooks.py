@@ -68,3 +68,19 @@ def test_lint_catches_rule_breaking(tmp_path):
     for text in ("kernelspec", "top to bottom", "stored an error", "import cvlib",
                  "defines a function"):
         assert text in found
+
+
+def test_execute_runs_in_the_notebooks_folder_and_still_times_out(tmp_path):
+    import nbformat
+    from nbclient.exceptions import CellTimeoutError
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import os; print(os.getcwd())"),
+                                         nbformat.v4.new_code_cell("for k in range(3): print(k)")])
+    path = tmp_path / "nb.ipynb"
+    nbformat.write(nb, path)
+    notebooks.execute(path, timeout=60)
+    out = nbformat.read(path, as_version=4).cells
+    assert "".join(o["text"] for o in out[0].outputs).strip() == str(tmp_path)
+    assert "".join(o["text"] for o in out[1].outputs) == "0\n1\n2\n"
+    slow = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("import time; time.sleep(30)")])
+    with pytest.raises(CellTimeoutError):  # the sliced shell poll keeps the cell timeout
+        notebooks.notebook_client(slow, tmp_path, timeout=2).execute()
