@@ -75,6 +75,16 @@ def results_json(result: SubmissionResult, visibility: str = "visible") -> dict:
     }
 
 
+def _not_submitted(tests) -> str:
+    """The grader's one message when an exercise's file is missing (all its tests say it), or ""."""
+    messages = {t.message for t in tests if not t.passed}
+    if len(messages) == 1 and not any(t.passed for t in tests):
+        (message,) = messages
+        if message.startswith("the submission has no "):
+            return message
+    return ""
+
+
 def feedback_md(result: SubmissionResult) -> str:
     """A student-readable report: score per exercise, then what each failed test checked."""
     lines = [f"# Feedback for {result.student}", "",
@@ -85,11 +95,17 @@ def feedback_md(result: SubmissionResult) -> str:
     lines += ["| Exercise | Points | Tests passed |", "|---|---|---|"]
     for ex, (score, top) in exercises_of(result).items():
         tests = [t for t in result.tests if t.exercise == ex]
-        lines.append(f"| {ex} | {_num(score)} / {_num(top)} | "
-                     f"{sum(t.passed for t in tests)} of {len(tests)} |")
-    for ex in exercises_of(result):
+        passed = "not submitted" if _not_submitted(tests) else \
+            f"{sum(t.passed for t in tests)} of {len(tests)}"
+        lines.append(f"| {ex} | {_num(score)} / {_num(top)} | {passed} |")
+    for ex, (score, top) in exercises_of(result).items():
+        tests = [t for t in result.tests if t.exercise == ex]
         lines += ["", f"## Exercise {ex}", ""]
-        for t in (t for t in result.tests if t.exercise == ex):
+        missing = _not_submitted(tests)
+        if missing:  # one line, not the same message under each of its tests
+            lines.append(f"- ✗ not graded: {missing} ({_num(score)} / {_num(top)})")
+            continue
+        for t in tests:
             mark = "✓" if t.passed else "✗"
             lines.append(f"- {mark} **{t.title}** ({_num(t.score)} / {_num(t.max_score)})")
             if not t.passed:

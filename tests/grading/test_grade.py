@@ -107,6 +107,18 @@ def test_feedback_is_readable_and_warns_about_weak_isolation():
     assert "CAN READ" not in res.feedback_md(_result("full"))
 
 
+def test_feedback_says_once_that_a_chapter_file_is_missing():
+    missing = "the submission has no ch03.py, so its exercises cannot be graded"
+    tests = [TestResult("test_ex2_1_a", "2.1", "a works", 3, 3, True),
+             TestResult("test_ex3_1_a", "3.1", "c works", 2, 0, False, missing),
+             TestResult("test_ex3_1_b", "3.1", "d works", 1, 0, False, missing),
+             TestResult("test_ex3_2_a", "3.2", "e works", 1, 0, False, "e raised X")]
+    text = res.feedback_md(SubmissionResult("ada", ["ch02.py"], [], tests, "full", 0.5, 1))
+    assert "| 3.1 | 0 / 3 | not submitted |" in text and "| 3.2 | 0 / 1 | 0 of 1 |" in text
+    assert text.count(missing) == 1 and "c works" not in text
+    assert "**e works**" in text and "    e raised X" in text
+
+
 @pytest.mark.parametrize("text, size", [("2G", 2 ** 31), ("512M", 2 ** 29), ("100", 100)])
 def test_memory_sizes(text, size):
     assert grading._size(text) == size
