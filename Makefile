@@ -16,7 +16,9 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_CONFIG_DIR=$(CACHE)/jupyter/config JUPYTER_DATA_DIR=$(CACHE)/jupyter/data \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
-NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env
+# Notebooks in 2 workers, one notebook per worker at a time: 74 s against 138 s serial for book/
+# on this 2-core machine (measured 2026-12-13, quiet machine).
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
 .PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
