@@ -17,11 +17,13 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
 # Notebooks in 2 workers, one notebook per worker at a time: 74 s against 138 s serial for book/
-# on this 2-core machine (measured 2026-12-13, quiet machine).
-NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
+# on this 2-core machine (measured 2026-12-13, quiet machine). tests/nbval_numeric.py compares
+# the numbers in text outputs with a tolerance (per cell where its metadata says so).
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile \
+          -p tests.nbval_numeric
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab test test-lib test-book test-perturbed test-browser site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -31,6 +33,7 @@ help:
 	@echo "make exercises   regenerate exercises/ from solutions/"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
+	@echo "make test-perturbed   nbval under other threads/SIMD/BLAS kernels, notebooks reversed"
 
 # The environment: rebuilt from scratch whenever environment.txt is newer than it.
 $(STAMP): environment.txt
@@ -67,6 +70,12 @@ test-lib: venv
 
 test-book: venv
 	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
+
+# nbval again, with other thread counts, numpy's SIMD dispatch narrowed to its baseline and other
+# OpenBLAS kernels, notebooks in reverse order: a stored output that only this machine's rounding
+# reproduces fails here, not on a user's CPU. CI runs it after `make test`.
+test-perturbed: venv
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) --nbval-perturb $(NOTEBOOKS) -p no:cacheprovider
 
 # JupyterLab and the static site in Debian's Chromium (installed here where missing; never a
 # browser download). Screenshots in test-output/.

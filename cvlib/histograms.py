@@ -134,8 +134,8 @@ def cumulative_histogram(f, levels: int = 256):
 
     Examples
     --------
-    >>> cumulative_histogram([[0, 1, 1], [3, 3, 3]], levels=4).tolist()
-    [0.16666666666666666, 0.5, 0.5, 1.0]
+    >>> np.round(cumulative_histogram([[0, 1, 1], [3, 3, 3]], levels=4), 12).tolist()
+    [0.166666666667, 0.5, 0.5, 1.0]
     """
     return np.cumsum(histogram(f, levels, normalize=True))
 

@@ -105,8 +105,8 @@ def brdf(reflected_radiance, incident_irradiance):
 
     Examples
     --------
-    >>> float(brdf(0.5, np.pi))
-    0.15915494309189535
+    >>> round(float(brdf(0.5, np.pi)), 12)
+    0.159154943092
     """
     e = v.as_float_array(incident_irradiance, "incident_irradiance")
     if np.any(e <= 0):

@@ -385,8 +385,8 @@ def render(normals, source, albedo=1.0, mask=None, model: str = "lambert", **mod
 
     Examples
     --------
-    >>> float(render(np.array([[[0.0, 0.0, -1.0]]]), [0, -1, -1])[0, 0])
-    0.7071067811865475
+    >>> round(float(render(np.array([[[0.0, 0.0, -1.0]]]), [0, -1, -1])[0, 0]), 12)
+    0.707106781187
     """
     nrm = v.as_float_array(normals, "normals", ndim=3)
     if nrm.shape[-1] != 3:

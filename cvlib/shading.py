@@ -98,8 +98,8 @@ def pq_to_stereographic(p, q):
     Examples
     --------
     >>> f, g = pq_to_stereographic(0.75, 0.0)
-    >>> float(f), float(g)
-    (0.6666666666666666, 0.0)
+    >>> round(float(f), 12), round(float(g), 12)
+    (0.666666666667, 0.0)
     """
     p = v.as_float_array(p, "p", ndim=None)
     q = v.as_float_array(q, "q", ndim=None)

@@ -203,7 +203,7 @@ def sift_error_bound(second_derivative: float, n: float) -> float:
 
     Examples
     --------
-    >>> sift_error_bound(2.0, 10)
-    0.0008333333333333334
+    >>> round(sift_error_bound(2.0, 10), 12)
+    0.000833333333
     """
     return v.number(second_derivative, "second_derivative") / (24 * v.positive(n, "n") ** 2)

@@ -67,7 +67,10 @@ NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][-
 _INT = re.compile(r"[-+]?[0-9]+")
 _SPACE = re.compile(r"[ \t]+")
 _RULE = re.compile(r"([-=─━])\1{2,}")
-_BOUND = re.compile(r"(?:<|<=|≤|<~|≲)\s*$")
+# What makes a tiny number a bound rather than a measurement: "< 1e-12", "agree to 1e-12".
+_BOUND = re.compile(r"(?:<|<=|≤|<~|≲|\bto|\bbelow|\bwithin|\bunder|\btol\s*=)\s*$")
+_UNCOMPARED_TAGS = {"nbval-ignore-output", "nbval-skip"}
+_UNCOMPARED_COMMENTS = re.compile(r"^\s*#\s*NBVAL_(?:IGNORE_OUTPUT|SKIP)\s*$", re.M)
 
 
 @dataclass(frozen=True)
@@ -223,12 +226,22 @@ def offending_numbers(text: str, atol: float = DEFAULT_ATOL) -> list[tuple[str, 
     return found
 
 
+def compared(cell) -> bool:
+    """Whether nbval compares this code cell's outputs (not tagged or marked to be ignored)."""
+    tags = set((cell.get("metadata") or {}).get("tags", []))
+    source = _joined(cell.get("source", ""))
+    return not (tags & _UNCOMPARED_TAGS or _UNCOMPARED_COMMENTS.search(source))
+
+
 def scan(paths) -> list[str]:
     """``notebook: cell index: offending text`` for every stored text output that prints noise.
 
-    The cell index counts code cells from 0, as nbval's ``Cell N`` does. A cell whose metadata
-    has ``"nbval": {"full-precision": "<why>"}`` is not scanned; a cell with its own ``atol`` is
-    scanned against it. Invalid ``nbval`` metadata is reported too.
+    The cell index counts code cells from 0, as nbval's ``Cell N`` does. Skipped: cells whose
+    outputs nbval does not compare (``nbval-ignore-output``, ``nbval-skip``) and cells whose
+    metadata has ``"nbval": {"full-precision": "<why>"}``; a cell with its own ``atol`` is
+    scanned against it. Invalid ``nbval`` metadata is reported too. A number that another text
+    form of the same output already showed (``text/markdown`` beside ``text/plain``) is
+    reported once.
     """
     problems = []
     for path in paths:
@@ -242,14 +255,14 @@ def scan(paths) -> list[str]:
             except ValueError as e:
                 problems.append(f"{where}: {e}")
                 continue
-            if "full-precision" in opts:
+            if "full-precision" in opts or not compared(cell):
                 continue
-            seen = set()
+            reported: set[str] = set()
             for text in text_outputs(cell):
-                for token, line in offending_numbers(text, tol.atol):
-                    if (token, line) not in seen:
-                        seen.add((token, line))
-                        problems.append(f"{where}: {line[:160]}")
+                found = offending_numbers(text, tol.atol)
+                lines = dict.fromkeys(line for token, line in found if token not in reported)
+                problems += [f"{where}: {line[:160]}" for line in lines]
+                reported |= {token for token, _ in found}
     return problems
 
 

@@ -259,8 +259,8 @@ def curve_support(mask, curves, tol=3.0):
     Examples
     --------
     >>> m = np.zeros((10, 10), bool); m[5, :5] = True; m[0, 9] = True
-    >>> curve_support(m, [np.array([[5, c] for c in range(10)])], tol=1)
-    (0.6, 0.8333333333333334)
+    >>> [round(x, 12) for x in curve_support(m, [np.array([[5, c] for c in range(10)])], tol=1)]
+    [0.6, 0.833333333333]
     """
     m = v.as_array(mask, "mask", ndim=2, dtype_kind="bui") != 0
     tol = v.positive(tol, "tol")

@@ -112,8 +112,8 @@ def make_cost(s, phi, *, c_s=1.0, c_k=0.0, c_d=0.0, approx=None, eps=1e-3, kappa
     --------
     >>> s = np.array([[0.0, 2.0]]); phi = np.array([[0.0, np.pi]])
     >>> k = make_cost(s, phi, c_k=1.0, eps=0.0)
-    >>> float(k((0, 0), (0, 1))), float(k((0, 1), (0, 0)))     # M - s_j + |dphi|
-    (3.141592653589793, 5.141592653589793)
+    >>> round(k((0, 0), (0, 1)), 12), round(k((0, 1), (0, 0)), 12)     # M - s_j + |dphi|
+    (3.14159265359, 5.14159265359)
     """
     s = v.as_float_array(s, "s", ndim=2)
     phi = v.as_float_array(phi, "phi", ndim=2)
