@@ -13,15 +13,16 @@ text outputs (streams and every ``text/*`` MIME type):
 * the count of numbers must agree; integers (no ``.`` and no exponent) are compared exactly
   unless the cell sets its own tolerance.
 
-Defaults (``--nbval-rtol``, ``--nbval-atol``): ``rtol = 1e-7`` and ``atol = 1e-9``.
-float64 round-off differences between machines (summation order, FMA, SIMD width, threads)
-are about 1e-16 relative and stay below 1e-11 even after the reductions and solves of the
-book; 1e-7 leaves a margin of ten thousand above that. Every digit of a pin printed with up to
-six significant digits is still compared: a change in the sixth digit is at least 1e-6
-relative. ``atol`` makes round-off residuals (``2.2e-16`` against ``0.0``) equal; nothing the
-book prints is meant to be read below 1e-9 (:func:`scan` enforces it: a stored float below the
-absolute tolerance, or with more than eight significant digits, is flagged unless it is a
-bound such as ``< 1e-12``).
+Defaults (``--nbval-rtol``, ``--nbval-atol``): ``rtol = atol = 1e-9``. Round-off differences
+between machines (summation order, FMA, SIMD width, BLAS kernels, thread counts) are about
+1e-16 relative per operation and stay far below 1e-9 through the reductions, FFTs and solves
+of a stable computation: between the Xeon that stored the book and an EPYC, and under
+``--nbval-perturb``, every differing number was below 1e-15 absolute or came from an unstable
+iteration. And every digit a pin may print is still compared: :func:`scan` allows at most
+eight significant digits, and a change in the eighth is at least 1e-8 relative, ten times
+``rtol``. ``atol`` makes round-off residuals equal (``2.2e-16`` against ``0.0``); nothing the
+book prints is meant to be read below 1e-9, and :func:`scan` flags a stored float below the
+absolute tolerance unless it is a bound (``< 1e-12``, ``agree to 1e-12``).
 
 A cell that needs more (an iterative solver, a table of rounded results of a chaotic process)
 sets its own tolerance in its metadata, with the reason::
@@ -35,8 +36,8 @@ with ``"nbval": {"full-precision": "<why>"}``.
 ``--nbval-perturb`` runs the notebooks in a perturbed floating-point environment (see
 :func:`perturbed_environment`) and in reverse file order: a stored output that passes only
 because of this machine's rounding, or because of the order notebooks ran in, fails there.
-``--nbval-numeric-log FILE`` appends one JSON line per number whose text differed (stored, new,
-relative difference, tolerance), to measure how close the book runs to its tolerances.
+``--nbval-numeric-log FILE`` appends one JSON line per number whose text differed (cell, stored,
+new, absolute and relative difference, whether it agreed), to measure how close the book runs to its tolerances.
 
 ``python -m tests.nbval_numeric scan book solutions`` prints the stored outputs :func:`scan`
 flags, as ``notebook: cell index: offending text``.
@@ -55,7 +56,7 @@ from pathlib import Path
 
 import pytest
 
-DEFAULT_RTOL = 1e-7
+DEFAULT_RTOL = 1e-9
 DEFAULT_ATOL = 1e-9
 MAX_DIGITS = 8  # significant digits a stored float may print (scan)
 METADATA_KEY = "nbval"

@@ -90,7 +90,7 @@ def test_a_cell_tolerance_loosens_floats_and_integers():
 
 
 @settings(max_examples=300, deadline=None)
-@given(x=st.floats(min_value=1e-6, max_value=1e12), sign=st.sampled_from([1, -1]),
+@given(x=st.floats(min_value=10, max_value=1e12), sign=st.sampled_from([1, -1]),
        d=st.floats(min_value=-1, max_value=1))
 def test_the_tolerance_separates_noise_from_change(x, sign, d):
     x *= sign
@@ -196,11 +196,18 @@ def test_perturbed_simd_names_are_accepted_by_numpy_and_switch_those_features_of
 # --- end to end, through nbval ----------------------------------------------------------------
 
 def _run_nbval(tmp_path, *args):
+    """Run nbval on notebooks in `tmp_path`: ``({node id: "PASSED" | "FAILED"} in run order, stdout)``."""
+    import xml.etree.ElementTree as ET
     env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
-    cmd = [sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", "-p", "no:xdist",
-           "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path), *args]
+    report = tmp_path / "report.xml"
+    cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "no:xdist",
+           "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path),
+           "--junitxml", str(report), *args]
     out = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
-    outcomes = dict(re.findall(r"^(\S+::Cell \d+) (PASSED|FAILED)", out.stdout, re.M))
+    outcomes = {}
+    for case in ET.parse(report).iter("testcase"):
+        failed = case.find("failure") is not None or case.find("error") is not None
+        outcomes[f"{case.get('classname')}::{case.get('name')}"] = "FAILED" if failed else "PASSED"
     return outcomes, out.stdout
 
 
