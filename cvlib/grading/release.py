@@ -282,7 +282,8 @@ def complete(bundle: Path, full: bool = False) -> list[str]:
             problems += _run(pytest + ["tests", "cvlib", "--doctest-modules"], bundle, env,
                              "the bundle's test suite", timeout=7200)
             problems += _run(pytest + ["--nbval", "--nbval-current-env", "--nbval-sanitize-with",
-                                       "tests/nbval_sanitize.cfg", "book"], bundle, env,
+                                       "tests/nbval_sanitize.cfg", "-p", "tests.nbval_numeric",
+                                       "book"], bundle, env,
                              "nbval of the book", timeout=7200)
     for junk in (".hypothesis", ".pytest_cache"):
         shutil.rmtree(bundle / junk, ignore_errors=True)
