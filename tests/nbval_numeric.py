@@ -67,6 +67,7 @@ _KNOWN_KEYS = {"rtol", "atol", "reason", "full-precision"}
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)(?:[eE][-+]?[0-9]+)?")
 _INT = re.compile(r"[-+]?[0-9]+")
 _SPACE = re.compile(r"[ \t]+")
+_TRAILING = re.compile(r"[ \t]+$", re.M)
 _RULE = re.compile(r"([-=─━])\1{2,}")
 # What makes a tiny number a bound rather than a measurement: "< 1e-12", "agree to 1e-12".
 _BOUND = re.compile(r"(?:<|<=|≤|<~|≲|\bto|\bbelow|\bwithin|\bunder|\btol\s*=)\s*$")
@@ -94,8 +95,7 @@ def split_numbers(text: str) -> tuple[list[str], list[str]]:
 
 
 def _normalise(segment: str) -> str:
-    segment = _RULE.sub(lambda m: m.group(1) * 3, segment)
-    return _SPACE.sub(" ", segment).replace(" \n", "\n")
+    return _SPACE.sub(" ", _RULE.sub(lambda m: m.group(1) * 3, segment))
 
 
 def _is_int(token: str) -> bool:
@@ -120,8 +120,8 @@ def compare_text(stored: str, new: str, tol: Tolerance = Tolerance(), log=None) 
     """
     if stored == new:
         return []
-    s_seg, s_num = split_numbers(stored)
-    n_seg, n_num = split_numbers(new)
+    s_seg, s_num = split_numbers(_TRAILING.sub("", stored))
+    n_seg, n_num = split_numbers(_TRAILING.sub("", new))
     if len(s_num) != len(n_num):
         return [f"the stored text has {len(s_num)} numbers, the new one {len(n_num)}"]
     problems = []

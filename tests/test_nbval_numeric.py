@@ -36,6 +36,7 @@ STORED = sorted((ROOT / "book").glob("*.ipynb")) + sorted((ROOT / "solutions").g
     ("[0. 1.]", "[2.2e-16 1.0e+00]"),                          # numpy switches notation
     ("albedo 0.600000", "albedo 0.6000000000000001"),
     ("x  0.30000000000000004  |\n---  -------------------", "x  0.3  |\n---  ---"),
+    ("a  0.30000000000000004\nb  1.0", "a  0.3   \nb  1.0  "),   # padding at line ends
 ])
 def test_noise_compares_equal(stored, new):
     assert nn.compare_text(stored, new) == []
