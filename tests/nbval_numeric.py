@@ -70,7 +70,8 @@ _SPACE = re.compile(r"[ \t]+")
 _TRAILING = re.compile(r"[ \t]+$", re.M)
 _RULE = re.compile(r"([-=─━])\1{2,}")
 # What makes a tiny number a bound rather than a measurement: "< 1e-12", "agree to 1e-12".
-_BOUND = re.compile(r"(?:<|<=|≤|<~|≲|\bto|\bbelow|\bwithin|\bunder|\btol\s*=)\s*$")
+# ("up to 2.1e-14" reports a measured maximum, so it is not a bound.)
+_BOUND = re.compile(r"(?:<|<=|≤|<~|≲|(?<!up )\bto|\bbelow|\bwithin|\bunder|\btol\s*=)\s*$")
 _UNCOMPARED_TAGS = {"nbval-ignore-output", "nbval-skip"}
 _UNCOMPARED_COMMENTS = re.compile(r"^\s*#\s*NBVAL_(?:IGNORE_OUTPUT|SKIP)\s*$", re.M)
 
@@ -127,8 +128,9 @@ def compare_text(stored: str, new: str, tol: Tolerance = Tolerance(), log=None) 
     problems = []
     for k, (a, b) in enumerate(zip(s_seg, n_seg)):
         if _normalise(a) != _normalise(b):
-            problems.append(f"the text before number {k + 1} differs: {a[-40:]!r} stored, "
-                            f"{b[-40:]!r} new")
+            where = ("" if not s_num else f" before number {k + 1}" if k < len(s_num)
+                     else " after the last number")
+            problems.append(f"the text{where} differs: {a[-40:]!r} stored, {b[-40:]!r} new")
             break
     for k, (a, b) in enumerate(zip(s_num, n_num)):
         if a == b:

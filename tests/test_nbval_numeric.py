@@ -57,12 +57,12 @@ def test_a_change_in_a_printed_digit_fails(stored, new, what):
 
 
 @pytest.mark.parametrize("stored, new, what", [
-    ("mean 1.25 pixel", "mean 1.25 pixels", "text before number 2"),
+    ("mean 1.25 pixel", "mean 1.25 pixels", "text after the last number"),
     ("a 1.0 b", "A 1.0 b", "text before number 1"),
-    ("angle 30 deg", "angle 30 rad", "text before number 2"),
-    ("True", "False", "text before number 1"),
-    ("nan", "inf", "text before number 1"),
-    ("line one\nline two", "line one line two", "text before number 1"),
+    ("angle 30 deg", "angle 30 rad", "text after the last number"),
+    ("True", "False", "the text differs"),
+    ("nan", "inf", "the text differs"),
+    ("line one\nline two", "line one line two", "the text differs"),
 ])
 def test_text_around_the_numbers_is_compared_exactly(stored, new, what):
     problems = nn.compare_text(stored, new)
@@ -124,6 +124,7 @@ def test_bad_cell_metadata_is_refused(metadata, message):
     ("mean 129.060726", ["129.060726"]),                    # nine significant digits
     ("mean 12.345678, 0.0012345678", []),                   # eight
     ("max |diff| < 1e-12; agree to 1e-12; below 1e-10; ≤ 2e-16", []),   # bounds
+    ("centre error up to 2.1e-14 px", ["2.1e-14"]),           # a measured maximum
     ("0.0 0. -0.0 1e-9 0.5", []),
     ("123456789012 regions", []),                            # integers are not floats
 ])
