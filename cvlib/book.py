@@ -6,7 +6,7 @@ What covers each one is recorded, chapter by chapter, in ``cvlib/registry/chNN.t
 
     ["fig-3.22"]
     notebook = "book/ch03_3_local_edges.ipynb"
-    functions = ["cvlib.edges.relax_edges"]
+    functions = ["cvlib.edges.operators.relax_edges"]
     tests = ["tests/test_edges.py::test_relaxation_removes_isolated_edges"]
 
     ["ex-2.1"]

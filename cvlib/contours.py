@@ -267,7 +267,7 @@ def follow_gray(f, start, *, s_thresh, level, polarity="bright", max_steps=10000
     >>> bool(np.abs(np.hypot(path[:, 0] - 30, path[:, 1] - 30) - 20).max() <= 1.5)
     True
     """
-    from .edges import gradient
+    from .edges.operators import gradient
     f = v.as_image(f, "f", min_shape=(3, 3))
     r0, c0 = v.pair(start, "start", kind=lambda x, n: v.integer(x, n, min=0))
     if r0 >= f.shape[0] or c0 >= f.shape[1]:

@@ -22,7 +22,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
-from .correlation import local_mean_std
+from .matching.correlation import local_mean_std
 from .geometry import angdiff, ellipse_from_moments, similarity_matrix, warp_nearest
 
 __all__ = ["land_evidence", "classify_scene", "register_map", "attention", "find_ships", "score_detections",

@@ -9,7 +9,7 @@ Images are ``f[row, col]`` (the book's x is the column); nothing is rescaled.
 
 The coarse-to-fine algorithms that use these pyramids, binary-search correlation
 (Algorithm 3.6) and hierarchical edge detection (Algorithm 3.7), are in
-:mod:`cvlib.pyramid_search`.
+:mod:`cvlib.matching.pyramid_search`.
 """
 from __future__ import annotations
 

@@ -20,7 +20,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
-from .edges import gradient
+from .edges.operators import gradient
 
 __all__ = ["segment", "describe_regions", "relations", "levels", "level_sizes", "RELATIONS"]
 

@@ -1,6 +1,6 @@
 """Surface orientation from shading (§3.5.3-3.5.4): photometric stereo and shape from shading.
 
-Frame and gradients as in :mod:`cvlib.reflectance` (x right, y down, z into the scene,
+Frame and gradients as in :mod:`cvlib.imaging.reflectance` (x right, y down, z into the scene,
 ``n = (-p, -q, -1) / sqrt(1 + p^2 + q^2)``). Images are ``f[row, col]``.
 
 Stereographic coordinates
@@ -17,7 +17,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from . import _validate as v
-from .reflectance import source_direction
+from .imaging.reflectance import source_direction
 
 __all__ = ["photometric_stereo", "pq_to_stereographic", "stereographic_to_pq", "lambert_R",
            "occluding_contour", "shape_from_shading"]

@@ -226,7 +226,7 @@ def texture_region_grow(f, block=8, tau=2.0, min_size=1024):
 
     Segment `f` into regions of similar texture: (1) compute texture features of every
     ``block x block`` cell - e.g. the block means of Laws' energies for the four masks of
-    Fig. 6.19 (``cvlib.texture_laws.laws_energy`` may be used); (2) z-score each feature over
+    Fig. 6.19 (``cvlib.texture.laws_energy`` may be used); (2) z-score each feature over
     the blocks (a constant feature must not produce NaNs); (3) grow regions over the block
     grid: an unlabelled block seeds a region, which absorbs 4-neighbours whose feature vector
     is within `tau` of the region's mean; (4) merge regions smaller than `min_size` pixels into

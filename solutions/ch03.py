@@ -308,7 +308,7 @@ def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
     """
     ### BEGIN SOLUTION
     s, albedo = estimate_light(normals, intensities, tau)
-    n = cvlib.reflectance.normal_from_pq(p, q)
+    n = cvlib.imaging.normal_from_pq(p, q)
     return albedo * np.maximum(n @ s, 0.0)
     ### END SOLUTION
 

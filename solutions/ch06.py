@@ -353,7 +353,7 @@ def texture_region_grow(f, block=8, tau=2.0, min_size=1024):
 
     Segment `f` into regions of similar texture: (1) compute texture features of every
     ``block x block`` cell - e.g. the block means of Laws' energies for the four masks of
-    Fig. 6.19 (``cvlib.texture_laws.laws_energy`` may be used); (2) z-score each feature over
+    Fig. 6.19 (``cvlib.texture.laws_energy`` may be used); (2) z-score each feature over
     the blocks (a constant feature must not produce NaNs); (3) grow regions over the block
     grid: an unlabelled block seeds a region, which absorbs 4-neighbours whose feature vector
     is within `tau` of the region's mean; (4) merge regions smaller than `min_size` pixels into
@@ -370,7 +370,7 @@ def texture_region_grow(f, block=8, tau=2.0, min_size=1024):
 
     import cvlib
     f = np.asarray(f, dtype=float)
-    E = cvlib.texture_laws.laws_energy(f)
+    E = cvlib.texture.laws_energy(f)
     nr, nc = f.shape[0] // block, f.shape[1] // block
     X = E[:nr * block, :nc * block].reshape(nr, block, nc, block, -1).mean(axis=(1, 3))
     mu, sd = X.reshape(-1, X.shape[2]).mean(0), X.reshape(-1, X.shape[2]).std(0)

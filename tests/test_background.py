@@ -4,7 +4,7 @@ import pytest
 from scipy import ndimage as ndi
 
 import cvlib
-from cvlib import background as bg
+from cvlib.filtering import background as bg
 
 
 def plane_with_disc(centre=(64, 64), radius=8):

@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from skimage import color as skcolor
 
-from cvlib import color_spaces as cs
+from cvlib.color import spaces as cs
 
 
 @pytest.fixture(scope="module")

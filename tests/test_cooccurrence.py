@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from skimage.feature import graycomatrix, graycoprops
 
-from cvlib import cooccurrence as co
+from cvlib.texture import cooccurrence as co
 
 SKIMAGE_ANGLE = {0.0: (0.0, 1.0), np.pi / 4: (3 * np.pi / 4, np.sqrt(2)),
                  np.pi / 2: (np.pi / 2, 1.0), 3 * np.pi / 4: (np.pi / 4, np.sqrt(2))}

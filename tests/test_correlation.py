@@ -7,7 +7,8 @@ from scipy import ndimage as ndi
 from scipy import signal
 from skimage.feature import match_template
 
-from cvlib import correlation as cor
+from cvlib.matching import correlation as cor
+from cvlib.matching import interest
 
 FIG34_IMAGE = np.array([[1, 1, 0, 0, 0], [1, 1, 1, 0, 0], [1, 0, 1, 0, 0], [0, 0, 0, 0, 0],
                         [0, 0, 0, 0, 8]], dtype=float)
@@ -157,7 +158,7 @@ def square(size=64, lo=22, hi=42):
 
 def test_classic_moravec_fires_at_corners_only():
     f = square()
-    r = cor.moravec(f)
+    r = interest.moravec(f)
     for corner in [(22, 22), (22, 41), (41, 22), (41, 41)]:
         rr, cc = corner
         assert r[max(rr - 1, 0):rr + 2, max(cc - 1, 0):cc + 2].max() > 0
@@ -175,16 +176,16 @@ def test_book_moravec_equals_its_scipy_formulation():
                           for dr, dc in ((0, a), (0, -a), (a, 0), (-a, 0))))
         m = ndi.minimum_filter(var, 3)
         expected = m * (m == ndi.maximum_filter(m, 3))
-        assert np.allclose(cor.moravec(f, "book", a=a), expected)
-        assert np.allclose(cor.moravec(f, "book", a=a, suppress=False), m)
+        assert np.allclose(interest.moravec(f, "book", a=a), expected)
+        assert np.allclose(interest.moravec(f, "book", a=a, suppress=False), m)
 
 
 def test_book_moravec_sees_lines_not_steps():
-    assert np.count_nonzero(cor.moravec(square(), "book", a=1)) == 0
-    assert np.count_nonzero(cor.moravec(square(), "book", a=2)) == 144
+    assert np.count_nonzero(interest.moravec(square(), "book", a=1)) == 0
+    assert np.count_nonzero(interest.moravec(square(), "book", a=2)) == 144
     line = np.zeros((20, 20))
     line[10, 3:17] = 1.0
-    r = cor.moravec(line, "book")
+    r = interest.moravec(line, "book")
     assert np.count_nonzero(r[10, 4:16]) > 0 and np.count_nonzero(r[:8]) == 0
 
 
@@ -192,18 +193,18 @@ def test_moravec_keeps_the_strong_point_and_suppresses_the_weak_one():
     f = np.zeros((9, 9))
     f[4, 4] = 2.0
     f[4, 6] = 1.0
-    r = cor.moravec(f)
+    r = interest.moravec(f)
     assert r[4, 4] > 0 and np.all(r[:, 5:] == 0)
     # the book variant (a = 1) does not see isolated points: a diagonal neighbour has var 0
-    assert np.count_nonzero(cor.moravec(f, "book")) == 0
+    assert np.count_nonzero(interest.moravec(f, "book")) == 0
 
 
 def test_interest_points_threshold_and_fraction():
     r = np.zeros((10, 10))
     r[1, 1], r[5, 5], r[7, 2] = 3.0, 5.0, 1.0
-    assert cor.interest_points(r, T=0.5).tolist() == [[5, 5], [1, 1], [7, 2]]
-    assert cor.interest_points(r, keep_fraction=0.02).tolist() == [[5, 5], [1, 1]]
-    assert cor.interest_points(r, keep_fraction=0.5).shape == (3, 2)  # zeros never survive
+    assert interest.interest_points(r, T=0.5).tolist() == [[5, 5], [1, 1], [7, 2]]
+    assert interest.interest_points(r, keep_fraction=0.02).tolist() == [[5, 5], [1, 1]]
+    assert interest.interest_points(r, keep_fraction=0.5).shape == (3, 2)  # zeros never survive
 
 
 def test_best_matches_finds_each_nut_once():
@@ -237,19 +238,19 @@ def test_bad_input():
     with pytest.raises(TypeError, match="`reference_noisy`"):
         cor.expected_ncc(1.0, 1.0, reference_noisy=1)
     with pytest.raises(ValueError, match="`variant` must be one of"):
-        cor.moravec(f, variant="harris")
+        interest.moravec(f, variant="harris")
     with pytest.raises(ValueError, match="`a` must be >= 1"):
-        cor.moravec(f, variant="book", a=0)
+        interest.moravec(f, variant="book", a=0)
     with pytest.raises(ValueError, match="`f` must be at least"):
-        cor.moravec(np.zeros((2, 5)))
+        interest.moravec(np.zeros((2, 5)))
     with pytest.raises(ValueError, match="`n` must be >= 1"):
         cor.best_matches(f, n=0)
     with pytest.raises(TypeError, match="`suppress`"):
-        cor.moravec(f, suppress=0)
+        interest.moravec(f, suppress=0)
     with pytest.raises(ValueError, match="`keep_fraction` must be in"):
-        cor.interest_points(f, keep_fraction=0.0)
+        interest.interest_points(f, keep_fraction=0.0)
     with pytest.raises(TypeError, match="`T` must be a number"):
-        cor.interest_points(f, T="high")
+        interest.interest_points(f, T="high")
 
 
 def test_local_mean_std_equals_the_statistics_of_each_reflected_window():

@@ -3,7 +3,7 @@ force scan, and the Fig. 3.19 experiment's ordering."""
 import numpy as np
 import pytest
 
-from cvlib import edge_eval as ee
+from cvlib.edges import evaluation as ee
 
 
 @pytest.fixture

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cvlib import edge_models as em
+from cvlib.edges import models as em
 from cvlib import edges
 from cvlib.data.edge_scenes import faint_edge
 from cvlib.data.step_edges import step_edge

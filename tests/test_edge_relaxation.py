@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import cvlib
-from cvlib import edge_relaxation as er
+from cvlib.edges import relaxation as er
 from cvlib import edges
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import ndimage as ndi
 
-from cvlib import edge_templates as et
+from cvlib.edges import templates as et
 
 KIRSCH_PRINTED = np.array([  # the eight masks as written in the spec (correlation, y down)
     [[5, 5, 5], [-3, 0, -3], [-3, -3, -3]], [[-3, 5, 5], [-3, 0, 5], [-3, -3, -3]],

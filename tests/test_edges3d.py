@@ -6,7 +6,7 @@ from scipy.interpolate import RegularGridInterpolator
 from skimage.measure import marching_cubes
 
 import cvlib
-from cvlib import edges3d
+from cvlib.edges import volume as edges3d
 from cvlib.data.step_edges import step_volume
 from cvlib.data.torus import torus_normal
 

@@ -5,7 +5,7 @@ import pytest
 from scipy import ndimage as ndi
 
 import cvlib
-from cvlib import enhance
+from cvlib.filtering import enhance
 
 
 def test_radial_frequency_matches_fftfreq():

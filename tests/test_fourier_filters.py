@@ -4,7 +4,7 @@ import pytest
 from scipy import ndimage, special
 
 import cvlib
-from cvlib import fourier_filters as ff
+from cvlib.fourier import filters as ff
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cvlib import fourier_tables as tab
+from cvlib.fourier import tables as tab
 
 
 @pytest.mark.parametrize("name, tol", [

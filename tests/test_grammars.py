@@ -7,7 +7,7 @@ import skimage.data
 from hypothesis import given, settings, strategies as st
 
 from cvlib import grammars as G
-from cvlib import tessellations
+from cvlib.texture import tessellations
 
 
 # --- shape grammar (§6.3.2, Eq. 6.1, Fig. 6.8) --------------------------------------------

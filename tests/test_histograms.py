@@ -5,7 +5,7 @@ from hypothesis import given, settings, strategies as st
 from skimage import exposure
 
 import cvlib
-from cvlib import histograms as hist
+from cvlib.filtering import histograms as hist
 
 IMAGES = {"camera": cvlib.data.camera(), "moon": cvlib.data.moon()}
 

@@ -1,4 +1,4 @@
-"""cvlib.melting: the supergrid, directed cracks, merge/split, boundary melting (§5.4.2)."""
+"""cvlib.regions.melting: the supergrid, directed cracks, merge/split, boundary melting (§5.4.2)."""
 from collections import Counter
 
 import numpy as np
@@ -8,7 +8,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 import cvlib
-from cvlib import melting as M
+from cvlib.regions import melting as M
 from cvlib import regions as R
 
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy.spatial.distance import cdist
 
-from cvlib import patrec
+from cvlib.texture import patrec
 
 
 def _blobs(seed, n=500, means=((0, 0), (3, 0))):

@@ -7,7 +7,7 @@ from scipy import ndimage
 from scipy.spatial import distance as spd
 from skimage import measure
 
-from cvlib import pixel_grids as pg
+from cvlib.sampling import grids as pg
 
 
 def _same_partition(a, b):

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from skimage.measure import label, regionprops
 
-from cvlib import plane_projection as pp
+from cvlib.texture import plane as pp
 from cvlib.data.perspective import facade, perspective_texels
 
 

@@ -22,10 +22,10 @@ def test_masks_and_matrices_one_panel_per_array():
 def test_match_maps_marks_the_best_offset_at_the_template_centre():
     img = np.zeros((20, 20)); img[10:13, 4:7] = 1.0
     t = img[10:13, 4:7].copy() + 0.1 * np.eye(3)
-    n = cvlib.correlation.ncc_map(img + 0.01 * np.random.default_rng(0).random((20, 20)), t)
+    n = cvlib.matching.ncc_map(img + 0.01 * np.random.default_rng(0).random((20, 20)), t)
     fig = matching.match_maps(img, t, {"ncc": n}, best={"ncc": "max"})
     (x, y), = fig.axes[2].collections[0].get_offsets()
-    r, c = cvlib.correlation.argbest(n)
+    r, c = cvlib.matching.argbest(n)
     assert (y, x) == (r + 1, c + 1)
 
 
@@ -39,7 +39,7 @@ def test_crack_segments_follow_the_lattice_layout():
 
 def test_relaxation_diagrams_and_history():
     assert isinstance(cracks.edge_notation(), Figure) and isinstance(cracks.vertex_types(), Figure)
-    _, _, hist = cvlib.edge_relaxation.relax(cvlib.data.relaxation_blocks()["image"],
+    _, _, hist = cvlib.edges.relax(cvlib.data.relaxation_blocks()["image"],
                                              return_history=True, n_iter=1)
     fig = cracks.relaxation_history(hist, (0, 1))
     assert fig.axes[0].get_title().startswith("iteration 0")

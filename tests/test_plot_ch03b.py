@@ -4,7 +4,8 @@ import pytest
 from matplotlib.figure import Figure
 
 import cvlib
-from cvlib import pyramid_search, pyramids, shading, stereo
+from cvlib.matching import pyramid_search
+from cvlib import pyramids, shading, stereo
 from cvlib.data.random_dots import random_dot_stereogram
 from cvlib.plot import flow as pflow
 from cvlib.plot import pyramids as ppyr
@@ -46,7 +47,7 @@ def test_cooperative_iterations_panels():
 def test_reflectance_map_figure_marks_source_and_peak():
     fig = pshade.reflectance_map(0.7, 0.3, model="matte_specular", extent=1.5)
     lines = {l.get_label(): l.get_xydata()[0] for l in fig.axes[0].lines}
-    np.testing.assert_allclose(lines["specular peak"], cvlib.reflectance.specular_peak(0.7, 0.3))
+    np.testing.assert_allclose(lines["specular peak"], cvlib.imaging.specular_peak(0.7, 0.3))
     np.testing.assert_allclose(lines["source (0.7, 0.3)"], [0.7, 0.3])
     assert fig.axes[0].get_ylim()[0] > fig.axes[0].get_ylim()[1]          # q points down
 

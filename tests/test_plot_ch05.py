@@ -66,12 +66,12 @@ def test_threshold_figures(road):
 
 def test_split_merge_figures():
     f = cvlib.data.polygon_mosaic(shape=(32, 32))["image"]
-    leaves, split = cvlib.split_merge.quadtree(f, T=0.1, start_level=4, return_split=True)
-    labels = cvlib.split_merge.split_and_merge(f, T=0.1, start_level=4)
+    leaves, split = cvlib.regions.quadtree(f, T=0.1, start_level=4, return_split=True)
+    labels = cvlib.regions.split_and_merge(f, T=0.1, start_level=4)
     fig = plot.split_merge.stages(f, split, leaves, labels)
     assert len(fig.axes) == 3 and len(fig.axes[0].collections[0].get_paths()) == len(split)
     blocks = np.kron(np.arange(1, 5).reshape(2, 2), np.ones((16, 16), int))
-    _, _, trace = cvlib.split_merge.state_space_merge(f, blocks)
+    _, _, trace = cvlib.regions.state_space_merge(f, blocks)
     assert len(plot.split_merge.state_space(f, blocks, trace, n=3).axes) <= 3
     with pytest.raises(ValueError, match="`leaves` must be"):
         plot.split_merge.quadtree(f, [(0, 0)])
@@ -81,17 +81,17 @@ def test_split_merge_figures():
 
 def test_supergrid_figures():
     two = np.array([[1, 1, 2], [1, 2, 2]])
-    S = cvlib.melting.supergrid(two)
+    S = cvlib.regions.supergrid(two)
     text = plot.supergrid.as_text(S)
     assert text.count("O") == 6 and len(text.splitlines()) == 5
     fig = plot.supergrid.supergrid(two)
     assert isinstance(fig, Figure)
-    cracks = cvlib.melting.directed_cracks(two)
+    cracks = cvlib.regions.directed_cracks(two)
     fig = plot.supergrid.directed_cracks(two, cracks)
     assert len(fig.axes[0].patches) == sum(len(e) for e in cracks.values())
     f = np.kron(np.array([[0.0, 5.0], [5.0, 0.0]]), np.ones((6, 6))) + \
         np.random.default_rng(0).integers(0, 2, (12, 12))
-    labels, history = cvlib.melting.boundary_melting(f, 1.5, return_history=True)
+    labels, history = cvlib.regions.boundary_melting(f, 1.5, return_history=True)
     atoms = cvlib.regions.grey_blob_colouring(f, 0)
     assert len(plot.supergrid.melting(f, atoms, history).axes) >= 2
     with pytest.raises(TypeError, match="`S`"):
@@ -104,7 +104,7 @@ def test_supergrid_figures():
 
 def test_rag_figures():
     lab = cvlib.data.voronoi_labels(seeds=FIG_5_8_SEEDS)
-    graphs = cvlib.rag.RegionGraphs(lab)
+    graphs = cvlib.regions.RegionGraphs(lab)
     fig = plot.rag.figure_5_8(lab, graphs.rag, graphs.dual)
     assert len(fig.axes) == 3
     before = copy.deepcopy(graphs)

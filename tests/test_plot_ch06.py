@@ -4,7 +4,9 @@ import pytest
 from matplotlib.figure import Figure
 
 import cvlib
-from cvlib import grammars, tessellations, texture, texture_gradient, vanishing_points
+from cvlib import grammars, texture
+from cvlib.texture import (tessellations, gradient as texture_gradient,
+                           vanishing as vanishing_points)
 from cvlib.plot import grammars as pg
 from cvlib.plot import texture as pt
 from cvlib.plot import texture_gradient as ptg

@@ -5,7 +5,7 @@ import pytest
 from skimage.feature import match_template
 
 import cvlib
-from cvlib import pyramid_search as ps
+from cvlib.matching import pyramid_search as ps
 from cvlib.data.chromosomes import chromosome_spread
 
 

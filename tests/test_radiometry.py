@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from cvlib import radiometry as rad
+from cvlib.imaging import radiometry as rad
 
 
 def test_sphere_patches_sum_to_four_pi():

@@ -1,4 +1,4 @@
-"""cvlib.rag: the RAG and its dual against skimage/networkx, and Algorithm 5.5's invariants."""
+"""cvlib.regions.rag: the RAG and its dual against skimage/networkx, and Algorithm 5.5's invariants."""
 from collections import Counter
 
 import networkx as nx
@@ -8,7 +8,7 @@ import skimage.graph
 import skimage.segmentation
 
 import cvlib
-from cvlib import rag as G
+from cvlib.regions import rag as G
 from cvlib import regions as R
 from cvlib.data.partitions import FIG_5_8_SEEDS
 
@@ -90,7 +90,7 @@ def test_diagonal_touch_is_not_an_edge():
 
 
 def test_weak_attribute_matches_weak_counts():
-    from cvlib.melting import weak_counts
+    from cvlib.regions import weak_counts
     lab = fig_5_8()
     f = np.random.default_rng(0).random(lab.shape)
     g = G.region_adjacency_graph(lab, f=f, T1=0.3)

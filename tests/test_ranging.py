@@ -78,7 +78,7 @@ def test_fit_plane_against_lstsq():
 
 
 def test_shadowed_points_are_not_striped():
-    from cvlib.raycast import box, quad
+    from cvlib.ranging import box, quad
     floor = quad([-5, -1, -2], [10, 0, 0], [0, 0, -10])
     scene = [floor] + box([-0.5, -1, -5], [0.5, 0.2, -4])
     ren = ranging.render_stripes(scene, 1.0, (80, 80), 1 / 80, [0, 0.8, 0.6],

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cvlib import raycast as rc
+from cvlib.ranging import raycast as rc
 
 
 def test_plane_of_polygon_and_box_normals_point_outward():

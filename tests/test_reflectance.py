@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cvlib import reflectance as rf
+from cvlib.imaging import reflectance as rf
 from cvlib.data.shaded_surfaces import lambert_sphere
 
 finite = st.floats(-4, 4, allow_nan=False)

@@ -5,7 +5,7 @@ from hypothesis import given, settings, strategies as st
 from scipy import signal
 
 import cvlib
-from cvlib import sampling_theorem as st_
+from cvlib.sampling import theorem as st_
 
 
 def test_dtft_of_samples_equals_replicated_spectrum():

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import cvlib
-from cvlib import correlation as cor
+from cvlib.matching import correlation as cor
 from cvlib.data.torus import torus_normal
 
 SCENES = ["nut_scene", "perceived_edge_block", "edge_profiles", "noisy_step", "faint_edge",

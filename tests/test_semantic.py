@@ -82,7 +82,7 @@ def test_fit_counts_equal_histogramdd_bins():
 def test_evaluate_labeling_against_a_product():
     rng = np.random.default_rng(3)
     lab = cvlib.data.voronoi_labels(shape=(20, 20), n=6, seed=3)
-    g = cvlib.rag.region_adjacency_graph(lab)
+    g = cvlib.regions.region_adjacency_graph(lab)
     probs = {k: rng.dirichlet(np.ones(3)) for k in range(1, 7)}
     Q = {p: rng.dirichlet(np.ones(9)).reshape(3, 3) for p in common_boundaries(lab)}
     assignment = {k: int(rng.integers(3)) for k in range(1, 7)}

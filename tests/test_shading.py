@@ -3,7 +3,7 @@ of rendered surfaces."""
 import numpy as np
 import pytest
 
-from cvlib import reflectance as rf
+from cvlib.imaging import reflectance as rf
 from cvlib import shading
 from cvlib.data.shaded_surfaces import (lambert_bumps, lambert_sphere, photometric_sphere,
                                         PHOTOMETRIC_SOURCES)

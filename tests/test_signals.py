@@ -5,7 +5,7 @@ from hypothesis import given, settings, strategies as st
 from scipy import integrate
 from skimage import util
 
-from cvlib import signals
+from cvlib.imaging import signals
 
 
 def test_image_axes_and_float_conversion_match_skimage():

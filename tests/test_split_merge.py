@@ -1,4 +1,4 @@
-"""cvlib.split_merge: Algorithm 5.3 against an independent quadtree and skimage labelling."""
+"""cvlib.regions.split_merge: Algorithm 5.3 against an independent quadtree and skimage labelling."""
 import numpy as np
 import pytest
 import skimage.measure
@@ -8,7 +8,7 @@ from hypothesis.extra.numpy import arrays
 
 import cvlib
 from cvlib import regions as R
-from cvlib import split_merge as SM
+from cvlib.regions import split_merge as SM
 
 
 def canonical_quadtree(f, T, r=0, c=0, s=None):

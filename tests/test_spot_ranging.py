@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import cvlib
-from cvlib import spot_ranging as sr
+from cvlib.ranging import spot as sr
 
 
 def test_time_of_flight_round_trip_and_foot_per_nanosecond():

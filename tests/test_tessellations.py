@@ -6,7 +6,7 @@ import pytest
 from matplotlib.path import Path
 from scipy.spatial import Delaunay, Voronoi
 
-from cvlib import tessellations as ts
+from cvlib.texture import tessellations as ts
 
 
 @pytest.mark.parametrize("config", ts.ARCHIMEDEAN)

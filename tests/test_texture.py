@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from cvlib import cooccurrence, texture
+from cvlib.texture import cooccurrence
+from cvlib import texture
 from cvlib.data.textures import lattice_blobs, weave
 
 

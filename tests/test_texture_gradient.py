@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 from skimage.measure import label, regionprops
 
-from cvlib import plane_projection as pp
-from cvlib import texture_gradient as tg
+from cvlib.texture import plane as pp
+from cvlib.texture import gradient as tg
 from cvlib.data.perspective import perspective_texels
 from cvlib.geometry import angdiff
 

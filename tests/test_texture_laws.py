@@ -5,7 +5,7 @@ from scipy import ndimage as ndi
 from skimage import exposure
 
 import cvlib
-from cvlib import texture_laws as tl
+from cvlib.texture import laws as tl
 
 # The four matrices as printed in Fig. 6.19 (transcribed from the book, not computed).
 PRINTED_FIG_6_19 = [

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from cvlib import texture_spectral as ts
+from cvlib.texture import spectral as ts
 from cvlib.data.textures import noise_texture, oriented_stripes
 
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from cvlib import ultrasound as us
+from cvlib.ranging import ultrasound as us
 
 
 def test_two_layer_reflection_and_energy_bookkeeping():

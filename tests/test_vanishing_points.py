@@ -4,8 +4,8 @@ import pytest
 from skimage.draw import line as draw_line
 from skimage.transform import hough_line, hough_line_peaks
 
-from cvlib import plane_projection as pp
-from cvlib import vanishing_points as vp
+from cvlib.texture import plane as pp
+from cvlib.texture import vanishing as vp
 from cvlib.data.perspective import facade
 
 

@@ -84,14 +84,14 @@ def _cv2_laplacian(f):
 
 
 def _cvlib_kirsch(f):
-    from cvlib.edge_templates import kirsch
+    from cvlib.edges import kirsch
     return kirsch(f)[0]
 
 
 def _cv2_kirsch(f):
     import cv2
 
-    from cvlib.edge_templates import kirsch_masks
+    from cvlib.edges import kirsch_masks
     responses = [cv2.filter2D(f, cv2.CV_64F, m, borderType=cv2.BORDER_REFLECT)
                  for m in kirsch_masks()]
     return np.maximum(1.0, np.max(responses, axis=0))
@@ -106,7 +106,7 @@ def _relax_input(n):
 
 
 def _relax(cracks):
-    from cvlib.edge_relaxation import relax
+    from cvlib.edges import relax
     return relax(cracks=cracks, n_iter=5)
 
 

@@ -12,7 +12,7 @@ def _image(n):
 
 def _equalize(method):
     def run(f):
-        from cvlib.histograms import equalize
+        from cvlib.filtering import equalize
         return equalize(f, method=method)
     return run
 

@@ -55,7 +55,7 @@ def _astronaut(n):
 
 
 def _yiq(rgb):
-    from cvlib.color_spaces import rgb2yiq
+    from cvlib.color import rgb2yiq
     return rgb2yiq(rgb, coeffs="ntsc")
 
 
@@ -65,7 +65,7 @@ def _sk_yiq(rgb):
 
 
 def _ihs(rgb):
-    from cvlib.color_spaces import rgb2ihs
+    from cvlib.color import rgb2ihs
     return rgb2ihs(rgb)
 
 
@@ -79,7 +79,7 @@ def _centre(n):
 
 
 def _distance_map(inputs):
-    from cvlib.pixel_grids import distance_map
+    from cvlib.sampling import distance_map
     return distance_map(*inputs, metric="euclidean")
 
 
@@ -93,7 +93,7 @@ def _edt(inputs):
 
 def _path_distance(connectivity):
     def run(inputs):
-        from cvlib.pixel_grids import path_distance_map
+        from cvlib.sampling import path_distance_map
         return path_distance_map(*inputs, connectivity=connectivity)
     return run
 
@@ -138,24 +138,24 @@ CASES = [
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
          tolerance=0.05, requires=("cvlib.tomography",), **ch2),
     Case("color_spaces.rgb2yiq (ntsc)", "skimage.color.rgb2yiq", _astronaut, _yiq, _sk_yiq,
-         max_abs, "max abs diff", tolerance=1e-6, requires=("cvlib.color_spaces",), **ch2),
+         max_abs, "max abs diff", tolerance=1e-6, requires=("cvlib.color.spaces",), **ch2),
     Case("color_spaces.rgb2ihs", "skimage.color.rgb2hsv", _astronaut, _ihs, _sk_hsv,
-         requires=("cvlib.color_spaces",), **ch2,
+         requires=("cvlib.color.spaces",), **ch2,
          note="different spaces (the book's IHS: I = R + G + B, hue by arccos; HSV: hexcone); "
               "timing only"),
     Case("pixel_grids.distance_map (euclidean)", "scipy.ndimage.distance_transform_edt",
          _centre, _distance_map, _edt, max_abs, "max abs diff", tolerance=1e-9,
-         requires=("cvlib.pixel_grids",), **ch2),
+         requires=("cvlib.sampling.grids",), **ch2),
     Case("pixel_grids.path_distance_map (4-paths)", "scipy.ndimage.distance_transform_cdt "
          "(taxicab)", _centre, _path_distance(4), _cdt("taxicab"), max_abs, "max abs diff",
-         tolerance=0.0, requires=("cvlib.pixel_grids",), **ch2,
+         tolerance=0.0, requires=("cvlib.sampling.grids",), **ch2,
          plan="A breadth-first wavefront, one whole-image step per unit of distance: O(n³) for "
               "an n x n image (exponent 1.5), where the two-pass chamfer transform is O(n²). "
               "The wavefront handles masks (geodesic distance), which the chamfer passes do not; "
               "for the unmasked case the closed form (distance_map) is the fast route."),
     Case("pixel_grids.path_distance_map (8-paths)", "scipy.ndimage.distance_transform_cdt "
          "(chessboard)", _centre, _path_distance(8), _cdt("chessboard"), max_abs,
-         "max abs diff", tolerance=0.0, requires=("cvlib.pixel_grids",), **ch2,
+         "max abs diff", tolerance=0.0, requires=("cvlib.sampling.grids",), **ch2,
          plan="As for 4-paths."),
     Case("fourier.convolve (same)", "scipy.signal.fftconvolve (same)", _blur_input, _convolve,
          _fftconvolve, max_abs, "max abs diff", tolerance=1e-8, requires=("cvlib.fourier",),

@@ -17,7 +17,7 @@ def _image_and_template(n):
 
 def _ncc(method):
     def run(inputs):
-        from cvlib.correlation import ncc_map
+        from cvlib.matching import ncc_map
         return ncc_map(*inputs, method=method)
     return run
 
@@ -28,7 +28,7 @@ def _match_template(inputs):
 
 
 def _correlate_fft(inputs):
-    from cvlib.correlation import correlate_map
+    from cvlib.matching import correlate_map
     return correlate_map(*inputs, method="fft")
 
 
@@ -39,7 +39,7 @@ def _fftconvolve(inputs):
 
 
 def _moravec(f):
-    from cvlib.correlation import moravec
+    from cvlib.matching import moravec
     return moravec(f, suppress=False)
 
 

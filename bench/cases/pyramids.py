@@ -72,7 +72,7 @@ def _search_input(n):
 
 
 def _binary_search(inputs):
-    from cvlib.pyramid_search import binary_search_correlation
+    from cvlib.matching import binary_search_correlation
     ref, rc, img = inputs
     r, c, _ = binary_search_correlation(ref, rc, img, n=16)
     return np.array([[r, c]])

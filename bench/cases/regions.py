@@ -65,7 +65,7 @@ def _superpixels(n):
 
 
 def _rag(inputs):
-    from cvlib.rag import region_adjacency_graph
+    from cvlib.regions import region_adjacency_graph
     _, labels = inputs
     g = region_adjacency_graph(labels, outside=None)
     return {tuple(sorted(e)) for e in g.edges()}
@@ -87,7 +87,7 @@ def _split_merge_input(n):
 
 
 def _split_and_merge(f):
-    from cvlib.split_merge import split_and_merge
+    from cvlib.regions import split_and_merge
     return split_and_merge(f, T=12.0)
 
 
@@ -96,7 +96,7 @@ def _melting_input(n):
 
 
 def _melting(f):
-    from cvlib.melting import boundary_melting
+    from cvlib.regions import boundary_melting
     return boundary_melting(f, T1=1.5)
 
 
@@ -126,13 +126,13 @@ CASES = [
          requires=("cvlib.threshold",), **ch5),
     Case("rag.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
          _sk_rag, _edge_jaccard, "Jaccard index of the edge sets", tolerance=1.0,
-         higher_is_better=True, requires=("cvlib.rag",), note="SLIC superpixels of coffee",
+         higher_is_better=True, requires=("cvlib.regions.rag",), note="SLIC superpixels of coffee",
          plan="Superlinear growth: every region's centroid is computed with a mask over the "
               "whole image (coords[:, lab.ravel() == k] in region_adjacency_graph), O(regions x "
               "pixels); np.bincount(lab.ravel(), weights=coords[i]) / area gives all centroids in "
               "one pass. The segment count per edge (dual_graph) is the other cost.", **ch5),
     Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
-         sizes=(128, 256, 512), requires=("cvlib.split_merge",),
+         sizes=(128, 256, 512), requires=("cvlib.regions.split_merge",),
          note="Algorithm 5.3 on the camera image, T = 12; no library peer",
          plan="The merge step tests the union of two regions ~800 000 times at 512². It did "
               "so with numpy reductions over the union's pixels (7.6 s at 512²); H_range now "
@@ -142,7 +142,7 @@ CASES = [
               "(~12 rescored pairs per merge, 65 000 merges) and the split phase (~1.5 s).",
               **ch5),
     Case("melting.boundary_melting", None, _melting_input, _melting,
-         sizes=(128, 256, 512), requires=("cvlib.melting",),
+         sizes=(128, 256, 512), requires=("cvlib.regions.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
               "peer", plan="The merge loop rescored every boundary of the merged region "
                            "after each merge, and a region that has grown has hundreds of "

@@ -45,7 +45,7 @@ def _multiframe(frames):
 
 
 def _hierarchical(f):
-    from cvlib.pyramid_search import hierarchical_edges
+    from cvlib.matching import hierarchical_edges
     K = f.shape[0].bit_length() - 1
     return hierarchical_edges(f, K - 3, 40.0)
 

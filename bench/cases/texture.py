@@ -16,7 +16,7 @@ def _quantized(n):
 
 
 def _sgld(q):
-    from cvlib.cooccurrence import sgld_stack
+    from cvlib.texture import sgld_stack
     return sgld_stack(q, [1], THETAS, levels=LEVELS)[:, :, 0, :]
 
 
@@ -30,7 +30,7 @@ def _graycomatrix(q):
 
 
 def _features(q):
-    from cvlib import cooccurrence as co
+    from cvlib.texture import cooccurrence as co
     P = co.sgld_stack(q, [1], THETAS, levels=LEVELS)
     return np.array([co.sgld_energy(P), co.sgld_inertia(P), co.sgld_correlation(P),
                      co.sgld_homogeneity(P)])
@@ -53,7 +53,7 @@ def _texture(n):
 
 
 def _laws(f):
-    from cvlib.texture_laws import laws_energy
+    from cvlib.texture import laws_energy
     return laws_energy(f, masks=LAWS, window=WINDOW, preprocess=None)
 
 
@@ -61,7 +61,7 @@ def _laws_fft(f):
     """The same transform with scipy.signal.fftconvolve (reflecting borders as ndimage does)."""
     from scipy.signal import fftconvolve
 
-    from cvlib.texture_laws import laws_mask
+    from cvlib.texture import laws_mask
     box = np.full((WINDOW, WINDOW), 1.0 / WINDOW ** 2)
     out = []
     for name in LAWS:
@@ -77,7 +77,7 @@ def _radii(n):
 
 
 def _rings(f):
-    from cvlib.texture_spectral import fourier_ring_features
+    from cvlib.texture import fourier_ring_features
     return fourier_ring_features(f, radii=_radii(f.shape[0]))
 
 
@@ -96,17 +96,17 @@ ch6 = dict(chapter="6")
 CASES = [
     Case("cooccurrence.sgld_stack", "skimage.feature.graycomatrix", _quantized, _sgld,
          _graycomatrix, max_abs, "max abs diff of the matrices", tolerance=1e-12,
-         requires=("cvlib.cooccurrence",), note="16 levels, d = 1, four directions; brick",
+         requires=("cvlib.texture.cooccurrence",), note="16 levels, d = 1, four directions; brick",
          **ch6),
     Case("cooccurrence features", "skimage.feature.graycoprops", _quantized, _features,
          _graycoprops, rel_max_abs, "max abs diff / max", tolerance=1e-9,
-         requires=("cvlib.cooccurrence",),
+         requires=("cvlib.texture.cooccurrence",),
          note="energy (ASM), inertia (contrast), correlation, homogeneity, matrices included",
          **ch6),
     Case("texture_laws.laws_energy", "scipy.signal.fftconvolve (same transform)", _texture,
          _laws, _laws_fft, rel_max_abs, "max abs diff / max", tolerance=1e-9,
-         requires=("cvlib.texture_laws",), note="four masks, 15 x 15 window", **ch6),
+         requires=("cvlib.texture.laws",), note="four masks, 15 x 15 window", **ch6),
     Case("texture_spectral.fourier_ring_features", "numpy FFT + bincount (direct)", _texture,
          _rings, _rings_numpy, rel_max_abs, "max abs diff / max", tolerance=1e-9,
-         requires=("cvlib.texture_spectral",), **ch6),
+         requires=("cvlib.texture.spectral",), **ch6),
 ]

@@ -163,7 +163,7 @@ def adjust_prior(f=None, prior=None, *, grad=None, spacing=5.0, halfwidth=6.0, s
     >>> np.round(out["params"], 0).tolist()
     [32.0, 32.0, 20.0]
     """
-    from ..edges import gradient
+    from ..edges.operators import gradient
     if prior is None:
         raise TypeError("`prior` is required")
     if grad is None:

@@ -42,7 +42,7 @@ def edge_template_from_mask(mask, spacing=3, mag_frac=0.3):
     (2, True)
     """
     from ..contours import moore_trace
-    from ..edges import gradient
+    from ..edges.operators import gradient
     m = v.as_array(mask, "mask", ndim=2, dtype_kind="bui") != 0
     spacing = v.integer(spacing, "spacing", min=1)
     mag_frac = v.in_range(mag_frac, "mag_frac", 0, 1)

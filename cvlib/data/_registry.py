@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+from pathlib import Path
 
 _SYNTHETIC: dict = {}
 _SCANNED = False
@@ -27,8 +28,7 @@ def generators() -> dict:
     """All registered generators, importing every public module of ``cvlib.data`` once."""
     global _SCANNED
     if not _SCANNED:
-        from cvlib import data
-        for mod in pkgutil.iter_modules(data.__path__):
+        for mod in pkgutil.iter_modules([str(Path(__file__).parent)]):
             if not mod.name.startswith("_"):
                 importlib.import_module(f"cvlib.data.{mod.name}")
         _SCANNED = True

@@ -2,7 +2,7 @@
 
 The camera frame is that of :func:`cvlib.geometry.rc_to_xy` (x right, y up, origin at the image
 centre); a point X = (X, Y, Z) images at ``f (X/Z, Y/Z)``. Planes are ``n . X = d`` (n_z > 0);
-see :mod:`cvlib.plane_projection` for slant and tilt.
+see :mod:`cvlib.texture.plane` for slant and tilt.
 """
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from skimage.draw import polygon as fill_polygon
 
 from .. import _validate as v
 from ..geometry import image_center, xy_to_rc
-from ..plane_projection import normal_from_slant_tilt, plane_basis, warp_to_plane
+from ..texture.plane import normal_from_slant_tilt, plane_basis, warp_to_plane
 from ._registry import synthetic
 
 __all__ = ["perspective_texels", "facade", "ground_plane_texture"]

@@ -1,14 +1,14 @@
 """Polygon scenes for the range sensors of §2.3.2: a wedge under light stripes, and a street.
 
 Both are built from planar convex polygons in the book's camera frame (viewpoint (0, 0, f),
-scene at negative z, y up) and rendered by :mod:`cvlib.raycast`.
+scene at negative z, y up) and rendered by :mod:`cvlib.ranging.raycast`.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from .. import _validate as v
-from ..raycast import box, camera_rays, cast, polygon_planes, quad
+from ..ranging.raycast import box, camera_rays, cast, polygon_planes, quad
 from ._registry import synthetic
 
 

@@ -6,7 +6,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .. import _validate as v
-from ..reflectance import normal_from_pq, render, source_direction
+from ..imaging.reflectance import normal_from_pq, render, source_direction
 from ._registry import synthetic
 
 #: The three sources of the photometric-stereo scene (directions toward them, Conventions frame).

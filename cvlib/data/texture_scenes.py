@@ -12,8 +12,8 @@ from skimage.draw import polygon as fill_polygon
 
 from .. import _validate as v
 from ..grammars import herringbone, reptile
-from ..tessellations import archimedean
-from ..texture_laws import equalize
+from ..texture.tessellations import archimedean
+from ..texture.laws import equalize
 from ._registry import synthetic
 from .textures import ellipse_field, paper_texture, lattice_blobs, noise_texture, oriented_stripes
 from .textures import weave
@@ -50,7 +50,7 @@ def tessellation_image(config=(4, 8, 8), shape=(128, 128), scale: float = 12.0,
     Parameters
     ----------
     config : tuple
-        Vertex configuration (see :mod:`cvlib.tessellations`).
+        Vertex configuration (see :mod:`cvlib.texture.tessellations`).
     shape : (H, W)
     scale : float
         Pixels per edge length.

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from ..correlation import ncc_map
+from ..matching.correlation import ncc_map
 from ..geometry import angdiff, circular_mean
 from ..hough.peaks import accumulator_peaks
 from .serial import parts_and_relations
@@ -40,7 +40,7 @@ def template_score(f, T, method="book"):
 
     Notes
     -----
-    The normalised correlation of Chapter 3, :func:`cvlib.correlation.ncc_map` (``centred=False``
+    The normalised correlation of Chapter 3, :func:`cvlib.matching.ncc_map` (``centred=False``
     for 'book'), on the image padded by repeating its border, so that the map has f's shape
     and ``g[r, c]`` scores the template centred on ``(r, c)`` (for an even side the centre is
     the element after the middle, as ``scipy.ndimage.correlate``).

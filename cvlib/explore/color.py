@@ -21,7 +21,7 @@ def transforms(img=None):
     Ballard & Brown §2.2.5 (IHS, opponent process, YIQ).
     """
     import ipywidgets as w
-    from .. import color_spaces as cs
+    from ..color import spaces as cs
     from ..plot.color import channels
     rgb = _image(img)
 
@@ -49,7 +49,7 @@ def ihs_edit(img=None):
     """
     import ipywidgets as w
     import numpy as np
-    from .. import color_spaces as cs
+    from ..color import spaces as cs
     from ..plot import images
     rgb = _image(img)
     ihs = cs.rgb2ihs(rgb, undefined_hue=0.0)

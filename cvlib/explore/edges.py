@@ -5,8 +5,10 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage as ndi
 
-from .. import data, edge_relaxation, edges
-from ..edge_eval import edge_magnitude
+from .. import data
+from ..edges import relaxation as edge_relaxation, operators as edges
+from ..edges.cracks import crack_edges
+from ..edges.evaluation import edge_magnitude
 from ..plot import images
 from ..plot.cracks import relaxation_history
 from . import interact
@@ -52,11 +54,11 @@ def relaxation():
         if scene == "blocks":
             d = data.relaxation_blocks(noise=noise)
             f = d["image"]
-            cracks = edges.crack_edges(f)
+            cracks = crack_edges(f)
         else:
             f = _grey("coins")[10:138, 10:138]
             f = ndi.gaussian_filter(f + noise * 255 * np.random.default_rng(0).normal(size=f.shape), 1)
-            cracks = edge_relaxation.thin_cracks(*edges.crack_edges(f))
+            cracks = edge_relaxation.thin_cracks(*crack_edges(f))
         top = max(cracks[0].max(), cracks[1].max()) or 1.0
         _, _, hist = edge_relaxation.relax(cracks=(cracks[0] / top, cracks[1] / top), q=q,
                                            delta=delta, n_iter=iteration, tol=0.0,

@@ -18,7 +18,8 @@ def filtering(img=None):
     import ipywidgets as w
     import numpy as np
 
-    from .. import data, fourier_filters as ff
+    from .. import data
+    from ..fourier import filters as ff
     from ..plot.fourier import spectra
     img = data.camera()[::2, ::2].astype(float) if img is None else np.asarray(img, float)
 

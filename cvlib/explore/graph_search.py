@@ -14,7 +14,8 @@ def evaluation_weights(img, start, goal):
     """
     import ipywidgets as w
 
-    from cvlib import edges, graph_search as gs
+    from cvlib.edges import operators as edges
+    from cvlib import graph_search as gs
     from cvlib.explore import interact
     from cvlib.plot import graph_search as gplot
 

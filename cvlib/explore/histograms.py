@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import data
-from .. import histograms as hist
+from ..filtering import histograms as hist
 from ..plot.histograms import with_histogram
 from . import interact
 

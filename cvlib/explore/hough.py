@@ -44,7 +44,8 @@ def circle_radii(img):
     """
     import ipywidgets as w
 
-    from cvlib import edges as ed, hough
+    from cvlib.edges import operators as ed
+    from cvlib import hough
     from cvlib.explore import interact
     from cvlib.plot import hough as hplot
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import correlation as cor
+from ..matching import correlation as cor
 from .. import data
 from ..plot.matching import match_maps
 from . import interact

@@ -15,7 +15,7 @@ def melting(f):
     import ipywidgets as w
 
     from cvlib.explore import interact
-    from cvlib.melting import boundary_melting
+    from cvlib.regions.melting import boundary_melting
     from cvlib.plot.regions import partition
     from cvlib.regions import grey_blob_colouring
 

@@ -16,7 +16,7 @@ def merge_decisions(labels, f=None):
     from cvlib.explore import interact
     from cvlib.plot import subplots
     from cvlib.plot.rag import dual, rag
-    from cvlib.rag import OUT, RegionGraphs
+    from cvlib.regions.rag import OUT, RegionGraphs
 
     from cvlib import _validate as v
     labels = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")

@@ -16,7 +16,8 @@ def resolution(img=None):
     """
     import ipywidgets as w
     import numpy as np
-    from .. import data, sampling
+    from .. import data
+    from ..sampling import digital as sampling
     from ..plot import image
     img = data.camera() if img is None else np.asarray(img)
 
@@ -39,7 +40,8 @@ def aliasing():
     Ballard & Brown §2.2.6 (aliasing and pre-blurring).
     """
     import ipywidgets as w
-    from .. import data, sampling
+    from .. import data
+    from ..sampling import digital as sampling
     from ..plot import images
     zp = data.zone_plate(size=512)
 

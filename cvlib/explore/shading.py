@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import reflectance as rf
+from ..imaging import reflectance as rf
 from ..data.shaded_surfaces import lambert_sphere
 from ..plot import image, subplots
 from ..plot import shading as shading_plots

@@ -13,7 +13,8 @@ def homogeneity(f):
     """
     import ipywidgets as w
 
-    from cvlib import regions, split_merge
+    from cvlib import regions
+    from cvlib.regions import split_merge
     from cvlib.explore import interact
     from cvlib.plot.split_merge import stages
 

@@ -11,7 +11,7 @@ def laws_energy(f, truth=None):
     energy image; with `truth` labels, also the separation of the classes' mean energies."""
     import ipywidgets as w
     from ..plot import images
-    from ..texture_laws import LAWS_ZERO_SUM, laws_energy as energy, laws_mask
+    from ..texture.laws import LAWS_ZERO_SUM, laws_energy as energy, laws_mask
 
     def plot(mask, window):
         E = energy(f, masks=(mask,), window=window)[..., 0]
@@ -29,7 +29,7 @@ def laws_energy(f, truth=None):
 def cooccurrence(f, levels: int = 8):
     """SGLD matrices (§6.4.2): distance d and direction theta, with the five features."""
     import ipywidgets as w
-    from ..cooccurrence import quantize, sgld, sgld_features
+    from ..texture.cooccurrence import quantize, sgld, sgld_features
     from ..plot import images
     q = quantize(f, levels, method="equalize")
 

@@ -12,7 +12,7 @@ def vanishing_point_hough(segments, truths=()):
     sought; the figure shows the accumulator and the error of each recovered point."""
     import ipywidgets as w
     from ..plot.texture_gradient import second_stage
-    from ..vanishing_points import vanishing_points
+    from ..texture.vanishing import vanishing_points
 
     rho = float(np.max(np.linalg.norm(np.asarray(segments)[:, :2], axis=1)))
 

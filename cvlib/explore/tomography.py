@@ -16,7 +16,8 @@ def reconstruction(size: int = 100):
     """
     import ipywidgets as w
     import numpy as np
-    from .. import _validate as v, data, sampling, tomography as tm
+    from .. import _validate as v, data, tomography as tm
+    from ..sampling import digital as sampling
     from ..plot import images
     size = v.choice(size, "size", (50, 80, 100, 200, 400))   # sides that divide the phantom's
     big = data.shepp_logan_phantom()

@@ -15,7 +15,7 @@ import numpy as np
 
 from .. import _validate as v
 from ..geometry import angdiff, wrap_angle
-from ..edges import nonmax_suppression
+from ..edges.operators import nonmax_suppression
 from .graph import front_neighbors
 
 __all__ = ["stroke_mask", "ramer_streaks", "streak_direction", "delete_short",

@@ -123,7 +123,7 @@ def build_rtable(model=None, *, points=None, phi=None, ref=None, n_bins=64, mag_
     >>> int((table.counts() > 0).sum()), table.ref.tolist()
     (8, [9.5, 9.5])
     """
-    from ..edges import gradient
+    from ..edges.operators import gradient
     n_bins = v.integer(n_bins, "n_bins", min=1)
     if (model is None) == (points is None):
         raise ValueError("give exactly one of `model` (an image) and `points` (with `phi`)")

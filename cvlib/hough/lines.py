@@ -109,7 +109,7 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
     rho : (R,) array_like, optional
         Instead of `shape` and `rho_step`: the rho bin centres, a uniform increasing grid (for
         points that are not pixels, e.g. the second stage of
-        :func:`cvlib.vanishing_points.vanishing_points`). Votes outside it are dropped.
+        :func:`cvlib.texture.vanishing_points`). Votes outside it are dropped.
 
     Returns
     -------

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .. import color, color_spaces
+from ..color import measurement as color, spaces as color_spaces
 from . import subplots
 
 __all__ = ["sensitivities", "chromaticity", "rg_scatter", "ihs_sections", "channels"]

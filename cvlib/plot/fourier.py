@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .. import fourier, fourier_filters, fourier_tables
+from ..fourier import transform as fourier, filters as fourier_filters, tables as fourier_tables
 from . import subplots
 
 __all__ = ["pair_panels", "impulse_pairs", "spectra", "transfer_functions"]

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
-from .. import histograms as hist
+from ..filtering import histograms as hist
 from . import image, subplots
 
 __all__ = ["histogram", "with_histogram", "equalization_basis"]

@@ -159,7 +159,7 @@ def rtable_geometry(model, table, picks, *, ax=None):
 
     Ballard & Brown §4.3.4, Fig. 4.8. `picks` are indices into ``table.points``.
     """
-    from cvlib.edges import gradient
+    from cvlib.edges.operators import gradient
     fig, ax = (subplots(size=(5.5, 5.5)) if ax is None else (ax.figure, ax))
     image(model, ax, title="R-table geometry: r = (r, alpha) from x to the reference")
     _, phi = gradient(np.asarray(model, float))

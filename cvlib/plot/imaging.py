@@ -11,7 +11,7 @@ import numpy as np
 from matplotlib.patches import Arc, Ellipse
 
 from .. import _validate as v
-from .. import imaging, radiometry
+from ..imaging import projection as imaging, radiometry
 from . import subplots
 
 __all__ = ["pinhole_camera", "viewpoint_camera", "railway", "stereo_rig", "disparity_curve",

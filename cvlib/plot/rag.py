@@ -135,7 +135,7 @@ def figure_5_8(labels, graph, dual_graph):
 def merge_before_after(before, after, pair):
     """Fig. 5.9: the RAG and the dual before and after merging `pair` (Algorithm 5.5).
 
-    `before` and `after` are :class:`cvlib.rag.RegionGraphs` (a copy taken before the merge,
+    `before` and `after` are :class:`cvlib.regions.RegionGraphs` (a copy taken before the merge,
     and the merged one); the deleted segments, removed junctions and joined segments come
     from ``after.log[-1]``."""
     if not getattr(after, "log", None):

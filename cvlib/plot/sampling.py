@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.patches import Polygon
 
 from .. import _validate as v
-from .. import pixel_grids, sampling_theorem
+from ..sampling import grids as pixel_grids, theorem as sampling_theorem
 from . import subplots
 
 __all__ = ["tessellations", "connectivity", "metric_contours", "samples_1d",

@@ -5,7 +5,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .. import _validate as v
-from .. import reflectance as rf
+from ..imaging import reflectance as rf
 from . import _target, image
 
 
@@ -13,7 +13,7 @@ def reflectance_angles(incidence_deg: float = 35.0, emittance_deg: float = 25.0,
     """Fig. 3.27: normal N, source direction L and viewer direction V with the angles i, e, g.
 
     Drawn in the plane containing the three vectors (L and V on opposite sides of N); the
-    labels show the angles computed back from the vectors by :func:`cvlib.reflectance.angles`.
+    labels show the angles computed back from the vectors by :func:`cvlib.imaging.angles`.
     """
     i = np.radians(v.in_range(incidence_deg, "incidence_deg", 0, 90))
     e = np.radians(v.in_range(emittance_deg, "emittance_deg", 0, 90))

@@ -36,7 +36,7 @@ def as_text(S) -> str:
 def supergrid(labels, ax=None, *, title="supergrid"):
     """Fig. 5.6: pixel sites (O, coloured by region), crack sites (+) and vertices (dots);
     boundary cracks drawn as thick lines between their vertices."""
-    from ..melting import CRACK_BOUNDARY, supergrid as grid
+    from ..regions.melting import CRACK_BOUNDARY, supergrid as grid
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     S = grid(lab)
     fig, ax = (subplots(size=(PANEL * 1.1, PANEL * 1.1)) if ax is None else (ax.figure, ax))

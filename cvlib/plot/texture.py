@@ -68,7 +68,7 @@ def spectrum_bins(images_: dict, rings, sectors, ring_feats: dict, sector_feats:
 
     Ballard & Brown §6.4.1, Fig. 6.18.
     """
-    from ..texture_spectral import power_spectrum
+    from ..texture.spectral import power_spectrum
     n = len(_mapping(images_, "images_"))
     fig, axes = subplots(n, 3, size=(10.5, 3.4 * n), squeeze=False)
     ring_id = np.zeros(rings[0].shape, int)

@@ -104,7 +104,7 @@ def orientation_methods(img, texels, gradient, shape_estimate, lines, vps):
 
 def segments(ax, seg, shape, colors=None, lw=1.2):
     """Draw (x, y, dx, dy) segments (camera frame, |g| = length) over an image on `ax`."""
-    from ..vanishing_points import segment_endpoints
+    from ..texture.vanishing import segment_endpoints
     ends = segment_endpoints(seg)
     lines = [_to_plot(e, shape) for e in ends]
     ax.add_collection(LineCollection(lines, colors=colors if colors is not None else "tab:red",
@@ -127,7 +127,7 @@ def facade_segments(img, seg_edges, seg_exact, family_edges=None, family_exact=N
 def rtheta_diagram(segment, ax=None):
     """Fig. 6.26: a line, a point x on it, its gradient g, the foot a, and r and theta.
     Ballard & Brown §6.5, Fig. 6.26 (Eqs. 6.14-6.16)."""
-    from ..vanishing_points import segments_to_rtheta
+    from ..texture.vanishing import segments_to_rtheta
     x, y, dx, dy = v.as_float_array(segment, "segment", shape=(4,))
     fig, ax = (subplots(size=(5, 5)) if ax is None else (ax.figure, ax))
     r, theta, a = segments_to_rtheta([segment])
@@ -169,7 +169,7 @@ def foot_points(seg_sets: dict, a_sets: dict, xv, shape):
     colours = ["tab:orange", "tab:cyan", "tab:green", "tab:purple"]
     H, W = shape
     for k, (name, seg) in enumerate(seg_sets.items()):
-        from ..vanishing_points import segment_endpoints
+        from ..texture.vanishing import segment_endpoints
         for p, q in segment_endpoints(seg):
             axes[0].plot([p[0], q[0]], [p[1], q[1]], color=colours[k], lw=1.5)
         axes[0].plot([], [], color=colours[k], label=name)

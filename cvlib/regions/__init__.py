@@ -14,7 +14,10 @@ included.
 
 The package's modules: ``blobs`` (blob colouring, label images, connectivity and partitions),
 ``predicates`` (homogeneity predicates, Eqs. 5.5-5.8), ``cracks`` (common boundaries, crack
-perimeters, and the greedy pair merging shared by the merging algorithms of §5.4-§5.5).
+perimeters, and the greedy pair merging shared by the merging algorithms of §5.4-§5.5),
+``split_merge`` (quadtree split and merge, Algorithm 5.3, and state-space merging),
+``melting`` (the supergrid and Brice-Fennema boundary melting, Algorithm 5.4) and ``rag``
+(region adjacency graphs and their duals, Figs. 5.8-5.9).
 
 Blob colouring (Algorithm 5.1) is one raster scan with an L-shaped template plus an equivalence
 table; :func:`blob_colouring` labels binary images and :func:`grey_blob_colouring` grows regions
@@ -25,6 +28,17 @@ from .blobs import (blob_colouring, grey_blob_colouring, is_connected, is_partit
 from .cracks import BoundaryStats, PairQueue, common_boundaries, crack_perimeters
 from .predicates import H_pairs, H_peak, H_range, H_std, Predicate, check_partition
 
+from .split_merge import (leaf_labels, quadtree, split_and_merge, state_space_merge)
+from .melting import (boundary_melting, CRACK_BOUNDARY, CRACK_INTERIOR, CrackBoundary,
+                      directed_cracks, PIXEL, supergrid, VERTEX, weak_counts)
+from .rag import (boundary_cracks, dual_graph, junction_degrees, OUT, region_adjacency_graph,
+                  RegionGraphs)
+
 __all__ = ["blob_colouring", "grey_blob_colouring", "relabel_raster", "same_partition",
            "is_connected", "is_partition", "Predicate", "H_range", "H_pairs", "H_std", "H_peak",
-           "check_partition", "common_boundaries", "crack_perimeters", "BoundaryStats", "PairQueue"]
+           "check_partition", "common_boundaries", "crack_perimeters", "BoundaryStats",
+           "PairQueue",
+           "quadtree", "leaf_labels", "split_and_merge", "state_space_merge", "PIXEL",
+           "CRACK_BOUNDARY", "CRACK_INTERIOR", "VERTEX", "supergrid", "directed_cracks",
+           "CrackBoundary", "weak_counts", "boundary_melting", "OUT", "region_adjacency_graph",
+           "boundary_cracks", "dual_graph", "junction_degrees", "RegionGraphs"]

@@ -99,7 +99,7 @@ class BoundaryStats:
     ----------
     labels : (M, N) integer array
     weak : dict, optional
-        ``{(i, j): W}`` weak-crack counts per adjacent pair (see :func:`cvlib.melting.weak_counts`).
+        ``{(i, j): W}`` weak-crack counts per adjacent pair (see :func:`cvlib.regions.weak_counts`).
 
     Attributes
     ----------

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _validate as v
+from ..filtering.histograms import histogram_modes
 from .cracks import common_boundaries
 
 __all__ = ["Predicate", "H_range", "H_std", "H_pairs", "H_peak", "check_partition"]
@@ -118,7 +119,7 @@ def H_peak(nbins: int = 64, range=None, smooth_sigma: float = 2.0,
     nbins, range
         The histogram of the region's values (`range` defaults to the values' min and max).
     smooth_sigma, min_prominence
-        Passed to :func:`cvlib.threshold.histogram_modes`.
+        Passed to :func:`cvlib.filtering.histogram_modes`.
 
     Notes
     -----
@@ -132,7 +133,6 @@ def H_peak(nbins: int = 64, range=None, smooth_sigma: float = 2.0,
     >>> H_peak()(one), H_peak()(np.r_[one, one + 8])
     (True, False)
     """
-    from ..threshold import histogram_modes
     nbins = v.integer(nbins, "nbins", min=2)
 
     def test(x):

@@ -213,8 +213,3 @@ class ClassificationTree:
             total = counts.sum()
             out[n] = counts / total if total > 0 else 1.0 / len(self.classes)
         return out
-
-    def plot(self, ax=None, highlight=None):
-        """Draw the tree (:func:`cvlib.plot.semantic.tree`); `highlight` a leaf path or x."""
-        from ..plot.semantic import tree
-        return tree(self, ax=ax, highlight=highlight)

@@ -30,7 +30,7 @@ def colour_features(rgb, features=FEATURES) -> dict:
         name -> (M, N) float64. I = (R + G + B) / 3; S = 1 - min(R, G, B) / I;
         H = atan2(sqrt(3) (G - B), 2R - G - B) in degrees [0, 360), NaN where S < 0.02 (hue is
         undefined on the grey axis); Y, I_yiq, Q by the NTSC matrix. Saturation, hue and YIQ
-        are Chapter 2's (:mod:`cvlib.color_spaces`, Eqs. 2.35-2.36 with the hue corrected);
+        are Chapter 2's (:mod:`cvlib.color.spaces`, Eqs. 2.35-2.36 with the hue corrected);
         intensity here is the mean of R, G, B rather than their sum (2.34), so that all
         three channels and I share one scale.
 
@@ -44,7 +44,7 @@ def colour_features(rgb, features=FEATURES) -> dict:
     names = list(features)
     for name in names:
         v.choice(name, "features", FEATURES)
-    from cvlib import color_spaces  # Chapter 2's colour transforms (§2.2.5)
+    from cvlib.color import spaces as color_spaces  # Chapter 2's colour transforms (§2.2.5)
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
     intensity = (r + g + b) / 3
     sat = color_spaces.saturation(img)

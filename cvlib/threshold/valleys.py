@@ -6,7 +6,8 @@ from scipy import ndimage as ndi
 from scipy.signal import find_peaks
 
 from .. import _validate as v
-from .. import histograms
+from ..filtering import histograms
+from ..filtering.histograms import histogram_modes
 
 __all__ = ["histogram", "histogram_modes", "valley", "otsu", "apply"]
 
@@ -27,7 +28,7 @@ def histogram(f, nbins: int = 256, range=None):
 
     Notes
     -----
-    The histogram of Chapter 3, :func:`cvlib.histograms.histogram` with ``binning='data'``
+    The histogram of Chapter 3, :func:`cvlib.filtering.histogram` with ``binning='data'``
     (the bins of ``skimage.exposure.histogram``), under the names Chapter 5 uses.
 
     Examples
@@ -37,58 +38,6 @@ def histogram(f, nbins: int = 256, range=None):
     """
     nbins = v.integer(nbins, "nbins", min=2)
     return histograms.histogram(f, nbins, binning="data", range=range)
-
-
-def histogram_modes(hist, *, smooth_sigma: float = 2.0, min_prominence: float = 0.02):
-    """Peaks (modes) of a histogram and the valleys between consecutive peaks.
-
-    Ballard & Brown §5.3, Exercise 5.3 (a histogram-peak finder).
-
-    Parameters
-    ----------
-    hist : (B,) array
-        Counts.
-    smooth_sigma : float >= 0
-        Gaussian smoothing of the counts, in bins, before peaks are sought.
-    min_prominence : float in [0, 1]
-        A peak must stand this far (a fraction of the smoothed maximum) above the higher of the
-        two valleys that separate it from higher ground (``scipy.signal.find_peaks``'
-        prominence).
-
-    Returns
-    -------
-    peaks : (P,) int ndarray
-        Bin indices, ascending.
-    valleys : (P - 1,) int ndarray
-        Between each pair of consecutive peaks, the bin of the smoothed minimum.
-
-    Notes
-    -----
-    1. Smooth (a raw histogram has many tiny maxima).
-    2. Pad both ends with the smoothed minimum, so a mode in the first or last bin counts.
-    3. Keep the local maxima whose prominence reaches ``min_prominence * max``.
-    4. Valleys: the first minimum of the smoothed counts between consecutive peaks.
-
-    An exactly constant histogram has no peak.
-
-    Examples
-    --------
-    >>> x = np.arange(100.0)
-    >>> hist = 50 * np.exp(-(x - 20) ** 2 / 50) + 80 * np.exp(-(x - 70) ** 2 / 200)
-    >>> histogram_modes(hist)
-    (array([20, 70]), array([37]))
-    """
-    h = v.as_float_array(hist, "hist", ndim=1)
-    smooth_sigma = v.positive(smooth_sigma, "smooth_sigma", strict=False)
-    min_prominence = v.in_range(min_prominence, "min_prominence", 0, 1)
-    s = ndi.gaussian_filter1d(h, smooth_sigma, mode="nearest") if smooth_sigma > 0 else h
-    if np.ptp(s) == 0:
-        return np.array([], dtype=np.int64), np.array([], dtype=np.int64)
-    padded = np.r_[s.min(), s, s.min()]
-    peaks, _ = find_peaks(padded, prominence=max(min_prominence * s.max(), 1e-12 * s.max()))
-    peaks = peaks - 1
-    valleys = [p + int(np.argmin(s[p:q + 1])) for p, q in zip(peaks[:-1], peaks[1:])]
-    return peaks.astype(np.int64), np.array(valleys, dtype=np.int64)
 
 
 def _local_maxima(h: np.ndarray) -> list[int]:

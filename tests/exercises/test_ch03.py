@@ -100,7 +100,7 @@ def test_ex3_2_kernel_symmetries(impl):
 @pytest.mark.points(1)
 def test_ex3_2_size_3_is_fig_3_17(impl):
     k = array(impl.ch03.zh_kernel(3), "zh_kernel(3)", shape=(3, 3, 3))
-    close(k, cvlib.edges3d.zucker_hummel_kernels(3)[0], "zh_kernel(3)", rtol=0, atol=1e-12)
+    close(k, cvlib.edges.zucker_hummel_kernels(3)[0], "zh_kernel(3)", rtol=0, atol=1e-12)
 
 
 @pytest.mark.points(1)
@@ -108,7 +108,7 @@ def test_ex3_2_normal_of_a_unit_step(impl):
     vol = np.zeros((3, 3, 3))
     vol[2] = 1.0
     n = array(impl.ch03.zh_normal(vol), "zh_normal of a unit step", shape=(3,))
-    close(n, cvlib.edges3d.surface_normals(np.pad(vol, 1, mode="edge"))[:, 2, 2, 2],
+    close(n, cvlib.edges.surface_normals(np.pad(vol, 1, mode="edge"))[:, 2, 2, 2],
           "zh_normal of the 3 x 3 x 3 unit step f = [x > 0]", rtol=0, atol=1e-9)
 
 
@@ -277,7 +277,7 @@ def test_ex3_4_light_exact_without_noise(impl, ps, qs):
     normals, intensities = _sphere((ps, qs), albedo=0.6)
     case = f"noise-free sphere lit from gradient ({ps}, {qs})"
     s, albedo = _light(impl, normals, intensities, case)
-    close(s, cvlib.reflectance.source_direction(ps, qs), case + ", source direction", atol=1e-6)
+    close(s, cvlib.imaging.source_direction(ps, qs), case + ", source direction", atol=1e-6)
     close(albedo, 0.6, case + ", albedo", rtol=1e-6)
 
 
@@ -288,7 +288,7 @@ def test_ex3_4_light_with_noise_excludes_shadow(impl, seed):
     normals, intensities = _sphere((0.5, -0.3), noise=0.01, seed=seed)
     case = f"noisy sphere (sigma 0.01, seed {seed}) with its self-shadowed part"
     s, albedo = _light(impl, normals, intensities, case, tau=0.03)
-    err = _angle_deg(s, cvlib.reflectance.source_direction(0.5, -0.3))
+    err = _angle_deg(s, cvlib.imaging.source_direction(0.5, -0.3))
     if not err < 0.5:
         pytest.fail(f"{case}: the source direction is off by {err:.2f} degrees (allowed 0.5)",
                     pytrace=False)
@@ -298,9 +298,9 @@ def test_ex3_4_light_with_noise_excludes_shadow(impl, seed):
 @pytest.mark.points(2)
 def test_ex3_4_calibrated_reflectance_map(impl):
     normals, intensities = _sphere((0.3, 0.6), albedo=0.9, noise=0.005, seed=1)
-    P, Q = cvlib.reflectance.gradient_grid(2.0, 21)
+    P, Q = cvlib.imaging.gradient_grid(2.0, 21)
     R = impl.ch03.calibrated_reflectance_map(normals, intensities, P, Q)
-    truth = 0.9 * cvlib.reflectance.reflectance_map(P, Q, 0.3, 0.6)
+    truth = 0.9 * cvlib.imaging.reflectance_map(P, Q, 0.3, 0.6)
     close(R, truth, "reflectance map from a calibration sphere, on a 21 x 21 gradient grid",
           rtol=0, atol=0.01)
 

@@ -183,8 +183,8 @@ def _grass():
 @reference
 def _slanted_grass(slant):
     """Grass on a plane slanted by `slant` degrees, where it is valid, and the rows measured."""
-    n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
-    img = cvlib.plane_projection.warp_to_plane(_grass().copy(), n, 300.0, (256, 256))
+    n = cvlib.texture.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
+    img = cvlib.texture.warp_to_plane(_grass().copy(), n, 300.0, (256, 256))
     valid = ndi.binary_erosion(img > 0, np.ones((33, 33)))
     return img, valid, tuple(r for r in range(256) if valid[r].mean() > 0.5)
 
@@ -214,7 +214,7 @@ def test_ex6_5_scale_follows_magnification(impl):
 # --- Exercise 6.6 ---
 
 def _dist(impl, name, n=64, **kw):
-    out = impl.ch06.mask_spectral_distribution(cvlib.texture_laws.laws_mask(name), n, **kw)
+    out = impl.ch06.mask_spectral_distribution(cvlib.texture.laws_mask(name), n, **kw)
     if not (isinstance(out, tuple) and len(out) == 2):
         _fail("mask_spectral_distribution must return (ring_fractions, sector_fractions)")
     return np.asarray(out[0], float), np.asarray(out[1], float)
@@ -254,7 +254,7 @@ def test_ex6_6_sectors_see_edge_direction(impl):
 
 @pytest.mark.points(1)
 def test_ex6_6_separable_response(impl):
-    V = cvlib.texture_laws.LAWS_VECTORS
+    V = cvlib.texture.LAWS_VECTORS
     for a, b in (("E5", "S5"), ("R5", "L5")):
         got = array(impl.ch06.separable_response(V[a], V[b], 32), f"{a}{b} response",
                     shape=(32, 32))
@@ -267,7 +267,7 @@ def test_ex6_6_separable_response(impl):
 @pytest.mark.points(2)
 def test_ex6_7_area_law_gives_the_normal(impl):
     for slant, tilt, f in [(50, 30, 500.0), (25, -120, 300.0)]:
-        n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), np.radians(tilt))
+        n = cvlib.texture.normal_from_slant_tilt(np.radians(slant), np.radians(tilt))
         xy = np.random.default_rng(slant).uniform(-150, 150, (40, 2))
         areas = 2.5 * (xy @ n[:2] + f * n[2]) ** 3
         coef = np.asarray(impl.ch06.area_law_coefficients(xy, areas), float)
