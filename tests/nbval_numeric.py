@@ -271,6 +271,10 @@ def scan(paths) -> list[str]:
 
 # --- the perturbed environment ----------------------------------------------------------------
 
+PERTURBED = "NBVAL_NUMERIC_PERTURBED"
+_PERTURBED_VARS = (PERTURBED, "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
+                   "NPY_DISABLE_CPU_FEATURES", "OPENBLAS_CORETYPE")
+
 def perturbed_environment(environ=None, cpu_count=None) -> dict[str, str]:
     """Environment variables under which float64 results round differently from a default run.
 
@@ -287,8 +291,10 @@ def perturbed_environment(environ=None, cpu_count=None) -> dict[str, str]:
     perturbed without help.
     """
     environ = os.environ if environ is None else environ
+    if environ.get(PERTURBED):  # applied already: an xdist worker inherits the controller's
+        return {k: environ[k] for k in _PERTURBED_VARS if k in environ}
     cpu_count = os.cpu_count() if cpu_count is None else cpu_count
-    env = {}
+    env = {PERTURBED: "1"}
     threads = environ.get("OPENBLAS_NUM_THREADS") or environ.get("OMP_NUM_THREADS")
     threads = int(threads) if threads and threads.isdigit() else (cpu_count or 1)
     other = "1" if threads > 1 else "2"
@@ -335,7 +341,8 @@ def pytest_report_header(config):
              f"atol={config.getoption('nbval_atol'):g}"]
     env = getattr(config, "_nbval_perturbed", None)
     if env is not None:
-        lines.append("nbval-numeric: perturbed: " + " ".join(f"{k}={v}" for k, v in env.items())
+        lines.append("nbval-numeric: perturbed: " + " ".join(f"{k}={v}" for k, v in env.items()
+                                                            if k != PERTURBED)
                      + "; notebooks in reverse order")
     return lines
 

@@ -180,6 +180,13 @@ def test_perturbed_environment_changes_threads_and_keeps_a_set_core_type():
     assert "OPENBLAS_CORETYPE" not in nn.perturbed_environment({"OPENBLAS_CORETYPE": "ZEN"}, 2)
 
 
+def test_the_perturbation_is_applied_once():
+    """An xdist worker inherits the perturbed environment and must not flip it back."""
+    first = nn.perturbed_environment({}, cpu_count=2)
+    again = nn.perturbed_environment(dict(first), cpu_count=2)
+    assert again == first and first["OPENBLAS_NUM_THREADS"] == "1"
+
+
 def test_perturbed_simd_names_are_accepted_by_numpy_and_switch_those_features_off():
     names = nn.perturbed_environment({}, 2).get("NPY_DISABLE_CPU_FEATURES", "").split()
     probe = ("import json; from numpy._core._multiarray_umath import __cpu_features__ as f; "
@@ -202,8 +209,7 @@ def _run_nbval(tmp_path, *args):
     import xml.etree.ElementTree as ET
     env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
     report = tmp_path / "report.xml"
-    cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-p", "no:xdist",
-           "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path),
+    cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "--nbval", "--nbval-current-env", "--rootdir", str(tmp_path),
            "--junitxml", str(report), *args]
     out = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     outcomes = {}
@@ -235,7 +241,8 @@ def test_nbval_with_the_plugin_compares_numbers_with_a_tolerance(tmp_path):
     nb.cells[-1].outputs = [nbformat.v4.new_output("execute_result", {"text/plain": "0.3"},
                                                    execution_count=len(CASES) + 1)]
     nbformat.write(nb, tmp_path / "cases.ipynb")
-    outcomes, stdout = _run_nbval(tmp_path, "-p", "nbval_numeric", "cases.ipynb")
+    outcomes, stdout = _run_nbval(tmp_path, "-p", "no:xdist", "-p", "nbval_numeric",
+                                  "cases.ipynb")
     expected = {f"cases.ipynb::Cell {k}": "PASSED" if c[3] else "FAILED"
                 for k, c in enumerate(CASES)}
     expected[f"cases.ipynb::Cell {len(CASES)}"] = "PASSED"  # an execute_result, not a stream
@@ -244,17 +251,20 @@ def test_nbval_with_the_plugin_compares_numbers_with_a_tolerance(tmp_path):
     assert "0.587 stored, 0.588 new" in stdout
     assert "sets a tolerance without a 'reason'" in stdout
     # the same notebook without the plugin: nbval alone fails the noise
-    outcomes, _ = _run_nbval(tmp_path, "cases.ipynb")
+    outcomes, _ = _run_nbval(tmp_path, "-p", "no:xdist", "cases.ipynb")
     assert outcomes["cases.ipynb::Cell 0"] == "FAILED"
 
 
-def test_the_perturbed_run_reaches_the_kernel_and_reverses_the_order(tmp_path):
-    env = nn.perturbed_environment()
-    probe = "import os; print(os.environ.get('OPENBLAS_NUM_THREADS'))"
+def test_the_perturbed_run_reaches_the_kernels_of_both_workers_in_reverse_order(tmp_path):
+    env = nn.perturbed_environment({k: v for k, v in os.environ.items() if k != nn.PERTURBED})
+    probe = ("import os; print(os.environ.get('OPENBLAS_NUM_THREADS'), "
+             "os.environ.get('NPY_DISABLE_CPU_FEATURES'))")
+    stored = f"{env['OPENBLAS_NUM_THREADS']} {env.get('NPY_DISABLE_CPU_FEATURES')}\n"
     for name in ("a.ipynb", "b.ipynb"):
-        _notebook(tmp_path / name, [(probe, env["OPENBLAS_NUM_THREADS"] + "\n", {})])
-    outcomes, stdout = _run_nbval(tmp_path, "-p", "nbval_numeric", "--nbval-perturb",
-                                  "a.ipynb", "b.ipynb")
-    assert list(outcomes.items()) == [("b.ipynb::Cell 0", "PASSED"),
-                                      ("a.ipynb::Cell 0", "PASSED")], stdout[-3000:]
+        _notebook(tmp_path / name, [(probe, stored, {})])
+    args = ("-p", "nbval_numeric", "--nbval-perturb", "a.ipynb", "b.ipynb")
+    outcomes, stdout = _run_nbval(tmp_path, "-n", "2", "--dist", "loadfile", *args)
+    assert outcomes == {"a.ipynb::Cell 0": "PASSED", "b.ipynb::Cell 0": "PASSED"}, stdout[-3000:]
+    outcomes, stdout = _run_nbval(tmp_path, "-p", "no:xdist", *args)
+    assert list(outcomes) == ["b.ipynb::Cell 0", "a.ipynb::Cell 0"], stdout[-3000:]
     assert "nbval-numeric: perturbed: OPENBLAS_NUM_THREADS=" in stdout
