@@ -1,14 +1,48 @@
 """Interactive explorers for the book: sliders that drive a figure (ipywidgets).
 
 An explorer is one call in a notebook cell, e.g. ``cvlib.explore.imaging.perspective()``; the
-cell is tagged ``nbval-ignore-output`` and a static figure stays beside it, so the book reads
-without a kernel. Topic explorers live in ``cvlib/explore/<topic>.py`` and are built with
-:func:`interact`, which redraws a figure-returning function whenever a control moves.
+cell is tagged ``nbval-ignore-output``. Topic explorers live in ``cvlib/explore/<topic>.py`` and
+are built with :func:`interact`, which redraws a figure-returning function whenever a control
+moves.
+
+Stored outputs: the box an explorer returns offers, beside the live widget, a PNG of its figure
+at the default values and a one-line text (MIME types ``image/png`` and ``text/plain`` in the
+same output). JupyterLab with a kernel shows the widget; a stored notebook opened without one,
+nbconvert and the static site show the default figure instead of "VBox(...)".
 """
 from __future__ import annotations
 
 import importlib
 import pkgutil
+
+
+def _png(fig) -> str:
+    """The figure as a base64 PNG, drawn as the notebook's inline backend draws it."""
+    import base64
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", bbox_inches="tight")
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _explorer_class():
+    import ipywidgets as w
+
+    class Explorer(w.VBox):
+        """The controls above the figure; stores the default figure for readers without a kernel."""
+
+        _default_png = None
+
+        def _repr_mimebundle_(self, **kwargs):
+            data = super()._repr_mimebundle_(**kwargs) or {}
+            data["text/plain"] = ("Interactive explorer (run this cell in JupyterLab to move "
+                                  "its controls); the figure shows the default values.")
+            if self._default_png is not None:
+                data["image/png"] = self._default_png
+            return data
+
+    return Explorer
 
 
 def interact(plot, **controls):
@@ -24,13 +58,17 @@ def interact(plot, **controls):
     Returns
     -------
     ipywidgets.VBox
-        The controls and an Output area; the figure is redrawn on every change.
+        The controls and an Output area; the figure is redrawn on every change. Displayed
+        without a kernel (stored output, the site), it shows the figure at the default values.
     """
     import ipywidgets as w
     from IPython.display import display
 
     if not callable(plot):
         raise TypeError(f"`plot` must be callable, got {plot!r}")
+    for name, c in controls.items():
+        if not isinstance(c, w.ValueWidget):
+            raise TypeError(f"control `{name}` must be an ipywidgets value widget, got {c!r}")
     out = w.Output()
 
     def redraw(*_):
@@ -38,13 +76,15 @@ def interact(plot, **controls):
         out.clear_output(wait=True)
         with out:
             display(fig)
+        return fig
 
     for c in controls.values():
         c.observe(redraw, names="value")
-    redraw()
+    first = redraw()
     # wrap the controls onto several rows rather than squeezing sliders to nothing
     row = w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap"))
-    box = w.VBox([row, out])
+    box = _explorer_class()([row, out])
+    box._default_png = _png(first) if first is not None and hasattr(first, "savefig") else None
     box.add_class("cvlib-explorer")
     return box
 
