@@ -296,9 +296,8 @@ def follow_gray(f, start, *, s_thresh, level, polarity="bright", max_steps=10000
         accepted = None
         for attempt in range(2):
             if attempt == 1:
-                # Step 3: inside -> turn toward the outside (against the gradient of a bright
-                # object), outside -> toward the inside.
-                inside = inside_sign * (mean3[cand] - level) > 0
+                # Step 3: the rejected x_j inside -> turn toward the outside (against the
+                # gradient of a bright object), outside -> toward the inside.
                 target = phi[x] + (np.pi if inside == (polarity == "bright") else 0.0)
                 psi = psi + np.sign(angdiff(target, psi)) * np.pi / 4
             d = nearest_neighbour_step(float(psi))
@@ -308,6 +307,7 @@ def follow_gray(f, start, *, s_thresh, level, polarity="bright", max_steps=10000
             if s[cand] > s_thresh:                              # Step 2
                 accepted = cand
                 break
+            inside = inside_sign * (mean3[cand] - level) > 0    # for Step 3
         if accepted is None:                                    # Step 4
             break
         state = (accepted, tuple(d))

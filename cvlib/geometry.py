@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["angdiff", "wrap_angle", "circular_mean", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
+__all__ = ["angdiff", "wrap_angle", "angle_of", "circular_mean", "round_half_away", "rc_to_xy", "xy_to_rc", "image_center",
            "similarity_matrix", "apply_matrix", "warp_nearest", "ellipse_from_moments",
            "rotated_coordinates", "ellipse_mask"]
 
@@ -41,6 +41,19 @@ def wrap_angle(a, period: float = 2 * np.pi):
     return (np.asarray(a, dtype=float) + period / 2) % period - period / 2
 
 
+def angle_of(dy, dx):
+    """``arctan2(dy, dx)`` in (-pi, pi]: the -pi that numpy returns for ``dy = -0.0``, ``dx < 0``
+    (and that rounding returns for tiny negative ``dy``) becomes +pi, the same direction.
+
+    Examples
+    --------
+    >>> float(np.arctan2(-0.0, -1.0)), float(angle_of(-0.0, -1.0))
+    (-3.141592653589793, 3.141592653589793)
+    """
+    phi = np.arctan2(dy, dx)
+    return np.where(phi <= -np.pi, np.pi, phi)
+
+
 def circular_mean(a, axis=None):
     """The mean direction of angles (radians): ``atan2(mean sin a, mean cos a)``, in (-pi, pi].
 
@@ -50,7 +63,7 @@ def circular_mean(a, axis=None):
     180.0
     """
     a = np.asarray(a, dtype=float)
-    return np.arctan2(np.sin(a).mean(axis=axis), np.cos(a).mean(axis=axis))
+    return angle_of(np.sin(a).mean(axis=axis), np.cos(a).mean(axis=axis))
 
 
 def round_half_away(x):

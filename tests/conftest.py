@@ -2,8 +2,18 @@
 from __future__ import annotations
 
 import matplotlib
+from hypothesis import HealthCheck, settings
 
 matplotlib.use("Agg")
+
+# Property tests (tests/properties/): few examples, derandomised, by default, so `make test`
+# stays within budget and gives the same result on every run; `--hypothesis-profile=long` for
+# a longer local search (hypothesis' own pytest option).
+_PROFILE = dict(deadline=None, database=None, print_blob=True,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+settings.register_profile("quick", max_examples=12, derandomize=True, **_PROFILE)
+settings.register_profile("long", max_examples=400, **_PROFILE)
+settings.load_profile("quick")
 
 
 def pytest_addoption(parser):

@@ -12,7 +12,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import angdiff, wrap_angle
+from ..geometry import angdiff, angle_of, wrap_angle
 
 __all__ = ["resample_curve", "sample_gradient", "fit_circle", "adjust_prior", "curve_support"]
 
@@ -71,7 +71,7 @@ def sample_gradient(s, phi, points):
     pts = v.as_points(points, "points", min_count=0)
     gx = ndi.map_coordinates(s * np.cos(phi), pts.T, order=1, mode="nearest")
     gy = ndi.map_coordinates(s * np.sin(phi), pts.T, order=1, mode="nearest")
-    return np.hypot(gx, gy), np.arctan2(gy, gx)
+    return np.hypot(gx, gy), angle_of(gy, gx)
 
 
 def fit_circle(points):

@@ -126,7 +126,7 @@ def saturation_distance(rgb) -> np.ndarray:
     True
     """
     c = _rgb(rgb)
-    return np.sqrt(np.clip((c ** 2).sum(axis=-1) - c.sum(axis=-1) ** 2 / 3, 0, None))
+    return np.sqrt(((c - c.mean(axis=-1, keepdims=True)) ** 2).sum(axis=-1))   # centred first
 
 
 def rgb2ihs(rgb, undefined_hue=np.nan) -> np.ndarray:

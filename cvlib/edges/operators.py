@@ -18,7 +18,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import wrap_angle
+from ..geometry import angle_of, wrap_angle
 
 __all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient",
            "difference_gradient", "laplacian_bb",
@@ -150,10 +150,9 @@ def magnitude_direction(gx, gy, y_up: bool = False):
     gy = v.as_float_array(gy, "gy")
     v.same_shape(("gx", gx), ("gy", gy))
     v.boolean(y_up, "y_up")
-    phi = np.arctan2(gy, gx)
+    phi = angle_of(gy, gx)
     if y_up:
-        phi = -phi
-        phi[phi == -np.pi] = np.pi
+        phi = np.where(phi == np.pi, np.pi, -phi)     # -phi, with -pi turned back into pi
     return np.hypot(gx, gy), phi
 
 
@@ -206,7 +205,7 @@ def difference_gradient(f, span: int = 1):
     base = f[:-n, :-n]
     d1 = f[:-n, n:] - base       # Eq. 3.24, Delta_1: along x (columns)
     d2 = f[n:, :-n] - base       # Delta_2: along y (rows)
-    return np.hypot(d1, d2), np.arctan2(d2, d1)
+    return np.hypot(d1, d2), angle_of(d2, d1)
 
 
 def laplacian_bb(f, mode: str = "reflect"):

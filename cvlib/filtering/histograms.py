@@ -106,7 +106,7 @@ def histogram(f, levels: int = 256, normalize: bool = False, *, binning: str = "
         f, levels = _levels_image(f, levels)
         h = np.bincount(f.ravel(), minlength=levels)
         return h / f.size if normalize else h
-    arr = v.as_array(f, "f", dtype_kind="buif")
+    arr = v.as_array(f, "f", ndim=(1, 2, 3), dtype_kind="buif")
     levels = v.integer(levels, "levels", min=2)
     if range is not None:
         range = v.pair(range, "range")
@@ -157,7 +157,9 @@ def equalize_map(f, levels: int = 256, method: str = "book"):
     method : {'book', 'opencv'}
         ``'book'``: ``q(p) = round((M-1) C(p))``; ``'opencv'``: ``q(p) = round((M-1)
         (C(p) - C_min) / (1 - C_min))`` with ``C_min`` the cumulative fraction of the darkest
-        level present, which sends that level to 0 (what ``cv2.equalizeHist`` does).
+        level present, which sends that level to 0 (what ``cv2.equalizeHist`` does, with its
+        arithmetic: a float32 scale, round half to even; an image of one grey level, where
+        C_min = 1, keeps its level, the identity table, as there).
 
     Returns
     -------
@@ -180,11 +182,18 @@ def equalize_map(f, levels: int = 256, method: str = "book"):
     [2, 2, 2, 3]
     """
     v.choice(method, "method", ("book", "opencv"))
-    c = cumulative_histogram(f, levels)
     if method == "opencv":
-        c_min = c[np.flatnonzero(np.diff(np.concatenate([[0.0], c])))[0]]
-        c = (c - c_min) / (1.0 - c_min) if c_min < 1 else np.zeros_like(c)
-        c = np.clip(c, 0.0, 1.0)
+        h = histogram(f, levels)
+        first = int(np.flatnonzero(h)[0])
+        if h[first] == h.sum():                        # one level: OpenCV keeps the image
+            return np.arange(levels, dtype=np.int64)
+        # OpenCV's arithmetic: a float32 scale and round half to even (cvRound)
+        scale = np.float32(levels - 1) / np.float32(h.sum() - h[first])
+        above = np.cumsum(h) - h[first]
+        lut = np.rint(above.astype(np.float32) * scale).astype(np.int64)
+        lut[:first] = 0
+        return np.clip(lut, 0, levels - 1)
+    c = cumulative_histogram(f, levels)
     return np.floor((levels - 1) * c + 0.5).astype(np.int64)
 
 

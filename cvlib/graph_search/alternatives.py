@@ -295,9 +295,13 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
 
     Notes
     -----
-    Dijkstra's algorithm with the priority ``(max so far, sum so far)``: g no longer builds up
-    with depth, so a good path can be followed for a long way. The bottleneck equals the
-    smallest tau for which start and goal are connected in ``{cost <= tau}``.
+    1. Dijkstra's algorithm with the priority ``(max so far, sum so far)``: g no longer builds
+       up with depth, so a good path can be followed for a long way. The bottleneck equals the
+       smallest tau for which start and goal are connected in ``{cost <= tau}``.
+    2. Dijkstra on the summed cost over the pixels with ``cost <= bottleneck``: the cheapest of
+       the paths with that bottleneck. Step 1 alone does not give it: its labels compare the
+       running maximum first, so a prefix with a lower maximum beats a cheaper prefix that is
+       still under the final bottleneck. ``stats`` describe step 1.
 
     Examples
     --------
@@ -316,17 +320,41 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
         if np.any(pts < 0) or np.any(pts[:, 0] >= M) or np.any(pts[:, 1] >= N):
             raise ValueError(f"`{name}` must lie inside the cost array of shape {cost.shape}")
     goal_set = {tuple(int(x) for x in p) for p in goals}
+    # Step 1: the bottleneck, by Dijkstra on the running maximum (the expansion order is the
+    # frontier of Fig. 4.14a).
+    found, order, pushed = _dijkstra(cost, starts, goal_set, moves, bottleneck=True)
+    if found is None:
+        raise ValueError("no path joins `start` and `goal` with these moves")
+    worst = found[1][0]
+    # Step 2: the cheapest path through the nodes no worse than the bottleneck.
+    (x, (_, total), parent), _, _ = _dijkstra(np.where(cost <= worst, cost, _INF), starts,
+                                              goal_set, moves, bottleneck=False)
+    path = np.array(_trace(parent, x), dtype=int)
+    out = (path, float(worst), float(total))
+    stats = {"expanded_order": order, "expanded": len(order), "pushed": pushed}
+    return out + (stats,) if return_stats else out
+
+
+def _dijkstra(cost, starts, goal_set, moves, *, bottleneck):
+    """Dijkstra over the pixel grid from several starts to the first goal reached.
+
+    The label of a node is ``(max so far, sum so far)`` if `bottleneck`, else ``(0, sum)``;
+    infinite costs are walls. Returns ``((goal, label, parent) or None, order, pushed)``.
+    """
+    M, N = cost.shape
     counter = itertools.count()
-    best, parent, heap, pushed = {}, {}, [], []
+    best, parent, heap, pushed, done, order = {}, {}, [], [], set(), []
+
+    def push(y, key, x):
+        if key < best.get(y, (_INF, _INF)):
+            best[y], parent[y] = key, x
+            heapq.heappush(heap, (key, next(counter), y))
+            pushed.append((y, len(order)))
+
     for p in starts:
         p = (int(p[0]), int(p[1]))
-        key = (cost[p], cost[p])
-        if key < best.get(p, (_INF, _INF)):
-            best[p], parent[p] = key, None
-            heapq.heappush(heap, (key, next(counter), p))
-            pushed.append((p, 0))
-    done = set()
-    order = []
+        if cost[p] < _INF:
+            push(p, (cost[p] if bottleneck else 0.0, cost[p]), None)
     while heap:
         key, _, x = heapq.heappop(heap)
         if x in done or key > best[x]:
@@ -334,17 +362,10 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
         done.add(x)
         order.append(x)
         if x in goal_set:
-            path = np.array(_trace(parent, x), dtype=int)
-            out = (path, float(key[0]), float(key[1]))
-            stats = {"expanded_order": order, "expanded": len(order), "pushed": pushed}
-            return out + (stats,) if return_stats else out
+            return (x, key, parent), order, pushed
         for dr, dc in _MOVES[moves]:
             y = (x[0] + dr, x[1] + dc)
-            if 0 <= y[0] < M and 0 <= y[1] < N and y not in done:
-                ky = (max(key[0], cost[y]), key[1] + cost[y])
-                if ky < best.get(y, (_INF, _INF)):
-                    best[y], parent[y] = ky, x
-                    heapq.heappush(heap, (ky, next(counter), y))
-                    pushed.append((y, len(order)))
-    raise ValueError("no path joins `start` and `goal` with these moves")
+            if 0 <= y[0] < M and 0 <= y[1] < N and y not in done and cost[y] < _INF:
+                push(y, (max(key[0], cost[y]) if bottleneck else 0.0, key[1] + cost[y]), x)
+    return None, order, pushed
 

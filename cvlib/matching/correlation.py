@@ -259,6 +259,12 @@ def local_mean_std(f, window: int):
     -------
     mean, std : (H, W) ndarrays
 
+    Notes
+    -----
+    ``std = sqrt(E[g^2] - E[g]^2)`` with the window means of scipy's ``uniform_filter``, where
+    ``g = f - mean(f)``: without the centring, an image of values near 1e8 would lose every
+    digit of its variance in the subtraction.
+
     Examples
     --------
     >>> mean, std = local_mean_std(np.tile([0.0, 2.0], (5, 3)), 3)     # columns 0, 2, 0, 2, ...
@@ -267,9 +273,11 @@ def local_mean_std(f, window: int):
     """
     f = v.as_image(f, "f")
     window = v.odd(window, "window")
-    mean = ndi.uniform_filter(f, window)
-    sq = ndi.uniform_filter(f * f, window)
-    return mean, np.sqrt(np.maximum(sq - mean * mean, 0.0))
+    centre = float(np.mean(f))         # the std is offset-invariant; centring keeps E[g^2] -
+    g = f - centre                     # E[g]^2 from cancelling digits on a large offset
+    mean = ndi.uniform_filter(g, window)
+    sq = ndi.uniform_filter(g * g, window)
+    return mean + centre, np.sqrt(np.maximum(sq - mean * mean, 0.0))
 
 
 def argbest(score, kind: str = "max"):

@@ -198,6 +198,25 @@ class _Regions:
             self.summary[i] = self.H.combine(self.summary[i], self.summary.pop(j))
 
 
+def _connected_pieces(labels, mask, leaves):
+    """Zero the pixels outside `mask` and give each 4-connected piece of a leaf its own label.
+
+    A leaf that holds masked-out pixels can fall apart into pieces that do not touch; as one
+    label they would make a disconnected region.
+    """
+    from scipy import ndimage as ndi
+    labels = np.where(mask, labels, 0)
+    top = int(labels.max())
+    for k, (r, c, s) in enumerate(leaves, start=1):
+        if mask[r:r + s, c:c + s].all():
+            continue
+        pieces, n = ndi.label(labels[r:r + s, c:c + s] == k)
+        for piece in range(2, n + 1):
+            top += 1
+            labels[r:r + s, c:c + s][pieces == piece] = top
+    return labels
+
+
 def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | None = None,
                     min_size: int = 1, mask=None, return_leaves: bool = False):
     """Region growing by split and merge on a quadtree, then merging of adjacent regions.
@@ -226,6 +245,9 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
        merge the pair with the closest means (ties: the smaller labels first), update its
        neighbours' candidate pairs, and repeat.
 
+    With a `mask`, a leaf that holds masked-out pixels may fall apart; each of its 4-connected
+    pieces starts step 2 as a region of its own, so every final region is connected.
+
     The book leaves the merge order of step 2 open, but the result depends on it: H of a
     union is not determined by pairwise tests (three regions may pass in pairs and fail
     together). The order is fixed here as stated. Every final region satisfies H (Eq. 5.5),
@@ -250,7 +272,7 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
     H = _predicate(T, H)
     labels = leaf_labels(f.shape, leaves)                          # Step 2
     if mask is not None:
-        labels[~np.asarray(mask, bool)] = 0
+        labels = _connected_pieces(labels, np.asarray(mask, bool), leaves)
     regions = _Regions(f, labels, H)
     neighbours: dict = {k: set() for k in regions.pixels}
     for i, j in common_boundaries(labels):
@@ -329,7 +351,7 @@ def state_space_merge(f, labels0, *, objective=None, lam: float = 1.0,
         raise TypeError(f"`objective` must be callable, got {v.describe(objective)}")
     lab0 = relabel_raster(lab0)
     n = int(lab0.max())
-    flat, values = lab0.ravel() - 1, f.ravel()
+    flat, values = lab0.ravel() - 1, f.ravel() - f.mean()   # centred: q - s^2/c keeps its digits
     count = np.bincount(flat, minlength=n).astype(float)
     total = np.bincount(flat, values, minlength=n)
     squares = np.bincount(flat, values ** 2, minlength=n)

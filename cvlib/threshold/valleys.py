@@ -20,7 +20,7 @@ def histogram(f, nbins: int = 256, range=None):
     Parameters
     ----------
     f : array
-        Grey levels (any shape).
+        Grey levels (1-D to 3-D).
     nbins : int
         Number of bins for float data; integer data get one bin per integer value.
     range : (float, float), optional
@@ -147,16 +147,30 @@ def otsu(f, nbins: int = 256, *, range=None) -> float:
     variance is w0 w1 (m0 - m1)^2; the threshold is the centre of the best bin k (the object
     is f > T).
 
+    An image of one grey level (or a histogram with one occupied bin) has no split; its
+    threshold is that value (the bin's centre), as ``skimage.filters.threshold_otsu`` returns.
+    A bool image is binned as the integers 0 and 1, so T = 0; scikit-image bins it as a float
+    image in [0, 1] (256 bins, T = 1/512): the object ``f > T`` is the same.
+
     Examples
     --------
     >>> otsu(np.array([1, 1, 2, 8, 9, 9], dtype=np.uint8))
     2.0
+    >>> otsu(np.full((2, 3), 7, dtype=np.uint8))
+    7.0
     """
     w, centers = _counts(f, nbins, range)
+    if not isinstance(f, tuple) and range is None:
+        values = np.asarray(f).ravel()
+        if np.all(values == values[0]):
+            return float(values[0])
     return _otsu_of_counts(w, centers)
 
 
 def _otsu_of_counts(w, centers):
+    occupied = np.flatnonzero(w)
+    if len(occupied) <= 1:                       # nothing to split: the one value present
+        return float(centers[occupied[0] if len(occupied) else 0])
     w0 = np.cumsum(w)[:-1]
     w1 = w.sum() - w0
     m0 = np.cumsum(w * centers)[:-1] / np.maximum(w0, 1e-300)
