@@ -101,8 +101,9 @@ def pq_to_stereographic(p, q):
     >>> float(f), float(g)
     (0.6666666666666666, 0.0)
     """
-    p = v.as_float_array(p, "p", ndim=None)
-    q = v.as_float_array(q, "q", ndim=None)
+    p = v.as_float_array(p, "p", ndim=(0, 1, 2, 3))
+    q = v.as_float_array(q, "q", ndim=(0, 1, 2, 3))
+    v.same_shape(("p", p), ("q", q))
     k = 1.0 + np.sqrt(1.0 + p * p + q * q)
     return 2.0 * p / k, 2.0 * q / k
 
@@ -117,8 +118,9 @@ def stereographic_to_pq(f, g):
     >>> [float(x) for x in stereographic_to_pq(*pq_to_stereographic(0.3, -2.0))]
     [0.3, -2.0]
     """
-    f = v.as_float_array(f, "f", ndim=None)
-    g = v.as_float_array(g, "g", ndim=None)
+    f = v.as_float_array(f, "f", ndim=(0, 1, 2, 3))
+    g = v.as_float_array(g, "g", ndim=(0, 1, 2, 3))
+    v.same_shape(("f", f), ("g", g))
     rho2 = f * f + g * g
     if np.any(rho2 >= 4):
         raise ValueError("`f`, `g` must lie inside the circle f^2 + g^2 < 4 (the limb and "

@@ -96,6 +96,10 @@ def frame_average(frames) -> np.ndarray:
 
     Ballard & Brown §2.3.1 (video-rate averaging).
 
+    Parameters
+    ----------
+    frames : (T, N), (T, H, W) or (T, H, W, 3) array_like
+
     Examples
     --------
     >>> frame_average([[1.0, 2.0], [3.0, 4.0]]).tolist()

@@ -137,7 +137,7 @@ def vidicon_lag(frames, lag: float = LAG["vidicon"]) -> np.ndarray:
 
     Parameters
     ----------
-    frames : (T, ...) array_like
+    frames : (T,), (T, N), (T, H, W) or (T, H, W, 3) array_like
     lag : float in [0, 1)
 
     Ballard & Brown §2.3.1 (vidicon persistence; the plumbicon's is negligible), Fig. 2.20.
@@ -147,7 +147,7 @@ def vidicon_lag(frames, lag: float = LAG["vidicon"]) -> np.ndarray:
     >>> vidicon_lag(np.ones(3), 0.5).tolist()
     [0.5, 0.75, 0.875]
     """
-    x = v.as_float_array(frames, "frames")
+    x = v.as_float_array(frames, "frames", ndim=(1, 2, 3, 4))
     lag = v.in_range(lag, "lag", 0, 1, hi_open=True)
     out = np.empty_like(x)
     prev = np.zeros(x.shape[1:])

@@ -85,6 +85,8 @@ def keypoint_templates(images, keypoints, size=15):
     [[44.0, 45.0, 46.0], [54.0, 55.0, 56.0], [64.0, 65.0, 66.0]]
     """
     size = v.odd(size, "size", min=1)
+    if images is None or isinstance(images, (str, bytes)) or not hasattr(images, "__len__"):
+        raise TypeError(f"`images` must be a sequence of 2-D images, got {v.describe(images)}")
     if len(images) != len(keypoints) or len(images) == 0:
         raise ValueError("`images` and `keypoints` must be non-empty and of the same length")
     h = size // 2

@@ -158,7 +158,7 @@ def density(f, eps=None):
     >>> np.round(density([[0.0, np.e - 1]], eps=1.0), 12).tolist()
     [[0.0, 1.0]]
     """
-    f = v.as_float_array(f, "f")
+    f = v.as_float_array(f, "f", ndim=(1, 2, 3))
     if f.min() < 0:
         raise ValueError(f"`f` must be non-negative, got minimum {f.min()!r}")
     eps = _default_eps(f, eps)

@@ -49,7 +49,7 @@ def quantize(f, levels: int = 256, value_range=None):
     >>> quantize([0.0, 0.49, 0.5, 1.0], levels=2).tolist()
     [0, 0, 1, 1]
     """
-    f = v.as_float_array(f, "f")
+    f = v.as_float_array(f, "f", ndim=(1, 2, 3))
     levels = v.integer(levels, "levels", min=2)
     lo, hi = (float(f.min()), float(f.max())) if value_range is None else \
         v.pair(value_range, "value_range")

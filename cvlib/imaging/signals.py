@@ -47,7 +47,8 @@ def image_axes(img, kind: str = "scalar") -> dict:
     Notes
     -----
     The book prints the colour vector as {red, blue, green}; cvlib (and every image library) uses
-    channel-last (R, G, B).
+    channel-last (R, G, B). Only the shape is read, so NaN values are accepted (a hue image is
+    NaN where the hue is undefined).
 
     Ballard & Brown §2.2.1.
 
@@ -74,7 +75,7 @@ def as_float(img) -> np.ndarray:
     >>> as_float(np.array([0, 51, 255], dtype=np.uint8)).tolist()
     [0.0, 0.2, 1.0]
     """
-    arr = v.as_array(img, "img", dtype_kind="buf")
+    arr = v.as_array(img, "img", ndim=(1, 2, 3), dtype_kind="buf")
     if arr.dtype.kind == "u":
         return arr.astype(np.float64) / np.iinfo(arr.dtype).max
     return arr.astype(np.float64)
@@ -90,7 +91,7 @@ def as_ubyte(img) -> np.ndarray:
     >>> as_ubyte([0.0, 0.2, 1.0]).tolist()
     [0, 51, 255]
     """
-    arr = v.as_float_array(img, "img")
+    arr = v.as_float_array(img, "img", ndim=(1, 2, 3))
     if arr.min() < 0 or arr.max() > 1:
         raise ValueError(f"`img` must lie in [0, 1], got values in [{arr.min():g}, {arr.max():g}]")
     return np.round(arr * 255).astype(np.uint8)

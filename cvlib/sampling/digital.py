@@ -181,7 +181,7 @@ def quantize_codes(img, bits: int) -> np.ndarray:
     [0, 0, 1, 1]
     """
     bits = v.integer(bits, "bits", min=1, max=8)
-    arr = v.as_array(img, "img", dtype_kind="buif")
+    arr = v.as_array(img, "img", ndim=(1, 2, 3), dtype_kind="buif")
     if arr.dtype == np.uint8:
         return (arr >> (8 - bits)).astype(np.uint8)
     if arr.dtype.kind in "iu":

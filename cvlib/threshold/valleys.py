@@ -191,7 +191,7 @@ def apply(f, T: float) -> np.ndarray:
     >>> apply(np.array([1, 2, 3]), 2)
     array([False, False,  True])
     """
-    arr = v.as_float_array(f, "f")
+    arr = v.as_float_array(f, "f", ndim=(1, 2, 3))
     if np.ndim(T) == 0:
         return arr > v.number(T, "T")
     T = v.as_float_array(T, "T")
