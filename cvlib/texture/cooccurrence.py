@@ -157,7 +157,8 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
         dr, dc = v.pair(offset, "offset", kind=v.integer)
     H, W = q.shape
     if abs(dr) >= H or abs(dc) >= W:
-        raise ValueError(f"the offset ({dr}, {dc}) does not fit in an image of shape {q.shape}")
+        raise ValueError(f"`d`/`theta` (or `offset`): the offset ({dr}, {dc}) does not fit in "
+                         f"`q` of shape {q.shape}")
     # Step 2: x runs over the pixels whose partner x + (dr, dc) is inside the image.
     a = q[max(0, -dr):H - max(0, dr), max(0, -dc):W - max(0, dc)]
     b = q[max(0, dr):H - max(0, -dr), max(0, dc):W - max(0, -dc)]
