@@ -126,8 +126,7 @@ def test_downsample_is_the_block_mean_and_replicate_its_right_inverse(f, k):
     d = sampling.downsample(x, k)
     assert np.allclose(d, x.reshape(M // k, k, N // k, k).mean(axis=(1, 3)))
     assert np.allclose(sampling.downsample(sampling.replicate(d, k), k), d)
-    assert np.allclose(pyramids.consolidate(x, k), d * k * k) or \
-        np.allclose(pyramids.consolidate(x, k), d)
+    assert np.allclose(pyramids.consolidate(x, k), d)
 
 
 @given(images(dtypes=(np.bool_,)), st.sampled_from([4, 8]))
