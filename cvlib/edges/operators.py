@@ -73,6 +73,13 @@ def sobel(f, normalize: bool = False, mode: str = "reflect"):
     gx, gy : (M, N) ndarray
         Responses of ``MASKS['sobel_x']`` and ``MASKS['sobel_y']``.
 
+    Notes
+    -----
+    Equal to ``scipy.ndimage.sobel(f, axis=1)`` and ``axis=0`` with the same `mode`. An image
+    smaller than 2 x 2 is refused, where scipy returns a result: across a single row or column
+    the reflected derivative is 0 by construction, which would read as "no edge" rather than
+    "no data".
+
     Examples
     --------
     >>> ramp = np.add.outer(2.0 * np.arange(5), 3.0 * np.arange(6))  # f = 3 col + 2 row

@@ -132,7 +132,10 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
     fact ``S(d, theta + pi) = S(d, theta)^T``, so the merged matrix ``(S + S^T)/2`` is symmetric
     (scikit-image's ``symmetric`` adds ``S^T`` without the 1/2, which normalisation cancels).
     The printed offset ``(d cos theta, d sin theta)`` is not an integer vector on the diagonals;
-    this uses the chessboard (d, d).
+    this uses the chessboard (d, d). An offset that does not fit in the image raises
+    ValueError, where ``skimage.feature.graycomatrix`` returns a zero matrix (which cannot be
+    normalised). The angle is counter-clockwise with y up (``(-1, 1)`` at pi/4);
+    scikit-image's angle is measured with rows down, so its angle is ``pi - theta``.
 
     Examples
     --------

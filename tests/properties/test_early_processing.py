@@ -107,6 +107,7 @@ def test_correlation_and_ncc_against_scipy_and_skimage(f, data):
     ok = np.array([[np.std(x[r:r + h, c:c + w]) > 1e-6 for c in range(n.shape[1])]
                    for r in range(n.shape[0])])              # both sigmas > 0: they agree
     assert np.allclose(n[ok], ref[ok], atol=1e-6)
+    assert np.all(n[~ok] == 0) and np.allclose(ref[~ok], 0, atol=1e-6)   # flat: 0 in both
 
 
 @given(images(dtypes=(np.uint8, np.float64, np.bool_)))
