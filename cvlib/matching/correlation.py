@@ -228,7 +228,8 @@ def ncc_map(f, t, eps: float = 1e-12, method: str = "direct", centred: bool = Tr
         f = f - f.mean()  # N is offset-invariant; centring keeps the window sums well conditioned
         tz = t - t.mean()
         mean_f = _box_sum(f, h, w) / npix
-        var_f = np.maximum(_box_sum(f ** 2, h, w) / npix - mean_f ** 2, 0.0)
+        # the integral image's round-off grows with the whole image's sum, not the window's
+        var_f = _variance(_box_sum(f ** 2, h, w) / npix, mean_f, floor=np.sum(f ** 2) / npix)
     else:
         tz = t
         var_f = np.maximum(_box_sum(f ** 2, h, w) / npix, 0.0)
@@ -263,7 +264,8 @@ def local_mean_std(f, window: int):
     -----
     ``std = sqrt(E[g^2] - E[g]^2)`` with the window means of scipy's ``uniform_filter``, where
     ``g = f - mean(f)``: without the centring, an image of values near 1e8 would lose every
-    digit of its variance in the subtraction.
+    digit of its variance in the subtraction. A window whose variance is within the round-off
+    of the subtraction (64 ulps of ``E[g^2] + max g^2``) is flat: its std is 0, not ~1e-6.
 
     Examples
     --------
@@ -277,7 +279,16 @@ def local_mean_std(f, window: int):
     g = f - centre                     # E[g]^2 from cancelling digits on a large offset
     mean = ndi.uniform_filter(g, window)
     sq = ndi.uniform_filter(g * g, window)
-    return mean + centre, np.sqrt(np.maximum(sq - mean * mean, 0.0))
+    # uniform_filter's running sums carry round-off from the whole line: floor at max g^2
+    return mean + centre, np.sqrt(_variance(sq, mean, floor=float(np.max(g * g))))
+
+
+def _variance(mean_sq, mean, floor=0.0):
+    """``E[g^2] - E[g]^2``, with what lies within its round-off (a few ulps of ``E[g^2]``, or
+    of `floor` where the sums came from a larger total) set to 0: a flat window has variance
+    0, not the square root of a rounding error."""
+    var = mean_sq - mean * mean
+    return np.where(var > 64 * np.finfo(np.float64).eps * (mean_sq + floor), var, 0.0)
 
 
 def argbest(score, kind: str = "max"):

@@ -33,6 +33,9 @@ FIXED_IMAGE = {
     "cvlib.dynprog.keypoint_templates",         # key points inside each image
     "cvlib.contours.follow_surface_3d",         # a seed inside the volume
 }
+# NaN is a documented result of these (an undefined hue, the printed formula's breakdown).
+NAN_DOCUMENTED = {"cvlib.color.hue", "cvlib.color.hue_as_printed", "cvlib.color.rgb2ihs",
+                  "cvlib.threshold.colour_features"}
 FUNCTIONS = [(q, fn, first) for q, fn, first in image_functions() if q not in FIXED_IMAGE]
 SHAPED = {id(GREY): "grey", id(LABELS): "labels", id(BINARY): "binary"}
 
@@ -72,7 +75,7 @@ def reshaped(kwargs, shape):
 
 
 @pytest.mark.parametrize("qualname, fn, first", FUNCTIONS, ids=[q for q, _, _ in FUNCTIONS])
-@settings(max_examples=6)
+@settings(max_examples=max(6, settings.default.max_examples // 8))   # 170 functions: fewer each
 @given(data=st.data())
 def test_generated_image_returns_or_raises_a_clear_error(qualname, fn, first, data):
     valid, kwargs = valid_call(qualname, fn, first)
@@ -87,6 +90,8 @@ def test_generated_image_returns_or_raises_a_clear_error(qualname, fn, first, da
             out = fn(image, **kwargs)
     except (ValueError, TypeError) as exc:
         assert "`" in str(exc), f"{type(exc).__name__} without a parameter name: {exc}"
+        return
+    if qualname in NAN_DOCUMENTED:
         return
     for value in (out if isinstance(out, tuple) else (out,)):
         if isinstance(value, np.ndarray) and value.dtype.kind == "f":

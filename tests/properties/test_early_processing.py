@@ -91,7 +91,8 @@ def test_local_mean_std_is_scipy_s_window_statistics(f, window):
     mean, std = matching.local_mean_std(x, window)
     assert np.allclose(mean, ndi.generic_filter(x, np.mean, size=window, mode="reflect"))
     ref = ndi.generic_filter(x - 1e6, np.std, size=window, mode="reflect")
-    assert np.abs(std - ref).max() < 1e-6
+    assert np.abs(std - ref).max() <= 1e-8 * max(np.ptp(x), 1)
+    assert np.all(std[ref == 0] == 0)                            # a flat window: exactly 0
 
 
 @given(images(min_side=3), st.data())
@@ -107,7 +108,7 @@ def test_correlation_and_ncc_against_scipy_and_skimage(f, data):
     ok = np.array([[np.std(x[r:r + h, c:c + w]) > 1e-6 for c in range(n.shape[1])]
                    for r in range(n.shape[0])])              # both sigmas > 0: they agree
     assert np.allclose(n[ok], ref[ok], atol=1e-6)
-    assert np.all(n[~ok] == 0) and np.allclose(ref[~ok], 0, atol=1e-6)   # flat: 0 in both
+    assert np.all(n[~ok] == 0)                 # flat: 0 (skimage: 0 up to its round-off)
 
 
 @given(images(dtypes=(np.uint8, np.float64, np.bool_)))

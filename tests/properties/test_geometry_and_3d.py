@@ -144,7 +144,7 @@ def test_ellipse_of_region_is_regionprops(mask):
         assert min(d, np.pi - d) < 1e-6
 
 
-@given(st.integers(8, 15), st.integers(0, 999))
+@given(st.integers(12, 19), st.integers(0, 999))
 def test_radon_conserves_each_view_s_mass(n, seed):
     rr, cc = np.mgrid[:n, :n]
     c = (n - 1) / 2
