@@ -32,13 +32,20 @@ def angdiff(a, b):
     >>> round(float(angdiff(0.1, 2 * np.pi - 0.1)), 12)
     0.2
     """
-    return (np.asarray(a, dtype=float) - np.asarray(b, dtype=float) + np.pi) % (2 * np.pi) - np.pi
+    return _half_open(np.asarray(a, dtype=float) - np.asarray(b, dtype=float), 2 * np.pi)
+
+
+def _half_open(a, period):
+    """`a` wrapped into [-period/2, period/2): ``%`` rounds a tiny negative ``a + period/2`` up
+    to `period`, which would give +period/2."""
+    r = (a + period / 2) % period - period / 2
+    return np.where(r >= period / 2, r - period, r)[()]
 
 
 def wrap_angle(a, period: float = 2 * np.pi):
     """Wrap angles into [-period/2, period/2) (use ``period=np.pi`` for undirected lines)."""
     period = v.positive(period, "period")
-    return (np.asarray(a, dtype=float) + period / 2) % period - period / 2
+    return _half_open(np.asarray(a, dtype=float), period)
 
 
 def angle_of(dy, dx):
@@ -51,7 +58,7 @@ def angle_of(dy, dx):
     (-3.141592653589793, 3.141592653589793)
     """
     phi = np.arctan2(dy, dx)
-    return np.where(phi <= -np.pi, np.pi, phi)
+    return np.where(phi <= -np.pi, np.pi, phi)[()]
 
 
 def circular_mean(a, axis=None):

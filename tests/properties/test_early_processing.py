@@ -194,3 +194,16 @@ def test_fields_weave_back_and_scan_unscan(f):
     values = devices.scan(np.asarray(f, np.float64), spot_sigma=0.0)
     values = values[0] if isinstance(values, tuple) else values
     assert np.allclose(devices.unscan(values, f.shape), f)
+
+
+edge_angles = st.sampled_from([np.pi, -np.pi, np.nextafter(np.pi, 4), np.nextafter(-np.pi, -4),
+                               0.0, -0.0, 1e-17, -1e-17, 2 * np.pi, 3 * np.pi, -3 * np.pi])
+
+
+@given(st.one_of(edge_angles, st.floats(-20, 20)), st.one_of(edge_angles, st.floats(-20, 20)))
+def test_angle_differences_and_wraps_stay_half_open(a, b):
+    d = geometry.angdiff(a, b)
+    assert -np.pi <= d < np.pi and np.isclose(np.cos(d), np.cos(a - b))
+    for period in (2 * np.pi, np.pi):
+        w = geometry.wrap_angle(a, period)
+        assert -period / 2 <= w < period / 2
