@@ -80,7 +80,8 @@ def _stage_dp(s, phi, N, alpha, valid, allowed):
         stages.append(F)
         codes.append(code)
     if not np.isfinite(F).any():
-        raise ValueError(f"no curve of {N} pixels satisfies the constraints")
+        raise ValueError(f"no curve of `N`={N} pixels satisfies the constraints (`T`, "
+                         f"`successors`) in `s` of shape {s.shape}")
     y = np.unravel_index(int(np.argmax(F)), F.shape)            # ties: lowest flat index
     path = [y]
     for code in codes[::-1]:
@@ -115,7 +116,8 @@ def _doubling_dp(s, phi, N, alpha, valid, allowed):
         S = np.where(np.isfinite(best), best, -np.inf)
         levels.append(S)
     if not np.isfinite(S).any():
-        raise ValueError(f"no curve of {N} pixels satisfies the constraints")
+        raise ValueError(f"no curve of `N`={N} pixels satisfies the constraints (`T`, "
+                         f"`successors`) in `s` of shape {s.shape}")
     x = np.unravel_index(int(np.argmax(S)), S.shape)
 
     def expand(x, level):

@@ -311,7 +311,7 @@ def threshold(mag, T=None, percentile=None):
     >>> threshold([[1, 5], [3, 9]], percentile=50).tolist()
     [[False, True], [False, True]]
     """
-    mag = v.as_float_array(mag, "mag")
+    mag = v.as_float_array(mag, "mag", ndim=(1, 2, 3))
     if (T is None) == (percentile is None):
         raise ValueError(f"give exactly one of `T` and `percentile`, got T={T!r}, "
                          f"percentile={percentile!r}")

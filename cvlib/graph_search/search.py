@@ -200,6 +200,10 @@ def edge_path(s, phi, start, goal, *, T=0.0, cost=None, h="zero", h_scale=None, 
     from .graph import make_cost, make_heuristic, pixel_successors
     start = tuple(int(x) for x in v.pair(start, "start", kind=lambda x, n: v.integer(x, n, min=0)))
     goal = tuple(int(x) for x in v.pair(goal, "goal", kind=lambda x, n: v.integer(x, n, min=0)))
+    shape = np.shape(s)
+    for name, p in (("start", start), ("goal", goal)):
+        if len(shape) == 2 and not (p[0] < shape[0] and p[1] < shape[1]):
+            raise ValueError(f"`{name}` must be a pixel of `s` of shape {shape}, got {p}")
     if cost is None:
         cost = make_cost(s, phi)
     succ = pixel_successors(s, phi, T, cost=cost, angle_tol=angle_tol, bridge=bridge,

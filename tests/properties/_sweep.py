@@ -32,7 +32,8 @@ IMAGES = {
     "labels": [LABELS], "mask": [BINARY], "binary": [BINARY],
 }
 IMAGE_NAMES = {"f", "img", "image", "frame", "exposure_img", "radiance_img", "impedance_img",
-               "slice_image", "f0", "f_mod", "texture", "irradiance"} | set(IMAGES)
+               "slice_image", "f0", "f_mod", "texture", "irradiance", "s", "mag", "q",
+               "cost", "score"} | set(IMAGES)
 _rr, _cc = np.mgrid[:64, :64]
 GREY64 = _rng.random((64, 64)) * (np.hypot(_rr - 31.5, _cc - 31.5) < 28)   # 0 outside a disk
 SIGNAL = _rng.random(16)
@@ -42,7 +43,8 @@ DEFAULT_IMAGES = [GREY, LEVELS, BINARY, RGB, GREY64, SIGNAL]
 # of x, a modulation frequency.
 NOT_IMAGES = {"cvlib.imaging.fixation_depth", "cvlib.imaging.perspective_matrix",
               "cvlib.imaging.sift", "cvlib.sampling.sample", "cvlib.sampling.sample2d",
-              "cvlib.ranging.ambiguity_interval"}
+              "cvlib.ranging.ambiguity_interval",
+              "cvlib.sampling.axial_to_offset", "cvlib.sampling.hex_centers"}  # q: hex axial
 
 
 def _lambert():
@@ -58,6 +60,19 @@ def _semantic():
     from cvlib.regions import H_range  # noqa: F401  (the growing itself needs only callables)
     return dict(T1=0.3, T2=0.6, T3=0.8, c1=1.0, c2=1.0, region_model=lambda m: np.ones(2) / 2,
                 boundary_model=lambda m: np.ones((2, 2)) / 4, interpretations=["a", "b"])
+
+
+def _edge_template():
+    from cvlib.boundary_search import edge_template_from_mask
+    offsets, orient = edge_template_from_mask(BINARY[:8, :8] | True)
+    return dict(phi=np.zeros((12, 12)), offsets=offsets, orient=orient)
+
+
+def _rtable():
+    from cvlib.hough import build_rtable
+    square = np.zeros((8, 8))
+    square[2:6, 2:6] = 1.0
+    return dict(phi=np.zeros((12, 12)), rtable=build_rtable(square))
 
 
 # Valid calls that a name cannot say: qualified name -> (image, keyword arguments); a callable
@@ -101,6 +116,14 @@ CALLS = {
                                             dict(min_count=1)),
     "cvlib.tomography.fourier_slice": (GREY64, dict(theta_deg=30.0)),
     "cvlib.tomography.radon": (GREY64, dict(theta_deg=[0.0, 45.0])),
+    "cvlib.boundary_search.divide_and_conquer": (GREY, dict(A=(2, 2), B=(9, 9))),
+    "cvlib.boundary_search.edge_template_counts": (GREY, _edge_template),
+    "cvlib.boundary_search.edge_template_search": (GREY, _edge_template),
+    "cvlib.edges.threshold": (GREY, dict(T=0.5)),
+    "cvlib.graph_search.stroke_mask": (GREY, dict(phi=np.zeros((12, 12)), thresh=0.5)),
+    "cvlib.hough.generalized_hough": (GREY, _rtable),
+    "cvlib.hough.hough_circle_gradient": (GREY, dict(phi=np.zeros((12, 12)), radii=[2, 3])),
+    "cvlib.texture.sgld_stack": (LEVELS // 64, dict(ds=[1], thetas=[0.0])),
 }
 
 # Other required arguments, by name.
@@ -115,6 +138,7 @@ FILL = {
     "labels0": LABELS, "x0": 0.0, "c1": (0.0, 0.0), "c2": (1.0, 1.0), "out_shape": (6, 6),
     "falloff": 0.1, "theta_max": 0.5, "p0": 0.0, "q0": 0.0, "thresholds": [0.3, 0.6],
     "fixed": None, "reflectance": None, "operator": "sobel", "matrix": np.eye(3),
+    "phi": np.zeros((12, 12)), "goal": (10, 10), "ideal": BINARY, "points": [[2, 2], [3, 5]],
 }
 
 

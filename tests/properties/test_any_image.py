@@ -36,7 +36,13 @@ FIXED_IMAGE = {
 # NaN is a documented result of these (an undefined hue, the printed formula's breakdown).
 NAN_DOCUMENTED = {"cvlib.color.hue", "cvlib.color.hue_as_printed", "cvlib.color.rgb2ihs",
                   "cvlib.threshold.colour_features"}
-FUNCTIONS = [(q, fn, first) for q, fn, first in image_functions() if q not in FIXED_IMAGE]
+# Defects found here in files outside this test's reach, reported: strict xfail, so that the
+# fix shows up as a failure to remove the entry.
+KNOWN = {"cvlib.hough.hough_circle_gradient":
+         "IndexError on a 1 x 1 image (no vote inside: np.r_[True, empty] in circles.py)"}
+FUNCTIONS = [pytest.param(q, fn, first, id=q, marks=[pytest.mark.xfail(
+                 strict=True, reason=KNOWN[q])] if q in KNOWN else [])
+             for q, fn, first in image_functions() if q not in FIXED_IMAGE]
 SHAPED = {id(GREY): "grey", id(LABELS): "labels", id(BINARY): "binary"}
 
 
@@ -74,7 +80,7 @@ def reshaped(kwargs, shape):
     return out
 
 
-@pytest.mark.parametrize("qualname, fn, first", FUNCTIONS, ids=[q for q, _, _ in FUNCTIONS])
+@pytest.mark.parametrize("qualname, fn, first", FUNCTIONS)
 @settings(max_examples=max(6, settings.default.max_examples // 8))   # 170 functions: fewer each
 @given(data=st.data())
 def test_generated_image_returns_or_raises_a_clear_error(qualname, fn, first, data):
