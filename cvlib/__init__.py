@@ -27,6 +27,9 @@ def __getattr__(name: str):
     if name == "check":
         from .checks import check
         return check
+    if name in ("submit", "feedback"):  # hand-ins on the course hub (cvlib.classroom)
+        from . import classroom
+        return getattr(classroom, name)
     if name in _submodules():
         module = importlib.import_module(f".{name}", __name__)
         globals()[name] = module
@@ -35,4 +38,4 @@ def __getattr__(name: str):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_submodules()) | {"check"})
+    return sorted(set(globals()) | set(_submodules()) | {"check", "submit", "feedback"})

@@ -10,6 +10,9 @@ Subcommands::
     cvlib grade SUB --out DIR grade a submission (folder or chNN.py) in a sandbox
     cvlib grade --batch SUBS --out DIR [--jobs N]   grade every student folder of SUBS
     cvlib release OUT         build the student bundle in OUT and verify it
+    cvlib submit [N ...]      hand in chNN.py files to the course hub (in a hub server)
+    cvlib feedback            show the feedback the instructor returned
+    cvlib hub ACTION          the course's JupyterHub: start, stop, collect, grade, return ...
 """
 from __future__ import annotations
 
@@ -130,6 +133,25 @@ def build_parser() -> argparse.ArgumentParser:
                    help="quick: scan, collect the tests, run the exercise notebooks; full: also "
                         "run the bundle's whole test suite (default quick)")
     p.set_defaults(run=_instructor("cvlib.grading.release"))
+
+    p = sub.add_parser("submit", help="hand in chapter files to the course hub",
+                       description="Hand in chNN.py files from your server on the course's "
+                                   "JupyterHub; the hub records the time.")
+    p.add_argument("chapters", nargs="*", metavar="CHAPTER",
+                   help="chapters to hand in (2, ch02, ch02.py); none: every chNN.py")
+    p.add_argument("--dir", help="the folder holding the files (default: here if it has chNN.py "
+                                 "files, else ~/course/exercises)")
+    p.add_argument("--list", action="store_true", help="list your hand-ins instead")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.classroom.client").main(a))
+
+    p = sub.add_parser("feedback", help="show the feedback the instructor returned")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.classroom.client").main(a))
+
+    p = sub.add_parser("hub", help="the course's JupyterHub (instructors)",
+                       description=importlib.import_module("cvlib.classroom").__doc__.split(
+                           "\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    importlib.import_module("cvlib.classroom.cli").add_arguments(p)
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.classroom.cli").main(a))
     return parser
 
 
