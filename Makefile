@@ -21,7 +21,7 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab test test-lib test-book test-browser hub test-hub site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -31,6 +31,8 @@ help:
 	@echo "make exercises   regenerate exercises/ from solutions/"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
+	@echo "make hub COURSE=course.toml   the course's JupyterHub for a class (see README, Instructors)"
+	@echo "make test-hub   a class of 21 on the hub, end to end (root; CI runs it)"
 
 # The environment: rebuilt from scratch whenever environment.txt is newer than it.
 $(STAMP): environment.txt
@@ -73,6 +75,20 @@ test-book: venv
 test-browser: venv
 	tools/install-chromium.sh
 	$(TEST_ENV) $(BIN)/python -m pytest tests/browser -p no:cacheprovider
+
+# The course's JupyterHub (cvlib.classroom): the proxy from npm (pinned, tools/hub/), then
+# `cvlib hub start`, in the foreground (Ctrl-C stops it). As root: one Unix account per student.
+COURSE ?= course.toml
+hub: venv
+	tools/hub/install.sh
+	$(BIN)/cvlib hub start --course $(COURSE)
+
+# A class on the hub, end to end (needs root, as in CI): 20 students through the REST API, one
+# in Chromium, hand-ins, collection, sandboxed grading, return; measurements in bench/HUB.md.
+test-hub: venv
+	tools/hub/install.sh
+	tools/install-chromium.sh
+	$(TEST_ENV) $(BIN)/python -m pytest tests/hub -p no:cacheprovider
 
 site: venv
 	$(TEST_ENV) $(BIN)/python tools/build_site.py

@@ -14,6 +14,8 @@
     port = 8000                             # the page students open
     state = "/srv/cvlib-hub"                # hub database, student environment, hand-in store
     home_root = "/home"                     # each student's Unix home is home_root/NAME
+    student_group = "cvlib-students"        # the Unix groups of the course's accounts
+    instructor_group = "cvlib-instructors"
 
 Late policy here is the minimal one: every hand-in keeps the server's time stamp, and a chapter
 file handed in after its due date is recorded as late (in the store, in ``handins.csv`` of a

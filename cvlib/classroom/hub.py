@@ -43,6 +43,7 @@ STUDENTS, INSTRUCTORS = "cvlib-students", "cvlib-instructors"
 PROXY = ROOT / "tools" / "hub" / "node_modules" / ".bin" / "configurable-http-proxy"
 SERVICE = "cvlib-exchange"
 FRONT_PAGE = "/lab/tree/course/book/index.ipynb"
+ENV_LAYOUT = 2  # bump when build_env changes what it makes: existing environments are rebuilt
 
 
 def is_root() -> bool:
@@ -81,6 +82,8 @@ def make_settings(course: Course, state: Path, port: int | None = None,
         "hub_port": free_port(port + 1), "proxy_api_port": free_port(port + 11),
         "service_port": free_port(port + 21), "proxy": str(PROXY),
         "front_page": FRONT_PAGE,
+        "student_group": str(hub.get("student_group", STUDENTS)),
+        "instructor_group": str(hub.get("instructor_group", INSTRUCTORS)),
     }
 
 
@@ -113,8 +116,8 @@ def prepare_state(s: dict, release_from: Path | None = None, log=print) -> None:
     store = Path(s["store"])
     store.mkdir(exist_ok=True)
     if s["root"]:
-        os.chown(store, 0, ensure_group(INSTRUCTORS))
-        ensure_group(STUDENTS)
+        os.chown(store, 0, ensure_group(s["instructor_group"]))
+        ensure_group(s["student_group"])
         os.chmod(store, 0o2750)
     build_release(Path(s["release"]), release_from, log)
     build_env(Path(s["env"]), Path(s["release"]), log)
@@ -187,7 +190,7 @@ def build_env(env: Path, release: Path, log) -> None:
     venv = ROOT / ".venv"
     stamp_src = venv / ".environment-installed"
     stamp = env / ".from-environment"
-    want = f"{stamp_src.stat().st_mtime_ns if stamp_src.exists() else 0}"
+    want = f"{ENV_LAYOUT} {stamp_src.stat().st_mtime_ns if stamp_src.exists() else 0}"
     if stamp.is_file() and stamp.read_text() == want:
         return
     base = base_python()
@@ -214,6 +217,11 @@ def build_env(env: Path, release: Path, log) -> None:
         if data.startswith(b"#!"):  # console scripts, activate: point them at env
             target.write_bytes(data.replace(str(venv).encode(), str(env).encode()))
             os.chmod(target, 0o755)
+    # Lab's terminals: a shell that keeps the server's PATH (a login shell would reset it).
+    conf = env / "etc" / "jupyter" / "jupyter_server_config.d"
+    conf.mkdir(parents=True, exist_ok=True)
+    (conf / "cvlib-hub.json").write_text(json.dumps(
+        {"ServerApp": {"terminado_settings": {"shell_command": ["/bin/bash"]}}}))
     (env / "bin" / "cvlib").write_text(f"#!{env}/bin/python\nimport sys\nfrom cvlib.cli import "
                                        "main\nsys.exit(main())\n")
     os.chmod(env / "bin" / "cvlib", 0o755)
@@ -254,7 +262,7 @@ def ensure_user(name: str, s: dict) -> pwd.struct_passwd:
     """The Unix account of hub user `name`, created on first use; refuses any other account."""
     if not USERNAME.match(name):
         raise ValueError(f"{name!r} is not a course user name")
-    group = INSTRUCTORS if role_of(name, s) == "instructor" else STUDENTS
+    group = s["instructor_group"] if role_of(name, s) == "instructor" else s["student_group"]
     try:
         user = pwd.getpwnam(name)
     except KeyError:
@@ -294,7 +302,7 @@ def prepare_home(name: str, s: dict) -> Path:
 def remove_users(s: dict, log=print) -> list[str]:
     """Delete the Unix accounts (and homes) of the course groups; the groups too."""
     removed = []
-    for group in (STUDENTS, INSTRUCTORS):
+    for group in (s["student_group"], s["instructor_group"]):
         try:
             members = grp.getgrnam(group).gr_mem
         except KeyError:

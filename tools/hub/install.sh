@@ -11,7 +11,7 @@ if [ -x "$PROXY" ] && [ node_modules/.package-lock.json -nt package-lock.json ];
     exit 0
 fi
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-    command -v apt-get >/dev/null || { echo "install.sh: install Node.js (>= 20) and npm" >&2; exit 1; }
+    command -v apt-get >/dev/null || { echo "install.sh: install Node.js (>= 18) and npm" >&2; exit 1; }
     SUDO=""
     if [ "$(id -u)" != 0 ]; then
         command -v sudo >/dev/null || { echo "install.sh: needs root to apt-get install nodejs npm" >&2; exit 1; }
@@ -25,8 +25,8 @@ if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
     }
 fi
 major=$(node -p 'process.versions.node.split(".")[0]')
-if [ "$major" -lt 20 ]; then
-    echo "install.sh: configurable-http-proxy 5.2 needs Node.js >= 20, this is $(node --version)" >&2
+if [ "$major" -lt 18 ]; then
+    echo "install.sh: configurable-http-proxy 5.1 needs Node.js >= 18, this is $(node --version)" >&2
     exit 1
 fi
 npm ci --no-audit --no-fund --loglevel=error
