@@ -42,9 +42,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     a.add_argument("names", nargs="*")
     a = sub.add_parser("collect", help="the latest hand-in of every student, for the grader")
     a.add_argument("out")
+    _away_from_hub(a)
     a = sub.add_parser("return", help="each student's feedback.md and score into their home")
     a.add_argument("graded", help="the --out folder of `cvlib grade --batch`")
     a.add_argument("--handins", help="handins.csv of the collection (adds late notes)")
+    _away_from_hub(a)
     a = sub.add_parser("grade", help="collect, grade (sandboxed) and return")
     a.add_argument("out")
     a.add_argument("--chapters", help="chapters to grade, e.g. 2,3")
@@ -52,7 +54,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     sub.add_parser("remove-users", help="delete the course's Unix accounts and their homes")
 
 
+def _away_from_hub(a) -> None:
+    a.add_argument("--store", help="a copy of a hub's store (e.g. from a Zero to JupyterHub hub "
+                                   "pod) instead of this machine's hub; homes are not touched")
+    a.add_argument("--course", help="the course file, with --store")
+
+
 def _settings(args) -> dict:
+    if getattr(args, "store", None):
+        if not args.course:
+            raise SystemExit("cvlib hub: --store needs --course")
+        return {"root": False, "store": args.store, "home_root": None,
+                "course": Course.load(args.course).to_json()}
     return hub.load_settings(args.state or hub.default_state())
 
 
@@ -115,8 +128,10 @@ def _home(s: dict, name: str) -> Path | None:
             home = Path(pwd.getpwnam(name).pw_dir)
         except KeyError:
             return None
-    else:
+    elif s["home_root"]:
         home = Path(s["home_root"]) / name
+    else:
+        return None  # a store away from its hub: the students fetch it (cvlib.feedback())
     return home if home.is_dir() else None
 
 

@@ -128,12 +128,32 @@ def history() -> list:
     return [Receipt(r) for r in _request("api/handins")]
 
 
+def fetch_feedback(home=None) -> bool:
+    """Copy feedback kept by the hub's store into ``~/feedback/`` (where the instructor could not
+    write into homes, e.g. on Kubernetes); true if there was any."""
+    files = _request("api/feedback")
+    if not files:
+        return False
+    folder = Path(home or Path.home()) / "feedback"
+    folder.mkdir(exist_ok=True)
+    for name, text in files.items():
+        if re.fullmatch(r"[\w.-]+", name) and not name.startswith("."):
+            (folder / name).write_text(text, encoding="utf-8")
+    return True
+
+
 def feedback(home=None):
     """The returned ``feedback.md`` (shown as Markdown in a notebook), or a note that none is back."""
     path = Path(home or Path.home()) / "feedback" / "feedback.md"
+    if not path.is_file() and os.environ.get(ENV_URL):
+        try:
+            fetch_feedback(home)
+        except SubmitError:
+            pass
     text = path.read_text(encoding="utf-8") if path.is_file() else \
         "No feedback has been returned yet."
-    if "ipykernel" in sys.modules:
+    shell = sys.modules["IPython"].get_ipython() if "IPython" in sys.modules else None
+    if getattr(shell, "kernel", None) is not None:  # in a notebook: rendered
         from IPython.display import Markdown
         return Markdown(text)
     return text

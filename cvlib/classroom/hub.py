@@ -32,6 +32,7 @@ import socket
 import stat
 import subprocess
 import sys
+import threading
 import time
 import urllib.request
 from pathlib import Path
@@ -43,6 +44,7 @@ STUDENTS, INSTRUCTORS = "cvlib-students", "cvlib-instructors"
 PROXY = ROOT / "tools" / "hub" / "node_modules" / ".bin" / "configurable-http-proxy"
 SERVICE = "cvlib-exchange"
 FRONT_PAGE = "/lab/tree/course/book/index.ipynb"
+_ACCOUNTS = threading.Lock()
 ENV_LAYOUT = 2  # bump when build_env changes what it makes: existing environments are rebuilt
 
 
@@ -263,18 +265,23 @@ def ensure_user(name: str, s: dict) -> pwd.struct_passwd:
     if not USERNAME.match(name):
         raise ValueError(f"{name!r} is not a course user name")
     group = s["instructor_group"] if role_of(name, s) == "instructor" else s["student_group"]
+    with _ACCOUNTS:  # useradd locks /etc/passwd: one at a time
+        user = _account(name, group, s)
+    if name not in grp.getgrnam(group).gr_mem:
+        raise PermissionError(f"the Unix account {name!r} exists and is not in {group}: it is not "
+                              "a course account, so the hub will not run a server as it")
+    return user
+
+
+def _account(name: str, group: str, s: dict) -> pwd.struct_passwd:
     try:
-        user = pwd.getpwnam(name)
+        return pwd.getpwnam(name)
     except KeyError:
         Path(s["home_root"]).mkdir(parents=True, exist_ok=True)
         subprocess.run(["useradd", "--create-home", "--base-dir", s["home_root"],
                         "--user-group", "--groups", group, "--shell", "/bin/bash",
                         "--comment", "cvlib course", name], check=True, capture_output=True)
-        user = pwd.getpwnam(name)
-    if name not in grp.getgrnam(group).gr_mem:
-        raise PermissionError(f"the Unix account {name!r} exists and is not in {group}: it is not "
-                              "a course account, so the hub will not run a server as it")
-    return user
+        return pwd.getpwnam(name)
 
 
 def prepare_home(name: str, s: dict) -> Path:

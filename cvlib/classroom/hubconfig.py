@@ -16,6 +16,7 @@ The hub's ``jupyterhub_config.py`` is two lines that call :func:`configure`. Wha
 """
 from __future__ import annotations
 
+import asyncio
 import json
 import sys
 import os
@@ -89,7 +90,9 @@ def configure(c, settings: dict | None = None) -> None:
     }
     c.Spawner.start_timeout = 180
     c.Spawner.http_timeout = 180
-    c.Spawner.pre_spawn_hook = lambda spawner: hub.prepare_home(spawner.user.name, s)
+    # accounts and homes are made in a thread: copying the release must not stall the hub
+    c.Spawner.pre_spawn_hook = lambda spawner: asyncio.to_thread(hub.prepare_home,
+                                                                 spawner.user.name, s)
     service_access = f"access:services!service={hub.SERVICE}"
     c.Spawner.server_token_scopes = ["users:activity!user", "access:servers!user",
                                      service_access]

@@ -11,7 +11,10 @@ so a student can hand in only as themselves, and it stamps the time with its own
     GET  api/health                                     -> {"ok": true} (no token needed)
 
 Run as ``python -m cvlib.classroom.service`` by the hub, with ``CVLIB_HUB_SETTINGS`` naming the
-settings file that ``cvlib hub start`` wrote (the store's folder and the course).
+settings file that ``cvlib hub start`` wrote (the store's folder and the course), or, where no
+``cvlib hub start`` ran (Zero to JupyterHub, deploy/), with ``CVLIB_COURSE`` (a course file),
+``CVLIB_STORE`` (the store's folder) and ``CVLIB_EXCHANGE_BIND`` (the address to listen on,
+e.g. the pod's ``0.0.0.0``; by default the host of the service's URL).
 """
 from __future__ import annotations
 
@@ -98,16 +101,19 @@ def make_app(store: Store, prefix: str):
 
 def main() -> None:
     import asyncio
-    with open(os.environ["CVLIB_HUB_SETTINGS"]) as fh:
-        settings = json.load(fh)
-    store = Store(settings["store"], Course.from_json(settings["course"]))
+    if "CVLIB_HUB_SETTINGS" in os.environ:
+        with open(os.environ["CVLIB_HUB_SETTINGS"]) as fh:
+            settings = json.load(fh)
+        store = Store(settings["store"], Course.from_json(settings["course"]))
+    else:
+        store = Store(os.environ["CVLIB_STORE"], Course.load(os.environ["CVLIB_COURSE"]))
     prefix = os.environ.get("JUPYTERHUB_SERVICE_PREFIX", "/services/cvlib-exchange/")
     url = urlparse(os.environ["JUPYTERHUB_SERVICE_URL"])
+    address = os.environ.get("CVLIB_EXCHANGE_BIND", url.hostname)
     os.umask(0o027)  # hand-ins readable by the instructors' group, never by students
     app = make_app(store, prefix)
-    app.listen(url.port, address=url.hostname)
-    print(f"cvlib-exchange: store {settings['store']}, listening on {url.hostname}:{url.port}",
-          flush=True)
+    app.listen(url.port, address=address)
+    print(f"cvlib-exchange: store {store.root}, listening on {address}:{url.port}", flush=True)
     asyncio.get_event_loop_policy().get_event_loop().run_forever()
 
 

@@ -16,6 +16,7 @@ import re
 import statistics
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 import urllib.error
 import urllib.request
 from pathlib import Path
@@ -128,8 +129,8 @@ def test_servers_start_each_as_its_own_unix_account(classroom):
     room = classroom
     everyone = room.students + [INSTRUCTOR]
     t0 = time.monotonic()
-    for name in everyone:
-        room.api(f"users/{name}/server", "POST")
+    with ThreadPoolExecutor(8) as pool:  # the hub answers each POST within 10 s, spawning on
+        list(pool.map(lambda n: room.api(f"users/{n}/server", "POST"), everyone))
     ready, deadline = {}, time.monotonic() + 420
     while len(ready) < len(everyone):
         assert time.monotonic() < deadline, f"servers not ready: {set(everyone) - set(ready)}"

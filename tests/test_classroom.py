@@ -1,0 +1,185 @@
+"""The classroom's pieces without a hub: the course file, the hand-in store, collection,
+return of feedback, the student's submit. (The hub itself: tests/hub, `make test-hub`.)"""
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import os
+from datetime import datetime, timedelta, timezone
+from pathlib import Path
+
+import pytest
+
+from cvlib.classroom import cli as hubcli
+from cvlib.classroom import client
+from cvlib.classroom.course import Course, parse_time
+from cvlib.classroom.exchange import MAX_FILE_BYTES, HandinError, Store, write_manifest
+
+T0 = datetime(2027, 1, 15, 12, 0, tzinfo=timezone.utc)
+COURSE = Course.from_text('instructors = ["teach"]\nstudents = ["ada", "alan"]\n'
+                          '[due]\nch02 = "2027-01-15T23:59:00+01:00"\n')
+
+
+@pytest.mark.parametrize("text, message", [
+    ('students = ["ada"]', "at least one instructor"),
+    ('instructors = ["Teach"]', "lower-case"),
+    ('instructors = ["t"]\nstudents = ["t"]', "students and instructors"),
+    ('instructors = ["t"]\nstudents = ["a", "a"]', "twice"),
+    ('instructors = ["t"]\n[due]\nch2x = "2027-01-01T00:00:00Z"', "chapter"),
+    ('instructors = ["t"]\n[due]\nch02 = "2027-01-01T00:00:00"', "no zone"),
+    ('instructors = ["t"]\nteachers = []', "unknown keys"),
+    ('instructors = ["../etc"]', "lower-case"),
+])
+def test_course_file_refuses_what_it_cannot_use(text, message):
+    with pytest.raises(ValueError, match=message):
+        Course.from_text(text)
+
+
+def test_lateness_is_decided_in_the_due_dates_own_zone():
+    due = datetime(2027, 1, 15, 22, 59, tzinfo=timezone.utc)  # 23:59 at +01:00
+    assert not COURSE.is_late("ch02.py", due)
+    assert COURSE.is_late("ch02.py", due + timedelta(microseconds=1))
+    assert not COURSE.is_late("ch03.py", due + timedelta(days=999))  # no due date: never late
+
+
+def test_class_list_from_a_file(tmp_path):
+    (tmp_path / "class.txt").write_text("ada   # first row\n\nalan\n")
+    (tmp_path / "course.toml").write_text('instructors = ["t"]\nstudents_file = "class.txt"\n')
+    assert Course.load(tmp_path / "course.toml").students == ["ada", "alan"]
+
+
+def test_store_keeps_every_handin_and_collects_the_latest_of_each_file(tmp_path):
+    store = Store(tmp_path / "store", COURSE)
+    store.record("ada", {"ch02.py": b"v1", "ch03.py": b"c3"}, when=T0)
+    store.record("ada", {"ch02.py": b"v2"}, when=T0 + timedelta(hours=20))   # after the due date
+    store.record("alan", {"ch02.py": b"a1"}, when=T0)
+    assert [m["files"] for m in store.history("ada")] == [
+        {"ch02.py": hashlib.sha256(b"v1").hexdigest(), "ch03.py": hashlib.sha256(b"c3").hexdigest()},
+        {"ch02.py": hashlib.sha256(b"v2").hexdigest()}]
+    rows = store.collect(tmp_path / "subs")
+    assert (tmp_path / "subs" / "ada" / "ch02.py").read_bytes() == b"v2"
+    assert (tmp_path / "subs" / "ada" / "ch03.py").read_bytes() == b"c3"
+    assert (tmp_path / "subs" / "alan" / "ch02.py").read_bytes() == b"a1"
+    late = {(r["student"], r["file"]): r["late"] for r in rows}
+    assert late == {("ada", "ch02.py"): True, ("ada", "ch03.py"): False,
+                    ("alan", "ch02.py"): False}
+    assert {r["file"]: r["handins"] for r in rows if r["student"] == "ada"} == \
+        {"ch02.py": 2, "ch03.py": 1}
+    write_manifest(rows, tmp_path / "handins.csv")
+    back = list(csv.DictReader(open(tmp_path / "handins.csv")))
+    assert [(r["student"], r["file"], r["late"]) for r in back] == \
+        [("ada", "ch02.py", "True"), ("ada", "ch03.py", "False"), ("alan", "ch02.py", "False")]
+
+
+def test_two_handins_in_the_same_instant_are_both_kept_in_order(tmp_path):
+    store = Store(tmp_path, COURSE)
+    store.record("ada", {"ch02.py": b"first"}, when=T0)
+    store.record("ada", {"ch02.py": b"second"}, when=T0)
+    assert len(store.history("ada")) == 2
+    store.collect(tmp_path / "out")
+    assert (tmp_path / "out" / "ada" / "ch02.py").read_bytes() == b"second"
+
+
+@pytest.mark.parametrize("student, files, message", [
+    ("ada", {}, "nothing to hand in"),
+    ("ada", {"ch02.txt": b""}, "not a chapter file"),
+    ("ada", {"../alan/ch02.py": b""}, "not a chapter file"),
+    ("ada", {"ch02.py": "text"}, "must be bytes"),
+    ("ada", {"ch02.py": b"x" * (MAX_FILE_BYTES + 1)}, "at most"),
+    ("../alan", {"ch02.py": b""}, "not a user name"),
+    ("ada", {f"ch{i:02d}.py": b"" for i in range(13)}, "at most 12 files"),
+])
+def test_store_refuses_bad_handins(tmp_path, student, files, message):
+    store = Store(tmp_path, COURSE)
+    with pytest.raises(HandinError, match=message):
+        store.record(student, files)
+    assert not list(tmp_path.rglob("ch*.py"))
+
+
+def _settings(tmp_path) -> dict:
+    return {"root": False, "store": str(tmp_path / "store"), "home_root": str(tmp_path / "homes"),
+            "course": COURSE.to_json()}
+
+
+def _graded(tmp_path, name, score):
+    folder = tmp_path / "graded" / name
+    folder.mkdir(parents=True)
+    (folder / "results.json").write_text(json.dumps(
+        {"score": score, "tests": [{"max_score": 3}, {"max_score": 4}]}))
+    (folder / "feedback.md").write_text(f"# Feedback for {name}\n")
+
+
+def test_return_puts_each_students_feedback_in_their_own_home_only(tmp_path):
+    s = _settings(tmp_path)
+    for name in ("ada", "alan"):
+        (tmp_path / "homes" / name).mkdir(parents=True)
+    _graded(tmp_path, "ada", 5)
+    _graded(tmp_path, "alan", 7)
+    rows = [{"student": "ada", "file": "ch02.py", "time": "2027-01-16T00:00:00+00:00",
+             "late": True, "sha256": "", "handins": 1}]
+    write_manifest(rows, tmp_path / "handins.csv")
+    done = hubcli.return_feedback(s, tmp_path / "graded", tmp_path / "handins.csv")
+    assert sorted(done) == ["ada", "alan"]
+    ada = tmp_path / "homes" / "ada" / "feedback"
+    assert json.loads((ada / "score.json").read_text()) == {"score": 5, "max_score": 7}
+    assert "(late)" in (ada / "feedback.md").read_text()
+    assert (ada / "feedback.md").read_text().endswith("# Feedback for ada\n")
+    alan = (tmp_path / "homes" / "alan" / "feedback" / "feedback.md").read_text()
+    assert "ada" not in alan and "(late)" not in alan
+    assert Store(s["store"]).feedback("alan")["feedback.md"].decode() == alan
+
+
+def test_return_does_not_follow_a_students_symbolic_links(tmp_path):
+    s = _settings(tmp_path)
+    home, target = tmp_path / "homes" / "ada", tmp_path / "elsewhere"
+    home.mkdir(parents=True)
+    target.mkdir()
+    (home / "feedback").symlink_to(target)            # the folder is a link
+    _graded(tmp_path, "ada", 5)
+    hubcli.return_feedback(s, tmp_path / "graded")
+    assert not list(target.iterdir())
+    assert (home / "feedback").is_dir() and not (home / "feedback").is_symlink()
+    (home / "feedback" / "feedback.md").unlink()
+    (home / "feedback" / "feedback.md").symlink_to(target / "x")   # a file is a link
+    hubcli.return_feedback(s, tmp_path / "graded")
+    assert not (target / "x").exists()
+    assert not (home / "feedback" / "feedback.md").is_symlink()
+
+
+def test_chapter_names():
+    assert [client.chapter_file(c) for c in (2, "3", "ch04", "ch05.py", " 6 ")] == \
+        ["ch02.py", "ch03.py", "ch04.py", "ch05.py", "ch06.py"]
+    for bad in ("x", "ch", "2.1", "123", ""):
+        with pytest.raises(ValueError, match="chapter"):
+            client.chapter_file(bad)
+
+
+def test_submit_outside_a_hub_says_so(monkeypatch, tmp_path):
+    monkeypatch.delenv(client.ENV_URL, raising=False)
+    with pytest.raises(client.SubmitError, match="no course hub here"):
+        client.submit("2", folder=tmp_path)
+
+
+def test_submit_gathers_the_files_asked_for(monkeypatch, tmp_path):
+    (tmp_path / "ch02.py").write_text("two")
+    (tmp_path / "ch03.py").write_text("three")
+    assert client.gather(["2"], tmp_path) == {"ch02.py": b"two"}
+    assert client.gather([], tmp_path) == {"ch02.py": b"two", "ch03.py": b"three"}
+    with pytest.raises(client.SubmitError, match="does not exist"):
+        client.gather(["4"], tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert client.exercises_folder() == tmp_path
+
+
+def test_feedback_before_and_after_return(tmp_path):
+    assert "No feedback" in client.feedback(home=tmp_path)
+    (tmp_path / "feedback").mkdir()
+    (tmp_path / "feedback" / "feedback.md").write_text("# 5 / 7\n")
+    assert client.feedback(home=tmp_path) == "# 5 / 7\n"
+
+
+def test_times_need_a_zone():
+    assert parse_time("2027-01-15T23:59:00Z") == datetime(2027, 1, 15, 23, 59, tzinfo=timezone.utc)
+    with pytest.raises(TypeError):
+        parse_time(20270115)
