@@ -183,3 +183,10 @@ def test_times_need_a_zone():
     assert parse_time("2027-01-15T23:59:00Z") == datetime(2027, 1, 15, 23, 59, tzinfo=timezone.utc)
     with pytest.raises(TypeError):
         parse_time(20270115)
+
+
+def test_the_example_course_file_loads():
+    course = Course.load(Path(__file__).resolve().parents[1] / "tools" / "hub" /
+                         "course.example.toml")
+    assert course.instructors == ["teach"] and len(course.students) == 3
+    assert set(course.due) == {"ch02.py", "ch03.py"}

@@ -166,6 +166,10 @@ def _write_into(home: Path, sub: str, files: dict, owner) -> None:
 
 def main(args) -> int:
     if args.action == "start":
+        if not Path(args.course).is_file():
+            print(f"cvlib hub: no course file {args.course}; start from the example: "
+                  "cp tools/hub/course.example.toml course.toml (then edit it)", file=sys.stderr)
+            return 2
         course = Course.load(args.course)
         s = hub.start(course, args.state, args.port, args.home_root,
                       Path(args.release) if args.release else None, args.background)

@@ -58,6 +58,9 @@ def configure(c, settings: dict | None = None) -> None:
     c.JupyterHub.pid_file = str(state / "jupyterhub.pid")
     c.JupyterHub.log_level = "INFO"
     c.JupyterHub.template_vars = {"announcement_login": course["name"]}
+    if course["hub"].get("ssl_cert"):
+        c.JupyterHub.ssl_cert = course["hub"]["ssl_cert"]
+        c.JupyterHub.ssl_key = course["hub"]["ssl_key"]
 
     c.JupyterHub.authenticator_class = "nativeauthenticator.NativeAuthenticator"
     c.JupyterHub.template_paths = [str(Path(nativeauthenticator.__file__).parent / "templates")]
