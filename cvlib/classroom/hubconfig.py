@@ -25,13 +25,37 @@ from pathlib import Path
 from . import hub
 
 
+_PORTS: dict = {}  # port -> the spawner holding it, for servers started by this hub
+
+
 def spawner_classes():
     from jupyterhub.spawner import LocalProcessSpawner, SimpleLocalProcessSpawner
+    from jupyterhub.utils import random_port
 
-    class CourseSpawner(LocalProcessSpawner):
+    class DistinctPorts:
+        """A port no other server of this hub holds. JupyterHub's own pick (a free port at the
+        time) can hand two servers spawning at once the same port: measured here, 2 of 21."""
+
+        async def start(self):
+            self.port = next(p for p in iter(random_port, None) if p not in _PORTS)
+            _PORTS[self.port] = self
+            try:
+                return await super().start()
+            except BaseException:
+                _PORTS.pop(self.port, None)
+                raise
+
+        async def stop(self, now=False):
+            try:
+                return await super().stop(now=now)
+            finally:
+                if _PORTS.get(self.port) is self:
+                    del _PORTS[self.port]
+
+    class CourseSpawner(DistinctPorts, LocalProcessSpawner):
         """One Unix account per user; the hook has made it and its home."""
 
-    class SharedAccountSpawner(SimpleLocalProcessSpawner):
+    class SharedAccountSpawner(DistinctPorts, SimpleLocalProcessSpawner):
         """Not root: every server runs as the hub's user, in STATE/homes/NAME."""
 
     return CourseSpawner, SharedAccountSpawner
