@@ -16,6 +16,8 @@ from cvlib.classroom.course import Course
 
 ROOT = Path(__file__).resolve().parents[1]
 DEPLOY = ROOT / "deploy"
+if not DEPLOY.is_dir():  # the student release has no deploy/
+    pytest.skip("no deploy/ here", allow_module_level=True)
 
 
 @pytest.fixture(scope="module")

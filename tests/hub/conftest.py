@@ -28,8 +28,14 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-sys.path.insert(0, str(HERE.parent))
-from browser.browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, OUTPUT  # noqa: E402
+OUTPUT = ROOT / "test-output"  # screenshots and the hub's log (git-ignored), as tests/browser
+
+
+def _browser_env():
+    """tests/browser's settings (Chromium, its flags, the caches), imported only when used."""
+    sys.path.insert(0, str(HERE.parent))
+    from browser import browser_env
+    return browser_env
 
 PREFIX = "cvt"          # every account, group and folder the test makes starts with this
 STUDENT_GROUP, INSTRUCTOR_GROUP = f"{PREFIX}-students", f"{PREFIX}-instructors"
@@ -57,7 +63,7 @@ def pytest_ignore_collect(collection_path, config):
 
 def cvlib(*args, check=True, timeout=900, **kw) -> subprocess.CompletedProcess:
     env = dict(os.environ)
-    for key, value in CACHE_ENV.items():
+    for key, value in _browser_env().CACHE_ENV.items():
         env.setdefault(key, str(value))
     r = subprocess.run([str(PYTHON if PYTHON.exists() else sys.executable), "-m", "cvlib", *args],
                        cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout, **kw)
@@ -203,6 +209,8 @@ def _processes_of(uids: set) -> list:
 @pytest.fixture(scope="session")
 def browser():
     """Debian's Chromium, headless, reaching only this machine (as tests/browser does)."""
+    env = _browser_env()
+    CHROMIUM, CHROMIUM_ARGS = env.CHROMIUM, env.CHROMIUM_ARGS
     if not Path(CHROMIUM).exists():
         pytest.fail(f"{CHROMIUM} is missing: run tools/install-chromium.sh (make test-hub does)")
     from playwright.sync_api import sync_playwright

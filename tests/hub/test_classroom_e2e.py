@@ -192,7 +192,7 @@ def test_hand_in_from_notebooks_and_terminals(classroom):
         srv, kernel = room.server(name), room.kernels[name]
         chapters = " ".join(f[2:4] for f in sorted(files))
         if kind == "wrong-then-correct":  # hands in the wrong file, fixes it, hands in again
-            r = srv.execute(kernel, "print(repr(cvlib.submit('2')))")
+            r = srv.execute(kernel, "import cvlib\nprint(repr(cvlib.submit('2')))")
             assert sha(WRONG)[:12] in r["stdout"], r
             srv.put_text("course/exercises/ch02.py", files["ch02.py"])
         if how == "terminal":
@@ -200,7 +200,8 @@ def test_hand_in_from_notebooks_and_terminals(classroom):
                                   "on time")
             out = re.sub(r"\x1b\[[0-9;?]*[a-zA-Z]|\x1b\][^\x07]*\x07", "", screen)
         else:
-            r = srv.execute(kernel, f"print(repr(cvlib.submit({', '.join(repr(c) for c in chapters.split())})))")
+            args = ", ".join(repr(c) for c in chapters.split())
+            r = srv.execute(kernel, f"import cvlib\nprint(repr(cvlib.submit({args})))")
             assert r["error"] is None, r
             out = r["stdout"]
         for fname, text in files.items():
@@ -264,8 +265,21 @@ def test_web_student_signs_up_logs_in_and_gets_a_kernel(classroom, browser):
     page.fill("#password_input", password)
     page.fill("#password_confirmation_input", password)
     page.click("#signup_submit")
+    page.wait_for_selector(".alert")  # NativeAuthenticator says "sent to the admin" even when
+    assert "error" not in page.inner_text(".alert").lower()  # the class list approved it
+    # someone not on the class list can sign up, but not log in before an instructor approves
+    page.goto(room.base + "/hub/signup")
+    page.fill("#username_input", f"{PREFIX}stranger")
+    page.fill("#password_input", password)
+    page.fill("#password_confirmation_input", password)
+    page.click("#signup_submit")
     page.wait_for_selector(".alert")
-    assert "success" in page.inner_text(".alert").lower(), page.inner_text(".alert")
+    page.goto(room.base + "/hub/login")
+    page.fill("#username_input", f"{PREFIX}stranger")
+    page.fill("#password_input", password)
+    page.click("#login_submit")
+    page.wait_for_selector("#login_submit")
+    assert "/hub/login" in page.url
     page.goto(room.base + "/hub/login")
     page.fill("#username_input", WEB_STUDENT)
     page.fill("#password_input", "wrong-password-here")
@@ -389,8 +403,9 @@ def test_a_student_who_kills_everything_kills_only_their_own_server(classroom):
         srv.execute(room.kernels[killer], "import cvlib\ncvlib.check('2.1')", timeout=30)
     time.sleep(3)
     uid = pwd.getpwnam(killer).pw_uid
-    assert not [p for p in psutil.process_iter(["uids"])
-                if p.info["uids"] and p.info["uids"].real == uid]
+    assert not [p for p in psutil.process_iter(["uids", "status"])  # (a zombie is dead:
+                if p.info["uids"] and p.info["uids"].real == uid  # the hub reaps it on its poll)
+                and p.info["status"] != psutil.STATUS_ZOMBIE]
     assert _get(room.base + "/hub/api/") == 200
     others = [n for n in room.students if n != killer]
     assert all(room.server(n).status("api/status") == 200 for n in others)
