@@ -190,3 +190,42 @@ def test_the_example_course_file_loads():
                          "course.example.toml")
     assert course.instructors == ["teach"] and len(course.students) == 3
     assert set(course.due) == {"ch02.py", "ch03.py"}
+
+
+@pytest.mark.filterwarnings("ignore:.*getdefaultlocale:DeprecationWarning")  # nativeauthenticator
+def test_not_root_every_server_runs_as_the_hubs_user_and_says_so(monkeypatch, tmp_path):
+    from traitlets.config import Config
+
+    from cvlib.classroom import hub, hubconfig
+    monkeypatch.setattr(os, "geteuid", lambda: 1000)
+    state = tmp_path / "state"
+    (state / "hub").mkdir(parents=True)
+    (state / "hub" / "admin-token").write_text("t" * 64)
+    s = hub.make_settings(COURSE, state, port=18100)
+    assert s["root"] is False and s["home_root"] == str(state / "homes")
+    c = Config()
+    hubconfig.configure(c, s)
+    assert c.JupyterHub.spawner_class.__name__ == "SharedAccountSpawner"
+    assert c.SimpleLocalProcessSpawner.home_dir_template == str(state / "homes" / "{username}")
+    # a home gets the release (never the repository) and a feedback folder
+    release = tmp_path / "release"
+    (release / "book").mkdir(parents=True)
+    (release / "book" / "index.ipynb").write_text("{}")
+    s["release"] = str(release)
+    home = hub.prepare_home("ada", s)
+    assert home == state / "homes" / "ada"
+    assert (home / "course" / "book" / "index.ipynb").read_text() == "{}"
+    assert (home / "feedback").is_dir()
+    said = []
+
+    class Stop(Exception):
+        pass
+
+    def log(message):
+        said.append(message)
+        raise Stop
+
+    monkeypatch.setattr(hub, "PROXY", tmp_path)  # exists: start gets as far as the warning
+    with pytest.raises(Stop):
+        hub.start(COURSE, state, port=18100, log=log)
+    assert "NOT root" in said[0] and "can read one another's files" in said[0]

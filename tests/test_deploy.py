@@ -38,6 +38,7 @@ def one_machine(tmp_path_factory):
     return c
 
 
+@pytest.mark.filterwarnings("ignore:.*getdefaultlocale:DeprecationWarning")  # nativeauthenticator
 def test_same_logins_and_roles_as_on_one_machine(values, one_machine):
     c, cfg = one_machine, values["hub"]["config"]
     assert cfg["JupyterHub"]["authenticator_class"] == c.JupyterHub.authenticator_class
