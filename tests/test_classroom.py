@@ -186,8 +186,10 @@ def test_times_need_a_zone():
 
 
 def test_the_example_course_file_loads():
-    course = Course.load(Path(__file__).resolve().parents[1] / "tools" / "hub" /
-                         "course.example.toml")
+    example = Path(__file__).resolve().parents[1] / "tools" / "hub" / "course.example.toml"
+    if not example.exists():
+        pytest.skip("the student release has no tools/hub/")
+    course = Course.load(example)
     assert course.instructors == ["teach"] and len(course.students) == 3
     assert set(course.due) == {"ch02.py", "ch03.py"}
 

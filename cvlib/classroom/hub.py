@@ -45,7 +45,7 @@ PROXY = ROOT / "tools" / "hub" / "node_modules" / ".bin" / "configurable-http-pr
 SERVICE = "cvlib-exchange"
 FRONT_PAGE = "/lab/tree/course/book/index.ipynb"
 _ACCOUNTS = threading.Lock()
-ENV_LAYOUT = 2  # bump when build_env changes what it makes: existing environments are rebuilt
+ENV_LAYOUT = 3  # bump when build_env changes what it makes: existing environments are rebuilt
 
 
 def is_root() -> bool:
@@ -219,11 +219,6 @@ def build_env(env: Path, release: Path, log) -> None:
         if data.startswith(b"#!"):  # console scripts, activate: point them at env
             target.write_bytes(data.replace(str(venv).encode(), str(env).encode()))
             os.chmod(target, 0o755)
-    # Lab's terminals: a shell that keeps the server's PATH (a login shell would reset it).
-    conf = env / "etc" / "jupyter" / "jupyter_server_config.d"
-    conf.mkdir(parents=True, exist_ok=True)
-    (conf / "cvlib-hub.json").write_text(json.dumps(
-        {"ServerApp": {"terminado_settings": {"shell_command": ["/bin/bash"]}}}))
     (env / "bin" / "cvlib").write_text(f"#!{env}/bin/python\nimport sys\nfrom cvlib.cli import "
                                        "main\nsys.exit(main())\n")
     os.chmod(env / "bin" / "cvlib", 0o755)

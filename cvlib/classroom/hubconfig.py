@@ -106,7 +106,9 @@ def configure(c, settings: dict | None = None) -> None:
         c.JupyterHub.spawner_class = shared_spawner
         c.SimpleLocalProcessSpawner.home_dir_template = str(Path(s["home_root"]) / "{username}")
     c.Spawner.cmd = [str(env_bin / "python"), "-m", "jupyterhub.singleuser"]
-    c.Spawner.args = ["--ServerApp.terminals_enabled=True"]
+    # Lab's terminals run a plain bash: a login shell would reset PATH (Debian's /etc/profile)
+    c.Spawner.args = ["--ServerApp.terminals_enabled=True",
+                      "--ServerApp.terminado_settings=shell_command=/bin/bash"]
     c.Spawner.notebook_dir = "~"
     c.Spawner.default_url = s["front_page"]
     c.Spawner.environment = {

@@ -165,7 +165,7 @@ instructor_group = "{INSTRUCTOR_GROUP}"
         left = _processes_of(set(uids.values()))
         for p in left:
             p.kill()
-        shutil.rmtree(work, ignore_errors=True)
+        subprocess.run(["rm", "-rf", str(work)])  # (faster than shutil for 60 000 links)
         problems = []
         if left:
             problems.append(f"processes left after stop: {[p.pid for p in left]}")

@@ -14,6 +14,20 @@ import uuid
 import websocket  # websocket-client, already in environment.txt (jupyter's dependency)
 
 
+def _recv(ws, deadline: float, what: str):
+    """The next text message; control frames (the server's pings) count against `deadline`."""
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise TimeoutError(what)
+        ws.settimeout(left)
+        opcode, frame = ws.recv_data_frame(True)
+        if opcode == websocket.ABNF.OPCODE_TEXT:
+            return frame.data.decode()
+        if opcode == websocket.ABNF.OPCODE_CLOSE:
+            raise ConnectionError(f"{what}: the server closed the connection")
+
+
 class Server:
     def __init__(self, base: str, name: str, token: str):
         self.base, self.name, self.token = base.rstrip("/"), name, token
@@ -77,9 +91,8 @@ class Server:
         deadline, idle, replied = time.monotonic() + timeout, False, False
         try:
             while not (idle and replied):
-                if time.monotonic() > deadline:
-                    raise TimeoutError(f"{self.name}: no reply to {code[:60]!r} in {timeout} s")
-                msg = json.loads(ws.recv())
+                msg = json.loads(_recv(ws, deadline, f"{self.name}: no reply to {code[:60]!r} "
+                                                     f"in {timeout} s"))
                 if msg.get("parent_header", {}).get("msg_id") != msg_id:
                     continue
                 kind, content = msg["msg_type"], msg["content"]
@@ -108,9 +121,8 @@ class Server:
         try:
             ws.send(json.dumps(["stdin", command + "\r"]))
             while expect not in screen:
-                if time.monotonic() > deadline:
-                    raise TimeoutError(f"{self.name}: terminal showed {screen[-800:]!r}")
-                msg = json.loads(ws.recv())
+                msg = json.loads(_recv(ws, deadline, f"{self.name}: terminal showed "
+                                                     f"{screen[-800:]!r}"))
                 if msg[0] == "stdout":
                     screen += msg[1]
         finally:
