@@ -367,8 +367,11 @@ def start(course: Course, state=None, port=None, home_root=None, release_from=No
         f"({len(course.students)} students on the class list; instructors "
         f"{', '.join(course.instructors)})")
     if not background:
+        proc = subprocess.Popen(cmd, cwd=Path(s["state"]) / "hub", env=hub_env(s))
         try:
-            subprocess.run(cmd, cwd=Path(s["state"]) / "hub", env=hub_env(s))
+            proc.wait()
+        except KeyboardInterrupt:  # JupyterHub got the same Ctrl-C: it stops every server
+            proc.wait()
         finally:
             reopen_repository(s)
         return s
