@@ -116,7 +116,7 @@ class Classroom:
 
 
 @pytest.fixture(scope="session")
-def classroom():
+def classroom(request):
     if os.geteuid() != 0:
         pytest.skip("the hub's end-to-end test makes one Unix account per student: run it as "
                     "root (CI does), e.g. sudo make test-hub")
@@ -176,7 +176,7 @@ instructor_group = "{INSTRUCTOR_GROUP}"
             problems.append("the repository's mode was not restored")
         if problems:
             pytest.fail("; ".join(problems))
-        if MEASURED.get("complete"):
+        if MEASURED.get("complete") and request.session.testsfailed == 0:
             from .report import write
             write(MEASURED)
 

@@ -278,8 +278,10 @@ def test_web_student_signs_up_logs_in_and_gets_a_kernel(classroom, browser):
     page.fill("#username_input", f"{PREFIX}stranger")
     page.fill("#password_input", password)
     page.click("#login_submit")
-    page.wait_for_selector("#login_submit")
-    assert "/hub/login" in page.url
+    page.wait_for_load_state()
+    page.screenshot(path=str(OUTPUT / "hub-stranger-login.png"))
+    assert f"/user/{PREFIX}stranger" not in page.url
+    assert f"{PREFIX}stranger" not in {u["name"] for u in room.api("users")}
     page.goto(room.base + "/hub/login")
     page.fill("#username_input", WEB_STUDENT)
     page.fill("#password_input", "wrong-password-here")
