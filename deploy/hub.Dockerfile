@@ -4,7 +4,8 @@
 #
 # HUB_IMAGE: the k8s-hub image of the chart version you install (`helm show values
 # jupyterhub/jupyterhub | grep -A3 'image:'`); pick a chart whose JupyterHub has the same major
-# version as environment.txt's jupyterhub (6.x), which the single-user servers run.
+# version as environment.txt's jupyterhub (5.x, the hub of chart 4.x), which the single-user
+# servers run.
 ARG HUB_IMAGE=quay.io/jupyterhub/k8s-hub
 ARG HUB_TAG=set-me
 FROM ${HUB_IMAGE}:${HUB_TAG}

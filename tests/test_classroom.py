@@ -231,3 +231,22 @@ def test_not_root_every_server_runs_as_the_hubs_user_and_says_so(monkeypatch, tm
     with pytest.raises(Stop):
         hub.start(COURSE, state, port=18100, log=log)
     assert "NOT root" in said[0] and "can read one another's files" in said[0]
+
+
+def test_collect_and_return_away_from_the_hub(tmp_path, capsys):
+    """Zero to JupyterHub: the store copied out of the hub pod, collected and returned here."""
+    from cvlib.cli import main
+    store = Store(tmp_path / "store", COURSE)
+    store.record("ada", {"ch02.py": b"late"}, when="2027-01-16T00:00:00+00:00")
+    (tmp_path / "course.toml").write_text('instructors = ["teach"]\nstudents = ["ada"]\n'
+                                          '[due]\nch02 = "2027-01-15T23:59:00+00:00"\n')
+    away = ["--store", str(tmp_path / "store"), "--course", str(tmp_path / "course.toml")]
+    assert main(["hub", "collect", str(tmp_path / "term"), *away]) == 0
+    assert (tmp_path / "term" / "submissions" / "ada" / "ch02.py").read_bytes() == b"late"
+    assert "1 handed in late" in capsys.readouterr().out
+    _graded(tmp_path, "ada", 6)
+    assert main(["hub", "return", str(tmp_path / "graded"), "--handins",
+                 str(tmp_path / "term" / "handins.csv"), *away]) == 0
+    kept = Store(tmp_path / "store").feedback("ada")
+    assert json.loads(kept["score.json"]) == {"score": 6, "max_score": 7}
+    assert "(late)" in kept["feedback.md"].decode()
