@@ -293,15 +293,17 @@ def test_web_student_signs_up_logs_in_and_gets_a_kernel(classroom, browser):
     t0 = time.monotonic()
     page.click("#login_submit")
     page.wait_for_url(re.compile(r".*/user/%s/lab.*" % WEB_STUDENT), timeout=240_000)
-    page.wait_for_function(
-        "() => { const i = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) "
-        ".jp-Notebook-ExecutionIndicator'); return i && i.dataset.status === 'idle'; }",
-        timeout=240_000)
+    # the kernel runs when the status bar says "Python 3 (ipykernel) | Idle" (as tests/browser)
+    page.wait_for_function("""() => document.querySelector('.jp-Dialog') ||
+        [...document.querySelectorAll('.jp-StatusBar-TextItem')].some(
+            e => /\\|\\s*Idle\\s*$/.test(e.textContent))""", timeout=240_000, polling=250)
     MEASURED["login to running kernel, browser (s)"] = time.monotonic() - t0
-    assert "course/book/index.ipynb" in page.url
-    tab = page.inner_text(".lm-TabBar-tab.lm-mod-current")
-    assert "index.ipynb" in tab, tab
     page.screenshot(path=str(OUTPUT / "hub-web-student-front-page.png"))
+    dialog = page.query_selector(".jp-Dialog")
+    assert dialog is None, f"Lab showed a dialog: {dialog.inner_text()!r}"
+    assert "course/book/index.ipynb" in page.url
+    tab = page.inner_text(".lm-DockPanel-tabBar .lm-TabBar-tab.lm-mod-current")
+    assert "index.ipynb" in tab, tab
     page.close()
     user = pwd.getpwnam(WEB_STUDENT)
     assert psutil.Process(_pids(room)[WEB_STUDENT]).uids().real == user.pw_uid
