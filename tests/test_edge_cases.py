@@ -1,4 +1,4 @@
-"""Inputs nobody tried: each defect kind of issue 17, against an independent reference.
+"""Inputs nobody tried: each defect kind found by the independent check, against a reference.
 
 Each test here failed before its fix (least total cost among best-bottleneck paths, connected
 regions under an irregular mask, OpenCV's equalisation of one grey level, variance on a large

@@ -24,7 +24,7 @@ FIXED_IMAGE = {
     "cvlib.guided_search.find_organs",          # a CT slice in density units, >= 32 x 32
     "cvlib.guided_search.find_ships",           # >= 16 x 16 with a map of the same shape
     "cvlib.guided_search.register_map",
-    "cvlib.tomography.radon",                   # owned by the tomography work of issue 17
+    "cvlib.tomography.radon",                   # circle=True: zero outside the disk
     "cvlib.tomography.fourier_slice",
     "cvlib.boundary_search.adjust_prior",       # a prior curve inside the image
     "cvlib.matching.hierarchical_edges",        # a power-of-two square
