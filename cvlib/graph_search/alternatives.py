@@ -82,7 +82,7 @@ def beam_search(successors, start, goal, h=None, *, max_open=100, prune="f",
     return None, _INF, stats
 
 
-def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
+def depth_first(successors, start, goal, rate=None, *, h=None, max_expansions=10 ** 6):
     """Modified depth-first search: always extend the newest node by its best-rated successor.
 
     Ballard & Brown §4.4.3, "Modified depth-first search".
@@ -92,6 +92,8 @@ def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
     rate : callable, optional
         ``rate(node, successor, arc_cost) -> float``, lower is better; default the arc cost.
         Successors are tried best first; a dead end backtracks to the previous node.
+    h : callable, optional
+        ``h(node)``: with no `rate`, rate a successor by its arc cost plus ``h(successor)``.
 
     Returns
     -------
@@ -112,7 +114,10 @@ def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
     max_expansions = _check(successors, None, max_expansions)
     if rate is not None and not callable(rate):
         raise TypeError(f"`rate` must be callable, got {v.describe(rate)}")
-    rate = rate or (lambda x, y, k: k)
+    if h is not None and not callable(h):
+        raise TypeError(f"`h` must be callable, got {v.describe(h)}")
+    if rate is None:
+        rate = (lambda x, y, k: k) if h is None else (lambda x, y, k: k + h(y))
     stack = [(start, None, 0.0)]
     parent, g, visited = {}, {}, set()
     stats = {"expanded": 0, "max_open": 1}
@@ -212,10 +217,16 @@ def branch_and_bound(successors, start, goal, upper=None, *, h=None, order="best
     return best_path, (float(U) if best_path is not None else _INF), stats
 
 
-def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
+def negative_cost_search(successors, start, goal, *, offset=0.0, max_expansions=10 ** 6):
     """Modified heuristic search allowing negative arc costs (good paths get cheaper).
 
     Ballard & Brown §4.4.3, "Modified heuristic search" [Ashkar and Modestino 1978].
+
+    Parameters
+    ----------
+    offset : float
+        Subtracted from every arc cost, so that nonnegative costs (such as ``M - s``) become
+        negative on good arcs.
 
     Returns
     -------
@@ -237,6 +248,7 @@ def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
     ([0, 1, 3], -2.0)
     """
     max_expansions = _check(successors, None, max_expansions)
+    offset = v.number(offset, "offset")
     counter = itertools.count()
     g, parent = {start: 0.0}, {start: None}
     expanded = set()
@@ -255,7 +267,7 @@ def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
         for y, k in successors(x):
             if y in expanded:
                 continue
-            gy = gx + k
+            gy = gx + k - offset
             if gy < g.get(y, _INF):
                 g[y], parent[y] = gy, x
                 heapq.heappush(heap, (gy, next(counter), y))

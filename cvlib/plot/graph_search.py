@@ -141,16 +141,23 @@ def expansions(img, runs, *, start=None, goal=None):
     return fig
 
 
-def cell_search(img, stage, boundaries, *, real=None, real_boundary=None):
+def cell_search(img, stage, boundaries, *, real=None, real_boundary=None, polar=None):
     """Fig. 4.14: (a) a stage of the least-maximum-cost search (CLOSED grey, OPEN red) and
     (b) the completed boundaries; optionally a real cell with its boundary.
 
-    Ballard & Brown §4.4.3, Fig. 4.14. `stage` = (closed points, open points) in image
-    coordinates; `boundaries` a list of (K, 2) closed contours.
+    Ballard & Brown §4.4.3, Fig. 4.14. `stage` = (closed nodes, open nodes): image points, or,
+    with ``polar=(centre, r, theta)``, nodes (radius index, angle index) of the doubled polar
+    unwrap, drawn at their image positions; `boundaries` a list of (K, 2) closed contours.
     """
     n = 3 if real is not None else 2
     fig, axes = subplots(1, n, size=(4.2 * n, 4.2))
-    closed, open_ = stage
+    closed, open_ = (np.asarray(nodes, dtype=float).reshape(-1, 2) for nodes in stage)
+    if polar is not None:
+        centre, r, theta = polar
+        closed, open_ = (np.column_stack(
+            [centre[0] + r[nodes[:, 0].astype(int)] * np.sin(theta[nodes[:, 1].astype(int) % len(theta)]),
+             centre[1] + r[nodes[:, 0].astype(int)] * np.cos(theta[nodes[:, 1].astype(int) % len(theta)])])
+            for nodes in (closed, open_))
     image(img, axes[0], title="(a) a stage in the search")
     axes[0].plot(closed[:, 1], closed[:, 0], ".", color="0.85", markersize=2)
     axes[0].plot(open_[:, 1], open_[:, 0], ".", color="tab:red", markersize=3)

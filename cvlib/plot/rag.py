@@ -10,9 +10,25 @@ from .regions import label_colours, label_numbers
 __all__ = ["partition", "rag", "dual", "figure_5_8", "merge_before_after"]
 
 
-def _out_xy(shape):
-    h, w = shape
-    return (w - 1) / 2, -0.16 * h                      # the surrounding region, above the image
+def _margin(shape):
+    return 0.07 * max(shape)                           # the OUT frame's distance from the image
+
+
+def _out_xy(labels, node, anchor):
+    """Where the arc from `node` to OUT ends: on the OUT frame around the image, straight out
+    from the region's border pixel nearest its anchor (so OUT arcs stay inside their region
+    and the drawing stays planar)."""
+    h, w = labels.shape
+    m = _margin(labels.shape)
+    on_border = np.zeros(labels.shape, bool)
+    on_border[[0, -1], :] = on_border[:, [0, -1]] = True
+    rr, cc = np.nonzero((labels == node) & on_border)
+    x, y = anchor
+    k = int(np.argmin((cc - x) ** 2 + (rr - y) ** 2))
+    bx, by = float(cc[k]), float(rr[k])
+    sides = {(bx, -0.5 - m): by, (bx, h - 0.5 + m): h - 1 - by,
+             (-0.5 - m, by): bx, (w - 0.5 + m, by): w - 1 - bx}
+    return (bx, by), min(sides, key=sides.get)
 
 
 def _anchors(labels) -> dict:
@@ -34,10 +50,6 @@ def _graph(g, name):
         raise TypeError(f"`{name}` must be a networkx graph, got {v.describe(g)}")
 
 
-def _node_xy(anchors, node, shape, outside=-1):
-    return _out_xy(shape) if node == outside else anchors[node]
-
-
 def partition(labels, ax=None, *, title="(a) partition"):
     """Fig. 5.8 (a): the regions in colour, each numbered at a point inside it."""
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
@@ -51,7 +63,8 @@ def partition(labels, ax=None, *, title="(a) partition"):
 def rag(labels, graph, ax=None, *, title="(b) region adjacency graph", highlight=None,
         outside=-1):
     """Fig. 5.8 (b): the RAG drawn over the partition: a node inside each region, the
-    surrounding region above the image, an edge per adjacent pair (width ~ boundary length)."""
+    surrounding region OUT as a frame around the image (each arc to it runs straight out
+    through the region's border), an edge per adjacent pair (width ~ boundary length)."""
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     _graph(graph, "graph")
     anchors = _anchors(lab)
@@ -59,20 +72,32 @@ def rag(labels, graph, ax=None, *, title="(b) region adjacency graph", highlight
     ax = fig.axes[0] if ax is None else ax
     longest = max((d.get("length", 1) for _, _, d in graph.edges(data=True)), default=1)
     for a, b, d in graph.edges(data=True):
-        (x0, y0), (x1, y1) = _node_xy(anchors, a, lab.shape, outside), \
-            _node_xy(anchors, b, lab.shape, outside)
         hot = highlight is not None and {a, b} == set(highlight)
-        ax.plot([x0, x1], [y0, y1], color="red" if hot else "black",
-                linewidth=0.8 + 2.5 * d.get("length", 1) / longest, alpha=0.8, zorder=2,
-                linestyle="--" if outside in (a, b) else "-")
-    for n in graph.nodes:
-        x, y = _node_xy(anchors, n, lab.shape, outside)
-        ax.plot(x, y, "o", markersize=16, color="white", markeredgecolor="black", zorder=3)
-        ax.text(x, y, "OUT" if n == outside else str(n), ha="center", va="center",
-                fontsize=7 if n == outside else 9, zorder=4)
+        style = dict(color="red" if hot else "black", alpha=0.8, zorder=2,
+                     linewidth=0.8 + 2.5 * d.get("length", 1) / longest)
+        if outside in (a, b):
+            node = b if a == outside else a
+            (bx, by), (ox, oy) = _out_xy(lab, node, anchors[node])
+            x, y = anchors[node]
+            ax.plot([x, bx, ox], [y, by, oy], linestyle="--", **style)
+        else:
+            ax.plot([anchors[a][0], anchors[b][0]], [anchors[a][1], anchors[b][1]], **style)
     h, w = lab.shape
-    ax.set_xlim(-0.5, w - 0.5)
-    ax.set_ylim(h - 0.5, -0.25 * h)
+    m = _margin(lab.shape)
+    if outside in graph:
+        from matplotlib.patches import Rectangle
+        ax.add_patch(Rectangle((-0.5 - m, -0.5 - m), w + 2 * m, h + 2 * m, fill=False,
+                               linestyle="--", edgecolor="0.35", linewidth=1.2, zorder=1))
+        ax.text(-0.5 - m, -0.5 - 1.3 * m, "OUT (the frame around the image)", fontsize=8,
+                ha="left", va="bottom", color="0.25")
+    for n in graph.nodes:
+        if n == outside:
+            continue
+        x, y = anchors[n]
+        ax.plot(x, y, "o", markersize=16, color="white", markeredgecolor="black", zorder=3)
+        ax.text(x, y, str(n), ha="center", va="center", fontsize=9, zorder=4)
+    ax.set_xlim(-0.5 - 1.5 * m, w - 0.5 + 1.5 * m)
+    ax.set_ylim(h - 0.5 + 1.5 * m, -0.5 - 2.5 * m)
     return fig
 
 
