@@ -150,7 +150,8 @@ def rgb_planes(hist, peaks=None):
                 if bb == k:
                     ax.plot(g, r, "o", markerfacecolor="none", markeredgecolor="cyan",
                             markersize=6)
-    fig.suptitle("log counts: rows red, columns green, one panel per blue level", fontsize=9)
+    fig.suptitle("log(1 + smoothed count): rows red, columns green, one panel per blue level",
+                 fontsize=9)
     return fig
 
 
