@@ -118,6 +118,26 @@ def test_classify_pixels_with_masks_and_with_samples():
     assert np.array_equal(tl.classify_pixels(feats, (X, y), method="1nn"), truth)
 
 
+@pytest.mark.parametrize("seed", [1, 3])
+def test_fig_6_20_accuracy_has_a_floor_on_natural_and_synthetic_tiles(seed):
+    # Fig. 6.20 with the book's setting (the four masks of Fig. 6.19, window 15), scored
+    # against the composite's true labels away from tile boundaries. Measured over seeds 0-4:
+    # all tiles 0.836-0.871, natural (brick, grass, gravel) 0.589-0.677, synthetic 0.984-0.991.
+    comp = cvlib.data.brodatz_composite(seed=seed)
+    masks, w = cvlib.texture.LAWS_FIG_6_19, 15
+    energy = cvlib.texture.laws_energy(comp["image"], masks, w, preprocess=None)
+    pred = cvlib.texture.classify_pixels(
+        energy, cvlib.texture.laws_training_samples(comp["train"], masks, w))
+    inner = cvlib.texture.interior_mask(comp["labels"], margin=w // 2)
+    hit = pred == comp["labels"]
+    natural = np.isin(comp["labels"], [comp["names"].index(n) + 1
+                                       for n in ("brick", "grass", "gravel")])
+    assert hit[inner].mean() > 0.80
+    assert hit[inner & natural].mean() > 0.55
+    assert hit[inner & ~natural].mean() > 0.95
+    assert np.mean(pred[inner] == np.roll(comp["labels"], 128, axis=1)[inner]) < 0.3
+
+
 def test_interior_mask_excludes_boundaries_and_border():
     lab = np.repeat([[1] * 8 + [2] * 8], 16, axis=0)
     m = tl.interior_mask(lab, margin=2)
