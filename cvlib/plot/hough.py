@@ -45,7 +45,7 @@ def line_duality(points, m_values, *, line=None, theta=None):
         ax.plot(np.degrees(th), xi * np.cos(th) + yi * np.sin(th), linewidth=1)
     ax.set_xlabel("theta (degrees)")
     ax.set_ylabel("rho")
-    ax.set_title("(c) normal form: rho = x cos + y sin")
+    ax.set_title(r"(c) normal form: $\rho = x \cos\theta + y \sin\theta$")
     for a in axes:
         a.grid(alpha=0.3)
     return fig
