@@ -82,9 +82,9 @@ def edge_template(offsets, orient, C, best=None, count_thresh=None, *, shape_img
     im = axes[k].imshow(C, cmap="magma", interpolation="nearest")
     fig.colorbar(im, ax=axes[k], shrink=0.8)
     if count_thresh is not None:
-        axes[k].contour(C, levels=[count_thresh - 0.5], colors=["cyan"], linewidths=0.8)
+        axes[k].contour(C, levels=[count_thresh - 0.5], colors=["cyan"], linewidths=1.6)
     if best is not None:
-        axes[k].plot(best[1], best[0], "x", color="cyan", markersize=10)
+        axes[k].plot(best[1], best[0], "+", color="white", markersize=5, markeredgewidth=0.8)
     axes[k].set_axis_off()
     axes[k].set_title(f"({'bc'[k - 1]}) matches per position")
     return fig
