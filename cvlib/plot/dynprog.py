@@ -78,10 +78,15 @@ def dp_stages(s, stages, path, ks=(1, 2, 4, 8)):
     Ballard & Brown §4.5.2, Fig. 4.15 (``stages`` from ``dp_edge(..., return_stages=True)``).
     """
     from cvlib.contours import MOORE_CW
-    fig, axes = subplots(1, len(ks) + 1, size=(3.2 * (len(ks) + 1), 3.2))
+    n_cols = (len(ks) + 2) // 2
+    fig, grid = subplots(2, n_cols, size=(4.6 * n_cols, 7.0))
+    axes = np.ravel(grid)
+    for ax in axes[len(ks) + 1:]:
+        ax.set_axis_off()
     for ax, k in zip(axes, ks):
         F = np.where(np.isfinite(stages["F"][k - 1]), stages["F"][k - 1], np.nan)
-        ax.imshow(F, cmap="viridis", interpolation="nearest")
+        im = ax.imshow(F, cmap="viridis", interpolation="nearest")
+        fig.colorbar(im, ax=ax, shrink=0.75, label=f"F_{k} (best score of a {k}-pixel curve)")
         ax.set_title(f"F_{k}")
         ax.set_axis_off()
         if k >= 2:
@@ -90,8 +95,9 @@ def dp_stages(s, stages, path, ks=(1, 2, 4, 8)):
             d = MOORE_CW[code[rr, cc]]
             ax.quiver(cc, rr, -d[:, 1], -d[:, 0], angles="xy", scale_units="xy", scale=1.6,
                       color="white", width=0.006)
-    image(s, axes[-1], title="s and the best curve", cmap="gray")
-    axes[-1].plot(path[:, 1], path[:, 0], "-o", color="tab:red", markersize=3)
+    last = axes[len(ks)]
+    image(s, last, title="s and the best curve", cmap="gray")
+    last.plot(path[:, 1], path[:, 0], "-o", color="tab:red", markersize=3)
     return fig
 
 

@@ -204,10 +204,11 @@ def ght_figure(scene, A, placed, aerial, aerial_placed, *, aerial_peaks=None):
     """
     fig, axes = subplots(2, 2, size=(12, 6.4))
     image(scene, axes[0, 0], title="(a) synthetic image")
-    im = axes[0, 1].imshow(A, cmap="magma", interpolation="nearest")
-    fig.colorbar(im, ax=axes[0, 1], shrink=0.8)
+    im = axes[0, 1].imshow(np.log1p(np.asarray(A, float)), cmap="magma",
+                           interpolation="nearest")
+    fig.colorbar(im, ax=axes[0, 1], shrink=0.8, label="log(1 + votes)")
     axes[0, 1].set_axis_off()
-    axes[0, 1].set_title("(b) A(x_c, y_c) for the middle shape")
+    axes[0, 1].set_title("(b) A(x_c, y_c) for the middle shape (log scale)")
     image(scene, axes[1, 0], title="(c) detected shape")
     draw_points(axes[1, 0], placed, color="tab:orange", marker=".", size=3)
     image(aerial, axes[1, 1], title="(d) the same shape in an aerial-like setting")

@@ -200,7 +200,7 @@ def second_stage(result, truths=(), directions=()):
     b, k = result["b"], result["k"]
     ok = np.all(np.isfinite(b), axis=1)
     ax = axes[0]
-    ax.plot(b[ok, 0], b[ok, 1], ".", color="tab:blue", markersize=3)
+    ax.plot(b[ok, 0], b[ok, 1], "o", color="tab:blue", markersize=5, zorder=3)
     lim = 2.5 * np.sqrt(k)
     s = np.linspace(-lim, lim, 2)
     for xv in truths:
