@@ -227,8 +227,10 @@ def ellipses(ax, texels, color="tab:orange", linewidth=1.0, axes_lines=False):
 
 def texel_ellipses(img, texels, title=None, ax=None):
     """An image with its region texels' ellipses (Fig. 6.22). Ballard & Brown §6.4.3."""
+    if ax is None:
+        fig, ax = subplots(1, 1, size=(6.4, 6.4))
     fig = image(img, ax, title=title)
-    ellipses(fig.axes[0] if ax is None else ax, texels)
+    ellipses(ax, texels)
     return fig
 
 
@@ -260,7 +262,12 @@ def feature_ranges(texel_sets: dict):
                 color=CLASS_COLOURS(k), label=name)
     ax.set_thetamin(-90)
     ax.set_thetamax(90)
-    ax.set_title("orientation theta", fontsize=10)
+    top = max(float(np.max(np.histogram(t["theta"], bins=bins)[0]) / max(len(t["theta"]), 1))
+              for t in texel_sets.values())
+    ax.set_rticks(np.arange(0.05, top + 0.05, 0.05))
+    ax.set_yticklabels([])
+    ax.set_title("orientation theta\n(radius: fraction of texels, rings every 0.05)",
+                 fontsize=9)
     ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(-0.4, -0.1))
     return fig
 
@@ -274,13 +281,12 @@ def sgld_matrices(mats: dict, title_fmt="{}"):
 def region_boundaries(img, labels, title=None, ax=None):
     """Fig. 6.21: an image with its region boundaries drawn in colour.
     Ballard & Brown §6.4.3, Fig. 6.21."""
-    from skimage.segmentation import find_boundaries
-    labels = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    labels = np.asarray(v.as_array(labels, "labels", ndim=2, dtype_kind="iu"))
+    if ax is None:
+        fig, ax = subplots(1, 1, size=(6.4, 6.4))
     fig = image(img, ax, title=title)
-    ax = fig.axes[0] if ax is None else ax
-    edges = find_boundaries(np.asarray(labels), mode="inner") & (np.asarray(labels) > 0)
-    ax.imshow(np.ma.masked_where(~edges, edges), cmap=ListedColormap(["#ffb000"]),
-              interpolation="nearest")
+    for k in np.unique(labels[labels > 0]):          # each region's outline as a line
+        ax.contour(labels == k, levels=[0.5], colors=["#ffb000"], linewidths=0.9)
     return fig
 
 
