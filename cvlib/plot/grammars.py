@@ -200,19 +200,26 @@ def reptile_rules(rules, rep, split, snapshots):
     h = np.sqrt(3) / 2
     y0, y1 = (k - 2.2) * h, (k + 2.2) * h
     n = len(snapshots)
-    fig, axes = subplots(2, max(n, 4), size=(3.6 * max(n, 4), 6.0), squeeze=False)
+    fig = subplots(1, 1, size=(14.4, 3.4 + 2.2 * n))[0]
+    fig.clear()
+    grid = fig.add_gridspec(1 + n, 4, height_ratios=[1.5] + [1.0] * n)
+    top = [fig.add_subplot(grid[0, j]) for j in range(4)]
+    bottom = [fig.add_subplot(grid[1 + i, :]) for i in range(n)]   # snapshots: full width
     panels = [(2, c - 4, "before"), (2, c - 3, "after"), (3, c - 0.5, "before"),
               (3, c + 1.5, "after")]
-    for ax, (rid, x, when) in zip(axes[0], panels):
+    for ax, (rid, x, when) in zip(top, panels):
         reptile_polygons(rep, ax, dual=True, xmax=x)
         ax.set_xlim(x - 4, x + 0.8)
         ax.set_ylim(y0, y1)
         r = by_id[rid]
         ax.set_title(f"({rid}) {r['name']}, p = {r['probability']}: {when}", fontsize=9)
-    for ax, x in zip(axes[1], snapshots):
+    for ax, x in zip(bottom, snapshots):
         reptile_polygons(rep, ax, title=f"derived up to x = {x:g}", dual=True, xmax=x)
-    for ax in axes[1, n:]:
-        ax.set_axis_off()
+    if bottom:                                      # the same frame for every snapshot
+        xlim, ylim = bottom[-1].get_xlim(), bottom[-1].get_ylim()
+        for ax in bottom:
+            ax.set_xlim(*xlim)
+            ax.set_ylim(*ylim)
     return fig
 
 
