@@ -369,3 +369,25 @@ def test_polar_boundary_closes_around_each_cell(method):
         d = ndi.distance_transform_edt(~edge)[tuple(np.round(out["points"]).astype(int).T)]
         assert np.mean(d <= 1.5) >= 0.95
         assert abs(out["radii"][0] - out["radii"][-1]) <= 1.0 + 1e-9
+
+
+def test_depth_first_rates_successors_by_arc_cost_plus_h():
+    # Hand-checked: rated by arc cost alone, node 1 (cost 1) is tried before node 2 (cost 2)
+    # and the search ends 0-1-3 (cost 6); with h(1) = 10 node 2 is rated 2 < 11 and wins.
+    grid = {0: [(1, 1.0), (2, 2.0)], 1: [(3, 5.0)], 2: [(3, 1.0)]}
+    assert gs.depth_first(grid.get, 0, 3)[:2] == ([0, 1, 3], 6.0)
+    h = {0: 0.0, 1: 10.0, 2: 0.0, 3: 0.0}.get
+    assert gs.depth_first(grid.get, 0, 3, h=h)[:2] == ([0, 2, 3], 3.0)
+    with pytest.raises(TypeError, match="`h`"):
+        gs.depth_first(grid.get, 0, 3, h=3)
+
+
+def test_negative_cost_search_offset_subtracts_from_every_arc():
+    # Hand-checked: with offset 1.5 the arcs cost -0.5 (0-1), +0.5 (0-2), -0.5 (1-3), -0.5
+    # (2-3): 0-1-3 costs -1.0, 0-2-3 costs 0.0.
+    grid = {0: [(1, 1.0), (2, 2.0)], 1: [(3, 1.0)], 2: [(3, 1.0)]}
+    path, cost, _ = gs.negative_cost_search(grid.get, 0, 3, offset=1.5)
+    assert path == [0, 1, 3] and cost == pytest.approx(-1.0)
+    assert gs.negative_cost_search(grid.get, 0, 3)[1] == pytest.approx(2.0)
+    with pytest.raises(TypeError, match="`offset`"):
+        gs.negative_cost_search(grid.get, 0, 3, offset="1")
