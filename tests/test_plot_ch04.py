@@ -82,7 +82,10 @@ def test_dynprog_figures_and_tables(disk):
     sol = pd.dp_solution(stages, doms, value, x)
     assert "[22]" in repr(sol) and "h* = 22" in repr(sol) and "|" in sol._repr_markdown_()
     path, score, st = dp.dp_edge(s, phi, 8, alpha=-0.5, T=0.3 * s.max(), return_stages=True)
-    assert len(pd.dp_stages(s, st, path, ks=(1, 2, 4)).axes) == 4
+    fig = pd.dp_stages(s, st, path, ks=(1, 2, 4))
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["F_1", "F_2", "F_4", "s and the best curve"]
+    assert len(fig.axes) == len(panels) + 3                     # a colour bar per F_k
     pts, _ = dp.dp_closed_contour(img, (24, 24), 20)
     assert isinstance(pd.tumour_dp(img, (24, 24, 12), 20, pts, truth=pts), Figure)
     res = {"points": pts[:5], "candidates": [pts[:2]] * 5}

@@ -64,7 +64,8 @@ def test_grammar_figures():
     assert len(fig.axes) == 4
     rep = grammars.reptile(rows=4, cols=10, splits=(6,))
     fig = pg.reptile_rules(grammars.REPTILE_RULES, rep, rep["splits"][0], (4.5, 8.5))
-    assert len(fig.axes) == 8
+    assert len(fig.axes) == 4 + 2                               # four rule panels, two snapshots
+    assert fig.axes[4].get_xlim() == fig.axes[5].get_xlim()     # snapshots share one frame
     tex, win = grammars.wire_braid(2, 3)
     fig = pg.windows(tex, win, 7)
     assert len([t for t in fig.axes[0].texts]) == 6
