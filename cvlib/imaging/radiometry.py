@@ -179,6 +179,8 @@ def image_irradiance(L, D, f_p, alpha):
     small lens (L and theta constant over it; (2.17) says so only implicitly).
     :func:`lens_irradiance` integrates over the lens without that assumption.
     On axis, E = pi L / (4 N^2) with the f-number N = f_p / D.
+    The text after (2.19) says the irradiance falls off with the "fourth power of the off-axis
+    angle"; it is the fourth power of the angle's cosine, cos^4(alpha), as the formula says.
 
     Ballard & Brown §2.2.3, Eqs. (2.14)-(2.19), Fig. 2.4.
 
