@@ -10,7 +10,7 @@ from .. import _validate as v
 from ..color import measurement as color, spaces as color_spaces
 from . import subplots
 
-__all__ = ["sensitivities", "chromaticity", "rg_scatter", "ihs_sections", "channels"]
+__all__ = ["sensitivities", "chromaticity", "rg_scatter", "ihs_sections", "channels", "hue_maps"]
 
 
 def sensitivities(wavelengths=None, curves=None, ax=None):
@@ -130,4 +130,28 @@ def channels(planes, titles, cmaps=None, ncols=None):
         for ax, cm in zip(fig.axes, cmaps):
             if ax.images:
                 ax.images[0].set_cmap(cm)
+    return fig
+
+
+def hue_maps(hues, titles):
+    """Hue maps side by side on one circular scale, 0 to 2 pi rad, undefined (NaN) grey.
+
+    The common scale is what lets two hue formulas be compared by eye.
+
+    Ballard & Brown §2.2.5, Eq. (2.36).
+    """
+    hues = [v.as_float_array(h, "hues", ndim=2, finite=False) for h in hues]
+    titles = list(titles)
+    if len(titles) != len(hues):
+        raise ValueError(f"`titles` must have one entry per hue map ({len(hues)}), got {len(titles)}")
+    from matplotlib import colormaps
+    fig, axes = subplots(1, len(hues), size=(3.6 * len(hues) + 0.8, 3.4), squeeze=False)
+    cmap = colormaps["hsv"].with_extremes(bad="0.75")
+    for ax, h, title in zip(axes[0], hues, titles):
+        shown = ax.imshow(np.ma.masked_invalid(h), cmap=cmap, vmin=0, vmax=2 * np.pi,
+                          interpolation="nearest")
+        ax.set_title(title)
+        ax.set_axis_off()
+    bar = fig.colorbar(shown, ax=list(axes[0]), shrink=0.8)
+    bar.set_label("hue (rad)")
     return fig
