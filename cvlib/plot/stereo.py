@@ -60,7 +60,7 @@ def cooperative_network(variant: str = "corrected", size: int = 9, axes=None):
     (red) are drawn from :func:`cvlib.stereo.cooperative_sets`; neighbours in the rows above
     and below (dy != 0) are counted in the caption, not drawn.
     """
-    S, theta = stereo.cooperative_sets(variant, size)
+    S, theta = stereo.cooperative_sets(variant, size // 2 + 1)   # offsets up to size // 2: the drawn ones
     fig, ax = _target(axes, size=(4.6, 4.4))
     xs = np.arange(size)
     gl, gr = np.meshgrid(xs, xs, indexing="ij")
