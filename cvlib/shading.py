@@ -329,6 +329,7 @@ def shape_from_shading(image, reflectance, fixed, p0, q0, mask=None, lam: float 
     free = mask & ~fixed
     if not free.any():
         raise ValueError("`fixed` leaves no free pixel inside `mask` to solve for")
+    # Step 0: the 4-neighbour mean as a correlation kernel; fixed pixels keep p0, q0
     kernel = np.array([[0.0, 0.25, 0.0], [0.25, 0.0, 0.25], [0.0, 0.25, 0.0]])
     residual, change = [], []
     for _ in range(n_iter):

@@ -307,10 +307,19 @@ class Table:
 class Source:
     """The source code of a cvlib function, shown as a highlighted block in a notebook."""
 
-    def __init__(self, obj):
+    def __init__(self, obj, steps=False):
         import inspect
         self.name = f"{obj.__module__}.{obj.__qualname__}"
         self.code = inspect.getsource(obj)
+        if steps:
+            lines = self.code.splitlines(keepends=True)
+            head = next(k for k, line in enumerate(lines) if line.rstrip().endswith(":"))
+            first = next((k for k, line in enumerate(lines) if "# Step" in line), None)
+            if first is None:
+                raise ValueError(f"`obj` ({self.name}) has no '# Step' comment to start from")
+            indent = lines[first][:len(lines[first]) - len(lines[first].lstrip())]
+            skipped = f"{indent}...  # docstring and argument checks: see the module\n"
+            self.code = "".join(lines[:head + 1]) + skipped + "".join(lines[first:])
 
     def __repr__(self):
         return f"# {self.name}\n{self.code}"
@@ -319,11 +328,15 @@ class Source:
         return f"`{self.name}`\n```python\n{self.code}```"
 
 
-def source(obj) -> Source:
-    """Show the source of `obj` (a cvlib function) in a notebook, instead of pasting a copy."""
+def source(obj, steps: bool = False) -> Source:
+    """Show the source of `obj` (a cvlib function) in a notebook, instead of pasting a copy.
+
+    ``steps=True`` shows the signature and then the body from its first ``# Step`` comment:
+    the algorithm's steps without the docstring and the argument checks.
+    """
     if not callable(obj):
         raise TypeError(f"`obj` must be a function or class, got {obj!r}")
-    return Source(obj)
+    return Source(obj, steps=bool(steps))
 
 
 def table(rows, header, caption=None, floatfmt="{:.4g}") -> Table:

@@ -127,22 +127,28 @@ def subspace_plane(points, *, T_mag, T_angle, scatter=None, ax=None, limit=None)
     return fig
 
 
-def normals3d(points, normals, *, length=2.0, color=None, elev=25, azim=-60, title=None):
-    """Short normal vectors at surface points in 3-D (Fig. 3.18); axes are the volume's axes."""
+def normals3d(points, normals, *, length=2.0, color=None, elev=35, azim=-60, title=None):
+    """Short normal vectors at surface points in 3-D (Fig. 3.18), axes in equal voxel units.
+
+    Volume axis 0 is drawn vertical, axes 1 and 2 horizontal; the box keeps the data's
+    proportions, so a torus looks like a torus.
+    """
     p = v.as_float_array(points, "points", ndim=2)
     n = v.as_float_array(normals, "normals", shape=p.shape)
-    fig = Figure(figsize=(5.5, 5), layout="constrained")
+    fig = Figure(figsize=(6, 4.6), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     u = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
     colours = color if color is not None else 0.5 + 0.5 * u
-    ax.quiver(p[:, 0], p[:, 1], p[:, 2], u[:, 0], u[:, 1], u[:, 2], length=length,
-              colors=colours, linewidth=0.8)
-    ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=1, color="0.3")
+    ax.quiver(p[:, 1], p[:, 2], p[:, 0], u[:, 1], u[:, 2], u[:, 0], length=length,
+              colors=colours, linewidth=1.0)
+    ax.scatter(p[:, 1], p[:, 2], p[:, 0], s=2, color="0.3")
     ax.view_init(elev=elev, azim=azim)
-    ax.set_xlabel("axis 0 (x)")
-    ax.set_ylabel("axis 1 (y)")
-    ax.set_zlabel("axis 2 (z)")
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("axis 1")
+    ax.set_ylabel("axis 2")
+    ax.set_zlabel("axis 0")
+    span = np.maximum(np.ptp(p, axis=0), 1.0) + 2 * length
+    ax.set_box_aspect((span[1], span[2], span[0]))
+    ax.locator_params(axis="z", nbins=3)
     if title:
         ax.set_title(title)
     return fig

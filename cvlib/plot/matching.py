@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib import colormaps
 
 from .. import _validate as v
 from . import draw_points, image, subplots
@@ -34,7 +35,8 @@ def matrix(arr, ax=None, *, title=None, fmt="{:g}", undefined=None, cmap="Greys"
     text = fmt.format if isinstance(fmt, str) else fmt
     for (r, c), val in np.ndenumerate(a):
         label = "x" if und[r, c] else text(val)
-        light = not und[r, c] and abs(val) > 0.6 * max(abs(vmin), abs(vmax))
+        shade = colormaps[cmap](np.clip((val - vmin) / ((vmax - vmin) or 1.0), 0, 1))
+        light = not und[r, c] and 0.299 * shade[0] + 0.587 * shade[1] + 0.114 * shade[2] < 0.5
         ax.text(c, r, label, ha="center", va="center", fontsize=fontsize,
                 color="white" if light else "black")
     ax.set_xticks(np.arange(a.shape[1] + 1) - 0.5, minor=True)
