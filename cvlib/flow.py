@@ -209,6 +209,7 @@ def horn_schunck(f0, f1, lam: float = 0.1, n_iter: int = 200, tol=None, avg: str
     lam, kernel, method = _hs_args(lam, avg, derivatives)
     n_iter = v.integer(n_iter, "n_iter", min=0)
     tol = None if tol is None else v.positive(tol, "tol")
+    # Step 0: the derivatives f_x, f_y, f_t of the pair, and the starting flow
     fx, fy, ft = _derivatives(f0, f1, method)
     if init is None:
         u, v_ = np.zeros_like(fx), np.zeros_like(fx)
@@ -216,6 +217,7 @@ def horn_schunck(f0, f1, lam: float = 0.1, n_iter: int = 200, tol=None, avg: str
         u0, v0 = init
         u = v.as_float_array(u0, "init[0]", shape=fx.shape).copy()
         v_ = v.as_float_array(v0, "init[1]", shape=fx.shape).copy()
+    # Steps 1-2: u, v from their neighbourhood means and the brightness constraint, repeated
     gains = _hs_gains(fx, fy, lam * lam)
     for _ in range(n_iter):
         u_old, v_old = u, v_
@@ -269,6 +271,7 @@ def horn_schunck_multiframe(frames, lam: float = 0.1, iters_per_frame: int = 1,
     lam, kernel, method = _hs_args(lam, avg, derivatives)
     iters = v.integer(iters_per_frame, "iters_per_frame", min=1)
     v.boolean(return_all, "return_all")
+    # Step 0: no flow yet; then, frame by frame, a few updates from the previous estimate
     u = v_ = None
     us, vs = [], []
     for t in range(1, len(seq)):

@@ -246,6 +246,7 @@ def hierarchical_edges(f, start_level: int, thresholds, edge_op: str = "maxdiff"
     else:
         thr = v.as_float_array(thresholds, "thresholds", shape=(K + 1,)).tolist()
     op = v.choice(edge_op, "edge_op", ("maxdiff", "sobel"))
+    # Step 0: EdgeOp at every level of the pyramid (level k has 2^k x 2^k pixels)
     maps = [edge_operator(level, op) for level in book_order(build(img))]
     edges = np.zeros(img.shape, dtype=bool)
     calls = 0

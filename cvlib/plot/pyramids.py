@@ -83,17 +83,31 @@ def consolidation_spectra(signal, delta: float = 1.0, ax=None):
 
 
 def search_trace(image_, trace, n: int, truth=None, ax=None):
-    """Algorithm 3.6: the regions searched at each level, drawn on the full-resolution input."""
-    fig = image(image_, ax, title="regions searched per level")
-    ax = fig.axes[0] if ax is None else ax
+    """Algorithm 3.6: the regions searched at each level, drawn on the full-resolution input;
+    a second panel zooms onto the three finest levels (omitted when `ax` is given)."""
+    if ax is None:
+        fig, axes = subplots(1, 2, size=(10, 5))
+        axes = list(axes)
+    else:
+        fig, axes = ax.figure, [ax]
     colours = ["tab:purple", "tab:blue", "tab:green", "tab:orange", "tab:red", "tab:pink",
                "tab:olive"]
-    for lvl, colour in zip(trace["levels"], colours * 3):
-        k, (r0, c0) = lvl["level"], lvl["region"]
-        s = 2 ** k
-        ax.add_patch(Rectangle((c0 * s - 0.5, r0 * s - 0.5), 2 * n * s, 2 * n * s, fill=False,
-                               ec=colour, lw=1.5, label=f"level {k}"))
-    if truth is not None:
-        ax.plot(truth[1], truth[0], "+", color="yellow", ms=14, mew=2, label="found")
-    ax.legend(loc="lower right", fontsize=7)
+    boxes = []
+    for lvl in trace["levels"]:
+        s = 2 ** lvl["level"]
+        r0, c0 = lvl["region"]
+        boxes.append((lvl["level"], c0 * s - 0.5, r0 * s - 0.5, 2 * n * s))
+    titles = ["regions searched per level", "zoom: the three finest levels"]
+    for a, title in zip(axes, titles):
+        image(image_, a, title=title)
+        for (k, x0, y0, w), colour in zip(boxes, colours * 3):
+            a.add_patch(Rectangle((x0, y0), w, w, fill=False, ec=colour, lw=1.5,
+                                  label=f"level {k}"))
+        if truth is not None:
+            a.plot(truth[1], truth[0], "+", color="yellow", ms=14, mew=2, label="found")
+    axes[0].legend(loc="lower right", fontsize=8)
+    if len(axes) > 1 and len(boxes) >= 3:
+        _, x0, y0, w = boxes[-3]
+        axes[1].set_xlim(x0 - 0.1 * w, x0 + 1.1 * w)
+        axes[1].set_ylim(y0 + 1.1 * w, y0 - 0.1 * w)
     return fig
