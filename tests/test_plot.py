@@ -74,3 +74,21 @@ def test_table_text_and_markdown():
     assert "b\\|c" in t._repr_markdown_()
     with pytest.raises(ValueError, match="row 0 of `rows` has 1 cells"):
         plot.table([["a"]], ["x", "y"])
+
+
+def test_source_steps_skips_docstring_and_argument_checks():
+    import inspect
+
+    import cvlib
+    full = inspect.getsource(cvlib.edges.relax)
+    shown = cvlib.plot.source(cvlib.edges.relax, steps=True).code
+    assert shown.startswith("def relax(")
+    assert '"""' not in shown and "v.integer(n_iter" in full and "v.integer(n_iter" not in shown
+    assert shown.rstrip().endswith(full.rstrip().splitlines()[-1].strip())   # the body runs to the end
+
+
+def test_source_steps_needs_a_step_comment():
+    def plain(x):
+        return x
+    with pytest.raises(ValueError, match="Step"):
+        plot.source(plain, steps=True)

@@ -174,3 +174,16 @@ def test_tomography_figures():
 def test_bad_input_tomography(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
+
+
+def test_hue_maps_share_one_circular_scale():
+    hues = [np.full((4, 4), 1.0), np.full((4, 4), 5.0)]
+    hues[0][0, 0] = np.nan
+    fig = pcolor.hue_maps(hues, ["a", "b"])
+    limits = {im.get_clim() for ax in fig.axes for im in ax.images}
+    assert limits == {(0.0, 2 * np.pi)}
+
+
+def test_hue_maps_rejects_a_title_count_mismatch():
+    with pytest.raises(ValueError, match="titles"):
+        pcolor.hue_maps([np.zeros((3, 3))], ["a", "b"])
