@@ -102,6 +102,8 @@ def match_maps(img, template, maps, *, peaks=None, best=None, suptitle=None):
         Title -> (N, 2) (row, col) peak positions in map coordinates, marked with '+'.
     best : dict, optional
         Title -> 'max' or 'min': the best entry of that map is circled.
+
+    Each map carries its colour bar, so its values (an NCC of 1, an SSD of 0) can be read.
     """
     img = v.as_image(img, "img")
     t = v.as_image(template, "template")
@@ -113,7 +115,8 @@ def match_maps(img, template, maps, *, peaks=None, best=None, suptitle=None):
     for ax, (name, m) in zip(axes[2:], maps.items()):
         m = v.as_float_array(m, f"maps[{name!r}]", ndim=2)
         ext = (ox - 0.5, ox + m.shape[1] - 0.5, oy + m.shape[0] - 0.5, oy - 0.5)
-        ax.imshow(m, cmap="magma", extent=ext, interpolation="nearest")
+        shown = ax.imshow(m, cmap="magma", extent=ext, interpolation="nearest")
+        fig.colorbar(shown, ax=ax, shrink=0.7)
         ax.set_xlim(-0.5, img.shape[1] - 0.5)
         ax.set_ylim(img.shape[0] - 0.5, -0.5)
         ax.set_title(name)
