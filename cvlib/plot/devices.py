@@ -93,51 +93,110 @@ def hd_curves(gammas=(0.5, 1.0, 3.0, 10.0), grain=True, ax=None):
     return fig
 
 
-_TUBES = {
-    "orthicon": ["lens", "photocathode", "target + mesh", "return beam", "electron gun",
-                 "multiplier"],
-    "vidicon": ["lens", "face plate", "signal electrode", "photoconductor", "scanning beam",
-                "electron gun"],
-    "dissector": ["lens", "photocathode", "electron image", "aperture", "multiplier",
-                  "deflection coils"],
-}
+_TUBES = {"orthicon": "image orthicon", "vidicon": "vidicon", "dissector": "image dissector"}
+
+
+def _envelope(ax, x0, x1, neck):
+    """The glass envelope: a wide image section from x0, a narrower neck from `neck` to x1."""
+    ax.plot([x0, x0, neck, neck, x1, x1, neck, neck, x0],
+            [-1.0, 1.0, 1.0, 0.6, 0.6, -0.6, -0.6, -1.0, -1.0], color="0.35", lw=1.5)
+
+
+def _coil(ax, xa, xb, y, label, above=True):
+    """A coil drawn as a hatched band outside the envelope, with its name."""
+    ax.add_patch(Rectangle((xa, y), xb - xa, 0.22, fc="none", ec="tab:brown", hatch="////",
+                           lw=0.8))
+    ax.text((xa + xb) / 2, y + (0.32 if above else -0.1), label, ha="center",
+            va="bottom" if above else "top", fontsize=7, color="tab:brown")
+
+
+def _plate(ax, x, half, colour, label, y_text=-1.25, width=0.08):
+    ax.add_patch(Rectangle((x - width / 2, -half), width, 2 * half, fc=colour, ec="k", lw=0.6))
+    ax.text(x, y_text, label, ha="center", va="top", fontsize=7)
+
+
+def _gun(ax, x, label="electron gun"):
+    """Cathode and control grids at the right end of the neck, emitting to the left."""
+    for k, dx in enumerate((0.0, 0.25, 0.5)):
+        ax.add_patch(Rectangle((x + dx, -0.3 + 0.05 * k), 0.08, 0.6 - 0.1 * k, fc="0.5",
+                               ec="k", lw=0.5))
+    ax.text(x + 0.5, -0.75, label, ha="center", va="top", fontsize=7)
+
+
+def _arrow(ax, a, b, colour, label=None, y_text=None, ls="-"):
+    ax.annotate("", b, a, arrowprops=dict(arrowstyle="->", color=colour, ls=ls, lw=1.2))
+    if label:
+        ax.text((a[0] + b[0]) / 2, a[1] + 0.08 if y_text is None else y_text, label,
+                ha="center", va="bottom", fontsize=7, color=colour)
 
 
 def tube(kind: str = "vidicon", ax=None):
-    """Figs. 2.19, 2.20 and 2.21: schematic cross-sections of the image orthicon, the vidicon and the
-    image dissector, light entering from the left.
+    """Figs. 2.19, 2.20 and 2.21: schematic cross-sections of the image orthicon, the vidicon
+    and the image dissector (after the classic diagrams), light entering from the left.
+
+    Orthicon: photocathode, image section, glass target and mesh, a low-velocity scanning beam
+    from the gun that returns, modulated, to an electron multiplier around the gun. Vidicon:
+    transparent signal plate and photoconductive target on the faceplate, mesh, gun; the
+    signal is the beam current taken from the signal plate. Dissector: photocathode, the
+    whole electron image swept by the deflection coils across a small aperture, an electron
+    multiplier behind it; no storage and no beam.
 
     Ballard & Brown §2.3.1, Figs. 2.19, 2.20 and 2.21.
     """
     v.choice(kind, "kind", _TUBES)
-    fig, ax = (subplots(size=(8, 2.6)) if ax is None else (ax.figure, ax))
-    ax.add_patch(FancyBboxPatch((0.8, -0.9), 7.4, 1.8, boxstyle="round,pad=0.1", fc="none",
-                                ec="k", lw=1.5))
-    parts = _TUBES[kind]
-    xs = np.linspace(0.3, 7.6, len(parts))
-    for x, name in zip(xs, parts):
-        ax.plot([x, x], [-0.7, 0.7], color="tab:blue" if name != "lens" else "k", lw=3)
-        ax.text(x, 1.05 if parts.index(name) % 2 == 0 else -1.15, name, ha="center",
-                va="bottom" if parts.index(name) % 2 == 0 else "top", fontsize=8)
-    ax.annotate("", (xs[1] - 0.1, 0), (-0.6, 0), arrowprops=dict(arrowstyle="->", color="orange"))
-    if kind == "dissector":
-        ax.annotate("", (xs[3] - 0.1, 0.2), (xs[2] + 0.1, 0.2),
-                    arrowprops=dict(arrowstyle="->", color="tab:purple", ls="--"))
-        ax.text((xs[2] + xs[3]) / 2, 0.3, "electrons", color="tab:purple", fontsize=7,
-                ha="center")
+    fig, ax = (subplots(size=(9, 3.4)) if ax is None else (ax.figure, ax))
+    ax.plot([-0.9, -0.9], [-0.9, 0.9], color="k", lw=3)
+    ax.text(-0.9, 1.05, "lens", ha="center", fontsize=7)
+    _arrow(ax, (-1.8, 0.3), (0.05, 0.3), "orange", "light", y_text=0.38)
+    if kind == "orthicon":
+        _envelope(ax, 0.0, 8.4, 3.2)
+        _plate(ax, 0.1, 0.9, "tab:orange", "photocathode")
+        _arrow(ax, (0.25, -0.2), (2.75, -0.2), "tab:purple", "photoelectrons", y_text=-0.12)
+        _plate(ax, 2.85, 0.9, "lightsteelblue", "glass target", width=0.06)
+        _plate(ax, 3.05, 0.9, "none", "mesh", y_text=-1.55, width=0.03)
+        _arrow(ax, (7.0, 0.15), (3.15, 0.15), "tab:red", "scanning beam (low velocity)")
+        _arrow(ax, (3.15, -0.25), (6.9, -0.25), "tab:red", "return beam, modulated", -0.2,
+               ls="--")
+        _gun(ax, 7.1)
+        ax.add_patch(Rectangle((6.7, -0.55), 0.3, 1.1, fc="none", ec="tab:green", lw=1.2))
+        ax.text(6.4, -0.95, "electron multiplier", ha="center", va="top", fontsize=7,
+                color="tab:green")
+        _coil(ax, 0.2, 8.2, 1.05, "focus coil")
+        _coil(ax, 3.6, 5.6, -0.95, "deflection yoke", above=False)
+        signal = "video from the multiplier"
+    elif kind == "vidicon":
+        _envelope(ax, 0.0, 7.6, 0.9)
+        _plate(ax, 0.08, 0.9, "lightsteelblue", "faceplate +\nsignal plate", width=0.1)
+        _plate(ax, 0.2, 0.9, "dimgrey", "photoconductor", y_text=-1.75, width=0.08)
+        _plate(ax, 1.3, 0.55, "none", "mesh", width=0.03)
+        _arrow(ax, (6.3, 0.0), (0.3, 0.0), "tab:red", "scanning beam recharges the target")
+        _gun(ax, 6.4)
+        _coil(ax, 1.0, 7.3, 0.65, "focus coil")
+        _coil(ax, 2.5, 4.8, -0.87, "deflection yoke", above=False)
+        ax.plot([0.08, 0.08, -0.5], [0.9, 1.35, 1.35], color="tab:blue", lw=1)
+        ax.text(-0.5, 1.4, "signal current", fontsize=7, color="tab:blue", va="bottom")
+        signal = "video = current from the signal plate"
     else:
-        target = xs[2] if kind == "orthicon" else xs[3]
-        ax.annotate("", (target + 0.1, -0.3), (xs[-1] - 0.1, -0.3),
-                    arrowprops=dict(arrowstyle="->", color="tab:red", ls="--"))
-        ax.text((target + xs[-1]) / 2, -0.2, "scanning electron beam", color="tab:red",
-                fontsize=7, ha="center")
-    ax.text(-0.6, 0.15, "light", color="orange", fontsize=8)
-    flow = {"orthicon": "electrons -> target; beam reads the charge and returns",
-            "vidicon": "beam recharges the photoconductor; current = video signal",
-            "dissector": "electron image swept past the aperture (no storage)"}[kind]
-    ax.set_title(f"{kind}: {flow}", fontsize=9)
-    ax.set_xlim(-1, 8.6)
-    ax.set_ylim(-1.6, 1.6)
+        _envelope(ax, 0.0, 7.6, 4.0)
+        _plate(ax, 0.1, 0.9, "tab:orange", "photocathode")
+        _arrow(ax, (0.25, 0.1), (3.6, 0.1), "tab:purple", "whole electron image, swept")
+        ax.add_patch(Rectangle((3.7, -0.9), 0.08, 0.85, fc="0.3", ec="k", lw=0.6))
+        ax.add_patch(Rectangle((3.7, 0.05), 0.08, 0.85, fc="0.3", ec="k", lw=0.6))
+        ax.text(3.74, -1.25, "aperture plate", ha="center", va="top", fontsize=7)
+        for k in range(5):
+            x = 4.4 + 0.55 * k
+            ax.add_patch(Rectangle((x, (-0.35 if k % 2 else 0.1)), 0.35, 0.25, fc="tab:green",
+                                   ec="k", lw=0.5))
+        ax.text(5.5, -0.75, "electron multiplier (dynodes)", ha="center", va="top", fontsize=7,
+                color="tab:green")
+        _coil(ax, 0.2, 3.6, 1.05, "focus coil")
+        _coil(ax, 0.8, 3.0, -1.27, "deflection coils", above=False)
+        signal = "video from the multiplier, no storage"
+    ax.text(8.7, 0.0, signal, rotation=90, ha="center", va="center", fontsize=7)
+    ax.set_title(f"{_TUBES[kind]} ({kind}): cross-section", fontsize=9)
+    ax.set_xlim(-2.0, 9.2)
+    ax.set_ylim(-1.9, 1.7)
+    ax.set_aspect("equal")
     ax.set_axis_off()
     return fig
 
