@@ -131,30 +131,99 @@ def entries() -> dict[str, Entry]:
     return dict(_entries())
 
 
-def where(item_id: str) -> str:
+KIND_WORDS = {"sec": "Section", "fig": "Figure", "table": "Table", "alg": "Algorithm",
+              "ex": "Exercise"}
+
+
+def student_edition() -> bool:
+    """Is this the student release (no solutions, no hidden tests, no grader)?"""
+    return not (ROOT / "solutions").is_dir() and importlib.util.find_spec(
+        "cvlib.grading") is None
+
+
+def _short_title(it: Item) -> str:
+    """The item's title: its heading in the notebook ("### Figure 3.22 — Edge relaxation
+    results"), else the registry's caption up to its first sentence, cut at a word."""
+    e = _entries().get(it.id)
+    paths = [e.notebook] if e is not None and e.notebook else []
+    if it.kind == "ex":
+        paths.insert(0, f"exercises/ch{it.chapter:02d}.ipynb")
+    word = KIND_WORDS[it.kind]
+    pattern = re.compile(rf"^#+\s*(?:§\s*)?{word}?s?\s*[\d.,\s&and–-]*?"
+                         rf"{re.escape(it.number)}(?![\d])[\d.,\s&and–-]*\s*[—–:-]?\s*(.+)$")
+    for path in paths:
+        if not (ROOT / path).is_file():
+            continue
+        for cell in _notebook(path).get("cells", []):
+            if cell.get("cell_type") == "markdown":
+                for line in _cell_text(cell).splitlines():
+                    m = pattern.match(line) if line.startswith("#") else None
+                    if m and m.group(1).strip():
+                        return m.group(1).strip()
+    title = it.title.split(". ")[0].strip().rstrip(".")
+    if len(title) > 90:
+        title = title[:90].rsplit(" ", 1)[0] + " …"
+    return title
+
+
+@dataclass(repr=False)
+class Where:
+    """Where the project covers an item; prints as text and shows as a table in a notebook."""
+    id: str
+    heading: str
+    rows: list = field(default_factory=list)   # (what, value)
+
+    def __str__(self):
+        lines = [f"{self.id} ({self.heading})"]
+        lines += [f"  {what}: {value}" for what, value in self.rows] or ["  not covered yet"]
+        return "\n".join(lines)
+
+    __repr__ = __str__
+
+    def _repr_markdown_(self):
+        if not self.rows:
+            return f"**{self.heading}** (`{self.id}`): not covered yet"
+        body = "\n".join(f"| {what} | `{value}` |" for what, value in self.rows)
+        return f"**{self.heading}** (`{self.id}`)\n\n| | |\n|---|---|\n{body}\n"
+
+
+def where(item_id: str) -> Where:
     """Say where the project covers an item (for readers: "where is Figure 3.22?").
+
+    Returns an object that prints as text and shows as a small table in a notebook. In the
+    student release the solutions and hidden tests are not there, and are not named.
 
     Examples
     --------
     >>> print(where("fig-1.1"))  # doctest: +ELLIPSIS
-    fig-1.1 (Figure 1.1): Finding ships in an aerial photograph...
+    fig-1.1 (Figure 1.1 — Finding ships in an aerial photograph)
       notebook: book/ch01_computer_vision.ipynb...
     """
     it = item(item_id)
-    kind_word = {"sec": "Section", "fig": "Figure", "table": "Table", "alg": "Algorithm",
-                 "ex": "Exercise"}[it.kind]
-    lines = [f"{it.id} ({kind_word} {it.number}): {it.title}"]
+    heading = f"{KIND_WORDS[it.kind]} {it.number} — {_short_title(it)}"
+    found = Where(it.id, heading)
     e = _entries().get(it.id)
     if e is None:
-        lines.append("  not covered yet")
-        return "\n".join(lines)
-    for name in ("notebook", "solution", "stub"):
-        if getattr(e, name):
-            lines.append(f"  {name}: {getattr(e, name)}")
-    for name in ("functions", "tests"):
-        for value in getattr(e, name):
-            lines.append(f"  {name[:-1]}: {value}")
-    return "\n".join(lines)
+        return found
+    student = student_edition()
+    notebook = e.notebook
+    if it.kind == "ex" and (ROOT / f"exercises/ch{it.chapter:02d}.ipynb").is_file():
+        notebook = f"exercises/ch{it.chapter:02d}.ipynb"  # where the reader works it
+    if notebook:
+        found.rows.append(("notebook", notebook))
+    if e.stub:
+        found.rows.append(("your answer goes in", e.stub.replace("::", ", function ")))
+    for value in e.functions:
+        found.rows.append(("function", value))
+    for value in e.tests:
+        if value.startswith("tests/exercises/"):
+            if not student:
+                found.rows.append(("hidden test", value))
+        else:
+            found.rows.append(("test", value))
+    if e.solution and not student:
+        found.rows.append(("solution", e.solution))
+    return found
 
 
 # --- checking claims ------------------------------------------------------------------------
@@ -210,6 +279,8 @@ def problems(entry: Entry) -> list[str]:
         it = item(entry.id)
     except ValueError as exc:
         return [str(exc)]
+    if it.kind == "ex" and student_edition():
+        return _student_problems(entry, it)
     if entry.notebook is None:
         out.append("no notebook")
     elif not (ROOT / entry.notebook).exists():
@@ -263,6 +334,22 @@ def problems(entry: Entry) -> list[str]:
                 out.append(f"{role} {ref} not found")
         if not entry.tests:
             out.append("exercise has no hidden tests")
+    return out
+
+
+def _student_problems(entry: Entry, it: Item) -> list[str]:
+    """In the student release an exercise is covered by its notebook and its stub (the
+    solution and the hidden tests stay with the instructor)."""
+    out = []
+    notebook = f"exercises/ch{it.chapter:02d}.ipynb"
+    if not (ROOT / notebook).is_file():
+        out.append(f"notebook {notebook} does not exist")
+    elif not _tagged_cells(_notebook(notebook), entry.id):
+        out.append(f"{notebook} has no cell tagged {entry.id}")
+    path, _, name = (entry.stub or "").partition("::")
+    text = (ROOT / path).read_text(encoding="utf-8") if path and (ROOT / path).is_file() else ""
+    if not re.search(rf"^def {re.escape(name)}\(", text, re.M):
+        out.append(f"stub {entry.stub} not found")
     return out
 
 

@@ -5,11 +5,15 @@ Subcommands::
     cvlib doctor              compare the installed environment with environment.txt
     cvlib coverage            which numbered items of the book the project covers, per chapter
     cvlib where ID            where an item (fig-3.22, alg-4.1, ex-2.1 ...) is covered
+    cvlib progress [DIR]      which exercises of DIR/chNN.py pass their self-checks
     cvlib generate [--check]  write exercises/ from solutions/ (or check it is up to date)
     cvlib run-notebooks NB..  execute notebooks in place, storing their outputs
     cvlib grade SUB --out DIR grade a submission (folder or chNN.py) in a sandbox
     cvlib grade --batch SUBS --out DIR [--jobs N]   grade every student folder of SUBS
     cvlib release OUT         build the student bundle in OUT and verify it
+
+The student release has no solutions and no grader: there ``cvlib --help`` lists only what a
+student can use (doctor, coverage, where, progress, run-notebooks).
 """
 from __future__ import annotations
 
@@ -36,6 +40,9 @@ def _coverage(args) -> int:
         print(row)
     print("-" * len(header))
     print(f"{'all':<8}" + "".join(f"{f'{c}/{t}':>13}" for c, t in totals.values()))
+    if book.student_edition():
+        print("\n(exercises: those the edition sets, each with its notebook and the file you "
+              "edit; `cvlib progress` shows which of yours pass their self-checks)")
     if args.missing:
         print()
         for iid, reason in book.missing(args.chapter):
@@ -43,6 +50,21 @@ def _coverage(args) -> int:
     covered = sum(c for c, _ in totals.values())
     wanted = sum(t for _, t in totals.values())
     return 1 if args.strict and covered < wanted else 0
+
+
+def _progress(args) -> int:
+    from . import checks
+    from .book import ROOT
+    from pathlib import Path
+    folder = Path(args.folder) if args.folder else (
+        Path("exercises") if Path("exercises").is_dir() else ROOT / "exercises")
+    if args.chapter:
+        shown = checks.chapter_progress(args.chapter, folder=folder)
+    else:
+        shown = checks.book_progress(folder=folder)
+    print(f"(the self-checks of {folder}/chNN.py)\n{shown}")
+    chapters = [shown] if args.chapter else shown.chapters
+    return 1 if any(c.problem is not None for c in chapters) else 0  # 1: a file does not load
 
 
 def _where(args) -> int:
@@ -86,15 +108,35 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("id", help="an item id: sec-2.2.4, fig-3.22, table-4.2, alg-4.1, ex-2.1")
     p.set_defaults(run=_where)
 
-    p = sub.add_parser("generate", help="write exercises/ (stubs, notebooks) from solutions/")
-    p.add_argument("--check", action="store_true",
-                   help="regenerate into a temporary folder and fail on any difference")
-    p.set_defaults(run=lambda a: importlib.import_module("cvlib.exercises").main(a))
+    p = sub.add_parser("progress", help="which exercises pass their self-checks, per chapter",
+                       description="Run the public self-checks on DIR/chNN.py (default "
+                                   "exercises/) and show, per chapter, which exercises pass.")
+    p.add_argument("folder", nargs="?", metavar="DIR", help="the folder of your chNN.py files")
+    p.add_argument("--chapter", type=int, choices=range(2, 7), metavar="N")
+    p.set_defaults(run=_progress)
 
     p = sub.add_parser("run-notebooks", help="execute notebooks in place, storing outputs")
     p.add_argument("notebooks", nargs="+", metavar="NOTEBOOK")
     p.add_argument("--timeout", type=int, default=600, help="seconds per cell (default 600)")
     p.set_defaults(run=lambda a: importlib.import_module("cvlib.notebooks").main(a))
+
+    if not _student():
+        _instructor_commands(sub)
+    return parser
+
+
+def _student() -> bool:
+    from .book import student_edition
+    return student_edition()
+
+
+def _instructor_commands(sub) -> None:
+    """generate, grade, release: the maintainers' and instructors' commands (not in the
+    student release, which has no solutions and no grader)."""
+    p = sub.add_parser("generate", help="write exercises/ (stubs, notebooks) from solutions/")
+    p.add_argument("--check", action="store_true",
+                   help="regenerate into a temporary folder and fail on any difference")
+    p.set_defaults(run=lambda a: importlib.import_module("cvlib.exercises").main(a))
 
     p = sub.add_parser("grade", help="grade a submission (or --batch a folder of them)",
                        description="Run the hidden tests on student code in a sandbox and write "
@@ -130,7 +172,6 @@ def build_parser() -> argparse.ArgumentParser:
                    help="quick: scan, collect the tests, run the exercise notebooks; full: also "
                         "run the bundle's whole test suite (default quick)")
     p.set_defaults(run=_instructor("cvlib.grading.release"))
-    return parser
 
 
 def main(argv=None) -> int:
