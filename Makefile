@@ -21,10 +21,11 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
+	@echo "make reset-book   forget the notebooks Lab saved (my-notebooks/): the book as committed"
 	@echo "make test   run the whole test suite (creates .venv on first use)"
 	@echo "make bench  benchmarks against scikit-image/scipy/OpenCV"
 	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
@@ -53,8 +54,16 @@ $(EDIT): $(STAMP) pyproject.toml
 
 venv: $(EDIT)
 
+# Lab saves the book's notebooks (and the exercise notebooks) into my-notebooks/, never into the
+# files git tracks (tools/lab.py); reset-book forgets those copies. lab-edit saves in place.
 lab: venv
 	@$(BIN)/python tools/lab.py
+
+lab-edit: venv
+	@$(BIN)/python tools/lab.py --edit-book
+
+reset-book:
+	rm -rf my-notebooks
 
 test: venv
 	@mkdir -p $(CACHE)

@@ -37,6 +37,25 @@ sphinx:
     html_show_copyright: false
     html_last_updated_fmt: null
     html_show_sourcelink: false
+    # MathJax from the site itself (tools/build_site.py copies jupyter-server-mathjax's MathJax
+    # 2.7 into _static/mathjax): the pages typeset their mathematics with no network.
+    mathjax_path: "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
+    mathjax2_config:
+      tex2jax:
+        inlineMath: [["\\(", "\\)"]]
+        displayMath: [["\\[", "\\]"]]
+        processEscapes: true
+        processEnvironments: true
+        processClass: "math|output_area"
+        ignoreClass: "tex2jax_ignore|mathjax_ignore"
+      "HTML-CSS":
+        availableFonts: ["STIX-Web"]
+        preferredFont: "STIX-Web"
+        webFont: "STIX-Web"
+        imageFont: null
+      "fast-preview":
+        disabled: true
+      messageStyle: "none"
     # text/markdown outputs (cvlib.plot.table, cvlib.plot.source) hold tables and code fences
     nb_render_markdown_format: "myst"
     nb_merge_streams: true

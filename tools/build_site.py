@@ -239,8 +239,35 @@ def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict,
                 meta = cell.setdefault("metadata", {})
                 meta.setdefault("mystnb", {}).setdefault("image", {})["alt"] = _shorten(alt)
         new_cells.append(cell)
+    consecutive_headings(new_cells)
     nb["cells"] = new_cells
     nb.get("metadata", {}).pop("widgets", None)
+    return json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
+
+
+def consecutive_headings(cells: list) -> None:
+    """Lift headings that skip a level (an H3 right under the H1) to the next level down, in
+    place: Sphinx warns about each skip, and a skipped level is a gap in the page's outline."""
+    last = 0
+    for cell in cells:
+        if cell.get("cell_type") != "markdown":
+            continue
+        out, fence = [], False
+        for line in _text(cell).splitlines():
+            if line.lstrip().startswith(("```", "~~~")):
+                fence = not fence
+            m = None if fence else re.match(r"^(#{1,6})(\s.*)$", line)
+            if m:
+                level = min(len(m.group(1)), last + 1)
+                line, last = "#" * level + m.group(2), level
+            out.append(line)
+        cell["source"] = "\n".join(out)
+
+
+def staged_exercises(path: Path) -> str:
+    """An exercise notebook for the site: its headings made consecutive."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    consecutive_headings(nb.get("cells", []))
     return json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
 
 
@@ -441,7 +468,7 @@ def stage(out: Path, reduced: bool = False) -> dict:
     for info in infos:
         wanted[info.rel] = staged_notebook(info, sec_owner, item_owner, left_out)
     for path in exercises + ([index_nb] if index_nb else []):
-        wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
+        wanted[path.relative_to(ROOT).as_posix()] = staged_exercises(path)
     pages = [i.path for i in infos] + exercises + ([index_nb] if index_nb else [])
     for path in linked_files(pages):
         wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
@@ -500,6 +527,7 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
         print(log[-4000:], file=sys.stderr)
         raise SystemExit(f"site: the build failed (see {out / '_build' / 'build.log'})")
     built_toc.write_text(toc, encoding="utf-8")
+    copy_mathjax(html)
     # The pages' download button offers _sources/<notebook>: the project's own notebook, not
     # the staged copy with the site's anchors in it.
     extra = [] if reduced else exercise_notebooks() + sorted((ROOT / "book").glob("index.ipynb"))
@@ -508,6 +536,38 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
         if target.exists():
             shutil.copyfile(path, target)
     return html
+
+
+#: What the pages need of MathJax 2.7 (jupyter-server-mathjax's copy, installed from
+#: environment.txt): the TeX input, the HTML-CSS output with its STIX web fonts, the extensions
+#: its combined configuration loads. Left out: other languages, the SVG output, a11y.
+MATHJAX_PARTS = ("MathJax.js", "LICENSE", "config", "jax/input", "jax/element",
+                 "jax/output/HTML-CSS", "fonts/HTML-CSS/STIX-Web/woff", "extensions")
+MATHJAX_SKIP = ("a11y",)
+
+
+def mathjax_source() -> Path:
+    import jupyter_server_mathjax
+    return Path(jupyter_server_mathjax.__file__).parent / "static"
+
+
+def copy_mathjax(html: Path) -> int:
+    """Put MathJax into ``html/_static/mathjax`` (``_config.yml``'s ``mathjax_path`` points
+    there), so the pages typeset their mathematics without the network; returns files copied."""
+    src, dest, copied = mathjax_source(), html / "_static" / "mathjax", 0
+    for part in MATHJAX_PARTS:
+        base = src / part
+        files = [base] if base.is_file() else sorted(p for p in base.rglob("*") if p.is_file())
+        for f in files:
+            rel = f.relative_to(src)
+            if any(skip in rel.parts for skip in MATHJAX_SKIP):
+                continue
+            target = dest / rel
+            if not target.exists() or target.stat().st_size != f.stat().st_size:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(f, target)
+                copied += 1
+    return copied
 
 
 def main(argv=None) -> int:

@@ -3,14 +3,35 @@
 Used by `make lab`. Picks a free port (from 8888 up), makes a token, and opens
 book/index.ipynb; passes --allow-root when run as root and --no-browser when there is no
 display. Extra arguments go to `jupyter lab`.
+
+**The book stays as committed.** Lab shows ``book/`` and ``exercises/`` as they are, but every
+notebook of theirs that Lab saves (autosave included) is written to a working copy in
+``my-notebooks/`` (git-ignored; ``CVLIB_READER_COPY`` moves it) and read back from there, so
+running a cell never changes a file git tracks and ``git pull`` never conflicts. A working copy
+is replaced by the committed notebook when that changes (after a ``git pull``);
+``make reset-book`` deletes them all. Your exercise answers (``exercises/chNN.py``) are ordinary
+files and are saved in place. ``--edit-book`` (``make lab-edit``) turns the working copies off,
+for maintainers who edit the book itself.
+
+Kernels started from this Lab run ``import cvlib.checks`` first, so a self-check cell
+(``cvlib.check("2.1")``) works on its own after a kernel restart.
 """
+import json
 import os
+import re
 import secrets
+import shutil
 import socket
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+#: API paths of the notebooks that get a working copy (book/ and exercises/, not solutions/).
+COPIED = re.compile(r"^(book|exercises)/[^/]+\.ipynb$")
+
+
+def copy_dir() -> Path:
+    return Path(os.environ.get("CVLIB_READER_COPY") or ROOT / "my-notebooks").resolve()
 
 
 def free_port(start: int = 8888) -> int:
@@ -24,21 +45,97 @@ def free_port(start: int = 8888) -> int:
     raise SystemExit("no free port between 8888 and 8987")
 
 
+def working_copy(rel: str, real: Path, copies: Path) -> Path:
+    """The reader's copy of the committed notebook `real` (API path `rel`), made on first use
+    and made again when the committed notebook changes (its size or mtime)."""
+    copy = copies / rel
+    manifest = copies / ".sources.json"
+    try:
+        sources = json.loads(manifest.read_text())
+    except (OSError, ValueError):
+        sources = {}
+    st = real.stat()
+    stamp = [st.st_mtime_ns, st.st_size]
+    if not copy.is_file() or sources.get(rel) != stamp:
+        copy.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(real, copy)
+        sources[rel] = stamp
+        tmp = manifest.with_suffix(".tmp")
+        tmp.write_text(json.dumps(sources, indent=1, sort_keys=True))
+        tmp.replace(manifest)
+    return copy
+
+
+def _contents_manager():
+    """JupyterLab's file manager, with the book's notebooks read from and saved to their
+    working copies (see the module's docstring)."""
+    from jupyter_server.services.contents.largefilemanager import AsyncLargeFileManager
+
+    class ReaderContentsManager(AsyncLargeFileManager):
+        def _get_os_path(self, path):
+            real = super()._get_os_path(path)
+            rel = path.strip("/")
+            if COPIED.match(rel) and os.path.isfile(real):
+                return str(working_copy(rel, Path(real), copy_dir()))
+            return real
+
+    return ReaderContentsManager
+
+
+def kernel_dir() -> Path:
+    """A kernelspec "python3" for this Lab: the venv's Python, which imports cvlib.checks first
+    (so a check cell runs alone after a restart, and a broken chNN.py is reported briefly)."""
+    spec = ROOT / ".cache" / "lab-kernel"
+    kernel = spec / "kernels" / "python3"
+    kernel.mkdir(parents=True, exist_ok=True)
+    (kernel / "kernel.json").write_text(json.dumps({
+        "argv": [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}",
+                 "--IPKernelApp.exec_lines=import cvlib.checks"],
+        "display_name": "Python 3 (ipykernel)", "language": "python",
+        "metadata": {"debugger": True}}, indent=1))
+    return spec
+
+
+def lab_settings() -> None:
+    """Lab's overrides (no news, long code lines wrapped): tools/lab-overrides.json, copied to
+    where Lab reads it whenever it changed (`make venv` copies it too)."""
+    target = Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings" / "overrides.json"
+    source = ROOT / "tools" / "lab-overrides.json"
+    if source.is_file() and (not target.is_file() or target.read_bytes() != source.read_bytes()):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(source, target)
+
+
 def main() -> None:
+    lab_settings()
+    argv = sys.argv[1:]
+    edit = "--edit-book" in argv
+    argv = [a for a in argv if a != "--edit-book"]
     port, token = free_port(), secrets.token_hex(16)
     page = "lab/tree/book/index.ipynb"
-    args = [sys.executable, "-m", "jupyter", "lab", f"--ServerApp.root_dir={ROOT}",
+    args = [f"--ServerApp.root_dir={ROOT}",
             f"--ServerApp.port={port}", "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",
             f"--IdentityProvider.token={token}", f"--ServerApp.default_url=/{page}"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         args.append("--allow-root")
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         args.append("--no-browser")
-    args += sys.argv[1:]
-    print(f"\n  The book: http://127.0.0.1:{port}/{page}?token={token}\n  (Ctrl-C stops JupyterLab)\n",
-          flush=True)
-    os.execv(sys.executable, args)
-
+    args += argv
+    os.environ["JUPYTER_PATH"] = os.pathsep.join(
+        [str(kernel_dir())] + [p for p in os.environ.get("JUPYTER_PATH", "").split(os.pathsep)
+                               if p])
+    where = copy_dir()
+    where = where.relative_to(ROOT) if ROOT in where.parents else where
+    saved = ("the book's notebooks are saved in place (--edit-book)" if edit else
+             f"notebooks you run are saved in {where}/, never in the book; "
+             "make reset-book clears them")
+    print(f"\n  The book: http://127.0.0.1:{port}/{page}?token={token}\n  ({saved}; "
+          f"Ctrl-C stops JupyterLab)\n", flush=True)
+    if not edit:  # the class is looked up by name: this module is __main__ when run as a script
+        globals()["ReaderContentsManager"] = _contents_manager()
+        args.append(f"--ServerApp.contents_manager_class={__name__}.ReaderContentsManager")
+    from jupyterlab.labapp import LabApp
+    LabApp.launch_instance(argv=args)
 
 if __name__ == "__main__":
     main()

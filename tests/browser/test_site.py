@@ -11,7 +11,9 @@ port; every page reachable from the front page is visited once. The tests check 
 - every page's sidebar lists every notebook (no page is left with an old table of contents);
 - every image a notebook cell outputs has alt text, and a figure's alt text is its caption
   ("Figure N.M — title. caption");
-- the pages ask the network for nothing but MathJax (the browser refuses all other hosts).
+- the pages ask the network for nothing (the browser refuses every other host): MathJax is
+  part of the site, and with the network off the mathematics of the pages richest in it is
+  typeset (no ``\\(...\\)`` left as text).
 
 Screenshots of the front page, the figure index and a notebook go to ``test-output/site-*.png``.
 """
@@ -31,8 +33,7 @@ from cvlib import book
 sys.path.insert(0, str(ROOT / "tools"))
 import build_site  # noqa: E402  (tools/build_site.py: what the site is built from)
 
-# The one resource the pages may ask another host for: MathJax, as Sphinx links it by default.
-ALLOWED_EXTERNAL = re.compile(r"^https://cdn\.jsdelivr\.net/npm/mathjax@3/")
+MATH_PAGES = 6  # the pages with the most mathematics, checked for typesetting
 ITEM_ANCHOR = re.compile(r"^(fig|table|alg)-\d+-\d+$")
 
 # What a visitor would see of one page: its ids, links, images, and for each item anchor the
@@ -223,6 +224,37 @@ def test_every_figure_image_has_its_caption_as_alt_text(site, crawl, page):
     page.screenshot(path=str(OUTPUT / "site-notebook.png"))
 
 
-def test_the_pages_need_no_network_but_mathjax(crawl):
-    asked = sorted({u for u in crawl["external"] if not ALLOWED_EXTERNAL.match(u)})
+def test_the_pages_need_no_network(crawl):
+    asked = sorted(set(crawl["external"]))
     assert asked == [], f"the pages asked other hosts for: {asked}"
+
+
+# After MathJax has finished: every math element of the page (Sphinx's span.math/div.math,
+# counted in the HTML as served) must hold typeset output and no TeX delimiter left as text.
+_MATH_JS = r"""() => {
+    const math = [...document.querySelectorAll('.math')];
+    const raw = math.filter(e => [...e.childNodes].some(n => n.nodeType === 3 &&
+        /\\[([]|\\begin\{/.test(n.textContent)));
+    const typeset = math.filter(e => e.querySelector('.MathJax, .MathJax_Display, .MathJax_SVG'));
+    return {math: math.length, typeset: typeset.length,
+            raw: raw.slice(0, 5).map(e => e.textContent.slice(0, 60))};
+}"""
+
+
+def test_the_mathematics_is_typeset_without_the_network(site, page):
+    counts = {}
+    for html in list(site.html.glob("book/*.html")) + list(site.html.glob("exercises/*.html")):
+        counts[html] = html.read_text(encoding="utf-8").count('class="math notranslate')
+    richest = sorted((p for p in counts if counts[p]), key=lambda p: -counts[p])[:MATH_PAGES]
+    assert richest, "no page of the site has mathematics"
+    for html in richest:
+        page.goto(site.url(html.relative_to(site.html).as_posix()), wait_until="load")
+        page.wait_for_function("() => window.MathJax && MathJax.Hub && MathJax.Hub.queue && "
+                               "MathJax.Hub.queue.pending === 0 && !MathJax.Hub.queue.running "
+                               "&& document.querySelector('.MathJax, .MathJax_Display')",
+                               timeout=120_000)
+        seen = page.evaluate(_MATH_JS)
+        assert seen["math"] == counts[html], (html.name, seen, counts[html])
+        assert seen["raw"] == [] and seen["typeset"] == seen["math"], (html.name, seen)
+    assert page.external() == [], f"asked other hosts for: {page.external()}"
+    page.screenshot(path=str(OUTPUT / "site-mathematics.png"))
