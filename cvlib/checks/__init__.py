@@ -365,8 +365,8 @@ class ChapterProgress(_Shown):
             at = f", line {p.lineno}" if p.lineno else ""
             return (f"{FAIL} Chapter {self.chapter}: ch{self.chapter:02d}.py cannot be loaded "
                     f"({p.kind}{at}); cvlib.check(\"{self.chapter}\") shows where")
-        mark = PASS if self else (TODO if not any(r.status != "not started"
-                                                  for r in self.reports.values()) else FAIL)
+        started = any(r.status == "started" for r in self.reports.values())
+        mark = PASS if self else (FAIL if started else TODO)  # ✗: some checks fail
         return (f"{mark} Chapter {self.chapter}: {len(self.done)}/{len(self.reports)} exercises "
                 "pass their self-checks")
 
