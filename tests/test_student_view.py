@@ -5,7 +5,6 @@ judged against the file's own text, not against what the checks module computed.
 """
 from __future__ import annotations
 
-import ast
 import contextlib
 import io
 import re
@@ -16,8 +15,11 @@ import pytest
 
 import cvlib
 from cvlib import book, checks, cli
+from student_files import mixed_chapter  # tests/student_files.py
 
 ROOT = Path(__file__).resolve().parent.parent
+needs_solutions = pytest.mark.skipif(not (ROOT / "solutions").is_dir(),
+                                     reason="the student release has no solutions/")
 
 
 @pytest.fixture
@@ -74,25 +76,9 @@ def test_an_error_at_the_top_level_points_at_its_line(student):
     assert "outside any function" in text
 
 
-def _mixed_chapter_2(folder: Path, stubbed: str) -> set[str]:
-    """solutions/ch02.py with the functions of Exercise `stubbed` taken from the stub;
-    returns those functions' names."""
-    stub = (ROOT / "exercises" / "ch02.py").read_text()
-    tree = ast.parse(stub)
-    names, parts = set(), []
-    for node in tree.body:
-        if isinstance(node, ast.FunctionDef) and re.search(
-                rf"NotImplementedError\(['\"]Exercise {re.escape(stubbed)}\b",
-                ast.get_source_segment(stub, node)):
-            names.add(node.name)
-            parts.append(ast.get_source_segment(stub, node))
-    text = (ROOT / "solutions" / "ch02.py").read_text() + "\n\n" + "\n\n".join(parts) + "\n"
-    (folder / "ch02.py").write_text(text)
-    return names
-
-
+@needs_solutions
 def test_chapter_progress_says_which_exercises_pass(student):
-    names = _mixed_chapter_2(student, "2.1")
+    names = mixed_chapter(student, "2.1")
     assert names, "no function of Exercise 2.1 found in the stub"
     shown = cvlib.check("2")
     statuses = {e: r.status for e, r in shown.reports.items()}
@@ -105,8 +91,9 @@ def test_chapter_progress_says_which_exercises_pass(student):
     assert re.search(r"✓ Exercise 2\.2 .*all checks pass", text)
 
 
+@needs_solutions
 def test_book_progress_and_the_command_line_agree(student, capsys):
-    _mixed_chapter_2(student, "2.7")
+    mixed_chapter(student, "2.7")
     for chapter in (3, 4, 5, 6):
         (student / f"ch{chapter:02d}.py").write_text(
             (ROOT / "exercises" / f"ch{chapter:02d}.py").read_text())
@@ -126,8 +113,9 @@ def test_book_progress_and_the_command_line_agree(student, capsys):
     assert "ch03.py, line 1: SyntaxError" in capsys.readouterr().out
 
 
+@needs_solutions
 def test_the_notebook_view_colours_the_marks(student):
-    _mixed_chapter_2(student, "2.1")
+    mixed_chapter(student, "2.1")
     page = cvlib.check("2")._repr_html_()
     assert page.count('<span style="color:#1a7f37') == len(checks.exercises(2)) - 1  # 2.2-2.9
     assert '<span style="color:#6e7781;font-weight:bold">·</span>' in page
@@ -156,6 +144,7 @@ def test_an_edited_file_that_breaks_is_reported_once_before_a_cell(student):
     assert err.getvalue() == ""
 
 
+@needs_solutions
 def test_where_shows_well_and_names_no_hidden_file_for_students(monkeypatch):
     shown = book.where("fig-3.22")
     text = str(shown)
@@ -172,6 +161,7 @@ def test_where_shows_well_and_names_no_hidden_file_for_students(monkeypatch):
     assert "your answer goes in: exercises/ch02.py" in student
 
 
+@needs_solutions
 def test_the_student_command_line_offers_only_what_a_student_can_use(monkeypatch):
     def commands():
         parser = cli.build_parser()

@@ -343,7 +343,8 @@ def toc_yaml(notebooks: list[Notebook], exercises: list[Path], index_nb: Path | 
     return "\n".join(out) + "\n"
 
 
-def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) -> str:
+def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool,
+             index_nb_exists: bool = False) -> str:
     intro = (SITE / "intro.md").read_text(encoding="utf-8").strip()
     counts = {k: sum(1 for it in book.items(kind=k)
                      if locate(it.id, notebooks) is not None) for k in INDEXED_KINDS}
@@ -352,6 +353,10 @@ def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) ->
     out += ["This edition reproduces " + ", ".join(
         f"{counts[k]} of the {totals[k]} {book.KIND_NAMES[k]}" for k in INDEXED_KINDS)
         + "; the {doc}`figure index <figures>` links each one to the cell that draws it.", ""]
+    if index_nb_exists and not reduced:
+        out += ["**Where to start:** {doc}`the book's front page <book/index>` says what you need "
+                "to know first, how long each chapter takes to read, which part of the book each "
+                "exercise practises, and how to set up the book to run it.", ""]
     if reduced:
         out += ["```{note}", "A reduced build (one notebook per chapter), made by the tests.",
                 "```", ""]
@@ -459,7 +464,7 @@ def stage(out: Path, reduced: bool = False) -> dict:
             thumbs[it_id] = f"_static/thumbs/{it_id}.png"
             images[thumbs[it_id]] = thumbnail(info.images[it_id])
     wanted = {"_toc.yml": toc_yaml(infos, exercises, index_nb),
-              "index.md": index_md(infos, exercises, reduced),
+              "index.md": index_md(infos, exercises, reduced, index_nb is not None),
               "figures.md": figures_md(infos, thumbs)}
     left_out = set()
     if reduced:  # the notebooks (and exercises) a reduced build leaves out: no links to them

@@ -8,6 +8,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 CACHE = ROOT / ".cache"
 OUTPUT = ROOT / "test-output"  # screenshots and logs (git-ignored)
+LAB_COPY = OUTPUT / "lab-copy"  # where the tests' Lab saves the book's notebooks (tools/lab.py)
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 # Headless flags known to work on the project's machines (no GPU, no network but loopback).
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pytest
 
-from .browser_env import (CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, OUTPUT, ROOT,
+from .browser_env import (CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, LAB_COPY, OUTPUT, ROOT,
                           TIMINGS)
 
 LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
@@ -143,6 +143,9 @@ def lab(tmp_path_factory):
         '{"autosave": false}')
     env["JUPYTERLAB_SETTINGS_DIR"] = str(settings)
     env["JUPYTERLAB_WORKSPACES_DIR"] = str(tmp_path_factory.mktemp("lab-workspaces"))
+    # tools/lab.py saves the book's notebooks into working copies: here, a folder of the run's
+    shutil.rmtree(LAB_COPY, ignore_errors=True)
+    env["CVLIB_READER_COPY"] = str(LAB_COPY)
     env.pop("DISPLAY", None)
     env.pop("WAYLAND_DISPLAY", None)
     OUTPUT.mkdir(exist_ok=True)
