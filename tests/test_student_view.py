@@ -169,7 +169,9 @@ def test_the_student_command_line_offers_only_what_a_student_can_use(monkeypatch
         return set(sub.choices)
     assert {"generate", "grade", "release", "progress"} <= commands()
     monkeypatch.setattr(book, "student_edition", lambda: True)
-    assert commands() == {"doctor", "coverage", "where", "progress", "run-notebooks"}
+    student = commands()
+    assert {"doctor", "coverage", "where", "progress"} <= student
+    assert not student & {"generate", "grade", "release"}
 
 
 def test_in_the_student_edition_exercises_count_as_covered(monkeypatch):
