@@ -232,7 +232,7 @@ def test_the_pages_need_no_network(crawl):
 # After MathJax has finished: every math element of the page (Sphinx's span.math/div.math,
 # counted in the HTML as served) must hold typeset output and no TeX delimiter left as text.
 _MATH_JS = r"""() => {
-    const math = [...document.querySelectorAll('.math')];
+    const math = [...document.querySelectorAll('.math.notranslate')];
     const raw = math.filter(e => [...e.childNodes].some(n => n.nodeType === 3 &&
         /\\[([]|\\begin\{/.test(n.textContent)));
     const typeset = math.filter(e => e.querySelector('.MathJax, .MathJax_Display, .MathJax_SVG'));
