@@ -23,6 +23,7 @@ import secrets
 import shutil
 import socket
 import sys
+import threading
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -45,21 +46,29 @@ def free_port(start: int = 8888) -> int:
     raise SystemExit("no free port between 8888 and 8987")
 
 
+_LOCK = threading.Lock()  # the file manager calls from several threads
+
+
 def working_copy(rel: str, real: Path, copies: Path) -> Path:
     """The reader's copy of the committed notebook `real` (API path `rel`), made on first use
     and made again when the committed notebook changes (its size or mtime)."""
     copy = copies / rel
     manifest = copies / ".sources.json"
-    try:
-        sources = json.loads(manifest.read_text())
-    except (OSError, ValueError):
-        sources = {}
     st = real.stat()
     stamp = [st.st_mtime_ns, st.st_size]
-    if not copy.is_file() or sources.get(rel) != stamp:
-        copy.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(real, copy)
-        sources[rel] = stamp
+    with _LOCK:
+        try:
+            sources = json.loads(manifest.read_text())
+        except (OSError, ValueError):
+            sources = {}
+        known = sources.get(rel)
+        if known == stamp and copy.is_file():
+            return copy
+        if not copy.is_file() or known is not None:  # new, or the committed notebook changed
+            copy.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(real, copy)
+        sources[rel] = stamp  # (a copy without a record is the reader's: kept)
+        copies.mkdir(parents=True, exist_ok=True)
         tmp = manifest.with_suffix(".tmp")
         tmp.write_text(json.dumps(sources, indent=1, sort_keys=True))
         tmp.replace(manifest)

@@ -1,0 +1,49 @@
+"""tools/lab.py's working copies, without a browser: made once, kept, renewed when the book
+changes, safe when the file manager asks from several threads at once."""
+from __future__ import annotations
+
+import os
+import sys
+import threading
+
+from .browser_env import ROOT
+
+sys.path.insert(0, str(ROOT / "tools"))
+import lab  # noqa: E402  (tools/lab.py)
+
+
+def test_a_copy_is_made_once_kept_and_renewed_when_the_book_changes(tmp_path):
+    real, copies = tmp_path / "book.ipynb", tmp_path / "copies"
+    real.write_text("committed")
+    copy = lab.working_copy("book/x.ipynb", real, copies)
+    assert copy.read_text() == "committed"
+    copy.write_text("the reader's outputs")
+    assert lab.working_copy("book/x.ipynb", real, copies).read_text() == "the reader's outputs"
+    real.write_text("committed, after a pull")
+    os.utime(real, ns=(1, 10**18))
+    assert lab.working_copy("book/x.ipynb", real, copies).read_text() == "committed, after a pull"
+
+
+def test_many_threads_never_renew_a_copy_by_mistake(tmp_path):
+    copies, paths = tmp_path / "copies", []
+    for i in range(40):
+        real = tmp_path / f"nb{i}.ipynb"
+        real.write_text(f"committed {i}")
+        paths.append((f"book/nb{i}.ipynb", real))
+    for rel, real in paths:
+        lab.working_copy(rel, real, copies).write_text("saved by the reader")
+    threads = [threading.Thread(target=lambda: [lab.working_copy(r, p, copies) for r, p in paths])
+               for _ in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert {(copies / rel).read_text() for rel, _ in paths} == {"saved by the reader"}
+
+
+def test_only_the_book_and_exercise_notebooks_get_copies():
+    assert lab.COPIED.match("book/ch01_computer_vision.ipynb")
+    assert lab.COPIED.match("exercises/ch02.ipynb")
+    for path in ("exercises/ch02.py", "solutions/ch02.ipynb", "book/sub/x.ipynb",
+                 "tests/browser/fixtures/harness.ipynb"):
+        assert not lab.COPIED.match(path), path
