@@ -258,3 +258,19 @@ def test_the_mathematics_is_typeset_without_the_network(site, page):
         assert seen["raw"] == [] and seen["typeset"] == seen["math"], (html.name, seen)
     assert page.external() == [], f"asked other hosts for: {page.external()}"
     page.screenshot(path=str(OUTPUT / "site-mathematics.png"))
+
+
+def test_a_linked_caption_is_not_hidden_under_the_header(site, page, crawl):
+    """Following a figure index link, the caption heading lands below the sticky header."""
+    page.goto(site.url("figures.html"))
+    link = page.locator("table a[href*='#fig-']").first
+    href = link.get_attribute("href")
+    page.goto(urllib.parse.urljoin(site.url("figures.html"), href))
+    page.wait_for_timeout(500)
+    fragment = _split(urllib.parse.urljoin(site.url("figures.html"), href))[1]
+    top, header = page.evaluate("""id => [document.getElementById(id).getBoundingClientRect().top,
+        Math.max(0, ...[...document.querySelectorAll('.bd-header, .bd-header-article, header')]
+            .filter(e => ['sticky', 'fixed'].includes(getComputedStyle(e).position))
+            .map(e => e.getBoundingClientRect().bottom))]""", fragment)
+    assert header > 0, "no sticky header found: the check would check nothing"
+    assert top >= header - 1, f"#{fragment} is at {top:.0f} px, under the header ({header:.0f})"

@@ -122,6 +122,8 @@ def test_progress_syntax_error_and_restart_in_lab(lab, page, student_folder):
         marks
     lp.scroll_to_cell(page, 2)
     page.screenshot(path=str(OUTPUT / "lab-progress.png"))
+    # long code lines wrap at 1280 px instead of running off the cell (tools/lab-overrides.json)
+    assert page.locator(".jp-CodeCell .cm-content.cm-lineWrapping").count() >= 3
 
     # the student breaks their file: the check shows where, once, and nothing else
     source = (folder / "ch02.py").read_text()
