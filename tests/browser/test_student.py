@@ -1,6 +1,6 @@
 """What a self-learner and a student see in JupyterLab, beyond running the book:
 
-- a Lab session with autosave on (every 2 s) that runs a cell and waits past autosave leaves
+- a Lab session with autosave on (every 10 s) that runs a cell and waits past autosave leaves
   ``git status`` as it was: the notebook is saved into the working copy (tools/lab.py), and
   that copy does hold the new cell;
 - the progress view, ``cvlib.check("2")``, on a chapter module with Exercise 2.1 left undone
@@ -28,7 +28,9 @@ from .browser_env import LAB_COPY, OUTPUT, ROOT
 
 from student_files import mixed_chapter  # tests/student_files.py
 
-AUTOSAVE_S = 2
+# Lab's autosave interval here: long enough that one save has returned before the next starts
+# on a loaded machine (Lab itself shows "File Changed" if a check overtakes a slow save).
+AUTOSAVE_S = 10
 PROBE = "print('autosave probe', 6 * 7)"
 
 
@@ -70,6 +72,7 @@ def test_a_lab_session_with_autosave_leaves_git_status_unchanged(lab, page):
             assert time.monotonic() < deadline, "Lab did not autosave the notebook in 60 s"
             time.sleep(0.5)
         time.sleep(AUTOSAVE_S * 2)  # and a further autosave or two
+        assert page.query_selector(".jp-Dialog") is None, page.inner_text(".jp-Dialog")
     finally:
         _settings(lab, "@jupyterlab/docmanager-extension:plugin", {"autosave": False})
     saved = nbformat.read(copy, as_version=4)
