@@ -82,8 +82,8 @@ def test_problems_reports_broken_claims(tmp_path):
 
 
 def test_where_and_coverage():
-    text = book.where("table-1.1")
-    assert text.startswith("table-1.1 (Table 1.1)")
+    text = str(book.where("table-1.1"))
+    assert text.startswith("table-1.1 (Table 1.1 — ")
     cov = book.coverage()
     assert set(cov) == {1, 2, 3, 4, 5, 6}
     assert cov[1]["sec"][1] == 5
