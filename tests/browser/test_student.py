@@ -31,6 +31,7 @@ from student_files import mixed_chapter  # tests/student_files.py
 # Lab's autosave interval here: long enough that one save has returned before the next starts
 # on a loaded machine (Lab itself shows "File Changed" if a check overtakes a slow save).
 AUTOSAVE_S = 10
+AUTOSAVE_WAIT_S = 240
 PROBE = "print('autosave probe', 6 * 7)"
 
 
@@ -67,9 +68,12 @@ def test_a_lab_session_with_autosave_leaves_git_status_unchanged(lab, page):
         page.wait_for_function("() => document.body.innerText.includes('autosave probe 42')",
                                timeout=120_000)
         copy = LAB_COPY / "book" / "index.ipynb"
-        deadline = time.monotonic() + 60
-        while not (copy.exists() and "autosave probe 42" in copy.read_text()):
-            assert time.monotonic() < deadline, "Lab did not autosave the notebook in 60 s"
+        # Lab stretches its interval to 10x the time a save took, so on a loaded machine the
+        # next autosave can be a minute or more away
+        deadline = time.monotonic() + AUTOSAVE_WAIT_S
+        while not (copy.exists() and PROBE in copy.read_text()):
+            assert time.monotonic() < deadline, \
+                f"Lab did not autosave the notebook in {AUTOSAVE_WAIT_S} s"
             time.sleep(0.5)
         time.sleep(AUTOSAVE_S * 2)  # and a further autosave or two
         assert page.query_selector(".jp-Dialog") is None, page.inner_text(".jp-Dialog")
