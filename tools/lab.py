@@ -124,7 +124,9 @@ def main() -> None:
     page = "lab/tree/book/index.ipynb"
     args = [f"--ServerApp.root_dir={ROOT}",
             f"--ServerApp.port={port}", "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",
-            f"--IdentityProvider.token={token}", f"--ServerApp.default_url=/{page}"]
+            f"--IdentityProvider.token={token}", f"--ServerApp.default_url=/{page}",
+            # installed for the static site's MathJax; Lab has its own
+            "--ServerApp.jpserver_extensions=jupyter_server_mathjax=False"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         args.append("--allow-root")
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
