@@ -25,6 +25,7 @@ incrementally) and the HTML goes to ``OUT/_build/html``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import re
 import shutil
@@ -458,11 +459,22 @@ def stage(out: Path, reduced: bool = False) -> dict:
             if nb is not None:
                 item_owner[it.id] = nb.rel
     images, thumbs = {}, {}
+    # Thumbnails are most of the staging time: made again only when their figure changed.
+    keys_file = out / "_build" / "thumbs.json"
+    try:
+        old_keys = json.loads(keys_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        old_keys = {}
+    keys = {}
     for it_id, rel in item_owner.items():
         info = next(i for i in infos if i.rel == rel)
         if it_id in info.images:
             thumbs[it_id] = f"_static/thumbs/{it_id}.png"
-            images[thumbs[it_id]] = thumbnail(info.images[it_id])
+            key = hashlib.sha1(info.images[it_id].encode()).hexdigest() + f"-{THUMB_WIDTH}"
+            staged = src / thumbs[it_id]
+            keys[it_id] = key
+            images[thumbs[it_id]] = (staged.read_bytes() if old_keys.get(it_id) == key and
+                                     staged.is_file() else thumbnail(info.images[it_id]))
     wanted = {"_toc.yml": toc_yaml(infos, exercises, index_nb),
               "index.md": index_md(infos, exercises, reduced, index_nb is not None),
               "figures.md": figures_md(infos, thumbs)}
@@ -490,6 +502,8 @@ def stage(out: Path, reduced: bool = False) -> dict:
         if old.is_file() and old.relative_to(src).as_posix() not in wanted:
             old.unlink()
             removed += 1
+    keys_file.parent.mkdir(parents=True, exist_ok=True)
+    keys_file.write_text(json.dumps(keys, indent=0, sort_keys=True), encoding="utf-8")
     return {"src": src, "notebooks": len(infos), "exercises": len(exercises), "changed": changed,
             "removed": removed}
 
