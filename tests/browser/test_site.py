@@ -119,7 +119,8 @@ def _item_of(link_text: str) -> str:
 
 
 def test_the_front_page_lists_the_chapters_notebooks_and_sections(site, page):
-    resp = page.goto(site.url("index.html"))
+    # (the session's first page: a cold browser on a loaded machine, MathJax's fonts loading)
+    resp = page.goto(site.url("index.html"), wait_until="domcontentloaded", timeout=90_000)
     assert resp.status == 200
     main = page.locator("main#main-content, article").first
     headings = main.locator("h2").all_inner_texts()
