@@ -17,11 +17,13 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
 # Notebooks in 2 workers, one notebook per worker at a time: 74 s against 138 s serial for book/
-# on this 2-core machine (measured 2026-12-13, quiet machine).
-NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
+# on this 2-core machine (measured 2026-12-13, quiet machine). tests/nbval_numeric.py compares
+# the numbers in text outputs with a tolerance (per cell where its metadata says so).
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile \
+          -p tests.nbval_numeric
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-perturbed test-browser hub test-hub site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -32,6 +34,9 @@ help:
 	@echo "make exercises   regenerate exercises/ from solutions/"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
+	@echo "make test-perturbed   nbval under other threads/SIMD/BLAS kernels, notebooks reversed"
+	@echo "make hub COURSE=course.toml   the course's JupyterHub for a class (see README, Instructors)"
+	@echo "make test-hub   a class of 21 on the hub, end to end (root; CI runs it)"
 
 # The environment: rebuilt from scratch whenever environment.txt is newer than it.
 $(STAMP): environment.txt
@@ -77,11 +82,31 @@ test-lib: venv
 test-book: venv
 	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
 
+# nbval again, with other thread counts, numpy's SIMD dispatch narrowed to its baseline and other
+# OpenBLAS kernels, notebooks in reverse order: a stored output that only this machine's rounding
+# reproduces fails here, not on a user's CPU. CI runs it after `make test`.
+test-perturbed: venv
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) --nbval-perturb $(NOTEBOOKS) -p no:cacheprovider
+
 # JupyterLab and the static site in Debian's Chromium (installed here where missing; never a
 # browser download). Screenshots in test-output/.
 test-browser: venv
 	tools/install-chromium.sh
 	$(TEST_ENV) $(BIN)/python -m pytest tests/browser -p no:cacheprovider
+
+# The course's JupyterHub (cvlib.classroom): the proxy from npm (pinned, tools/hub/), then
+# `cvlib hub start`, in the foreground (Ctrl-C stops it). As root: one Unix account per student.
+COURSE ?= course.toml
+hub: venv
+	tools/hub/install.sh
+	$(BIN)/cvlib hub start --course $(COURSE)
+
+# A class on the hub, end to end (needs root, as in CI): 20 students through the REST API, one
+# in Chromium, hand-ins, collection, sandboxed grading, return; measurements in bench/HUB.md.
+test-hub: venv
+	tools/hub/install.sh
+	tools/install-chromium.sh
+	$(TEST_ENV) $(BIN)/python -m pytest tests/hub -p no:cacheprovider
 
 site: venv
 	$(TEST_ENV) $(BIN)/python tools/build_site.py

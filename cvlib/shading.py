@@ -98,11 +98,12 @@ def pq_to_stereographic(p, q):
     Examples
     --------
     >>> f, g = pq_to_stereographic(0.75, 0.0)
-    >>> float(f), float(g)
-    (0.6666666666666666, 0.0)
+    >>> round(float(f), 12), round(float(g), 12)
+    (0.666666666667, 0.0)
     """
-    p = v.as_float_array(p, "p", ndim=None)
-    q = v.as_float_array(q, "q", ndim=None)
+    p = v.as_float_array(p, "p", ndim=(0, 1, 2, 3))
+    q = v.as_float_array(q, "q", ndim=(0, 1, 2, 3))
+    v.same_shape(("p", p), ("q", q))
     k = 1.0 + np.sqrt(1.0 + p * p + q * q)
     return 2.0 * p / k, 2.0 * q / k
 
@@ -117,8 +118,9 @@ def stereographic_to_pq(f, g):
     >>> [float(x) for x in stereographic_to_pq(*pq_to_stereographic(0.3, -2.0))]
     [0.3, -2.0]
     """
-    f = v.as_float_array(f, "f", ndim=None)
-    g = v.as_float_array(g, "g", ndim=None)
+    f = v.as_float_array(f, "f", ndim=(0, 1, 2, 3))
+    g = v.as_float_array(g, "g", ndim=(0, 1, 2, 3))
+    v.same_shape(("f", f), ("g", g))
     rho2 = f * f + g * g
     if np.any(rho2 >= 4):
         raise ValueError("`f`, `g` must lie inside the circle f^2 + g^2 < 4 (the limb and "
@@ -329,6 +331,7 @@ def shape_from_shading(image, reflectance, fixed, p0, q0, mask=None, lam: float 
     free = mask & ~fixed
     if not free.any():
         raise ValueError("`fixed` leaves no free pixel inside `mask` to solve for")
+    # Step 0: the 4-neighbour mean as a correlation kernel; fixed pixels keep p0, q0
     kernel = np.array([[0.0, 0.25, 0.0], [0.25, 0.0, 0.25], [0.0, 0.25, 0.0]])
     residual, change = [], []
     for _ in range(n_iter):

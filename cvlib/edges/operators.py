@@ -18,7 +18,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import wrap_angle
+from ..geometry import angle_of, wrap_angle
 
 __all__ = ["MASKS", "sobel", "prewitt", "roberts", "magnitude_direction", "gradient",
            "difference_gradient", "laplacian_bb",
@@ -72,6 +72,13 @@ def sobel(f, normalize: bool = False, mode: str = "reflect"):
     -------
     gx, gy : (M, N) ndarray
         Responses of ``MASKS['sobel_x']`` and ``MASKS['sobel_y']``.
+
+    Notes
+    -----
+    Equal to ``scipy.ndimage.sobel(f, axis=1)`` and ``axis=0`` with the same `mode`. An image
+    smaller than 2 x 2 is refused, where scipy returns a result: across a single row or column
+    the reflected derivative is 0 by construction, which would read as "no edge" rather than
+    "no data".
 
     Examples
     --------
@@ -150,10 +157,9 @@ def magnitude_direction(gx, gy, y_up: bool = False):
     gy = v.as_float_array(gy, "gy")
     v.same_shape(("gx", gx), ("gy", gy))
     v.boolean(y_up, "y_up")
-    phi = np.arctan2(gy, gx)
+    phi = angle_of(gy, gx)
     if y_up:
-        phi = -phi
-        phi[phi == -np.pi] = np.pi
+        phi = np.where(phi == np.pi, np.pi, -phi)     # -phi, with -pi turned back into pi
     return np.hypot(gx, gy), phi
 
 
@@ -206,7 +212,7 @@ def difference_gradient(f, span: int = 1):
     base = f[:-n, :-n]
     d1 = f[:-n, n:] - base       # Eq. 3.24, Delta_1: along x (columns)
     d2 = f[n:, :-n] - base       # Delta_2: along y (rows)
-    return np.hypot(d1, d2), np.arctan2(d2, d1)
+    return np.hypot(d1, d2), angle_of(d2, d1)
 
 
 def laplacian_bb(f, mode: str = "reflect"):
@@ -305,7 +311,7 @@ def threshold(mag, T=None, percentile=None):
     >>> threshold([[1, 5], [3, 9]], percentile=50).tolist()
     [[False, True], [False, True]]
     """
-    mag = v.as_float_array(mag, "mag")
+    mag = v.as_float_array(mag, "mag", ndim=(1, 2, 3))
     if (T is None) == (percentile is None):
         raise ValueError(f"give exactly one of `T` and `percentile`, got T={T!r}, "
                          f"percentile={percentile!r}")

@@ -82,7 +82,7 @@ def beam_search(successors, start, goal, h=None, *, max_open=100, prune="f",
     return None, _INF, stats
 
 
-def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
+def depth_first(successors, start, goal, rate=None, *, h=None, max_expansions=10 ** 6):
     """Modified depth-first search: always extend the newest node by its best-rated successor.
 
     Ballard & Brown §4.4.3, "Modified depth-first search".
@@ -92,6 +92,8 @@ def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
     rate : callable, optional
         ``rate(node, successor, arc_cost) -> float``, lower is better; default the arc cost.
         Successors are tried best first; a dead end backtracks to the previous node.
+    h : callable, optional
+        ``h(node)``: with no `rate`, rate a successor by its arc cost plus ``h(successor)``.
 
     Returns
     -------
@@ -112,7 +114,10 @@ def depth_first(successors, start, goal, rate=None, *, max_expansions=10 ** 6):
     max_expansions = _check(successors, None, max_expansions)
     if rate is not None and not callable(rate):
         raise TypeError(f"`rate` must be callable, got {v.describe(rate)}")
-    rate = rate or (lambda x, y, k: k)
+    if h is not None and not callable(h):
+        raise TypeError(f"`h` must be callable, got {v.describe(h)}")
+    if rate is None:
+        rate = (lambda x, y, k: k) if h is None else (lambda x, y, k: k + h(y))
     stack = [(start, None, 0.0)]
     parent, g, visited = {}, {}, set()
     stats = {"expanded": 0, "max_open": 1}
@@ -212,10 +217,16 @@ def branch_and_bound(successors, start, goal, upper=None, *, h=None, order="best
     return best_path, (float(U) if best_path is not None else _INF), stats
 
 
-def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
+def negative_cost_search(successors, start, goal, *, offset=0.0, max_expansions=10 ** 6):
     """Modified heuristic search allowing negative arc costs (good paths get cheaper).
 
     Ballard & Brown §4.4.3, "Modified heuristic search" [Ashkar and Modestino 1978].
+
+    Parameters
+    ----------
+    offset : float
+        Subtracted from every arc cost, so that nonnegative costs (such as ``M - s``) become
+        negative on good arcs.
 
     Returns
     -------
@@ -237,6 +248,7 @@ def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
     ([0, 1, 3], -2.0)
     """
     max_expansions = _check(successors, None, max_expansions)
+    offset = v.number(offset, "offset")
     counter = itertools.count()
     g, parent = {start: 0.0}, {start: None}
     expanded = set()
@@ -255,7 +267,7 @@ def negative_cost_search(successors, start, goal, *, max_expansions=10 ** 6):
         for y, k in successors(x):
             if y in expanded:
                 continue
-            gy = gx + k
+            gy = gx + k - offset
             if gy < g.get(y, _INF):
                 g[y], parent[y] = gy, x
                 heapq.heappush(heap, (gy, next(counter), y))
@@ -295,9 +307,13 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
 
     Notes
     -----
-    Dijkstra's algorithm with the priority ``(max so far, sum so far)``: g no longer builds up
-    with depth, so a good path can be followed for a long way. The bottleneck equals the
-    smallest tau for which start and goal are connected in ``{cost <= tau}``.
+    1. Dijkstra's algorithm with the priority ``(max so far, sum so far)``: g no longer builds
+       up with depth, so a good path can be followed for a long way. The bottleneck equals the
+       smallest tau for which start and goal are connected in ``{cost <= tau}``.
+    2. Dijkstra on the summed cost over the pixels with ``cost <= bottleneck``: the cheapest of
+       the paths with that bottleneck. Step 1 alone does not give it: its labels compare the
+       running maximum first, so a prefix with a lower maximum beats a cheaper prefix that is
+       still under the final bottleneck. ``stats`` describe step 1.
 
     Examples
     --------
@@ -316,17 +332,41 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
         if np.any(pts < 0) or np.any(pts[:, 0] >= M) or np.any(pts[:, 1] >= N):
             raise ValueError(f"`{name}` must lie inside the cost array of shape {cost.shape}")
     goal_set = {tuple(int(x) for x in p) for p in goals}
+    # Step 1: the bottleneck, by Dijkstra on the running maximum (the expansion order is the
+    # frontier of Fig. 4.14a).
+    found, order, pushed = _dijkstra(cost, starts, goal_set, moves, bottleneck=True)
+    if found is None:
+        raise ValueError("no path joins `start` and `goal` with these moves")
+    worst = found[1][0]
+    # Step 2: the cheapest path through the nodes no worse than the bottleneck.
+    (x, (_, total), parent), _, _ = _dijkstra(np.where(cost <= worst, cost, _INF), starts,
+                                              goal_set, moves, bottleneck=False)
+    path = np.array(_trace(parent, x), dtype=int)
+    out = (path, float(worst), float(total))
+    stats = {"expanded_order": order, "expanded": len(order), "pushed": pushed}
+    return out + (stats,) if return_stats else out
+
+
+def _dijkstra(cost, starts, goal_set, moves, *, bottleneck):
+    """Dijkstra over the pixel grid from several starts to the first goal reached.
+
+    The label of a node is ``(max so far, sum so far)`` if `bottleneck`, else ``(0, sum)``;
+    infinite costs are walls. Returns ``((goal, label, parent) or None, order, pushed)``.
+    """
+    M, N = cost.shape
     counter = itertools.count()
-    best, parent, heap, pushed = {}, {}, [], []
+    best, parent, heap, pushed, done, order = {}, {}, [], [], set(), []
+
+    def push(y, key, x):
+        if key < best.get(y, (_INF, _INF)):
+            best[y], parent[y] = key, x
+            heapq.heappush(heap, (key, next(counter), y))
+            pushed.append((y, len(order)))
+
     for p in starts:
         p = (int(p[0]), int(p[1]))
-        key = (cost[p], cost[p])
-        if key < best.get(p, (_INF, _INF)):
-            best[p], parent[p] = key, None
-            heapq.heappush(heap, (key, next(counter), p))
-            pushed.append((p, 0))
-    done = set()
-    order = []
+        if cost[p] < _INF:
+            push(p, (cost[p] if bottleneck else 0.0, cost[p]), None)
     while heap:
         key, _, x = heapq.heappop(heap)
         if x in done or key > best[x]:
@@ -334,17 +374,10 @@ def least_max_cost_path(cost, start, goal, *, moves="8", return_stats=False):
         done.add(x)
         order.append(x)
         if x in goal_set:
-            path = np.array(_trace(parent, x), dtype=int)
-            out = (path, float(key[0]), float(key[1]))
-            stats = {"expanded_order": order, "expanded": len(order), "pushed": pushed}
-            return out + (stats,) if return_stats else out
+            return (x, key, parent), order, pushed
         for dr, dc in _MOVES[moves]:
             y = (x[0] + dr, x[1] + dc)
-            if 0 <= y[0] < M and 0 <= y[1] < N and y not in done:
-                ky = (max(key[0], cost[y]), key[1] + cost[y])
-                if ky < best.get(y, (_INF, _INF)):
-                    best[y], parent[y] = ky, x
-                    heapq.heappush(heap, (ky, next(counter), y))
-                    pushed.append((y, len(order)))
-    raise ValueError("no path joins `start` and `goal` with these moves")
+            if 0 <= y[0] < M and 0 <= y[1] < N and y not in done and cost[y] < _INF:
+                push(y, (max(key[0], cost[y]) if bottleneck else 0.0, key[1] + cost[y]), x)
+    return None, order, pushed
 
