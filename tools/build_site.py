@@ -25,6 +25,7 @@ incrementally) and the HTML goes to ``OUT/_build/html``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import re
 import shutil
@@ -239,8 +240,35 @@ def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict,
                 meta = cell.setdefault("metadata", {})
                 meta.setdefault("mystnb", {}).setdefault("image", {})["alt"] = _shorten(alt)
         new_cells.append(cell)
+    consecutive_headings(new_cells)
     nb["cells"] = new_cells
     nb.get("metadata", {}).pop("widgets", None)
+    return json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
+
+
+def consecutive_headings(cells: list) -> None:
+    """Lift headings that skip a level (an H3 right under the H1) to the next level down, in
+    place: Sphinx warns about each skip, and a skipped level is a gap in the page's outline."""
+    last = 0
+    for cell in cells:
+        if cell.get("cell_type") != "markdown":
+            continue
+        out, fence = [], False
+        for line in _text(cell).splitlines():
+            if line.lstrip().startswith(("```", "~~~")):
+                fence = not fence
+            m = None if fence else re.match(r"^(#{1,6})(\s.*)$", line)
+            if m:
+                level = min(len(m.group(1)), last + 1)
+                line, last = "#" * level + m.group(2), level
+            out.append(line)
+        cell["source"] = "\n".join(out)
+
+
+def staged_exercises(path: Path) -> str:
+    """An exercise notebook for the site: its headings made consecutive."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    consecutive_headings(nb.get("cells", []))
     return json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
 
 
@@ -316,7 +344,8 @@ def toc_yaml(notebooks: list[Notebook], exercises: list[Path], index_nb: Path | 
     return "\n".join(out) + "\n"
 
 
-def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) -> str:
+def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool,
+             index_nb_exists: bool = False) -> str:
     intro = (SITE / "intro.md").read_text(encoding="utf-8").strip()
     counts = {k: sum(1 for it in book.items(kind=k)
                      if locate(it.id, notebooks) is not None) for k in INDEXED_KINDS}
@@ -325,6 +354,10 @@ def index_md(notebooks: list[Notebook], exercises: list[Path], reduced: bool) ->
     out += ["This edition reproduces " + ", ".join(
         f"{counts[k]} of the {totals[k]} {book.KIND_NAMES[k]}" for k in INDEXED_KINDS)
         + "; the {doc}`figure index <figures>` links each one to the cell that draws it.", ""]
+    if index_nb_exists and not reduced:
+        out += ["**Where to start:** {doc}`the book's front page <book/index>` says what you need "
+                "to know first, how long each chapter takes to read, which part of the book each "
+                "exercise practises, and how to set up the book to run it.", ""]
     if reduced:
         out += ["```{note}", "A reduced build (one notebook per chapter), made by the tests.",
                 "```", ""]
@@ -426,13 +459,24 @@ def stage(out: Path, reduced: bool = False) -> dict:
             if nb is not None:
                 item_owner[it.id] = nb.rel
     images, thumbs = {}, {}
+    # Thumbnails are most of the staging time: made again only when their figure changed.
+    keys_file = out / "_build" / "thumbs.json"
+    try:
+        old_keys = json.loads(keys_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        old_keys = {}
+    keys = {}
     for it_id, rel in item_owner.items():
         info = next(i for i in infos if i.rel == rel)
         if it_id in info.images:
             thumbs[it_id] = f"_static/thumbs/{it_id}.png"
-            images[thumbs[it_id]] = thumbnail(info.images[it_id])
+            key = hashlib.sha1(info.images[it_id].encode()).hexdigest() + f"-{THUMB_WIDTH}"
+            staged = src / thumbs[it_id]
+            keys[it_id] = key
+            images[thumbs[it_id]] = (staged.read_bytes() if old_keys.get(it_id) == key and
+                                     staged.is_file() else thumbnail(info.images[it_id]))
     wanted = {"_toc.yml": toc_yaml(infos, exercises, index_nb),
-              "index.md": index_md(infos, exercises, reduced),
+              "index.md": index_md(infos, exercises, reduced, index_nb is not None),
               "figures.md": figures_md(infos, thumbs)}
     left_out = set()
     if reduced:  # the notebooks (and exercises) a reduced build leaves out: no links to them
@@ -441,7 +485,7 @@ def stage(out: Path, reduced: bool = False) -> dict:
     for info in infos:
         wanted[info.rel] = staged_notebook(info, sec_owner, item_owner, left_out)
     for path in exercises + ([index_nb] if index_nb else []):
-        wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
+        wanted[path.relative_to(ROOT).as_posix()] = staged_exercises(path)
     pages = [i.path for i in infos] + exercises + ([index_nb] if index_nb else [])
     for path in linked_files(pages):
         wanted[path.relative_to(ROOT).as_posix()] = path.read_text(encoding="utf-8")
@@ -458,6 +502,8 @@ def stage(out: Path, reduced: bool = False) -> dict:
         if old.is_file() and old.relative_to(src).as_posix() not in wanted:
             old.unlink()
             removed += 1
+    keys_file.parent.mkdir(parents=True, exist_ok=True)
+    keys_file.write_text(json.dumps(keys, indent=0, sort_keys=True), encoding="utf-8")
     return {"src": src, "notebooks": len(infos), "exercises": len(exercises), "changed": changed,
             "removed": removed}
 
@@ -500,6 +546,7 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
         print(log[-4000:], file=sys.stderr)
         raise SystemExit(f"site: the build failed (see {out / '_build' / 'build.log'})")
     built_toc.write_text(toc, encoding="utf-8")
+    copy_mathjax(html)
     # The pages' download button offers _sources/<notebook>: the project's own notebook, not
     # the staged copy with the site's anchors in it.
     extra = [] if reduced else exercise_notebooks() + sorted((ROOT / "book").glob("index.ipynb"))
@@ -508,6 +555,38 @@ def build(out: Path, reduced: bool = False, quiet: bool = False) -> Path:
         if target.exists():
             shutil.copyfile(path, target)
     return html
+
+
+#: What the pages need of MathJax 2.7 (jupyter-server-mathjax's copy, installed from
+#: environment.txt): the TeX input, the HTML-CSS output with its STIX web fonts, the extensions
+#: its combined configuration loads. Left out: other languages, the SVG output, a11y.
+MATHJAX_PARTS = ("MathJax.js", "LICENSE", "config", "jax/input", "jax/element",
+                 "jax/output/HTML-CSS", "fonts/HTML-CSS/STIX-Web/woff", "extensions")
+MATHJAX_SKIP = ("a11y",)
+
+
+def mathjax_source() -> Path:
+    import jupyter_server_mathjax
+    return Path(jupyter_server_mathjax.__file__).parent / "static"
+
+
+def copy_mathjax(html: Path) -> int:
+    """Put MathJax into ``html/_static/mathjax`` (``_config.yml``'s ``mathjax_path`` points
+    there), so the pages typeset their mathematics without the network; returns files copied."""
+    src, dest, copied = mathjax_source(), html / "_static" / "mathjax", 0
+    for part in MATHJAX_PARTS:
+        base = src / part
+        files = [base] if base.is_file() else sorted(p for p in base.rglob("*") if p.is_file())
+        for f in files:
+            rel = f.relative_to(src)
+            if any(skip in rel.parts for skip in MATHJAX_SKIP):
+                continue
+            target = dest / rel
+            if not target.exists() or target.stat().st_size != f.stat().st_size:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(f, target)
+                copied += 1
+    return copied
 
 
 def main(argv=None) -> int:
