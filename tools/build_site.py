@@ -51,9 +51,8 @@ KIND_WORDS = {"fig": "Figure", "table": "Table", "alg": "Algorithm"}
 INDEXED_KINDS = ("fig", "table", "alg")
 ITEM_TAG = re.compile(r"^(fig|table|alg|ex)-(\d+\.\d+)$")
 EXPLORER_MIME = "application/vnd.jupyter.widget-view+json"
-EXPLORER_NOTE = ("Interactive explorer: its sliders need a running kernel. Open this notebook "
-                 "in JupyterLab (`make lab`) to use it; the static figure above shows the same "
-                 "idea.")
+EXPLORER_NOTE = ("Interactive explorer, shown at its default values: its controls need a running "
+                 "kernel. Open this notebook in JupyterLab (`make lab`) to move them.")
 
 
 # --- reading the notebooks -----------------------------------------------------------------
@@ -230,8 +229,14 @@ def staged_notebook(info: Notebook, sec_owner: dict, item_owner: dict,
                                   "source": "".join(f"({i})=\n" for i in ids)
                                   + '<span class="cvlib-anchor"></span>'})
             if any(EXPLORER_MIME in o.get("data", {}) for o in cell.get("outputs", [])):
-                cell["outputs"] = [{"output_type": "stream", "name": "stdout",
-                                    "text": EXPLORER_NOTE.replace("`", "")}]
+                # The explorer's stored figure at its default values (image/png beside the
+                # widget view), then a note: the site has no kernel to drive the controls.
+                figures = [{"output_type": "display_data", "metadata": {},
+                            "data": {"image/png": o["data"]["image/png"],
+                                     "text/plain": "explorer figure"}}
+                           for o in cell["outputs"] if "image/png" in o.get("data", {})]
+                cell["outputs"] = figures + [{"output_type": "stream", "name": "stdout",
+                                              "text": EXPLORER_NOTE.replace("`", "")}]
             if _has_image(cell):
                 fig = next((t for t in _tags(cell) if t.startswith("fig-")), None)
                 alt = info.captions.get(fig) if fig else None

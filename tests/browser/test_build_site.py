@@ -44,7 +44,8 @@ def notebook():
                                           execution_count=1)]),
         new_code_cell("cvlib.explore.thing()", metadata={"tags": ["nbval-ignore-output"]},
                       outputs=[new_output("display_data", data={
-                          bs.EXPLORER_MIME: {"model_id": "x"}, "text/plain": "VBox()"})]),
+                          bs.EXPLORER_MIME: {"model_id": "x"}, "text/plain": "VBox()",
+                          "image/png": image["data"]["image/png"]})]),
     ]
     folder = OUTPUT / "build-site-unit"
     folder.mkdir(parents=True, exist_ok=True)
@@ -94,8 +95,10 @@ def test_the_staged_notebook_has_anchors_alt_text_and_no_widget_outputs(notebook
     figure = next(c for c in cells if "fig-9.1" in c["metadata"].get("tags", []))
     assert figure["metadata"]["mystnb"]["image"]["alt"] == info.captions["fig-9.1"]
     explorer = next(c for c in cells if "nbval-ignore-output" in c["metadata"].get("tags", []))
-    assert [o["output_type"] for o in explorer["outputs"]] == ["stream"]
-    assert "JupyterLab" in explorer["outputs"][0]["text"]
+    # the explorer's stored default figure stays, the widget view goes, a note follows
+    assert [o["output_type"] for o in explorer["outputs"]] == ["display_data", "stream"]
+    assert set(explorer["outputs"][0]["data"]) == {"image/png", "text/plain"}
+    assert "JupyterLab" in explorer["outputs"][1]["text"]
 
 
 def test_a_reduced_build_unlinks_the_notebooks_it_leaves_out(notebook):
