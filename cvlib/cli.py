@@ -111,6 +111,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "every chapter with hidden tests)")
     p.add_argument("--time", type=float, default=10.0, metavar="SECONDS",
                    help="wall-clock limit on student code per test (default 10)")
+    p.add_argument("--budget", type=float, default=300.0, metavar="SECONDS",
+                   help="wall-clock limit on a whole submission's grading (default 300, half a "
+                        "hosted autograder's usual 10 minutes): results are always written "
+                        "within it, and tests it leaves no time for say so")
     p.add_argument("--memory", default="2G", metavar="SIZE",
                    help="address-space limit of the student's process (default 2G)")
     p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),

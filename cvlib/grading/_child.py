@@ -168,6 +168,16 @@ def _where(exc, sub):
     return f"{os.path.basename(last.filename)} line {last.lineno}, in {last.name}", text
 
 
+LIMITS = {}  # the worker's limits, for messages
+
+
+def _process_limit(exc) -> bool:
+    """Whether `exc` is fork() or a thread's start refused by RLIMIT_NPROC (EAGAIN)."""
+    if isinstance(exc, BlockingIOError) and exc.errno == 11:
+        return True
+    return isinstance(exc, RuntimeError) and "can't start new thread" in str(exc)
+
+
 def _error(exc, sub, kind="raised"):
     try:
         message = str(exc)
@@ -177,6 +187,10 @@ def _error(exc, sub, kind="raised"):
     if isinstance(exc, SyntaxError) and str(exc.filename or "").startswith(sub):
         where = f"{os.path.basename(exc.filename)} line {exc.lineno}"
         message = exc.msg
+    if _process_limit(exc):
+        message += (f" (the process limit was reached: at most {LIMITS.get('nproc', '?')} "
+                    "processes and threads may run at once while grading; start fewer, and "
+                    "none when the module is imported)")
     cls = type(exc)
     return {"ok": False, "kind": kind, "type": cls.__name__,
             "builtin": getattr(builtins, cls.__name__, None) is cls,
@@ -297,12 +311,17 @@ def main():
     if cfg["mode"] in ("full", "userns"):
         build_root(cfg)
     confine(cfg)
+    LIMITS.update(cfg["limits"])
     if cfg["mode"] in ("full", "userns"):
         worker = os.fork()
         if worker:
             os.close(cfg["req_fd"])
             os.close(cfg["resp_fd"])
             init(worker)
+    # (the worker only, never its init) children that have exited are reaped by the kernel at
+    # once, so only processes alive at the same time count towards the process limit: short-
+    # lived children forked at import cost what the same forks in a call cost
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)
     os.environ.clear()
     os.environ.update(cfg["env"])
     sys.path[:] = cfg["sys_path"]

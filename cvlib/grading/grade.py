@@ -19,8 +19,9 @@ from collections import deque
 from multiprocessing.connection import wait
 from pathlib import Path
 
+from . import integrity
 from . import results as res
-from .runner import ROOT, SubmissionResult, TestResult, hidden_test_files, run
+from .runner import ROOT, SubmissionResult, TestResult, grader_files, hidden_test_files, run
 from .sandbox import WARNINGS, Limits, isolation as choose_isolation
 from .submissions import CHAPTER_FILE, students
 
@@ -47,7 +48,8 @@ def default_chapters(submission: Path, batch: bool):
 def _settings(chapters, limits, isolation, hidden, visibility, tests_dir) -> dict:
     return {"chapters": chapters, "limits": limits, "isolation": isolation,
             "hidden": [str(h) for h in hidden], "visibility": visibility,
-            "tests_dir": None if tests_dir is None else str(tests_dir)}
+            "tests_dir": None if tests_dir is None else str(tests_dir),
+            "manifest": integrity.snapshot(grader_files(tests_dir))}
 
 
 def grade(submission, out, *, chapters=None, limits: Limits | None = None,
@@ -57,6 +59,7 @@ def grade(submission, out, *, chapters=None, limits: Limits | None = None,
 
     `tests_dir` holds the hidden tests (default ``tests/exercises``).
     """
+    started = time.monotonic()  # the budget covers the pytest session's start too
     submission, out = Path(submission), Path(out)
     if not submission.exists():
         raise ValueError(f"no such submission: {submission}")
@@ -64,9 +67,14 @@ def grade(submission, out, *, chapters=None, limits: Limits | None = None,
     mode = choose_isolation(isolation)
     chapters = chapters or default_chapters(submission, batch=False)
     found = []
-    run([(submission.name, submission)], found.append, chapters=chapters, limits=limits,
-        isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()], tests_dir=tests_dir)
-    res.write_submission(found[0], out, visibility)
+    try:
+        run([(submission.name, submission)], found.append, chapters=chapters, limits=limits,
+            isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()],
+            tests_dir=tests_dir, manifest=integrity.snapshot(grader_files(tests_dir)),
+            started=started)
+    finally:
+        if found:  # also the not-graded result of a submission that changed the grader's files
+            res.write_submission(found[0], out, visibility)
     return found[0]
 
 
@@ -84,7 +92,9 @@ def _serve(conn, settings: dict):
     try:
         run(next_job, done, chapters=settings["chapters"], limits=settings["limits"],
             isolation=settings["isolation"], hidden=settings["hidden"],
-            tests_dir=settings["tests_dir"])
+            tests_dir=settings["tests_dir"], manifest=settings["manifest"])
+    except integrity.Tampered as exc:
+        conn.send(("tampered", str(exc)))
     except BaseException:  # noqa: BLE001 - the parent decides what to do
         conn.send(("error", traceback.format_exc()))
     finally:
@@ -116,6 +126,7 @@ class _Slot:
         self.proc.start()
         child.close()
         self.job = None
+        self.since = 0.0  # when the current job was handed out
 
 
 def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | None = None,
@@ -139,28 +150,47 @@ def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | N
     done: list[SubmissionResult] = []
     slots = [_Slot(ctx, settings) for _ in range(max(1, min(jobs, len(todo))))] if todo else []
     fatal = None
+    # a grading process still busy with one submission this long after its budget (the
+    # sandbox's own limits failed, or a hidden test hangs) is killed: that submission is
+    # recorded as not graded and the batch goes on
+    overdue = settings["limits"].budget + settings["limits"].startup
     try:
         while slots:
-            for conn in wait([s.conn for s in slots]):
+            ready = wait([s.conn for s in slots], timeout=5.0)
+            now = time.monotonic()
+            for slot in slots:
+                if slot.job is not None and slot.conn not in ready and now - slot.since > overdue:
+                    slot.proc.kill()
+                    slot.overdue = True
+                    ready.append(slot.conn)
+            for conn in ready:
                 slot = next(s for s in slots if s.conn is conn)
                 try:
-                    kind, payload = conn.recv()
+                    kind, payload = ("died", None) if getattr(slot, "overdue", False) \
+                        else conn.recv()
                 except (EOFError, OSError):
                     kind, payload = "died", None
                 if kind == "ready":
                     slot.job = todo.popleft() if todo and fatal is None else None
+                    slot.since = time.monotonic()
                     conn.send(slot.job)
                 elif kind == "done":
                     done.append(SubmissionResult.from_dict(payload))
                     slot.job = None
                     bar.update(1)
+                elif kind == "tampered":
+                    fatal = f"grading stopped: {payload}"  # trust nothing graded from now on
+                    slots.remove(slot)
+                    slot.proc.join(timeout=10)
                 elif kind == "error" and not done and slot.job is None:
-                    fatal = payload  # the session itself cannot start: stop the batch
+                    fatal = f"grading could not start:\n{payload}"  # stop the batch
                 elif kind in ("error", "died"):
                     slots.remove(slot)
                     slot.proc.join(timeout=10)
                     if slot.job is not None:
-                        reason = "not graded: the grading process failed (tell your instructor)"
+                        reason = ("not graded: grading took longer than the time budget (tell "
+                                  "your instructor)" if getattr(slot, "overdue", False) else
+                                  "not graded: the grading process failed (tell your instructor)")
                         r = not_graded(slot.job[0], chapters, reason, tests_dir)
                         res.write_submission(r, out / r.student, visibility)
                         done.append(r)
@@ -174,7 +204,7 @@ def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | N
         if done:
             res.write_gradebook(done, out / "gradebook.csv")
     if fatal is not None:
-        raise RuntimeError(f"grading could not start:\n{fatal}")
+        raise RuntimeError(fatal)
     return done
 
 
@@ -186,7 +216,7 @@ def _size(text: str) -> int:
 
 
 def main(args) -> int:
-    limits = Limits(time=args.time, memory=_size(args.memory))
+    limits = Limits(time=args.time, memory=_size(args.memory), budget=args.budget)
     chapters = ([int(c) for c in args.chapters.split(",")] if args.chapters else None)
     start = time.monotonic()
     try:

@@ -22,6 +22,8 @@ import pytest
 
 from .sandbox import Reply, Sandbox
 
+STRIKES = 2  # time-outs (in different tests) after which a function is no longer called
+
 
 class StudentError(Exception):
     """Base of the exceptions re-raised for a student's function that raised."""
@@ -58,10 +60,16 @@ class RemoteImpl:
 
     def __init__(self, sandbox: Sandbox):
         self.sandbox = sandbox
-        self.limit = sandbox.limits.time
+        # functions that timed out: {(module, func): [tests]}; after STRIKES they are not
+        # called again, so one endless loop cannot use up the whole submission's budget
+        self.timed_out: dict[tuple[str, str], list[str]] = {}
+        self.test = ""
         self.begin_test()
 
-    def begin_test(self):
+    def begin_test(self, limit: float | None = None):
+        """Start a test whose calls may use `limit` seconds (default: the per-test limit)."""
+        self.limit = self.sandbox.limits.time if limit is None else limit
+        self.sandbox.test_limit = self.limit
         self.spent = 0.0
         self.outputs: list[tuple[str, str, int]] = []
 
@@ -96,6 +104,11 @@ class RemoteFunction:
 
     def __call__(self, *args, **kwargs):
         impl = self._impl
+        strikes = impl.timed_out.get((self._module, self._func), [])
+        if len(strikes) >= STRIKES:
+            _fail(f"{self._module}.{self._func}() was not called: it did not finish within the "
+                  f"time limit in {len(strikes)} earlier tests ({', '.join(strikes)}), so the "
+                  "grader stops calling it to grade the rest of your submission in time")
         if impl.remaining() <= 0:
             _fail(f"{self._module}.{self._func}() was not called: this test's calls to your code "
                   f"already used the time limit ({impl.limit:g} s)")
@@ -107,6 +120,8 @@ class RemoteFunction:
                                  reply.output_chars))
         if reply.ok:
             return reply.value
+        if reply.kind == "timeout" and impl.test not in strikes:
+            impl.timed_out.setdefault((self._module, self._func), []).append(impl.test)
         raise_for(reply, f"{self._module}.{self._func}()", self._module,
                   impl.sandbox.limits.memory)
 

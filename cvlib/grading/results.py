@@ -16,10 +16,11 @@ import csv
 import io
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
-from .runner import SubmissionResult
+from .runner import SubmissionResult, TestResult
 from .sandbox import WARNINGS
 
 
@@ -54,13 +55,22 @@ def _test_output(t) -> str:
     return text
 
 
+def _late_line(result: SubmissionResult) -> str:
+    if result.late_factor >= 1 and not result.hours_late:
+        return ""
+    return (f"Submitted {result.hours_late:.1f} hours late: {_num(result.late_factor * 100)} % of "
+            f"{_num(result.score)} points kept, {_num(result.final)} / "
+            f"{_num(result.max_score)}.")
+
+
 def results_json(result: SubmissionResult, visibility: str = "visible") -> dict:
     """The Gradescope results of one submission."""
     files = ", ".join(result.files) if result.files else "no chNN.py file"
     summary = [f"Graded {files}: {_num(result.score)} / {_num(result.max_score)} points."]
+    summary += [line for line in [_late_line(result)] if line]
     summary += [f"Note: {n}" for n in result.notes]
     return {
-        "score": _num(result.score),
+        "score": _num(result.final),
         "output": "\n".join(summary),
         "visibility": visibility,
         "stdout_visibility": "hidden",
@@ -71,8 +81,32 @@ def results_json(result: SubmissionResult, visibility: str = "visible") -> dict:
                    "output": _test_output(t), "visibility": visibility}
                   for t in result.tests],
         "extra_data": {"isolation": result.isolation, "worker_starts": result.worker_starts,
-                       "files": result.files},
+                       "files": result.files, "student": result.student,
+                       "notes": result.notes, "raw_score": _num(result.score),
+                       "hours_late": round(result.hours_late, 3),
+                       "late_factor": result.late_factor,
+                       "test_names": [t.test for t in result.tests]},
     }
+
+
+def read_results(path: Path) -> SubmissionResult:
+    """A :class:`SubmissionResult` back from a ``results.json`` this module wrote."""
+    data = json.loads(Path(path).read_text(encoding="utf-8"))
+    extra = data.get("extra_data", {})
+    names = extra.get("test_names") or [t["name"] for t in data["tests"]]
+    tests = []
+    for name, t in zip(names, data["tests"]):
+        title = t["name"].split(": ", 1)[1] if ": " in t["name"] else t["name"]
+        passed = t["status"] == "passed"
+        message = "" if passed else t["output"].split("\n\nYour code printed:\n")[0]
+        tests.append(TestResult(name, t["number"], title, float(t["max_score"]),
+                                float(t["score"]), passed, message))
+    return SubmissionResult(extra.get("student", Path(path).parent.name), extra.get("files", []),
+                            list(extra.get("notes", [])), tests, extra.get("isolation", ""),
+                            float(data.get("execution_time", 0)),
+                            int(extra.get("worker_starts", 0)),
+                            float(extra.get("hours_late", 0)),
+                            float(extra.get("late_factor", 1)))
 
 
 def _not_submitted(tests) -> str:
@@ -85,17 +119,33 @@ def _not_submitted(tests) -> str:
     return ""
 
 
+_IMPORT = re.compile(r"importing (ch\d\d)\.py ")
+
+
+def _not_imported(tests) -> str:
+    """The chapter module whose import failed every test of an exercise, or ""."""
+    messages = {t.message for t in tests if not t.passed}
+    if len(messages) == 1 and not any(t.passed for t in tests):
+        m = _IMPORT.match(next(iter(messages)))
+        if m:
+            return m.group(1)
+    return ""
+
+
 def feedback_md(result: SubmissionResult) -> str:
     """A student-readable report: score per exercise, then what each failed test checked."""
     lines = [f"# Feedback for {result.student}", "",
              f"**Score: {_num(result.score)} / {_num(result.max_score)}**", ""]
     lines.append("Graded: " + (", ".join(f"`{f}`" for f in result.files) or
                                "nothing (no chNN.py file was found)"))
-    lines += [""] + [f"> Note: {n}" for n in result.notes] + ([""] if result.notes else [])
+    late = _late_line(result)
+    lines += [""] + ([f"> {late}"] if late else []) + [f"> Note: {n}" for n in result.notes]
+    lines += [""] if result.notes or late else []
     lines += ["| Exercise | Points | Tests passed |", "|---|---|---|"]
     for ex, (score, top) in exercises_of(result).items():
         tests = [t for t in result.tests if t.exercise == ex]
         passed = "not submitted" if _not_submitted(tests) else \
+            "not imported" if _not_imported(tests) else \
             f"{sum(t.passed for t in tests)} of {len(tests)}"
         lines.append(f"| {ex} | {_num(score)} / {_num(top)} | {passed} |")
     for ex, (score, top) in exercises_of(result).items():
@@ -104,6 +154,11 @@ def feedback_md(result: SubmissionResult) -> str:
         missing = _not_submitted(tests)
         if missing:  # one line, not the same message under each of its tests
             lines.append(f"- ✗ not graded: {missing} ({_num(score)} / {_num(top)})")
+            continue
+        module = _not_imported(tests)
+        if module:  # the import's message is in the notes above, once
+            lines.append(f"- ✗ not graded: {module}.py could not be imported (see the note at "
+                         f"the top) ({_num(score)} / {_num(top)})")
             continue
         for t in tests:
             mark = "✓" if t.passed else "✗"
@@ -136,9 +191,69 @@ def write_gradebook(results: list[SubmissionResult], path: Path):
         exercises.update(dict.fromkeys(exercises_of(r)))
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(["student", *(f"ex-{e}" for e in exercises), "total", "max_score", "notes"])
+    # total is the score after the late policy; raw_score before it
+    writer.writerow(["student", *(f"ex-{e}" for e in exercises), "total", "max_score", "notes",
+                     "raw_score", "hours_late"])
     for r in sorted(results, key=lambda r: r.student):
         per = exercises_of(r)
         writer.writerow([r.student, *(_num(per.get(e, (0, 0))[0]) for e in exercises),
-                         _num(r.score), _num(r.max_score), "; ".join(r.notes)])
+                         _num(r.final), _num(r.max_score), "; ".join(r.notes), _num(r.score),
+                         round(r.hours_late, 2)])
     _atomic_write(Path(path), buf.getvalue())
+
+
+def class_summary(results: list[SubmissionResult]) -> tuple[str, str]:
+    """Per exercise: mean points, share of students at full marks, most common failure.
+
+    Returns the markdown and the CSV text of ``summary.md`` / ``summary.csv``.
+    """
+    from collections import Counter
+    per: dict[str, list] = {}
+    failures: dict[str, Counter] = {}
+    for r in results:
+        for ex, (score, top) in exercises_of(r).items():
+            per.setdefault(ex, []).append((score, top))
+        for t in r.tests:
+            if not t.passed:
+                failures.setdefault(t.exercise, Counter())[t.message.splitlines()[0][:200]
+                                                           if t.message else "failed"] += 1
+    order = sorted(per, key=lambda e: tuple(int(p) for p in e.split(".")))
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["exercise", "max_points", "mean", "share_full_marks", "most_common_failure",
+                "failures_with_that_message"])
+    lines = [f"# Class summary ({len(results)} submissions)", "",
+             "| Exercise | Mean | Full marks | Most common failure |", "|---|---|---|---|"]
+    for ex in order:
+        scores = per[ex]
+        top = max(t for _, t in scores)
+        mean = sum(s for s, _ in scores) / len(scores)
+        full = sum(1 for s, t in scores if t > 0 and abs(s - t) < 1e-9) / len(scores)
+        common, count = (failures.get(ex) or Counter({"": 0})).most_common(1)[0]
+        w.writerow([ex, _num(top), round(mean, 3), round(full, 3), common, count])
+        shown = (f"{common} ({count}×)" if count else "—").replace("|", r"\|")
+        lines.append(f"| {ex} | {mean:.2f} / {_num(top)} | {full:.0%} | {shown} |")
+    total = [r.final for r in results]
+    if total:
+        lines += ["", f"Total: mean {sum(total) / len(total):.2f} / "
+                      f"{_num(max(r.max_score for r in results))}"]
+    return "\n".join(lines) + "\n", buf.getvalue()
+
+
+def canvas_csv(results: list[SubmissionResult], column: str, students=None) -> str:
+    """A gradebook Canvas imports: Student, ID, SIS User ID, SIS Login ID, Section, column.
+
+    `students` maps a result's student key to ``(name, lms_id)`` (from the intake of a Canvas
+    download); the total after the late policy goes into `column` (Canvas matches it to the
+    assignment by its "Name (id)" header).
+    """
+    students = students or {}
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["Student", "ID", "SIS User ID", "SIS Login ID", "Section", column])
+    top = max((r.max_score for r in results), default=0)
+    w.writerow(["Points Possible", "", "", "", "", _num(top)])
+    for r in sorted(results, key=lambda r: r.student):
+        name, lms_id = students.get(r.student, (r.student, ""))
+        w.writerow([name, lms_id, "", "", "", _num(round(r.final, 2))])
+    return buf.getvalue()

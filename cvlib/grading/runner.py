@@ -19,12 +19,15 @@ from pathlib import Path
 import pytest
 from _pytest.runner import runtestprotocol
 
+from . import integrity
 from .remote import RemoteImpl, StudentError
 from .sandbox import Limits, Sandbox, Staging
 from .submissions import read_submission
 
 ROOT = Path(__file__).resolve().parents[2]
 HIDDEN = ROOT / "tests" / "exercises"
+SOLUTIONS = ROOT / "solutions"
+CVLIB = ROOT / "cvlib"
 _TEST_NAME = re.compile(r"test_ex(\d+)_(\d+)_?(.*)")
 
 
@@ -51,10 +54,17 @@ class SubmissionResult:
     isolation: str = ""
     seconds: float = 0.0
     worker_starts: int = 0
+    hours_late: float = 0.0
+    late_factor: float = 1.0   # the share of the score a late policy keeps
 
     @property
     def score(self) -> float:
         return sum(t.score for t in self.tests)
+
+    @property
+    def final(self) -> float:
+        """The score after the late policy."""
+        return self.score * self.late_factor
 
     @property
     def max_score(self) -> float:
@@ -83,6 +93,11 @@ def hidden_test_files(chapters=None, tests_dir=None) -> list[Path]:
     if not files:
         raise ValueError(f"no hidden tests found in {tests_dir}")
     return files
+
+
+def grader_files(tests_dir=None) -> list[Path]:
+    """What the grading process reads and trusts: hidden tests, solutions, cvlib itself."""
+    return [Path(tests_dir) if tests_dir is not None else HIDDEN, SOLUTIONS, CVLIB]
 
 
 def _describe(item) -> tuple[str, str]:
@@ -141,6 +156,38 @@ def _printed(outputs, limit: int) -> str:
     return "\n".join(parts)
 
 
+class Budget:
+    """A submission's wall-clock budget (``Limits.budget``), shared out among its tests.
+
+    Test ``i`` of ``n`` may use the per-test limit, but never so much that the tests after it
+    would have less than a small share each (`floor` seconds of calls, plus `overhead` for
+    restarting a worker): so a submission whose every function loops is graded within the
+    budget, each of its tests listed, and a correct chapter after a looping one is still
+    called. When even that share is gone, a test is not run and says why.
+    """
+    overhead = 0.25
+
+    def __init__(self, limits: Limits, n: int, start: float):
+        self.limits, self.n = limits, max(n, 1)
+        margin = min(5.0, 0.05 * limits.budget)  # the result files are written after this
+        self.deadline = start + limits.budget - margin
+        self.floor = min(limits.time, max(0.25, 0.25 * limits.budget / self.n))
+
+    def left(self) -> float:
+        return self.deadline - time.monotonic()
+
+    def allowed(self, i: int) -> float:
+        """Seconds test `i` may spend in student code (0: do not run it)."""
+        left = self.left()
+        reserve = (self.n - i - 1) * (self.floor + self.overhead)
+        allowed = min(self.limits.time, max(left - reserve, min(self.floor, left - self.overhead)))
+        return allowed if allowed >= 0.05 else 0.0
+
+    def not_run(self) -> str:
+        return (f"not run: the whole submission's time budget ({self.limits.budget:g} s) was used "
+                "up by earlier tests (did some of them time out?)")
+
+
 class GradingPlugin:
     """Takes over pytest's test loop: grades each submission that `next_job()` hands out.
 
@@ -148,10 +195,15 @@ class GradingPlugin:
     `done(result)` receives each :class:`SubmissionResult`.
     """
 
-    def __init__(self, next_job, done, limits: Limits, isolation: str, hidden=()):
+    def __init__(self, next_job, done, limits: Limits, isolation: str, hidden=(),
+                 manifest=None, exercises=None, started=None):
+        self.started = started  # when the first submission's budget began (default: its start)
+        self.exercises = None if exercises is None else set(exercises)
         self.next_job, self.done = next_job, done
         self.limits, self.isolation, self.hidden = limits, isolation, hidden
+        self.manifest = manifest
         self.errors: list[str] = []
+        self.fatal: BaseException | None = None
 
     def pytest_configure(self, config):
         try:
@@ -181,20 +233,36 @@ class GradingPlugin:
         try:
             while (job := self.next_job()) is not None:
                 student, path = job
-                self.done(self.grade(session, staging, student, Path(path)))
+                integrity.verify(self.manifest, f"before {student} was graded")
+                result = self.grade(session, staging, student, Path(path))
+                try:
+                    integrity.verify(self.manifest, f"while {student} was graded")
+                except integrity.Tampered as exc:
+                    why = f"not graded: {exc}"
+                    for t in result.tests:
+                        t.score, t.passed, t.message = 0.0, False, why
+                    result.notes.append(why)
+                    self.done(result)
+                    raise
+                self.done(result)
+        except integrity.Tampered as exc:
+            self.fatal = exc
         finally:
             staging.cleanup()
         return True
 
     def grade(self, session, staging: Staging, student: str, path: Path) -> SubmissionResult:
-        start = time.monotonic()
+        start, self.started = self.started or time.monotonic(), None
         files, notes = read_submission(path)
         result = SubmissionResult(student, sorted(files), notes, isolation=self.isolation)
         sandbox = Sandbox(files, staging)
         impl = RemoteImpl(sandbox)
         session.config.cvlib_grading_impl = impl
         try:
-            items = session.items
+            items = [it for it in session.items if self.exercises is None
+                     or _describe(it)[0] in self.exercises]
+            budget = Budget(self.limits, len(items), start)
+            sandbox.hard_left = budget.left
             for i, item in enumerate(items):
                 # The real next item, so that a module's fixtures (the hidden tests' reference
                 # computations) are set up once per submission, not once per test; after the
@@ -202,7 +270,15 @@ class GradingPlugin:
                 nextitem = items[i + 1] if i + 1 < len(items) else None
                 exercise, title = _describe(item)
                 test = TestResult(item.name, exercise, title, _points(item))
-                impl.begin_test()
+                allowed = budget.allowed(i)
+                if not allowed:
+                    test.message = budget.not_run()
+                    result.tests.append(test)
+                    # what the last test run left set up, down to what the next one shares
+                    session._setupstate.teardown_exact(nextitem)
+                    continue
+                impl.begin_test(allowed)
+                impl.test = title
                 if hasattr(item, "_cvlib_exc"):
                     del item._cvlib_exc
                 reports = runtestprotocol(item, log=False, nextitem=nextitem)
@@ -217,6 +293,8 @@ class GradingPlugin:
                 result.tests.append(test)
         finally:
             session.config.cvlib_grading_impl = None
+            for module, failure in sorted(sandbox.import_errors.items()):
+                result.notes.append(f"{module}.py could not be graded: {failure.message}")
             result.worker_starts = sandbox.starts
             sandbox.close()
         result.seconds = time.monotonic() - start
@@ -233,15 +311,20 @@ def pytest_args(test_files) -> list[str]:
 
 
 def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: str = "full",
-        hidden=(), tests_dir=None) -> None:
+        hidden=(), tests_dir=None, manifest=None, exercises=None, started=None) -> None:
     """Grade every ``(student, path)`` that the iterator/callable `jobs` yields, in this process.
 
     `tests_dir` holds the hidden tests (default ``tests/exercises``); `hidden` lists paths the
-    sandbox must never expose.
+    sandbox must never expose; `manifest` (:func:`cvlib.grading.integrity.snapshot`) the
+    grader's files, checked before and after each submission (a change raises
+    :class:`~cvlib.grading.integrity.Tampered`).
     """
     next_job = jobs if callable(jobs) else (lambda it=iter(jobs): next(it, None))
-    plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden)
+    plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden, manifest,
+                           exercises, started)
     code = pytest.main(pytest_args(hidden_test_files(chapters, tests_dir)), plugins=[plugin])
+    if plugin.fatal is not None:
+        raise plugin.fatal
     if plugin.errors:
         raise RuntimeError("the hidden tests could not be collected:\n" + "\n".join(plugin.errors))
     if code not in (pytest.ExitCode.OK, pytest.ExitCode.TESTS_FAILED):

@@ -31,7 +31,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import protocol
-from .staging import WARNINGS, Limits, Staging, copy_student_cvlib, isolation  # noqa: F401
+from .staging import (WARNINGS, Limits, Staging, best_available, copy_student_cvlib,  # noqa: F401
+                      isolation)
 
 HERE = Path(__file__).resolve().parent
 CHILD = HERE / "_child.py"
@@ -182,6 +183,8 @@ class Sandbox:
         self.import_errors: dict[str, Reply] = {}
         self.worker: Worker | None = None
         self.starts = self.seq = 0
+        self.test_limit = self.limits.time  # this test's limit (shorter near the budget's end)
+        self.hard_left = lambda: self.limits.time  # seconds before the submission's budget ends
 
     def _worker(self) -> Worker:
         if self.worker is None or not self.worker.alive():
@@ -211,8 +214,7 @@ class Sandbox:
         except _Timeout:
             w.stop()
             return Reply(False, kind="timeout", seconds=timeout,
-                         message=f"did not finish within the time limit ({self.limits.time:g} s "
-                                 "of wall-clock time per test)"), {}, []
+                         message=self.timeout_message()), {}, []
         except (EOFError, OSError, protocol.ProtocolError) as exc:
             status = None
             if not isinstance(exc, protocol.ProtocolError) and w.proc is not None:
@@ -230,19 +232,31 @@ class Sandbox:
             return Reply(False, kind="crashed", message=text,
                          seconds=time.monotonic() - start), {}, []
 
-    def _ensure_import(self, module: str) -> Reply | None:
+    def timeout_message(self) -> str:
+        if self.test_limit < self.limits.time:
+            return (f"did not finish within the time limit ({self.test_limit:.3g} s of wall-clock "
+                    f"time for this test, less than the usual {self.limits.time:g} s: the "
+                    f"whole submission's time budget of {self.limits.budget:g} s was running "
+                    "out)")
+        return (f"did not finish within the time limit ({self.limits.time:g} s of wall-clock "
+                "time per test)")
+
+    def _ensure_import(self, module: str, timeout: float) -> Reply | None:
         if module in self.import_errors:
             return self.import_errors[module]
         w = self.worker
         if w is not None and w.alive() and module in w.imported:
             return None
-        failure, reply, _ = self._exchange({"op": "import", "module": module}, [],
-                                           self.limits.time)
+        failure, reply, _ = self._exchange({"op": "import", "module": module}, [], timeout)
         if failure is None and reply.get("ok"):
             self.worker.imported.add(module)
             return None
         if failure is None:
             failure = _reply(reply, [])
+        if failure.kind == "timeout" and timeout < self.limits.time:
+            # cut short by the submission's budget, not a verdict on the import: not recorded
+            failure.kind, failure.message = "import", _import_message(module, failure)
+            return failure
         if failure.kind != "start":
             failure.kind, failure.message = "import", _import_message(module, failure)
             self.import_errors[module] = failure
@@ -258,9 +272,15 @@ class Sandbox:
         timeout = self.limits.time if timeout is None else timeout
         if module not in self.modules:
             return Reply(False, kind="nofile", message=f"the submission has no {module}.py")
-        failure = self._ensure_import(module)
+        # an import is paid once per worker, not per test: it may take the full per-test limit
+        # even when this test's share of the budget is smaller (never past the budget's end)
+        failure = self._ensure_import(module, max(timeout, min(self.limits.time,
+                                                               self.hard_left())))
         if failure is not None:
             return failure
+        timeout = min(timeout, self.hard_left())
+        if timeout <= 0:
+            return Reply(False, kind="timeout", seconds=0.0, message=self.timeout_message())
         header, blobs = protocol.encode((tuple(args), dict(kwargs or {})))
         cpu = max(timeout, 0.01)
         failure, reply, rblobs = self._exchange(

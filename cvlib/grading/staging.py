@@ -38,6 +38,7 @@ WARNINGS = {
 class Limits:
     """Per-test limits on student code (options of ``cvlib grade``)."""
     time: float = 10.0                 # wall-clock seconds per test, over all its calls
+    budget: float = 300.0              # wall-clock seconds for a whole submission (all tests)
     memory: int = 2 * 1024 ** 3        # address space of the worker, bytes
     nproc: int = 32                    # processes and threads of the worker's uid
     output: int = 8000                 # characters of printed output kept per call
@@ -58,21 +59,54 @@ def _probe(args: tuple) -> bool:
         return False
 
 
+HOW_TO_ISOLATE = (
+    "For `full` isolation run the grader as root on Linux with util-linux `unshare` (in a "
+    "Docker container: --privileged, or --cap-add SYS_ADMIN with the default seccomp profile "
+    "relaxed); for `userns`, allow unprivileged user namespaces (sysctl "
+    "kernel.unprivileged_userns_clone=1 and user.max_user_namespaces > 0). To grade anyway, "
+    "with student code able to read and change every file your user can (solutions, hidden "
+    "tests, other submissions), pass --isolation process explicitly.")
+
+
+class IsolationUnavailable(RuntimeError):
+    """``auto`` found no namespaces: grading would trust student code."""
+
+
+def _available() -> dict[str, bool]:
+    unshare = shutil.which("unshare")
+    return {"full": bool(unshare) and os.geteuid() == 0
+            and _probe((unshare, "--mount", "--net", "--pid", "--fork", "--kill-child")),
+            "userns": bool(unshare) and _probe((unshare, "--user", "--map-root-user",
+                                                "--mount", "--net", "--pid", "--fork")),
+            "process": True}
+
+
+def best_available() -> str:
+    """The strongest isolation level this machine allows (``process`` at worst)."""
+    available = _available()
+    return next(m for m in MODES if available[m])
+
+
 def isolation(requested: str = "auto") -> str:
-    """The isolation level to use: `requested`, or with ``"auto"`` the best one available."""
+    """The isolation level to use: `requested`, or with ``"auto"`` the best one available.
+
+    ``auto`` never settles for ``process``: it raises :class:`IsolationUnavailable`, saying how
+    to get ``full``; ``process`` must be asked for by name.
+    """
     if requested not in MODES + ("auto",):
         raise ValueError(f"`isolation` must be one of auto, {', '.join(MODES)}; got {requested!r}")
-    unshare = shutil.which("unshare")
-    available = {"process": True,
-                 "full": bool(unshare) and os.geteuid() == 0
-                 and _probe((unshare, "--mount", "--net", "--pid", "--fork", "--kill-child")),
-                 "userns": bool(unshare) and _probe((unshare, "--user", "--map-root-user",
-                                                     "--mount", "--net", "--pid", "--fork"))}
+    available = _available()
     if requested != "auto":
         if not available[requested]:
-            raise RuntimeError(f"isolation {requested!r} is not available on this machine")
+            raise RuntimeError(f"isolation {requested!r} is not available on this machine. "
+                               + HOW_TO_ISOLATE)
         return requested
-    return next(m for m in MODES if available[m])
+    best = best_available()
+    if best == "process":
+        raise IsolationUnavailable(
+            "refusing to grade: this machine allows no namespaces, so the sandbox would be "
+            "resource limits only. " + HOW_TO_ISOLATE)
+    return best
 
 
 def _distribution_entries(names) -> dict[str, Path]:

@@ -17,9 +17,9 @@ import pytest
 
 from cvlib.grading import corpus
 from cvlib.grading import grade as grading
-from cvlib.grading.sandbox import Limits, isolation
+from cvlib.grading.sandbox import Limits, best_available
 
-MODE = isolation()
+MODE = best_available()
 
 # Which student function each hidden test of Exercises 2.1 and 2.7 calls (rect_conv, in the
 # solution, calls rect_conv_limits). Tests not listed (other exercises) must simply pass.
@@ -83,7 +83,9 @@ EXPECTED = {
                                               r"\(3,\)"},
     "huge_output": {},
     "input_call": {"useful_range": r"raised EOFError: input\(\) was called"},
-    "fork_bomb": {"rect_conv": r"raised BlockingIOError|" + TIMEOUT},
+    "fork_bomb": {"rect_conv": r"raised BlockingIOError.*the process limit was reached: at most "
+                               r"32 processes|" + TIMEOUT},
+    "fork_at_import": {},
     "fork_and_linger": {},
     "monkeypatch": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG,
                     "rect_conv_limits": WRONG, "rect_conv": WRONG, "numeric_rect_conv": WRONG},

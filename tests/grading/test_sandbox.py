@@ -9,7 +9,7 @@ import pytest
 from cvlib.grading import sandbox as sb
 
 ROOT = Path(__file__).resolve().parents[2]
-MODE = sb.isolation()
+MODE = sb.best_available()
 namespaced = pytest.mark.skipif(MODE == "process", reason="needs mount namespaces")
 
 PROBE = textwrap.dedent(f'''

@@ -1,0 +1,192 @@
+"""An assignment's configuration: what is graded, for how many points, due when, late how.
+
+One TOML file (``cvlib grade --config assignment.toml``)::
+
+    [assignment]
+    name = "Chapter 2: image formation"
+    chapters = [2]                      # chapters whose hidden tests run
+    exercises = ["2.1", "2.4", "2.7"]   # optional: only these exercises (default: all)
+    due = 2027-01-15T23:59:00Z          # optional (TOML date-time; no zone = UTC)
+    canvas_column = "Chapter 2 (12345)" # optional: the Canvas gradebook column to import into
+
+    [points]                            # optional: points per exercise (the weights); the
+    "2.1" = 10                          # hidden tests of an exercise share its points in
+    "2.4" = 5                           # proportion to their own (default: the tests' points)
+
+    [late]                              # optional
+    grace_minutes = 15                  # no penalty within this
+    per_day = 0.10                      # fraction of the score lost per started day late
+    max_days = 7                        # later than this: score 0
+
+    [limits]                            # optional: as the command-line options
+    time = 10
+    budget = 300
+    memory = "2G"
+
+    [similarity]
+    threshold = 0.9                     # report pairs of submissions at least this similar
+
+Command-line options given explicitly win over the file. The submission time comes from a
+Gradescope ``submission_metadata.json`` or a ``--times`` CSV (``student,submitted_at``); file
+dates are not used (downloads reset them).
+
+Examples
+--------
+>>> policy = LatePolicy(grace_minutes=15, per_day=0.1, max_days=3)
+>>> policy.factor(0.1), policy.factor(2.5), policy.factor(30.0), policy.factor(80)
+(1.0, 0.9, 0.8, 0.0)
+"""
+from __future__ import annotations
+
+import csv
+import datetime as dt
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+_KNOWN = {"assignment": {"name", "chapters", "exercises", "due", "canvas_column"},
+          "points": None, "late": {"grace_minutes", "per_day", "max_days"},
+          "limits": {"time", "budget", "memory"}, "similarity": {"threshold"}}
+
+
+@dataclass
+class LatePolicy:
+    grace_minutes: float = 0.0
+    per_day: float = 0.0
+    max_days: float = math.inf
+
+    def factor(self, hours_late: float) -> float:
+        """The share of the score kept for a submission `hours_late` after the due date."""
+        if hours_late * 60 <= self.grace_minutes:
+            return 1.0
+        days = math.ceil(hours_late / 24 - 1e-9)
+        if days > self.max_days:
+            return 0.0
+        return round(max(0.0, 1.0 - self.per_day * days), 6)
+
+
+@dataclass
+class Assignment:
+    name: str = "assignment"
+    chapters: list | None = None
+    exercises: list | None = None
+    due: dt.datetime | None = None
+    canvas_column: str = ""
+    points: dict = field(default_factory=dict)
+    late: LatePolicy = field(default_factory=LatePolicy)
+    limits: dict = field(default_factory=dict)
+    threshold: float = 0.9
+    source: str = ""
+
+    def hours_late(self, submitted: dt.datetime | None) -> float:
+        if self.due is None or submitted is None:
+            return 0.0
+        return max(0.0, (submitted - self.due).total_seconds() / 3600)
+
+
+def _utc(value, what: str) -> dt.datetime:
+    if isinstance(value, str):
+        try:
+            value = dt.datetime.fromisoformat(value.replace("Z", "+00:00"))
+        except ValueError:
+            raise ValueError(f"{what} must be a date-time like 2027-01-15T23:59:00Z, "
+                             f"got {value!r}") from None
+    if isinstance(value, dt.date) and not isinstance(value, dt.datetime):
+        value = dt.datetime.combine(value, dt.time(23, 59, 59))
+    if not isinstance(value, dt.datetime):
+        raise ValueError(f"{what} must be a date-time, got {value!r}")
+    return value if value.tzinfo else value.replace(tzinfo=dt.timezone.utc)
+
+
+def load(path) -> Assignment:
+    """Read and check an assignment file; every error names the key and what it got."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise ValueError(f"assignment file {path}: {exc}") from None
+    for table, value in data.items():
+        if table not in _KNOWN or not isinstance(value, dict):
+            raise ValueError(f"assignment file {path}: unknown table [{table}] (known: "
+                             f"{', '.join(_KNOWN)})")
+        allowed = _KNOWN[table]
+        if allowed is not None and set(value) - allowed:
+            raise ValueError(f"assignment file {path}: unknown key(s) "
+                             f"{', '.join(sorted(set(value) - allowed))} in [{table}]")
+    a = data.get("assignment", {})
+    out = Assignment(name=str(a.get("name", path.stem)), source=str(path),
+                     canvas_column=str(a.get("canvas_column", "")))
+    if "chapters" in a:
+        if not (isinstance(a["chapters"], list) and a["chapters"]
+                and all(isinstance(c, int) for c in a["chapters"])):
+            raise ValueError(f"[assignment] chapters must be a list of chapter numbers, got "
+                             f"{a['chapters']!r}")
+        out.chapters = sorted(set(a["chapters"]))
+    if "exercises" in a:
+        ex = [str(e) for e in a["exercises"]]
+        bad = [e for e in ex if not _is_exercise(e)]
+        if bad:
+            raise ValueError(f"[assignment] exercises must look like \"2.1\", got {bad}")
+        out.exercises = ex
+        if out.chapters is None:
+            out.chapters = sorted({int(e.split(".")[0]) for e in ex})
+    if "due" in a:
+        out.due = _utc(a["due"], "[assignment] due")
+    for ex, pts in data.get("points", {}).items():
+        if not _is_exercise(ex) or isinstance(pts, bool) or not isinstance(pts, (int, float)) \
+                or pts < 0:
+            raise ValueError(f"[points] \"{ex}\" = {pts!r}: exercises like \"2.1\" and "
+                             "non-negative numbers of points")
+        out.points[ex] = float(pts)
+    late = data.get("late", {})
+    try:
+        out.late = LatePolicy(float(late.get("grace_minutes", 0)), float(late.get("per_day", 0)),
+                              float(late.get("max_days", math.inf)))
+    except (TypeError, ValueError):
+        raise ValueError(f"[late] values must be numbers, got {late!r}") from None
+    if not 0 <= out.late.per_day <= 1:
+        raise ValueError(f"[late] per_day must be a fraction between 0 and 1, got "
+                         f"{out.late.per_day}")
+    out.limits = dict(data.get("limits", {}))
+    out.threshold = float(data.get("similarity", {}).get("threshold", 0.9))
+    return out
+
+
+def _is_exercise(text: str) -> bool:
+    parts = str(text).split(".")
+    return len(parts) == 2 and all(p.isdigit() for p in parts)
+
+
+def weigh(result, assignment: Assignment):
+    """Scale each test's points so that exercise E is worth ``assignment.points[E]``."""
+    raw: dict[str, float] = {}
+    for t in result.tests:
+        raw[t.exercise] = raw.get(t.exercise, 0.0) + t.max_score
+    for t in result.tests:
+        if t.exercise in assignment.points and raw[t.exercise] > 0:
+            scale = assignment.points[t.exercise] / raw[t.exercise]
+            t.max_score = t.max_score * scale
+            t.score = t.max_score if t.passed else 0.0
+    return result
+
+
+def submission_times(path) -> dict[str, dt.datetime]:
+    """``{student: submitted_at}`` from a CSV with columns student, submitted_at."""
+    out = {}
+    with open(path, newline="", encoding="utf-8") as fh:
+        for row in csv.DictReader(fh):
+            if not {"student", "submitted_at"} <= set(row):
+                raise ValueError(f"{path} needs the columns student, submitted_at")
+            out[row["student"]] = _utc(row["submitted_at"], f"{path}: submitted_at")
+    return out
+
+
+def gradescope_time(metadata_file) -> dt.datetime | None:
+    """The submission time in a Gradescope ``submission_metadata.json``, if there is one."""
+    try:
+        meta = json.loads(Path(metadata_file).read_text(encoding="utf-8"))
+        return _utc(meta["created_at"], "created_at")
+    except (OSError, KeyError, ValueError, TypeError):
+        return None
