@@ -109,13 +109,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--chapters", metavar="N,M",
                    help="chapters to grade (default: a chNN.py file's own chapter, otherwise "
                         "every chapter with hidden tests)")
-    p.add_argument("--time", type=float, default=10.0, metavar="SECONDS",
+    p.add_argument("--config", metavar="ASSIGNMENT.toml",
+                   help="the assignment: chapters/exercises, points per exercise, due date, "
+                        "late policy, limits (see 'Grading a course' in the README); options "
+                        "given here win over it")
+    p.add_argument("--times", metavar="CSV",
+                   help="submission times (columns student, submitted_at) for the late policy")
+    p.add_argument("--student", action="append", metavar="NAME",
+                   help="with --batch: regrade only this student (repeatable); the others' "
+                        "results in --out are kept and the gradebook is rebuilt")
+    p.add_argument("--manual", metavar="SCORES.csv",
+                   help="merge manually graded written answers (student, exercise, points) "
+                        "into the results and the gradebook in --out")
+    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
                    help="wall-clock limit on student code per test (default 10)")
-    p.add_argument("--budget", type=float, default=300.0, metavar="SECONDS",
+    p.add_argument("--budget", type=float, default=None, metavar="SECONDS",
                    help="wall-clock limit on a whole submission's grading (default 300, half a "
                         "hosted autograder's usual 10 minutes): results are always written "
                         "within it, and tests it leaves no time for say so")
-    p.add_argument("--memory", default="2G", metavar="SIZE",
+    p.add_argument("--memory", default=None, metavar="SIZE",
                    help="address-space limit of the student's process (default 2G)")
     p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),
                    help="sandbox level (default: the best available; see cvlib/grading/README.md)")

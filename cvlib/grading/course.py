@@ -164,10 +164,16 @@ def weigh(result, assignment: Assignment):
     raw: dict[str, float] = {}
     for t in result.tests:
         raw[t.exercise] = raw.get(t.exercise, 0.0) + t.max_score
+    given: dict[str, float] = {}
+    last = {t.exercise: t for t in result.tests}
     for t in result.tests:
         if t.exercise in assignment.points and raw[t.exercise] > 0:
-            scale = assignment.points[t.exercise] / raw[t.exercise]
-            t.max_score = t.max_score * scale
+            top = assignment.points[t.exercise]
+            if t is last[t.exercise]:  # the rounding remainder, so the exercise sums exactly
+                t.max_score = round(top - given.get(t.exercise, 0.0), 4)
+            else:
+                t.max_score = round(t.max_score * top / raw[t.exercise], 4)
+                given[t.exercise] = given.get(t.exercise, 0.0) + t.max_score
             t.score = t.max_score if t.passed else 0.0
     return result
 

@@ -12,18 +12,20 @@ from __future__ import annotations
 
 import multiprocessing
 import re
+import shutil
 import sys
+import tempfile
 import time
 import traceback
 from collections import deque
 from multiprocessing.connection import wait
 from pathlib import Path
 
-from . import integrity
+from . import course, intake, integrity, manual, similarity
 from . import results as res
 from .runner import ROOT, SubmissionResult, TestResult, grader_files, hidden_test_files, run
 from .sandbox import WARNINGS, Limits, isolation as choose_isolation
-from .submissions import CHAPTER_FILE, students
+from .submissions import CHAPTER_FILE
 
 
 def _inside(path: Path, folder: Path) -> bool:
@@ -49,15 +51,34 @@ def _settings(chapters, limits, isolation, hidden, visibility, tests_dir) -> dic
     return {"chapters": chapters, "limits": limits, "isolation": isolation,
             "hidden": [str(h) for h in hidden], "visibility": visibility,
             "tests_dir": None if tests_dir is None else str(tests_dir),
-            "manifest": integrity.snapshot(grader_files(tests_dir))}
+            "manifest": integrity.snapshot(grader_files(tests_dir)),
+            "assignment": None, "times": {}, "notes": {}, "late_flags": set()}
+
+
+def finish(result: SubmissionResult, assignment=None, submitted=None, notes=(),
+           flagged_late=False) -> SubmissionResult:
+    """Apply the assignment's points per exercise and late policy; add the intake's notes."""
+    result.notes[:0] = list(notes)
+    if assignment is None:
+        return result
+    course.weigh(result, assignment)
+    if submitted is not None:
+        result.hours_late = assignment.hours_late(submitted)
+        result.late_factor = assignment.late.factor(result.hours_late)
+    elif flagged_late and assignment.due is not None:
+        result.notes.append("the LMS marked this submission late, but no submission time was "
+                            "given (--times), so no late penalty was applied")
+    return result
 
 
 def grade(submission, out, *, chapters=None, limits: Limits | None = None,
           isolation: str = "auto", visibility: str = "visible",
-          tests_dir=None) -> SubmissionResult:
+          tests_dir=None, assignment=None, submitted=None) -> SubmissionResult:
     """Grade one submission (a folder of chNN.py files, or one chNN.py); write its results.
 
-    `tests_dir` holds the hidden tests (default ``tests/exercises``).
+    `tests_dir` holds the hidden tests (default ``tests/exercises``); `assignment`
+    (:class:`cvlib.grading.course.Assignment`) the exercises, points and late policy, applied
+    with the submission time `submitted`.
     """
     started = time.monotonic()  # the budget covers the pytest session's start too
     submission, out = Path(submission), Path(out)
@@ -65,15 +86,17 @@ def grade(submission, out, *, chapters=None, limits: Limits | None = None,
         raise ValueError(f"no such submission: {submission}")
     _check_out(out, [submission])
     mode = choose_isolation(isolation)
-    chapters = chapters or default_chapters(submission, batch=False)
+    chapters = chapters or (assignment and assignment.chapters) or \
+        default_chapters(submission, batch=False)
     found = []
     try:
         run([(submission.name, submission)], found.append, chapters=chapters, limits=limits,
             isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()],
             tests_dir=tests_dir, manifest=integrity.snapshot(grader_files(tests_dir)),
-            started=started)
+            started=started, exercises=assignment and assignment.exercises)
     finally:
         if found:  # also the not-graded result of a submission that changed the grader's files
+            finish(found[0], assignment, submitted)
             res.write_submission(found[0], out, visibility)
     return found[0]
 
@@ -87,12 +110,17 @@ def _serve(conn, settings: dict):
         return conn.recv()
 
     def done(result: SubmissionResult):
+        finish(result, settings["assignment"], settings["times"].get(result.student),
+               settings["notes"].get(result.student, ()),
+               result.student in settings["late_flags"])
         res.write_submission(result, out / result.student, settings["visibility"])
         conn.send(("done", result.to_dict()))
+    assignment = settings["assignment"]
     try:
         run(next_job, done, chapters=settings["chapters"], limits=settings["limits"],
             isolation=settings["isolation"], hidden=settings["hidden"],
-            tests_dir=settings["tests_dir"], manifest=settings["manifest"])
+            tests_dir=settings["tests_dir"], manifest=settings["manifest"],
+            exercises=assignment and assignment.exercises)
     except integrity.Tampered as exc:
         conn.send(("tampered", str(exc)))
     except BaseException:  # noqa: BLE001 - the parent decides what to do
@@ -101,7 +129,8 @@ def _serve(conn, settings: dict):
         conn.close()
 
 
-def not_graded(student: str, chapters, reason: str, tests_dir=None) -> SubmissionResult:
+def not_graded(student: str, chapters, reason: str, tests_dir=None,
+               exercises=None) -> SubmissionResult:
     """A zero result listing every hidden test, for a submission the grader could not grade."""
     import ast
     tests = []
@@ -114,8 +143,9 @@ def not_graded(student: str, chapters, reason: str, tests_dir=None) -> Submissio
                     if (isinstance(dec, ast.Call) and getattr(dec.func, "attr", "") == "points"
                             and dec.args and isinstance(dec.args[0], ast.Constant)):
                         points = float(dec.args[0].value)
-                tests.append(TestResult(node.name, f"{m.group(1)}.{m.group(2)}" if m else "?",
-                                        node.name, points, message=reason))
+                ex = f"{m.group(1)}.{m.group(2)}" if m else "?"
+                if exercises is None or ex in exercises:
+                    tests.append(TestResult(node.name, ex, node.name, points, message=reason))
     return SubmissionResult(student, notes=[reason], tests=tests)
 
 
@@ -131,18 +161,54 @@ class _Slot:
 
 def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | None = None,
                 isolation: str = "auto", visibility: str = "visible", progress: bool = True,
-                tests_dir=None) -> list[SubmissionResult]:
-    """Grade every student subfolder of `folder` with `jobs` grading processes."""
+                tests_dir=None, assignment=None, times=None, only=None,
+                log=None) -> list[SubmissionResult]:
+    """Grade every student of the download `folder` with `jobs` grading processes.
+
+    `folder` is a folder per student, a flat LMS download or a zip of either
+    (:mod:`cvlib.grading.intake`; every file taken or ignored is listed in ``out/intake.csv``).
+    `assignment` gives the exercises, points and late policy, `times` the submission times
+    (``{student: datetime}``); `only` regrades those students and keeps the others' results in
+    `out`. Besides each student's files, `out` gets ``gradebook.csv``,
+    ``gradebook_canvas.csv``, ``summary.md``/``summary.csv`` and ``similarity.csv``.
+    Returns the results of every student in the gradebook.
+    """
     folder, out = Path(folder), Path(out)
-    if not folder.is_dir():
-        raise ValueError(f"--batch needs a folder of submissions; {folder} is not a folder")
+    log = log or (lambda text: None)
+    if not folder.exists():
+        raise ValueError(f"--batch needs a folder or zip of submissions; {folder} does not exist")
     _check_out(out, [folder])
     mode = choose_isolation(isolation)
+    chapters = chapters or (assignment and assignment.chapters) or None
     hidden_test_files(chapters, tests_dir)  # fail early on a wrong --chapters
-    todo = deque(students(folder))
+    work = Path(tempfile.mkdtemp(prefix="cvlib-intake-"))
+    try:
+        taken = intake.intake(folder, work)
+        res._atomic_write(out / "intake.csv", taken.report_csv())
+        log(f"{taken.summary()} (every file, taken or ignored, with the reason: "
+            f"{out / 'intake.csv'})")
+        if not taken.students:
+            raise ValueError(f"found no submissions in {folder}: {taken.summary()}; see "
+                             f"{out / 'intake.csv'} for what was there and why it was ignored")
+        unknown = sorted(set(only or ()) - set(taken.students))
+        if unknown:
+            raise ValueError(f"no student {', '.join(unknown)} in {folder} (students: "
+                             f"{', '.join(sorted(taken.students)[:10])} ...)")
+        return _grade_taken(taken, out, jobs, chapters, limits, mode, visibility, progress,
+                            tests_dir, assignment, times or {}, only, folder, log)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _grade_taken(taken, out, jobs, chapters, limits, mode, visibility, progress, tests_dir,
+                 assignment, times, only, folder, log) -> list[SubmissionResult]:
+    todo = deque((s, taken.folder / s) for s in sorted(taken.students)
+                 if not only or s in only)
     settings = _settings(chapters, limits or Limits(), mode,
-                         [ROOT, out.resolve(), folder.resolve()], visibility, tests_dir)
-    settings["out"] = str(out)
+                         [ROOT, out.resolve(), Path(folder).resolve()], visibility, tests_dir)
+    settings.update(out=str(out), assignment=assignment, times=times,
+                    notes={s: taken.notes(s) for s in taken.students},
+                    late_flags={k for k, st in taken.students.items() if st.late})
     ctx = multiprocessing.get_context("spawn")
     from tqdm import tqdm
     bar = tqdm(total=len(todo), unit="submission", desc="grading", disable=not progress,
@@ -191,7 +257,9 @@ def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | N
                         reason = ("not graded: grading took longer than the time budget (tell "
                                   "your instructor)" if getattr(slot, "overdue", False) else
                                   "not graded: the grading process failed (tell your instructor)")
-                        r = not_graded(slot.job[0], chapters, reason, tests_dir)
+                        r = not_graded(slot.job[0], chapters, reason, tests_dir,
+                                       assignment and assignment.exercises)
+                        finish(r, assignment, times.get(r.student))
                         res.write_submission(r, out / r.student, visibility)
                         done.append(r)
                         bar.update(1)
@@ -201,11 +269,37 @@ def grade_batch(folder, out, *, jobs: int = 1, chapters=None, limits: Limits | N
         bar.close()
         for s in slots:
             s.proc.kill()
-        if done:
-            res.write_gradebook(done, out / "gradebook.csv")
+        everyone = _with_earlier(done, taken, out) if only else done
+        if everyone:
+            _class_files(everyone, taken, out, assignment, log)
     if fatal is not None:
         raise RuntimeError(fatal)
-    return done
+    return everyone
+
+
+def _with_earlier(done, taken, out) -> list[SubmissionResult]:
+    """The results just graded, and the earlier results in `out` of the other students."""
+    now = {r.student: r for r in done}
+    for student in sorted(taken.students):
+        earlier = out / student / "results.json"
+        if student not in now and earlier.is_file():
+            now[student] = res.read_results(earlier)
+    return [now[s] for s in sorted(now)]
+
+
+def _class_files(results, taken, out, assignment, log):
+    """gradebook.csv (and Canvas's), the class summary and the similarity hints."""
+    res.write_gradebook(results, out / "gradebook.csv")
+    column = (assignment.canvas_column if assignment and assignment.canvas_column else
+              f"{assignment.name if assignment else 'cvlib grade'}")
+    lms = {k: (st.name or k, st.lms_id) for k, st in taken.students.items()}
+    res._atomic_write(out / "gradebook_canvas.csv", res.canvas_csv(results, column, lms))
+    md, table = res.class_summary(results)
+    res._atomic_write(out / "summary.md", md)
+    res._atomic_write(out / "summary.csv", table)
+    threshold = assignment.threshold if assignment else 0.9
+    log(similarity.write(similarity.pairs(taken.folder, threshold), out / "similarity.csv",
+                         threshold))
 
 
 def _size(text: str) -> int:
@@ -215,18 +309,41 @@ def _size(text: str) -> int:
     return int(float(m.group(1)) * 1024 ** " KMGT".index(m.group(2) or " "))
 
 
+def _option(args, name, assignment, default):
+    """A command-line option if given, else the assignment file's [limits], else `default`."""
+    value = getattr(args, name, None)
+    if value is None and assignment is not None:
+        value = assignment.limits.get(name)
+    return default if value is None else value
+
+
 def main(args) -> int:
-    limits = Limits(time=args.time, memory=_size(args.memory), budget=args.budget)
-    chapters = ([int(c) for c in args.chapters.split(",")] if args.chapters else None)
     start = time.monotonic()
     try:
+        assignment = course.load(args.config) if getattr(args, "config", None) else None
+        limits = Limits(time=float(_option(args, "time", assignment, 10.0)),
+                        memory=_size(str(_option(args, "memory", assignment, "2G"))),
+                        budget=float(_option(args, "budget", assignment, 300.0)))
+        chapters = ([int(c) for c in args.chapters.split(",")] if args.chapters else None)
+        times = course.submission_times(args.times) if getattr(args, "times", None) else {}
+        only = args.student or None
+        if only and not args.batch:
+            raise ValueError("--student regrades one student of a --batch")
         if args.batch:
             found = grade_batch(args.submission, args.out, jobs=args.jobs, chapters=chapters,
                                 limits=limits, isolation=args.isolation,
-                                visibility=args.visibility, progress=not args.no_progress)
+                                visibility=args.visibility, progress=not args.no_progress,
+                                assignment=assignment, times=times, only=only,
+                                log=lambda text: print(text, file=sys.stderr))
         else:
-            found = [grade(args.submission, args.out, chapters=chapters, limits=limits,
-                           isolation=args.isolation, visibility=args.visibility)]
+            sub = Path(args.submission)
+            submitted = times.get(sub.name) or course.gradescope_time(
+                sub.parent / "submission_metadata.json")
+            found = [grade(sub, args.out, chapters=chapters, limits=limits,
+                           isolation=args.isolation, visibility=args.visibility,
+                           assignment=assignment, submitted=submitted)]
+        if getattr(args, "manual", None):
+            print(manual.merge(args.manual, args.out), file=sys.stderr)
     except (ValueError, RuntimeError) as exc:
         print(f"cvlib grade: {exc}", file=sys.stderr)
         return 2
@@ -235,11 +352,12 @@ def main(args) -> int:
     if mode in WARNINGS:
         print(f"WARNING: isolation '{mode}': {WARNINGS[mode]}", file=sys.stderr)
     if args.batch:
-        rate = len(found) / seconds * 60 if seconds else 0.0
-        print(f"graded {len(found)} submissions in {seconds:.1f} s ({rate:.0f} per minute, "
+        n = len(only) if only else len(found)
+        rate = n / seconds * 60 if seconds else 0.0
+        print(f"graded {n} submissions in {seconds:.1f} s ({rate:.0f} per minute, "
               f"isolation: {mode}); gradebook: {Path(args.out) / 'gradebook.csv'}")
     else:
         r = found[0]
-        print(f"{r.student}: {res._num(r.score)} / {res._num(r.max_score)} points "
+        print(f"{r.student}: {res._num(r.final)} / {res._num(r.max_score)} points "
               f"(isolation: {mode}); results: {Path(args.out) / 'results.json'}")
     return 0

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 import re
 import shutil
 import tempfile
@@ -112,23 +113,33 @@ class Intake:
                                           f"{old[2]} is graded as {chapter} instead"))
                 return
             self._drop(key, f"{shown} is graded as {chapter} instead")
-        self._chosen[key] = (*rank, shown, data)
+        self._chosen[key] = (*rank, shown, data, filename)
 
     def _drop(self, key, why):
         old = self._chosen.pop(key)
-        for e in self.entries:
-            if e.student == key[0] and e.file == old[2] and e.action.startswith("taken"):
-                e.action, e.reason = "ignored", why
+        self.entries.append(Entry(key[0], old[2], "ignored", why))
 
     def finish(self) -> "Intake":
-        for (student, chapter), (_, _, shown, data) in sorted(self._chosen.items()):
-            dest = self.folder / student
-            dest.mkdir(parents=True, exist_ok=True)
-            (dest / chapter).write_bytes(data)
-            renamed = "" if Path(shown).name == chapter else f" (renamed from {Path(shown).name})"
-            self.entries.append(Entry(student, shown, f"taken as {chapter}", renamed.strip()))
+        for student in self.students:  # a student with no chapter file is graded 0, not skipped
+            (self.folder / student).mkdir(parents=True, exist_ok=True)
+        for (student, chapter), (_, _, shown, data, name) in sorted(self._chosen.items()):
+            (self.folder / student / chapter).write_bytes(data)
+            renamed = "" if name == chapter else f"renamed from {name}"
+            self.entries.append(Entry(student, shown, f"taken as {chapter}", renamed))
         self.entries.sort(key=lambda e: (e.student, e.file))
         return self
+
+    def notes(self, student: str) -> list[str]:
+        """What the student should be told about their files (renamed, ignored)."""
+        out = []
+        for e in self.entries:
+            if e.student != student:
+                continue
+            if e.action == "ignored" and (chapter_name(Path(e.file).name) or "link" in e.reason):
+                out.append(f"{e.file} was ignored: {e.reason}")
+            elif e.action.startswith("taken") and e.reason:
+                out.append(f"{e.file} was graded as {e.action[len('taken as '):]}")
+        return out
 
     def report_csv(self) -> str:
         buf = io.StringIO()
@@ -140,19 +151,26 @@ class Intake:
 
     def summary(self) -> str:
         taken = sum(e.action.startswith("taken") for e in self.entries)
-        graded = sum(1 for s in self.students if (self.folder / s).is_dir())
+        graded = len({student for student, _ in self._chosen} | {
+            e.student for e in self.entries if e.action.startswith("taken")})
         return (f"intake: {len(self.students)} students ({graded} with a chapter file), "
                 f"{taken} files taken, {len(self.entries) - taken} ignored")
 
 
 def _walk(root: Path):
-    """Regular files and links under `root`, skipping hidden and system folders."""
-    for p in sorted(root.rglob("*")):
-        rel = p.relative_to(root)
-        if any(part.startswith(".") or part in SKIP_DIRS for part in rel.parts):
-            continue
-        if p.is_symlink() or p.is_file():
-            yield p, rel
+    """Files and links under `root` (never through a link), skipping hidden and system folders."""
+    found = []
+    for dirpath, dirnames, filenames in os.walk(root, followlinks=False):
+        dirnames[:] = sorted(d for d in dirnames if not d.startswith(".") and d not in SKIP_DIRS)
+        for name in filenames:
+            if not name.startswith("."):
+                p = Path(dirpath) / name
+                found.append((p, p.relative_to(root)))
+        for d in dirnames:
+            if os.path.islink(Path(dirpath) / d):
+                p = Path(dirpath) / d
+                found.append((p, p.relative_to(root)))
+    return sorted(found)
 
 
 def _from_folder(source: Path, it: Intake):
@@ -165,6 +183,7 @@ def _from_folder(source: Path, it: Intake):
         it.students.setdefault(d.name, student)
         for p, rel in _walk(d):
             it.offer(student, f"{d.name}/{rel}", p.name, p)
+    flat = [p for p in flat if not p.is_symlink() or chapter_name(p.name) or canvas_name(p.name)]
     for p in flat:                       # LMS names, or a single student's files
         parsed = canvas_name(p.name)
         if parsed:
@@ -176,9 +195,12 @@ def _from_folder(source: Path, it: Intake):
             it.entries.append(Entry("", p.name, "ignored",
                                     "not in a student's folder and not named as an LMS "
                                     "download (name_id_submission_chNN.py)"))
-    for d in source.iterdir():
-        if d.is_symlink():
-            it.entries.append(Entry("", d.name, "ignored", "a symbolic link"))
+    for d in sorted(source.iterdir()):
+        if d.is_symlink() and not d.name.startswith("."):  # listed, graded as empty, explained
+            it.students.setdefault(d.name, Student(d.name))
+            it.entries.append(Entry(d.name, d.name, "ignored",
+                                    f"{d.name} is a symbolic link; submit the folder or file "
+                                    "itself"))
 
 
 def _extract(zip_path: Path, dest: Path):
@@ -188,7 +210,10 @@ def _extract(zip_path: Path, dest: Path):
         for info in zf.infolist():
             name = info.filename.replace("\\", "/")
             parts = [p for p in name.split("/") if p not in ("", ".")]
-            if info.is_dir() or not parts or ".." in parts or name.startswith("/"):
+            if not parts or ".." in parts or name.startswith("/"):
+                continue
+            if info.is_dir():  # an empty student folder is a student too
+                dest.joinpath(*parts).mkdir(parents=True, exist_ok=True)
                 continue
             if info.file_size > MAX_MEMBER_BYTES or (info.external_attr >> 16) & 0o170000 \
                     not in (0, 0o100000):

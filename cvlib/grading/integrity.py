@@ -17,7 +17,7 @@ Examples
 >>> verify(before)
 Traceback (most recent call last):
 ...
-cvlib.grading.integrity.Tampered: the grader's files changed while grading: ... test_ch09.py (changed)
+cvlib.grading.integrity.Tampered: the grader's files changed while grading: ...test_ch09.py (changed)...
 """
 from __future__ import annotations
 
@@ -75,7 +75,7 @@ def verify(before: dict, when: str = "") -> None:
         shown = [f"{p} ({'removed' if p not in now else 'changed'})" for p in changed[:5]]
         shown += [f"{p} (new)" for p in added[:5]]
         more = len(changed) + len(added) - len(shown)
-        raise Tampered("the grader's files changed while grading" + (f" {when}" if when else "")
+        raise Tampered("the grader's files changed " + (when or "while grading")
                        + ": " + ", ".join(shown) + (f" and {more} more" if more > 0 else "")
                        + "; grading stopped. Restore them (git checkout), and grade with "
                        "--isolation full, where student code cannot reach them")

@@ -34,7 +34,8 @@ def _atomic_write(path: Path, text: str):
 
 
 def _num(x: float):
-    return int(x) if float(x).is_integer() else round(x, 4)
+    x = round(float(x), 4)
+    return int(x) if x.is_integer() else x
 
 
 def exercises_of(result: SubmissionResult) -> dict[str, tuple[float, float]]:
@@ -186,9 +187,11 @@ def write_submission(result: SubmissionResult, out: Path, visibility: str = "vis
 
 def write_gradebook(results: list[SubmissionResult], path: Path):
     """``gradebook.csv``: student, one column per exercise (points), total, max_score, notes."""
-    exercises: dict[str, None] = {}
+    found: set[str] = set()
     for r in results:
-        exercises.update(dict.fromkeys(exercises_of(r)))
+        found.update(exercises_of(r))
+    exercises = sorted(found, key=lambda e: tuple(int(p) if p.isdigit() else 0
+                                                  for p in e.split(".")))
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     # total is the score after the late policy; raw_score before it
@@ -213,15 +216,15 @@ def class_summary(results: list[SubmissionResult]) -> tuple[str, str]:
     for r in results:
         for ex, (score, top) in exercises_of(r).items():
             per.setdefault(ex, []).append((score, top))
-        for t in r.tests:
-            if not t.passed:
-                failures.setdefault(t.exercise, Counter())[t.message.splitlines()[0][:200]
-                                                           if t.message else "failed"] += 1
+        seen = {(t.exercise, t.message.splitlines()[0][:200] if t.message else "failed")
+                for t in r.tests if not t.passed}
+        for exercise, message in seen:  # counted once per student
+            failures.setdefault(exercise, Counter())[message] += 1
     order = sorted(per, key=lambda e: tuple(int(p) for p in e.split(".")))
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["exercise", "max_points", "mean", "share_full_marks", "most_common_failure",
-                "failures_with_that_message"])
+                "students_with_that_failure"])
     lines = [f"# Class summary ({len(results)} submissions)", "",
              "| Exercise | Mean | Full marks | Most common failure |", "|---|---|---|---|"]
     for ex in order:
@@ -231,7 +234,7 @@ def class_summary(results: list[SubmissionResult]) -> tuple[str, str]:
         full = sum(1 for s, t in scores if t > 0 and abs(s - t) < 1e-9) / len(scores)
         common, count = (failures.get(ex) or Counter({"": 0})).most_common(1)[0]
         w.writerow([ex, _num(top), round(mean, 3), round(full, 3), common, count])
-        shown = (f"{common} ({count}×)" if count else "—").replace("|", r"\|")
+        shown = (f"{common} ({count} students)" if count else "—").replace("|", r"\|")
         lines.append(f"| {ex} | {mean:.2f} / {_num(top)} | {full:.0%} | {shown} |")
     total = [r.final for r in results]
     if total:

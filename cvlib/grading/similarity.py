@@ -26,6 +26,7 @@ import tokenize
 from pathlib import Path
 
 MIN_TOKENS = 25  # functions shorter than this say too little to compare
+STUBS = Path(__file__).resolve().parents[2] / "exercises"
 
 
 def _body_source(source: str, node) -> str:
@@ -97,16 +98,27 @@ def compare(a: dict, b: dict) -> tuple[float, list[str]]:
     return num / den, common
 
 
-def pairs(folder, threshold: float = 0.9) -> list[tuple[str, str, float, list[str]]]:
-    """Pairs of students (subfolders of `folder`) whose code is at least `threshold` similar."""
+def _functions(folder: Path) -> dict[str, list[str]]:
+    funcs = {}
+    for f in sorted(folder.glob("ch[0-9][0-9].py")):
+        for name, toks in tokens(f.read_text(encoding="utf-8", errors="replace")).items():
+            funcs[f"{f.stem}.{name}"] = toks
+    return funcs
+
+
+def pairs(folder, threshold: float = 0.9, handed_out=STUBS
+          ) -> list[tuple[str, str, float, list[str]]]:
+    """Pairs of students (subfolders of `folder`) whose code is at least `threshold` similar.
+
+    Functions identical to those of the stubs handed out (`handed_out`, a folder of
+    ``chNN.py``: helpers given to everyone) are not compared.
+    """
     folder = Path(folder)
+    given = _functions(Path(handed_out)) if handed_out and Path(handed_out).is_dir() else {}
     code = {}
     for student in sorted(p for p in folder.iterdir() if p.is_dir()):
-        funcs = {}
-        for f in sorted(student.glob("ch[0-9][0-9].py")):
-            for name, toks in tokens(f.read_text(encoding="utf-8", errors="replace")).items():
-                funcs[f"{f.stem}.{name}"] = toks
-        code[student.name] = funcs
+        code[student.name] = {f: t for f, t in _functions(student).items()
+                              if given.get(f) != t}
     found = []
     for (s1, a), (s2, b) in itertools.combinations(code.items(), 2):
         score, common = compare(a, b)

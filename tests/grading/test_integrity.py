@@ -61,7 +61,7 @@ def test_a_submission_that_changes_the_hidden_tests_stops_the_batch(tmp_path):
         (subs / student).mkdir(parents=True)
         (subs / student / "ch09.py").write_text(source)
     with pytest.raises(RuntimeError, match=r"grading stopped: the grader's files changed while "
-                                           r"grading while bob was graded: .*test_ch09.py"):
+                                           r"bob was graded: .*test_ch09.py"):
         grading.grade_batch(subs, tmp_path / "out", jobs=1, chapters=[9], tests_dir=hidden,
                             isolation="process", progress=False, limits=Limits(time=5))
     rows = {r["student"]: r for r in csv.DictReader((tmp_path / "out" / "gradebook.csv").open())}
