@@ -9,6 +9,7 @@ Subcommands::
     cvlib run-notebooks NB..  execute notebooks in place, storing their outputs
     cvlib grade SUB --out DIR grade a submission (folder or chNN.py) in a sandbox
     cvlib grade --batch SUBS --out DIR [--jobs N]   grade every student folder of SUBS
+    cvlib gradescope --out ZIP [--config A.toml]   the Gradescope autograder zip
     cvlib release OUT         build the student bundle in OUT and verify it
 """
 from __future__ import annotations
@@ -136,6 +137,18 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Gradescope visibility of the test results")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=_instructor("cvlib.grading.grade"))
+
+    p = sub.add_parser("gradescope", help="build the Gradescope autograder zip",
+                       description="Write the zip Gradescope builds an autograder from: setup.sh, "
+                                   "run_autograder, the grader, the hidden tests and the "
+                                   "assignment file (no solutions).")
+    p.add_argument("--out", required=True, metavar="ZIP", help="the zip to write")
+    p.add_argument("--config", metavar="ASSIGNMENT.toml", help="the assignment file")
+    p.add_argument("--chapters", metavar="N,M", help="without --config: the chapters to grade")
+    p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),
+                   help="the sandbox level run_autograder asks for (default auto, which refuses "
+                        "to grade without namespaces; see cvlib/grading/README.md)")
+    p.set_defaults(run=_instructor("cvlib.grading.gradescope"))
 
     p = sub.add_parser("release", help="build and verify the student bundle",
                        description="Copy what students get (book, exercises, cvlib, environment, "

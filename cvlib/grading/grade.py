@@ -25,7 +25,6 @@ from . import course, intake, integrity, manual, similarity
 from . import results as res
 from .runner import ROOT, SubmissionResult, TestResult, grader_files, hidden_test_files, run
 from .sandbox import WARNINGS, Limits, isolation as choose_isolation
-from .submissions import CHAPTER_FILE
 
 
 def _inside(path: Path, folder: Path) -> bool:
@@ -42,8 +41,9 @@ def _check_out(out: Path, sources) -> None:
 
 def default_chapters(submission: Path, batch: bool):
     """A single chNN.py grades its chapter; a folder grades every chapter with hidden tests."""
-    if not batch and Path(submission).is_file() and CHAPTER_FILE.fullmatch(Path(submission).name):
-        return [int(Path(submission).name[2:4])]
+    name = intake.chapter_name(Path(submission).name)
+    if not batch and Path(submission).is_file() and name:
+        return [int(name[2:4])]
     return None
 
 
@@ -89,14 +89,18 @@ def grade(submission, out, *, chapters=None, limits: Limits | None = None,
     chapters = chapters or (assignment and assignment.chapters) or \
         default_chapters(submission, batch=False)
     found = []
-    try:
-        run([(submission.name, submission)], found.append, chapters=chapters, limits=limits,
+    work = Path(tempfile.mkdtemp(prefix="cvlib-intake-"))
+    try:  # renamed copies (ch02 (1).py) are taken too, and the student is told
+        taken = intake.intake_one(submission, work)
+        copy = taken.folder / submission.name
+        run([(submission.name, copy)], found.append, chapters=chapters, limits=limits,
             isolation=mode, hidden=[ROOT, out.resolve(), submission.resolve()],
             tests_dir=tests_dir, manifest=integrity.snapshot(grader_files(tests_dir)),
             started=started, exercises=assignment and assignment.exercises)
     finally:
+        shutil.rmtree(work, ignore_errors=True)
         if found:  # also the not-graded result of a submission that changed the grader's files
-            finish(found[0], assignment, submitted)
+            finish(found[0], assignment, submitted, taken.notes(submission.name))
             res.write_submission(found[0], out, visibility)
     return found[0]
 

@@ -135,7 +135,8 @@ class Intake:
         for e in self.entries:
             if e.student != student:
                 continue
-            if e.action == "ignored" and (chapter_name(Path(e.file).name) or "link" in e.reason):
+            if e.action == "ignored" and (chapter_name(Path(e.file).name) or "link" in e.reason
+                                          or e.file.endswith((".py", ".ipynb"))):
                 out.append(f"{e.file} was ignored: {e.reason}")
             elif e.action.startswith("taken") and e.reason:
                 out.append(f"{e.file} was graded as {e.action[len('taken as '):]}")
@@ -225,6 +226,22 @@ def _extract(zip_path: Path, dest: Path):
             target.parent.mkdir(parents=True, exist_ok=True)
             with zf.open(info) as src:
                 target.write_bytes(src.read(MAX_MEMBER_BYTES + 1)[:MAX_MEMBER_BYTES])
+
+
+def intake_one(source, work) -> Intake:
+    """One student's submission (a folder at any depth, or one file) into `work`/graded."""
+    source, work = Path(source), Path(work)
+    folder = work / "graded"
+    folder.mkdir(parents=True, exist_ok=True)
+    it = Intake(folder)
+    student = Student(source.name)
+    it.students[student.key] = student
+    if source.is_file() or source.is_symlink():
+        it.offer(student, source.name, source.name, source)
+    else:
+        for p, rel in _walk(source):
+            it.offer(student, str(rel), p.name, p)
+    return it.finish()
 
 
 def intake(source, work) -> Intake:
