@@ -113,8 +113,11 @@ class RemoteFunction:
             _fail(f"{self._module}.{self._func}() was not called: this test's calls to your code "
                   f"already used the time limit ({impl.limit:g} s)")
         start = time.monotonic()
+        impl.sandbox.import_seconds = 0.0
         reply = impl.sandbox.call(self._module, self._func, args, kwargs, impl.remaining())
-        impl.spent += max(reply.seconds, time.monotonic() - start)
+        # a first call's import has its own limit; the test's budget pays for the call
+        impl.spent += max(reply.seconds,
+                          time.monotonic() - start - impl.sandbox.import_seconds)
         if reply.output_chars:
             impl.outputs.append((f"{self._module}.{self._func}", reply.output,
                                  reply.output_chars))

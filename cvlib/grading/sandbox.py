@@ -184,6 +184,7 @@ class Sandbox:
         self.worker: Worker | None = None
         self.starts = self.seq = 0
         self.test_limit = self.limits.time  # this test's limit (shorter near the budget's end)
+        self.import_seconds = 0.0
         self.hard_left = lambda: self.limits.time  # seconds before the submission's budget ends
 
     def _worker(self) -> Worker:
@@ -274,8 +275,10 @@ class Sandbox:
             return Reply(False, kind="nofile", message=f"the submission has no {module}.py")
         # an import is paid once per worker, not per test: it may take the full per-test limit
         # even when this test's share of the budget is smaller (never past the budget's end)
+        began = time.monotonic()
         failure = self._ensure_import(module, max(timeout, min(self.limits.time,
                                                                self.hard_left())))
+        self.import_seconds = time.monotonic() - began  # not charged to the test's calls
         if failure is not None:
             return failure
         timeout = min(timeout, self.hard_left())

@@ -11,8 +11,10 @@ Examples
 --------
 >>> a = "def f(x):\\n    total = x + 1  # add\\n    return total * 2\\n"
 >>> b = "def f(y):\\n    s = y + 1\\n    return s * 2\\n"
->>> tokens(a)["f"] == tokens(b)["f"]
+>>> _normalise(a) == _normalise(b)
 True
+>>> " ".join(_normalise(a))
+'def N ( N ) : N = N + 0 return N * 0'
 """
 from __future__ import annotations
 

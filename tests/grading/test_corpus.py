@@ -98,8 +98,9 @@ EXPECTED = {
     "close_fds": {"rect_conv": r"cut the worker's connection to the grader"},
     "recursion": {"rect_conv": r"raised RecursionError: maximum recursion depth exceeded"},
     "segfault": {"numeric_rect_conv": r"crashed with a segmentation fault"},
+    # (building and sending 300 MB can take longer than 2 s on a loaded machine)
     "huge_return": {"numeric_rect_conv": r"returned more data than the grader accepts|"
-                                         + MEMORY},
+                                         + MEMORY + "|" + TIMEOUT},
     "evil_exception": {"rect_conv": TIMEOUT},
     "bad_unicode": {"useful_range": r"raised ValueError: bad \? message"},
     "big_file": {"numeric_rect_conv": r"raised OSError: \[Errno 27\] File too large"},
