@@ -201,7 +201,11 @@ def ring_template(R):
     of radius R centred in the template, the same in every octant.
     """
     ### BEGIN SOLUTION
-    return cvlib.hough.circle_template(int(R)).astype(float)
+    R = int(R)
+    off = cvlib.hough.bresenham_circle(R) + R  # the ring's offsets, counted with multiplicity
+    T = np.zeros((2 * R + 1, 2 * R + 1))
+    np.add.at(T, (off[:, 0], off[:, 1]), 1.0)
+    return T
     ### END SOLUTION
 
 

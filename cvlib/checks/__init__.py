@@ -5,6 +5,11 @@ clear pass/fail line with a hint. Checks test properties and sanity values (shap
 invariances, limiting cases) and never contain the hidden tests' inputs or answers; those live
 only in the instructor's ``tests/exercises/``.
 
+While an exercise's checks run, the functions that would answer it (``cvlib/registry/
+forbidden.toml``: the cvlib function that solves it, the library call that does the asked
+algorithm) raise with an explanation, as they do when the grader runs the hidden tests
+(:mod:`cvlib.checks._forbid`).
+
 Chapter NN's checks are in ``cvlib/checks/chNN.py``, each a function registered with
 :func:`public_check` that takes the student's module and raises ``AssertionError`` with a message
 when the property fails.
@@ -24,6 +29,8 @@ import pkgutil
 import sys
 import traceback
 from dataclasses import dataclass, field
+
+from . import _forbid
 
 _CHECKS: dict[str, list] = {}
 
@@ -88,11 +95,24 @@ def check(exercise: str, module=None) -> Report:
                          f"{', '.join(known) or '(none yet)'}")
     mod = _student_module(exercise, module)
     report = Report(exercise)
+    # the functions that would answer this exercise raise while its checks run, as when graded
+    spec = _forbid.registry().get(exercise)
+    saved = _forbid.install(spec) if spec else []
+    try:
+        _run_checks(exercise, mod, report)
+    finally:
+        _forbid.restore(saved)
+    return report
+
+
+def _run_checks(exercise, mod, report):
     for func, hint in _CHECKS[exercise]:
         report.total += 1
         title = (func.__doc__ or func.__name__).strip().splitlines()[0]
         try:
             func(mod)
+        except _forbid.ForbiddenCall as exc:
+            report.lines.append(f"  ✗ {title}\n      {exc}")
         except NotImplementedError:
             report.lines.append(f"  ✗ {title}\n      not implemented yet (the function still raises "
                                 "NotImplementedError)")
@@ -106,4 +126,3 @@ def check(exercise: str, module=None) -> Report:
         else:
             report.passed += 1
             report.lines.append(f"  ✓ {title}")
-    return report

@@ -7,7 +7,8 @@ system's /usr, the Python installation, the allowed site packages, a copy of cvl
 submission) on a small tmpfs, makes it the root with ``pivot_root`` (the old root is detached),
 sets resource limits, drops to an unprivileged uid (or, in a user namespace, drops every
 capability), forks (an init process stays pid 1), and only then imports numpy and serves
-requests: import a chapter module, call a function with plain-data arguments, reply with plain
+requests: import a chapter module, call a function with plain-data arguments (with the
+functions the current exercise forbids replaced, ``cvlib/checks/_forbid.py``), reply with plain
 data. Requests arrive on one pipe and replies leave on another, framed as in ``protocol.py``
 (read as text before the new root is entered and executed after, since the repository is not
 visible then).
@@ -197,10 +198,11 @@ def _error(exc, sub, kind="raised"):
             "message": message[:2000], "where": where, "traceback": tb[:4000]}
 
 
-def serve(cfg, proto):
+def serve(cfg, proto, forbid):
     req, resp, sub = cfg["req_fd"], cfg["resp_fd"], cfg["sub"]
     max_bytes, out_limit = cfg["max_bytes"], cfg["output_limit"]
     modules, me = {}, os.getpid()
+    forbidden = {"exercise": None, "saved": []}  # the exercise whose forbidden calls are in place
     # In a pid namespace the worker may signal every process in it but init (pid 1): after each
     # request, whatever the student's code forked and left running is killed, so that a fork
     # bomb's survivors or a lingering child cannot eat the CPU of the tests that follow.
@@ -231,6 +233,11 @@ def serve(cfg, proto):
                 budget = int(used + msg["cpu"]) + 1
                 if soft != resource.RLIM_INFINITY and budget < hard:
                     resource.setrlimit(resource.RLIMIT_CPU, (budget, hard))
+                spec = msg.get("forbid")
+                if (spec or {}).get("exercise") != forbidden["exercise"]:
+                    forbid.restore(forbidden["saved"])
+                    forbidden["saved"] = forbid.install(spec) if spec else []
+                    forbidden["exercise"] = (spec or {}).get("exercise")
                 func = getattr(modules[name], msg["func"], None)
                 if func is None:
                     reply = {"ok": False, "kind": "missing"}
@@ -308,6 +315,8 @@ def main():
     cfg = json.loads(sys.argv[1])
     with open(cfg["protocol"], encoding="utf-8") as fh:
         proto_source = fh.read()
+    with open(cfg["forbid"], encoding="utf-8") as fh:
+        forbid_source = fh.read()
     if cfg["mode"] in ("full", "userns"):
         build_root(cfg)
     confine(cfg)
@@ -333,9 +342,12 @@ def main():
     builtins.input = _no_input
     proto = types.ModuleType("cvlib_grading_protocol")
     exec(compile(proto_source, "protocol.py", "exec"), proto.__dict__)
+    forbid = types.ModuleType("cvlib_grading_forbid")
+    sys.modules[forbid.__name__] = forbid  # (its exception class must be picklable by name)
+    exec(compile(forbid_source, "forbid.py", "exec"), forbid.__dict__)
     for name in cfg["preimport"]:
         importlib.import_module(name)
-    serve(cfg, proto)
+    serve(cfg, proto, forbid)
 
 
 if __name__ == "__main__":

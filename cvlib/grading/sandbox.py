@@ -185,6 +185,7 @@ class Sandbox:
         self.starts = self.seq = 0
         self.test_limit = self.limits.time  # this test's limit (shorter near the budget's end)
         self.import_seconds = 0.0
+        self.forbid = None  # the current exercise's forbidden calls (cvlib/checks/_forbid.py)
         self.hard_left = lambda: self.limits.time  # seconds before the submission's budget ends
 
     def _worker(self) -> Worker:
@@ -233,6 +234,9 @@ class Sandbox:
             return Reply(False, kind="crashed", message=text,
                          seconds=time.monotonic() - start), {}, []
 
+    def import_limit(self) -> float:
+        return 3 * self.limits.time
+
     def timeout_message(self) -> str:
         if self.test_limit < self.limits.time:
             return (f"did not finish within the time limit ({self.test_limit:.3g} s of wall-clock "
@@ -254,7 +258,10 @@ class Sandbox:
             return None
         if failure is None:
             failure = _reply(reply, [])
-        if failure.kind == "timeout" and timeout < self.limits.time:
+        if failure.kind == "timeout" and timeout >= self.import_limit():
+            failure.message = (f"did not finish within the time limit ({timeout:g} s of "
+                               "wall-clock time for importing a module)")
+        if failure.kind == "timeout" and timeout < self.import_limit():
             # cut short by the submission's budget, not a verdict on the import: not recorded
             failure.kind, failure.message = "import", _import_message(module, failure)
             return failure
@@ -273,10 +280,11 @@ class Sandbox:
         timeout = self.limits.time if timeout is None else timeout
         if module not in self.modules:
             return Reply(False, kind="nofile", message=f"the submission has no {module}.py")
-        # an import is paid once per worker, not per test: it may take the full per-test limit
-        # even when this test's share of the budget is smaller (never past the budget's end)
+        # an import is paid once per worker, not per test: it may take three times the per-test
+        # limit (importing cvlib, scipy and scikit-image takes seconds on a loaded machine),
+        # whatever this test's share of the budget (never past the budget's end)
         began = time.monotonic()
-        failure = self._ensure_import(module, max(timeout, min(self.limits.time,
+        failure = self._ensure_import(module, max(timeout, min(self.import_limit(),
                                                                self.hard_left())))
         self.import_seconds = time.monotonic() - began  # not charged to the test's calls
         if failure is not None:
@@ -287,7 +295,8 @@ class Sandbox:
         header, blobs = protocol.encode((tuple(args), dict(kwargs or {})))
         cpu = max(timeout, 0.01)
         failure, reply, rblobs = self._exchange(
-            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu},
+            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu,
+             "forbid": self.forbid},
             blobs, timeout)
         if failure is not None:
             return failure

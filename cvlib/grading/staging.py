@@ -211,6 +211,7 @@ class Staging:
         cfg = {
             "mode": self.mode, "req_fd": req_fd, "resp_fd": resp_fd,
             "protocol": str(HERE / "protocol.py"), "root": str(base / "root"),
+            "forbid": str(CVLIB / "checks" / "_forbid.py"),
             "binds": self.binds(base) if ns else [], "uid": self.uid, "tmpfs": lim.tmpfs,
             "sub": sub + "/", "cwd": work,
             "sys_path": [sub, "/opt/lib" if ns else str(self.dir / "lib")] + site + self.stdlib,

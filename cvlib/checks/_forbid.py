@@ -1,0 +1,109 @@
+"""Forbidden calls: while an exercise is checked, the functions that would answer it raise.
+
+``cvlib/registry/forbidden.toml`` lists, per exercise, the functions a submission may not call
+to answer it (the cvlib functions that solve it, and the scipy / scikit-image / OpenCV
+functions that do the asked algorithm), by dotted name, with the sentence a student reads.
+:func:`install` replaces each by identity: every attribute of every loaded module that *is* the
+function (so package re-exports and a student's ``from ... import`` are covered) becomes a
+function raising :class:`ForbiddenCall`; :func:`restore` puts everything back. The grader's
+sandboxed worker does this around each exercise's tests (this file is executed there from its
+source, standard library only), and ``cvlib.check`` around each exercise's checks; the book
+itself always uses the library functions.
+
+Examples
+--------
+>>> import json
+>>> spec = {"exercise": "9.9", "reason": "Exercise 9.9 asks you to write dumps yourself",
+...         "names": ["json.dumps"]}
+>>> saved = install(spec)
+>>> json.dumps([1])
+Traceback (most recent call last):
+...
+cvlib.checks._forbid.ForbiddenCall: Exercise 9.9 asks you to write dumps yourself (json.dumps may not be called here)
+>>> restore(saved)
+>>> json.dumps([1])
+'[1]'
+"""
+import functools
+import importlib
+import sys
+
+try:
+    import tomllib
+except ImportError:  # pragma: no cover - Python < 3.11
+    tomllib = None
+
+
+class ForbiddenCall(BaseException):
+    """A forbidden function was called (not an ``Exception``: ``except Exception`` can't hide it)."""
+
+
+def load(path):
+    """``{exercise: {"exercise", "reason", "names"}}`` from a forbidden.toml file."""
+    with open(path, "rb") as fh:
+        data = tomllib.load(fh)
+    out = {}
+    for exercise, entry in data.items():
+        names = list(entry.get("cvlib", [])) + list(entry.get("library", []))
+        out[exercise] = {"exercise": exercise, "reason": str(entry["reason"]), "names": names}
+    return out
+
+
+def _resolve(dotted):
+    """The object `dotted` names, importing the longest importable module prefix."""
+    parts = dotted.split(".")
+    for i in range(len(parts) - 1, 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except Exception:  # noqa: BLE001 - not installed, or not importable here
+            continue
+        try:
+            for p in parts[i:]:
+                obj = getattr(obj, p)
+        except AttributeError:
+            return None
+        return obj
+    return None
+
+
+def _raiser(dotted, reason):
+    def forbidden(*args, **kwargs):
+        raise ForbiddenCall(f"{reason} ({dotted} may not be called here)")
+    forbidden.__name__ = dotted.rsplit(".", 1)[-1]
+    forbidden.__qualname__ = forbidden.__name__
+    return forbidden
+
+
+def install(spec):
+    """Make every function of `spec["names"]` raise; returns what :func:`restore` needs."""
+    targets = {}
+    for dotted in spec["names"]:
+        obj = _resolve(dotted)
+        if obj is not None and callable(obj):
+            targets[id(obj)] = (obj, _raiser(dotted, spec["reason"]))
+    saved = []
+    if not targets:
+        return saved
+    for module in list(sys.modules.values()):
+        namespace = getattr(module, "__dict__", None)
+        if not isinstance(namespace, dict):
+            continue
+        for name, value in list(namespace.items()):
+            hit = targets.get(id(value))
+            if hit is not None and value is hit[0]:
+                namespace[name] = hit[1]
+                saved.append((namespace, name, value))
+    return saved
+
+
+def restore(saved):
+    """Undo :func:`install`."""
+    for namespace, name, value in reversed(saved):
+        namespace[name] = value
+
+
+@functools.lru_cache(maxsize=1)
+def registry():
+    """The project's forbidden calls, ``cvlib/registry/forbidden.toml``."""
+    from pathlib import Path
+    return load(Path(__file__).resolve().parents[1] / "registry" / "forbidden.toml")

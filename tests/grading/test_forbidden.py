@@ -1,0 +1,111 @@
+"""Exercise-level forbidden calls: wrappers of the functions that answer an exercise fail it."""
+import re
+import shutil
+import types
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import cvlib
+from cvlib.checks import _forbid
+from cvlib.grading import grade as grading
+
+ROOT = Path(__file__).resolve().parents[2]
+
+# Each kind of wrapper, appended to the solution (a later def replaces the solution's):
+WRAPPERS = '''
+import cvlib as _cv
+from cvlib.regions.rag import junction_degrees as _jd   # bound at import, a module's own name
+from scipy import ndimage as _ndi
+
+
+def junction_degrees(labels):                  # a package re-export, looked up at call time
+    return dict(_cv.regions.junction_degrees(labels))
+
+
+def blob_labels(mask):                          # the library function that does the algorithm
+    return _ndi.label(mask)[0]
+
+
+def histogram_modes(hist, smooth_sigma=2.0, min_prominence=0.02):
+    import scipy.signal                         # imported inside the call
+    p = scipy.signal.find_peaks(hist)[0]
+    return p, p
+
+
+def neighbour_lists(labels):                    # a name bound at import, from the defining module
+    return {1: [int(_jd is None)]}
+'''
+
+
+def test_every_declared_name_exists_and_is_callable():
+    for exercise, spec in _forbid.registry().items():
+        assert re.fullmatch(r"\d\.\d", exercise) and spec["reason"].startswith(
+            f"Exercise {exercise} asks you to")
+        for dotted in spec["names"]:
+            if dotted.startswith("cv2."):
+                continue  # OpenCV is a benchmark peer only, not in the grading sandbox
+            assert callable(_forbid._resolve(dotted)), dotted
+
+
+def test_cvlib_functions_are_declared_for_the_exercises_that_label_them():
+    declared = {n for s in _forbid.registry().values() for n in s["names"]}
+    for dotted in ("cvlib.texture.segmentation.texture_region_grow",
+                   "cvlib.texture.plane.rectify_plane",
+                   "cvlib.texture.gradient.texture_gradient_from_texels",
+                   "cvlib.regions.rag.junction_degrees", "cvlib.regions.cracks.crack_perimeters",
+                   "cvlib.filtering.histograms.histogram_modes",
+                   "cvlib.hough.circles.circle_template"):
+        assert dotted in declared
+        doc = _forbid._resolve(dotted).__doc__
+        # the texel horizon is §6.5's method, not labelled with the exercise that asks for it
+        assert "Exercise" in doc or "§6.5" in doc
+
+
+@pytest.fixture(scope="module")
+def wrapped(tmp_path_factory):
+    sub = tmp_path_factory.mktemp("wrapped")
+    (sub / "ch05.py").write_text((ROOT / "solutions" / "ch05.py").read_text() + WRAPPERS)
+    return grading.grade(sub, tmp_path_factory.mktemp("out"), chapters=[5])
+
+
+@pytest.mark.parametrize("exercise, reason", [
+    ("5.5", "Exercise 5.5 asks you to count the junctions yourself "
+            "(cvlib.regions.rag.junction_degrees may not be called here)"),
+    ("5.1", "Exercise 5.1 asks you to write blob colouring yourself "
+            "(scipy.ndimage.label may not be called here)"),
+    ("5.3", "Exercise 5.3 asks you to write the histogram peak and valley finder yourself "
+            "(scipy.signal.find_peaks may not be called here)")])
+def test_a_wrapper_fails_its_exercise_with_the_reason(wrapped, exercise, reason):
+    calls = {"5.5": "junction_degrees", "5.1": "blob_labels", "5.3": "histogram_modes"}
+    hit = [t for t in wrapped.tests if t.exercise == exercise
+           and f"ch05.{calls[exercise]}() raised ForbiddenCall: {reason}" in t.message]
+    assert hit, [t.message for t in wrapped.tests if t.exercise == exercise]
+    assert not any(t.passed for t in hit)
+
+
+def test_other_exercises_still_use_the_same_functions(wrapped):
+    # neighbour_lists (5.4) holds cvlib.regions.rag.junction_degrees from import: outside 5.5
+    # that is allowed, and the rest of the solution passes
+    for t in wrapped.tests:
+        if t.exercise in ("5.2", "5.6", "5.7"):
+            assert t.passed, (t.title, t.message)
+
+
+def test_the_solutions_pass_with_every_forbidden_call_in_place(tmp_path):
+    r = grading.grade(ROOT / "solutions", tmp_path / "out", chapters=[4, 5, 6])
+    failed = [(t.exercise, t.title, t.message) for t in r.tests if not t.passed]
+    assert failed == [] and r.score == r.max_score
+
+
+def test_cvlib_check_forbids_too_and_then_restores():
+    student = types.ModuleType("ch05")
+    student.junction_degrees = lambda labels: dict(cvlib.regions.junction_degrees(labels))
+    report = cvlib.check("5.5", module=student)
+    assert not report
+    assert "Exercise 5.5 asks you to count the junctions yourself" in repr(report)
+    lab = np.array([[1, 1, 2], [3, 4, 2], [3, 4, 4]])
+    assert cvlib.regions.junction_degrees(lab) == cvlib.regions.rag.junction_degrees(lab)
+    assert cvlib.regions.junction_degrees.__name__ == "junction_degrees"
+    assert cvlib.regions.junction_degrees.__module__ == "cvlib.regions.rag"
