@@ -42,9 +42,24 @@ def _header(source_name: str, chapter: str) -> str:
             f'# with your code, then run the checks in ch{chapter}.ipynb (or cvlib.check("N.M")).\n')
 
 
+ANSWER_NAME = re.compile(r"ANSWER_(\d+)_(\d+)")
+ANSWER_PLACEHOLDER = "Your answer to Exercise {ex} (in words and equations; graded by hand)."
+
+
 def _enclosing_exercises(tree: ast.AST) -> list[tuple[int, int, str | None]]:
-    """(first line, last line, exercise id) of every function in the module."""
+    """(first line, last line, exercise id, summary) of every function in the module.
+
+    A module-level written answer ``ANSWER_N_M = "..."`` (a triple-quoted string) is a span too,
+    with summary
+    ``None``: its solution block (the model answer) becomes a placeholder, not a ``raise``.
+    """
     spans = []
+    for node in getattr(tree, "body", []):
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and \
+                isinstance(node.targets[0], ast.Name):
+            m = ANSWER_NAME.fullmatch(node.targets[0].id)
+            if m:
+                spans.append((node.lineno, node.end_lineno, f"{m.group(1)}.{m.group(2)}", None))
     for node in ast.walk(tree):
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
             doc = ast.get_docstring(node) or ""
@@ -71,12 +86,16 @@ def stub_source(text: str, source_name: str = "chNN.py") -> str:
             inside, begin_line = True, lineno
             owners = [s for s in spans if s[0] <= lineno <= s[1]]
             if not owners:
-                raise ValueError(f"{source_name}:{lineno}: {BEGIN} outside a function")
+                raise ValueError(f"{source_name}:{lineno}: {BEGIN} outside a function or a "
+                                 "written answer (ANSWER_N_M)")
             first, last, ex_id, summary = max(owners, key=lambda s: s[0])
             if ex_id is None:
                 raise ValueError(f"{source_name}:{lineno}: the function holding this solution "
                                  "block does not cite 'Exercise N.M' in its docstring")
             indent = line[: len(line) - len(line.lstrip())]
+            if summary is None:  # a written answer: the student writes in the string
+                out.append(f"{indent}{ANSWER_PLACEHOLDER.format(ex=ex_id)}\n")
+                continue
             message = summary if summary.startswith("Exercise") else f"Exercise {ex_id}: {summary}"
             out.append(f"{indent}raise NotImplementedError({message!r})\n")
         elif stripped == END:
@@ -152,6 +171,31 @@ def generate(root: Path = ROOT, out_dir: Path | None = None) -> list[Path]:
             nbformat.write(nb, dest)
         written.append(dest)
     return written
+
+
+def written_answers(text: str) -> dict[str, str]:
+    """``{"6.2": text}``: the written answers ``ANSWER_N_M = "..."`` of a module's source.
+
+    Read with :mod:`ast`, never by running the code; the model answer's solution markers and a
+    stub's untouched placeholder are left out (an unanswered question gives ``""``). A source
+    that does not parse gives ``{}``.
+    """
+    try:
+        tree = ast.parse(text)
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return {}
+    out = {}
+    for node in tree.body:
+        targets = node.targets if isinstance(node, ast.Assign) else \
+            [node.target] if isinstance(node, ast.AnnAssign) and node.value is not None else []
+        for target in targets:
+            m = ANSWER_NAME.fullmatch(getattr(target, "id", ""))
+            if m and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
+                ex = f"{m.group(1)}.{m.group(2)}"
+                answer = "\n".join(line for line in node.value.value.strip().splitlines()
+                                   if line.strip() not in (BEGIN, END)).strip()
+                out[ex] = "" if answer == ANSWER_PLACEHOLDER.format(ex=ex) else answer
+    return out
 
 
 def solution_lines(text: str, min_length: int = 20) -> set[str]:

@@ -280,6 +280,13 @@ def is_reconstruction_original_2_4():
     raise NotImplementedError('Exercise 2.4: is the reconstruction equal to the original image? (True or False)')
 
 
+# Exercise 2.4, written part (graded by hand): with the graphical method of §2.2.6, what does
+# ideal reconstruction give, and is it the original?
+ANSWER_2_4 = """
+Your answer to Exercise 2.4 (in words and equations; graded by hand).
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.5 - a hexagonally band-limited spectrum (Section 2.2.6)
 # ---------------------------------------------------------------------------------------------

@@ -158,6 +158,12 @@ def generic_junction_degree():
     raise NotImplementedError('Exercise 5.5: the number of regions that meet at a junction in general position (int).')
 
 
+# Exercise 5.5, written part (graded by hand): which kind of junction dominates, and why?
+ANSWER_5_5 = """
+Your answer to Exercise 5.5 (in words and equations; graded by hand).
+"""
+
+
 # --- Exercise 5.6 ---------------------------------------------------------------------------------
 
 def _voxel_stack(lab, offsets):

@@ -68,12 +68,17 @@ def parallel_suitability():
 
     Return a dict ``{"shape": bool, "tree": bool, "array": bool}``: True where the rules can be
     applied in parallel without arbitration (independent, non-conflicting rewrites), False
-    where simultaneous applications can conflict. Argue it in the notebook with the examples of
-    §6.3: the hexagon grammar (two markers on neighbouring hexagons may both grow into the same
-    site), the wire-braid tree grammar (sibling subtrees expand independently) and the
-    checkerboard (local rules that agree).
+    where simultaneous applications can conflict. Argue it in ``ANSWER_6_2`` with the examples
+    of §6.3: the hexagon grammar, the wire-braid tree grammar and the checkerboard grammar.
     """
     raise NotImplementedError('Exercise 6.2: which kinds of grammar allow parallel rule application?')
+
+
+# Exercise 6.2, written part (graded by hand): which kinds of grammar can be applied in parallel
+# without arbitration, and why? Use the hexagon, wire-braid and checkerboard grammars of §6.3.
+ANSWER_6_2 = """
+Your answer to Exercise 6.2 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 6.3 ---
@@ -108,6 +113,13 @@ def raster_string_distance(width, cell_a, cell_b):
     symbols apart: the 2-D adjacency that array rules use as context is lost.
     """
     raise NotImplementedError('Exercise 6.3: how far apart two array cells end up when the array is written as a string.')
+
+
+# Exercise 6.3, written part (graded by hand): are the three kinds of grammar context free or
+# context sensitive, and what does translating array grammars into string grammars cost?
+ANSWER_6_3 = """
+Your answer to Exercise 6.3 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 6.4 ---
@@ -151,6 +163,13 @@ def local_scale_map(f, window=31):
     raise NotImplementedError('Exercise 6.5: a map of the local texture scale, to cope with near and far grass.')
 
 
+# Exercise 6.5, written part (graded by hand): how can one analysis handle grass near by and far
+# away?
+ANSWER_6_5 = """
+Your answer to Exercise 6.5 (in words and equations; graded by hand).
+"""
+
+
 # --- Exercise 6.6 ---
 
 
@@ -182,6 +201,13 @@ def separable_response(row_vector, col_vector, n=64):
     wedges of Fig. 6.18.
     """
     raise NotImplementedError('Exercise 6.6: the 2-D frequency response of a Laws mask from its two 1-D vectors.')
+
+
+# Exercise 6.6, written part (graded by hand): how do Laws' energies relate to the ring and
+# sector bins of Fig. 6.18?
+ANSWER_6_6 = """
+Your answer to Exercise 6.6 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 6.7 ---
@@ -216,6 +242,13 @@ def rectify_plane(f, normal, focal, out_shape, zoom=1.0):
     (h, w) ndarray
     """
     raise NotImplementedError('Exercise 6.7: remove the texture gradient by rectifying the plane.')
+
+
+# Exercise 6.7, written part (graded by hand): the texture gradient is a gradient of what, what
+# causes it, and how is it removed?
+ANSWER_6_7 = """
+Your answer to Exercise 6.7 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 6.8 ---

@@ -337,6 +337,20 @@ def is_reconstruction_original_2_4():
     ### END SOLUTION
 
 
+# Exercise 2.4, written part (graded by hand): with the graphical method of §2.2.6, what does
+# ideal reconstruction give, and is it the original?
+ANSWER_2_4 = """
+### BEGIN SOLUTION
+Sampling at u_s = u0 replicates the two impulses at +/-u0 at every multiple of u0, so a
+replica of each falls on u = 0. The ideal low-pass filter of Eq. 2.46 keeps |u| < u_s/2 = u0/2,
+i.e. only what landed at u = 0: a constant, equal to the value every sample has,
+cos(2 pi u0 x_off). It is not the original: the rate u0 is below the Nyquist rate 2 u0, the
+cosine aliases to zero frequency, and the constant even depends on where the samples fall.
+With u_s > 2 u0 the impulses stay inside the pass band and the cosine is recovered.
+### END SOLUTION
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.5 - a hexagonally band-limited spectrum (Section 2.2.6)
 # ---------------------------------------------------------------------------------------------

@@ -295,6 +295,19 @@ def generic_junction_degree():
     ### END SOLUTION
 
 
+# Exercise 5.5, written part (graded by hand): which kind of junction dominates, and why?
+ANSWER_5_5 = """
+### BEGIN SOLUTION
+A junction of four or more regions needs several independent conditions to hold at once
+(three or more boundaries passing through one point); it is not generic, and any small
+perturbation (noise, a slight change of viewpoint) splits it into two junctions of three.
+Physically, the generic cases are the corners where three surfaces meet and the T-junctions
+of occlusion. On a square grid four-crack vertices can still occur (a checkerboard corner),
+but on Voronoi partitions almost all junctions are of three.
+### END SOLUTION
+"""
+
+
 # --- Exercise 5.6 ---------------------------------------------------------------------------------
 
 def _voxel_stack(lab, offsets):

@@ -95,14 +95,27 @@ def parallel_suitability():
 
     Return a dict ``{"shape": bool, "tree": bool, "array": bool}``: True where the rules can be
     applied in parallel without arbitration (independent, non-conflicting rewrites), False
-    where simultaneous applications can conflict. Argue it in the notebook with the examples of
-    §6.3: the hexagon grammar (two markers on neighbouring hexagons may both grow into the same
-    site), the wire-braid tree grammar (sibling subtrees expand independently) and the
-    checkerboard (local rules that agree).
+    where simultaneous applications can conflict. Argue it in ``ANSWER_6_2`` with the examples
+    of §6.3: the hexagon grammar, the wire-braid tree grammar and the checkerboard grammar.
     """
     ### BEGIN SOLUTION
     return {"shape": False, "tree": True, "array": True}
     ### END SOLUTION
+
+
+# Exercise 6.2, written part (graded by hand): which kinds of grammar can be applied in parallel
+# without arbitration, and why? Use the hexagon, wire-braid and checkerboard grammars of §6.3.
+ANSWER_6_2 = """
+### BEGIN SOLUTION
+Array grammars whose rules are local and consistent run like a cellular automaton: on the
+checkerboard every blank next to a filled cell gets the same value from every neighbour, so
+all can be rewritten at once, and the board fills in as many steps as the farthest cell is
+from the seed (H + W - 2 from a corner). Tree grammars are context free: sibling subtrees
+expand independently, in parallel. Shape-grammar rules match and add geometry under
+similarity; two applications can claim overlapping space (two markers growing into one site
+of the honeycomb), so parallel application needs arbitration.
+### END SOLUTION
+"""
 
 
 # --- Exercise 6.3 ---
@@ -144,6 +157,21 @@ def raster_string_distance(width, cell_a, cell_b):
     (ra, ca), (rb, cb) = cell_a, cell_b
     return int(abs((ra * width + ca) - (rb * width + cb)))
     ### END SOLUTION
+
+
+# Exercise 6.3, written part (graded by hand): are the three kinds of grammar context free or
+# context sensitive, and what does translating array grammars into string grammars cost?
+ANSWER_6_3 = """
+### BEGIN SOLUTION
+Tree grammars rewrite one non-terminal at a time, whatever surrounds it: context free
+(regular tree grammars). Array grammars need neighbours and blanks on the left side: context
+sensitive (isometric). Shape grammars match a geometric arrangement under similarity
+transforms: context sensitive. Any of them can be simulated by a string grammar over a
+raster scan, but 2-D adjacency becomes distance `width` in the string, so rules must carry
+that context explicitly and grow enormously; the 2-D forms are useful because adjacency is
+native.
+### END SOLUTION
+"""
 
 
 # --- Exercise 6.4 ---
@@ -233,6 +261,18 @@ def local_scale_map(f, window=31):
     ### END SOLUTION
 
 
+# Exercise 6.5, written part (graded by hand): how can one analysis handle grass near by and far
+# away?
+ANSWER_6_5 = """
+### BEGIN SOLUTION
+Treat scale as a variable: estimate it locally, then analyse each part at its own scale (a
+pyramid, §3.7, or windows whose size follows the local scale); or estimate the texture
+gradient (§6.5) and rectify the plane so that near and far grass have the same scale. Near
+grass can be described structurally (blades as texels), far grass statistically.
+### END SOLUTION
+"""
+
+
 # --- Exercise 6.6 ---
 
 
@@ -285,6 +325,19 @@ def separable_response(row_vector, col_vector, n=64):
     b = np.abs(np.fft.fft(np.asarray(col_vector, dtype=float), n))
     return np.outer(a, b)
     ### END SOLUTION
+
+
+# Exercise 6.6, written part (graded by hand): how do Laws' energies relate to the ring and
+# sector bins of Fig. 6.18?
+ANSWER_6_6 = """
+### BEGIN SOLUTION
+Each Laws mask is a separable filter whose response is the product of two smooth 1-D
+responses; it is a soft, overlapping band-pass (L5L5 low-pass, R5R5 at the corners, E5L5
+along the vertical frequencies), not an ideal ring or wedge. The windowed |response| average
+estimates the local energy in that band (Parseval), so the energies are local, smooth-band
+versions of the ring and sector features, computed without a transform.
+### END SOLUTION
+"""
 
 
 # --- Exercise 6.7 ---
@@ -343,6 +396,20 @@ def rectify_plane(f, normal, focal, out_shape, zoom=1.0):
     return ndi.map_coordinates(np.asarray(f, dtype=float), [img_rows, img_cols], order=1,
                                cval=0.0)
     ### END SOLUTION
+
+
+# Exercise 6.7, written part (graded by hand): the texture gradient is a gradient of what, what
+# causes it, and how is it removed?
+ANSWER_6_7 = """
+### BEGIN SOLUTION
+A gradient of texel size (projected area), and with it of density and of shape
+(foreshortening), caused by perspective: texels farther from the camera project smaller, so
+over a slanted plane the projected texel area changes steadily in the direction of tilt. With
+A^(1/3) = alpha x + beta y + gamma the direction of (alpha, beta) is the tilt and its size,
+with the focal length, the slant; rectifying the plane with that orientation removes the
+gradient, so texture measures no longer depend on it.
+### END SOLUTION
+"""
 
 
 # --- Exercise 6.8 ---

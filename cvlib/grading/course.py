@@ -13,6 +13,9 @@ One TOML file (``cvlib grade --config assignment.toml``)::
     "2.1" = 10                          # hidden tests of an exercise share its points in
     "2.4" = 5                           # proportion to their own (default: the tests' points)
 
+    [written]                           # optional: points of each written answer (graded by
+    "6.2" = 4                           # hand; exported to written/ex-6.2.csv; default 5)
+
     [late]                              # optional
     grace_minutes = 15                  # no penalty within this
     per_day = 0.10                      # fraction of the score lost per started day late
@@ -48,7 +51,8 @@ from pathlib import Path
 
 _KNOWN = {"assignment": {"name", "chapters", "exercises", "due", "canvas_column"},
           "points": None, "late": {"grace_minutes", "per_day", "max_days"},
-          "limits": {"time", "budget", "memory"}, "similarity": {"threshold"}}
+          "limits": {"time", "budget", "memory"}, "similarity": {"threshold"},
+          "written": None}
 
 
 @dataclass
@@ -75,6 +79,7 @@ class Assignment:
     due: dt.datetime | None = None
     canvas_column: str = ""
     points: dict = field(default_factory=dict)
+    written: dict = field(default_factory=dict)  # max points of the written answers
     late: LatePolicy = field(default_factory=LatePolicy)
     limits: dict = field(default_factory=dict)
     threshold: float = 0.9
@@ -140,6 +145,12 @@ def load(path) -> Assignment:
             raise ValueError(f"[points] \"{ex}\" = {pts!r}: exercises like \"2.1\" and "
                              "non-negative numbers of points")
         out.points[ex] = float(pts)
+    for ex, pts in data.get("written", {}).items():
+        if not _is_exercise(ex) or isinstance(pts, bool) or not isinstance(pts, (int, float)) \
+                or pts < 0:
+            raise ValueError(f"[written] \"{ex}\" = {pts!r}: exercises like \"6.2\" and "
+                             "non-negative numbers of points")
+        out.written[ex] = float(pts)
     late = data.get("late", {})
     try:
         out.late = LatePolicy(float(late.get("grace_minutes", 0)), float(late.get("per_day", 0)),

@@ -21,7 +21,7 @@ from collections import deque
 from multiprocessing.connection import wait
 from pathlib import Path
 
-from . import course, intake, integrity, manual, similarity
+from . import course, intake, integrity, manual, similarity, written
 from . import results as res
 from .runner import ROOT, SubmissionResult, TestResult, grader_files, hidden_test_files, run
 from .sandbox import WARNINGS, Limits, isolation as choose_isolation
@@ -304,6 +304,13 @@ def _class_files(results, taken, out, assignment, log):
     threshold = assignment.threshold if assignment else 0.9
     log(similarity.write(similarity.pairs(taken.folder, threshold), out / "similarity.csv",
                          threshold))
+    chapters = sorted({int(t.exercise.split(".")[0]) for r in results for t in r.tests
+                       if t.exercise[:1].isdigit()})
+    line = written.export(taken.folder, out, chapters=chapters,
+                          exercises=assignment and assignment.exercises,
+                          points=assignment and assignment.written)
+    if line:
+        log(line)
 
 
 def _size(text: str) -> int:

@@ -28,6 +28,8 @@ def read_scores(path) -> dict[str, list[tuple[str, float, float, str]]]:
             raise ValueError(f"{path} needs the columns {', '.join(sorted(need))}; got "
                              f"{reader.fieldnames}")
         for n, row in enumerate(reader, start=2):
+            if not (row.get("points") or "").strip():
+                continue  # not graded yet (an exported written/ex-N.M.csv, partly filled)
             try:
                 points, top = float(row["points"]), float(row["max_points"])
             except ValueError:
