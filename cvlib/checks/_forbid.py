@@ -3,8 +3,9 @@
 ``cvlib/registry/forbidden.toml`` lists, per exercise, the functions a submission may not call
 to answer it (the cvlib functions that solve it, and the scipy / scikit-image / OpenCV
 functions that do the asked algorithm), by dotted name, with the sentence a student reads.
-:func:`install` replaces each by identity: every attribute of every loaded module that *is* the
-function (so package re-exports and a student's ``from ... import`` are covered) becomes a
+:func:`install` replaces each by identity: every module attribute that *is* the
+function (so package re-exports and a student's ``from ... import`` are covered; the modules
+searched are those of the packages named and the student's ``chNN``) becomes a
 function raising :class:`ForbiddenCall`; :func:`restore` puts everything back. The grader's
 sandboxed worker does this around each exercise's tests (this file is executed there from its
 source, standard library only), and ``cvlib.check`` around each exercise's checks; the book
@@ -15,6 +16,7 @@ Examples
 >>> import json
 >>> spec = {"exercise": "9.9", "reason": "Exercise 9.9 asks you to write dumps yourself",
 ...         "names": ["json.dumps"]}
+>>> from json import dumps  # a name bound elsewhere is not searched (not a chapter module)
 >>> saved = install(spec)
 >>> json.dumps([1])
 Traceback (most recent call last):
@@ -26,12 +28,16 @@ cvlib.checks._forbid.ForbiddenCall: Exercise 9.9 asks you to write dumps yoursel
 """
 import functools
 import importlib
+import re
 import sys
 
 try:
     import tomllib
 except ImportError:  # pragma: no cover - Python < 3.11
     tomllib = None
+
+
+_CHAPTER = re.compile(r"(graded_)?ch\d\d")  # a student's module (grader, cvlib.check, tests)
 
 
 class ForbiddenCall(BaseException):
@@ -84,7 +90,12 @@ def install(spec):
     saved = []
     if not targets:
         return saved
-    for module in list(sys.modules.values()):
+    # where a reference can be: the packages the functions come from (re-exports, and the
+    # library's own internal uses) and the student's chapter modules (``from ... import``)
+    tops = {dotted.split(".")[0] for dotted in spec["names"]}
+    for mod_name, module in list(sys.modules.items()):
+        if mod_name.split(".")[0] not in tops and not _CHAPTER.fullmatch(mod_name):
+            continue
         namespace = getattr(module, "__dict__", None)
         if not isinstance(namespace, dict):
             continue

@@ -3,8 +3,9 @@
 Under ``--isolation process`` (asked for explicitly) a submission could rewrite the hidden tests,
 the solutions or the cvlib the hidden tests compute their references with, and every later
 submission would be graded by what it wrote. :func:`snapshot` hashes those files once, when
-grading starts; :func:`verify` is called before and after each submission and raises
-:class:`Tampered` naming what changed, so grading stops instead of trusting them.
+grading starts; :func:`verify` is called after each submission (``process`` isolation; in
+namespaces, where student code cannot reach them, after a grading process's last one) and
+raises :class:`Tampered` naming what changed, so grading stops instead of trusting them.
 
 Examples
 --------

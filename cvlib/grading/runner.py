@@ -232,12 +232,17 @@ class GradingPlugin:
                                + "\n".join(self.errors))
         staging = Staging(self.isolation, self.limits, self.hidden)
         try:
+            # Inside namespaces student code cannot reach the grader's files, so they are
+            # checked when this process starts and after its last submission; without them
+            # (--isolation process) before and after every submission.
+            each = self.isolation == "process"
+            integrity.verify(self.manifest, "before grading started")
             while (job := self.next_job()) is not None:
                 student, path = job
-                integrity.verify(self.manifest, f"before {student} was graded")
                 result = self.grade(session, staging, student, Path(path))
                 try:
-                    integrity.verify(self.manifest, f"while {student} was graded")
+                    if each:
+                        integrity.verify(self.manifest, f"while {student} was graded")
                 except integrity.Tampered as exc:
                     why = f"not graded: {exc}"
                     for t in result.tests:
@@ -246,6 +251,7 @@ class GradingPlugin:
                     self.done(result)
                     raise
                 self.done(result)
+            integrity.verify(self.manifest, "during grading")
         except integrity.Tampered as exc:
             self.fatal = exc
         finally:
