@@ -221,8 +221,13 @@ def serve(cfg, proto, forbid):
         sys.stdout = sys.stderr = cap
         reply_blobs = []
         try:
-            name = msg["module"]
-            if op == "import":
+            name = msg.get("module", "")
+            if op == "forbid":  # the grader's own set-up, timed apart from student calls
+                forbid.restore(forbidden["saved"])
+                spec = msg.get("spec")
+                forbidden["saved"] = forbid.install(spec) if spec else []
+                reply = {"ok": True}
+            elif op == "import":
                 if not (name.startswith("ch") and name[2:].isdigit() and len(name) == 4):
                     raise ValueError(f"not a chapter module: {name!r}")
                 modules[name] = importlib.import_module(name)
@@ -233,11 +238,6 @@ def serve(cfg, proto, forbid):
                 budget = int(used + msg["cpu"]) + 1
                 if soft != resource.RLIM_INFINITY and budget < hard:
                     resource.setrlimit(resource.RLIMIT_CPU, (budget, hard))
-                spec = msg.get("forbid")
-                if (spec or {}).get("exercise") != forbidden["exercise"]:
-                    forbid.restore(forbidden["saved"])
-                    forbidden["saved"] = forbid.install(spec) if spec else []
-                    forbidden["exercise"] = (spec or {}).get("exercise")
                 func = getattr(modules[name], msg["func"], None)
                 if func is None:
                     reply = {"ok": False, "kind": "missing"}

@@ -170,7 +170,7 @@ class Budget:
 
     def __init__(self, limits: Limits, n: int, start: float):
         self.limits, self.n = limits, max(n, 1)
-        margin = min(5.0, 0.05 * limits.budget)  # the result files are written after this
+        margin = min(10.0, 0.1 * limits.budget)  # tearing down and writing the results
         self.deadline = start + limits.budget - margin
         self.floor = min(limits.time, max(0.25, 0.25 * limits.budget / self.n))
 

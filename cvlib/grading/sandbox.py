@@ -91,6 +91,7 @@ class Worker:
     proc: subprocess.Popen = None
     fds: tuple = ()
     imported: set = field(default_factory=set)
+    forbid_key: str | None = None  # the exercise whose forbidden calls are in place
 
     def start(self):
         req_r, req_w = os.pipe()
@@ -234,6 +235,25 @@ class Sandbox:
             return Reply(False, kind="crashed", message=text,
                          seconds=time.monotonic() - start), {}, []
 
+    def _ensure_forbid(self) -> Reply | None:
+        """Put the current exercise's forbidden calls in place in the worker (after the import,
+        so the student's own names are covered); its time is the grader's, not the student's."""
+        w = self.worker
+        key = (self.forbid or {}).get("exercise")
+        if w is None or w.forbid_key == key:
+            return None
+        began = time.monotonic()
+        failure, reply, _ = self._exchange({"op": "forbid", "spec": self.forbid}, [],
+                                           self.limits.startup)
+        self.import_seconds += time.monotonic() - began
+        if failure is None and reply.get("ok"):
+            w.forbid_key = key
+            return None
+        if failure is None:
+            failure = _reply(reply, [])
+        return Reply(False, kind="start", message=f"the forbidden calls of Exercise {key} could "
+                                                  f"not be set up: {failure.message}")
+
     def import_limit(self) -> float:
         return 3 * self.limits.time
 
@@ -287,6 +307,9 @@ class Sandbox:
         failure = self._ensure_import(module, max(timeout, min(self.import_limit(),
                                                                self.hard_left())))
         self.import_seconds = time.monotonic() - began  # not charged to the test's calls
+        if failure is not None:
+            return failure
+        failure = self._ensure_forbid()
         if failure is not None:
             return failure
         timeout = min(timeout, self.hard_left())

@@ -177,7 +177,8 @@ def test_submissions_are_never_modified(graded):
 def test_output_holds_exactly_the_results(graded):
     found = {str(p.relative_to(graded["out"])) for p in graded["out"].rglob("*") if p.is_file()}
     wanted = {"gradebook.csv", "gradebook_canvas.csv", "intake.csv", "summary.md",
-              "summary.csv", "similarity.csv"} | {f"{c}/{f}" for c in EXPECTED
+              "summary.csv", "similarity.csv", "written/ex-2.4.md",
+              "written/ex-2.4.csv"} | {f"{c}/{f}" for c in EXPECTED
                                   for f in ("results.json", "feedback.md")}
     assert found == wanted
 

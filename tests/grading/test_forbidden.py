@@ -10,6 +10,7 @@ import pytest
 import cvlib
 from cvlib.checks import _forbid
 from cvlib.grading import grade as grading
+from cvlib.grading.sandbox import Limits
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -94,7 +95,9 @@ def test_other_exercises_still_use_the_same_functions(wrapped):
 
 
 def test_the_solutions_pass_with_every_forbidden_call_in_place(tmp_path):
-    r = grading.grade(ROOT / "solutions", tmp_path / "out", chapters=[4, 5, 6])
+    # (generous limits: this is about the forbidden calls, not speed on a loaded machine)
+    r = grading.grade(ROOT / "solutions", tmp_path / "out", chapters=[4, 5, 6],
+                      limits=Limits(time=60.0, budget=1800.0))
     failed = [(t.exercise, t.title, t.message) for t in r.tests if not t.passed]
     assert failed == [] and r.score == r.max_score
 
