@@ -56,20 +56,19 @@ def load(path):
 
 
 def _resolve(dotted):
-    """The object `dotted` names, importing the longest importable module prefix."""
-    parts = dotted.split(".")
-    for i in range(len(parts) - 1, 0, -1):
-        try:
-            obj = importlib.import_module(".".join(parts[:i]))
-        except Exception:  # noqa: BLE001 - not installed, or not importable here
-            continue
-        try:
-            for p in parts[i:]:
-                obj = getattr(obj, p)
-        except AttributeError:
-            return None
-        return obj
-    return None
+    """The object `dotted` names, importing its module (for checking the registry)."""
+    module, _, attr = dotted.rpartition(".")
+    try:
+        return getattr(importlib.import_module(module), attr)
+    except Exception:  # noqa: BLE001 - not installed, or not importable here
+        return None
+
+
+def _loaded(dotted):
+    """The object `dotted` names if its module is loaded already (never imports anything)."""
+    module, _, attr = dotted.rpartition(".")
+    mod = sys.modules.get(module)
+    return getattr(mod, attr, None) if mod is not None else None
 
 
 def _raiser(dotted, reason):
@@ -80,21 +79,19 @@ def _raiser(dotted, reason):
     return forbidden
 
 
-def install(spec):
-    """Make every function of `spec["names"]` raise; returns what :func:`restore` needs."""
-    targets = {}
-    for dotted in spec["names"]:
-        obj = _resolve(dotted)
+def _refresh(state):
+    """Resolve the names whose modules are loaded now; replace every reference found."""
+    state["count"] = len(sys.modules)
+    for dotted in sorted(state["pending"]):
+        obj = _loaded(dotted)
         if obj is not None and callable(obj):
-            targets[id(obj)] = (obj, _raiser(dotted, spec["reason"]))
-    saved = []
+            state["pending"].discard(dotted)
+            state["targets"][id(obj)] = (obj, _raiser(dotted, state["reason"]))
+    targets = state["targets"]
     if not targets:
-        return saved
-    # where a reference can be: the packages the functions come from (re-exports, and the
-    # library's own internal uses) and the student's chapter modules (``from ... import``)
-    tops = {dotted.split(".")[0] for dotted in spec["names"]}
+        return
     for mod_name, module in list(sys.modules.items()):
-        if mod_name.split(".")[0] not in tops and not _CHAPTER.fullmatch(mod_name):
+        if mod_name.split(".")[0] not in state["tops"] and not _CHAPTER.fullmatch(mod_name):
             continue
         namespace = getattr(module, "__dict__", None)
         if not isinstance(namespace, dict):
@@ -103,14 +100,41 @@ def install(spec):
             hit = targets.get(id(value))
             if hit is not None and value is hit[0]:
                 namespace[name] = hit[1]
-                saved.append((namespace, name, value))
-    return saved
+                state["saved"].append((namespace, name, value))
 
 
-def restore(saved):
-    """Undo :func:`install`."""
-    for namespace, name, value in reversed(saved):
+def install(spec):
+    """Make every function of `spec["names"]` raise; returns what :func:`restore` needs.
+
+    Nothing is imported for it: a function whose module is not loaded yet is replaced when an
+    ``import`` statement loads it (``builtins.__import__`` is wrapped until :func:`restore`),
+    so the sandbox does not pay for importing libraries the submission never uses.
+    """
+    import builtins
+    state = {"reason": spec["reason"], "pending": set(spec["names"]), "targets": {},
+             "saved": [], "tops": {d.split(".")[0] for d in spec["names"]},
+             "real": builtins.__import__}
+    _refresh(state)
+
+    def hooked(*args, **kwargs):
+        module = state["real"](*args, **kwargs)
+        if len(sys.modules) != state["count"]:
+            _refresh(state)
+        return module
+    state["hook"] = builtins.__import__ = hooked
+    return state
+
+
+def restore(state):
+    """Undo :func:`install` (a falsy `state`: nothing to undo)."""
+    if not state:
+        return
+    import builtins
+    if builtins.__import__ is state["hook"]:
+        builtins.__import__ = state["real"]
+    for namespace, name, value in reversed(state["saved"]):
         namespace[name] = value
+    state["saved"] = []
 
 
 @functools.lru_cache(maxsize=1)

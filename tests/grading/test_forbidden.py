@@ -112,3 +112,22 @@ def test_cvlib_check_forbids_too_and_then_restores():
     assert cvlib.regions.junction_degrees(lab) == cvlib.regions.rag.junction_degrees(lab)
     assert cvlib.regions.junction_degrees.__name__ == "junction_degrees"
     assert cvlib.regions.junction_degrees.__module__ == "cvlib.regions.rag"
+
+
+def test_a_module_imported_later_is_covered_and_nothing_is_imported_for_it():
+    import builtins
+    import sys
+    name = "colorsys"
+    sys.modules.pop(name, None)
+    real = builtins.__import__
+    state = _forbid.install({"exercise": "9.9", "reason": "Exercise 9.9 asks you to convert "
+                             "colours yourself", "names": [f"{name}.rgb_to_hsv"]})
+    try:
+        assert name not in sys.modules  # installing imported nothing
+        from colorsys import rgb_to_hsv  # noqa: PLC0415 - imported while the check runs
+        with pytest.raises(_forbid.ForbiddenCall, match="convert colours yourself"):
+            rgb_to_hsv(1, 0, 0)
+    finally:
+        _forbid.restore(state)
+    assert builtins.__import__ is real
+    assert sys.modules[name].rgb_to_hsv(1, 0, 0) == (0.0, 1.0, 1.0)
