@@ -81,7 +81,6 @@ def _raiser(dotted, reason):
 
 def _refresh(state):
     """Resolve the names whose modules are loaded now; replace every reference found."""
-    state["count"] = len(sys.modules)
     for dotted in sorted(state["pending"]):
         obj = _loaded(dotted)
         if obj is not None and callable(obj):
@@ -117,8 +116,9 @@ def install(spec):
     _refresh(state)
 
     def hooked(*args, **kwargs):
+        before = len(sys.modules)  # (a nested import may refresh while a module is half made)
         module = state["real"](*args, **kwargs)
-        if len(sys.modules) != state["count"]:
+        if len(sys.modules) != before:
             _refresh(state)
         return module
     state["hook"] = builtins.__import__ = hooked
