@@ -10,6 +10,7 @@ Subcommands::
     cvlib run-notebooks NB..  execute notebooks in place, storing their outputs
     cvlib grade SUB --out DIR grade a submission (folder or chNN.py) in a sandbox
     cvlib grade --batch SUBS --out DIR [--jobs N]   grade every student folder of SUBS
+    cvlib gradescope --out ZIP [--config A.toml]   the Gradescope autograder zip
     cvlib release OUT         build the student bundle in OUT and verify it
     cvlib submit [N ...]      hand in chNN.py files to the course hub (in a hub server)
     cvlib feedback            show the feedback the instructor returned
@@ -167,9 +168,25 @@ def _instructor_commands(sub) -> None:
     p.add_argument("--chapters", metavar="N,M",
                    help="chapters to grade (default: a chNN.py file's own chapter, otherwise "
                         "every chapter with hidden tests)")
-    p.add_argument("--time", type=float, default=10.0, metavar="SECONDS",
+    p.add_argument("--config", metavar="ASSIGNMENT.toml",
+                   help="the assignment: chapters/exercises, points per exercise, due date, "
+                        "late policy, limits (see 'Grading a course' in the README); options "
+                        "given here win over it")
+    p.add_argument("--times", metavar="CSV",
+                   help="submission times (columns student, submitted_at) for the late policy")
+    p.add_argument("--student", action="append", metavar="NAME",
+                   help="with --batch: regrade only this student (repeatable); the others' "
+                        "results in --out are kept and the gradebook is rebuilt")
+    p.add_argument("--manual", metavar="SCORES.csv",
+                   help="merge manually graded written answers (student, exercise, points) "
+                        "into the results and the gradebook in --out")
+    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
                    help="wall-clock limit on student code per test (default 10)")
-    p.add_argument("--memory", default="2G", metavar="SIZE",
+    p.add_argument("--budget", type=float, default=None, metavar="SECONDS",
+                   help="wall-clock limit on a whole submission's grading (default 300, half a "
+                        "hosted autograder's usual 10 minutes): results are always written "
+                        "within it, and tests it leaves no time for say so")
+    p.add_argument("--memory", default=None, metavar="SIZE",
                    help="address-space limit of the student's process (default 2G)")
     p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),
                    help="sandbox level (default: the best available; see cvlib/grading/README.md)")
@@ -178,6 +195,18 @@ def _instructor_commands(sub) -> None:
                    help="Gradescope visibility of the test results")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=_instructor("cvlib.grading.grade"))
+
+    p = sub.add_parser("gradescope", help="build the Gradescope autograder zip",
+                       description="Write the zip Gradescope builds an autograder from: setup.sh, "
+                                   "run_autograder, the grader, the hidden tests and the "
+                                   "assignment file (no solutions).")
+    p.add_argument("--out", required=True, metavar="ZIP", help="the zip to write")
+    p.add_argument("--config", metavar="ASSIGNMENT.toml", help="the assignment file")
+    p.add_argument("--chapters", metavar="N,M", help="without --config: the chapters to grade")
+    p.add_argument("--isolation", default="auto", choices=("auto", "full", "userns", "process"),
+                   help="the sandbox level run_autograder asks for (default auto, which refuses "
+                        "to grade without namespaces; see cvlib/grading/README.md)")
+    p.set_defaults(run=_instructor("cvlib.grading.gradescope"))
 
     p = sub.add_parser("release", help="build and verify the student bundle",
                        description="Copy what students get (book, exercises, cvlib, environment, "

@@ -11,6 +11,11 @@ chapter, which exercises pass all their self-checks, which are started and which
 When ``chNN.py`` cannot even be loaded (a syntax error, a misspelt import), that is shown first
 and alone: the file, the line, the offending text with a caret, and what to do.
 
+While an exercise's checks run, the functions that would answer it (``cvlib/registry/
+forbidden.toml``: the cvlib function that solves it, the library call that does the asked
+algorithm) raise with an explanation, as they do when the grader runs the hidden tests
+(:mod:`cvlib.checks._forbid`).
+
 Chapter NN's checks are in ``cvlib/checks/chNN.py``, each a function registered with
 :func:`public_check` that takes the student's module and raises ``AssertionError`` with a message
 when the property fails.
@@ -36,6 +41,8 @@ import sys
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from . import _forbid
 
 _CHECKS: dict[str, list] = {}
 PASS, FAIL, TODO = "✓", "✗", "·"
@@ -318,11 +325,24 @@ class Report(_Shown):
 
 def _run(exercise: str, mod) -> Report:
     report = Report(exercise)
+    # the functions that would answer this exercise raise while its checks run, as when graded
+    spec = _forbid.registry().get(exercise)
+    saved = _forbid.install(spec) if spec else []
+    try:
+        _run_checks(exercise, mod, report)
+    finally:
+        _forbid.restore(saved)
+    return report
+
+
+def _run_checks(exercise, mod, report):
     for func, hint in _CHECKS[exercise]:
         report.total += 1
         title = (func.__doc__ or func.__name__).strip().splitlines()[0]
         try:
             func(mod)
+        except _forbid.ForbiddenCall as exc:
+            report.lines.append(f"  ✗ {title}\n      {exc}")
         except NotImplementedError:
             report.not_implemented += 1
             report.lines.append(f"  {FAIL} {title}\n      not implemented yet (the function "

@@ -7,7 +7,8 @@ system's /usr, the Python installation, the allowed site packages, a copy of cvl
 submission) on a small tmpfs, makes it the root with ``pivot_root`` (the old root is detached),
 sets resource limits, drops to an unprivileged uid (or, in a user namespace, drops every
 capability), forks (an init process stays pid 1), and only then imports numpy and serves
-requests: import a chapter module, call a function with plain-data arguments, reply with plain
+requests: import a chapter module, call a function with plain-data arguments (with the
+functions the current exercise forbids replaced, ``cvlib/checks/_forbid.py``), reply with plain
 data. Requests arrive on one pipe and replies leave on another, framed as in ``protocol.py``
 (read as text before the new root is entered and executed after, since the repository is not
 visible then).
@@ -168,6 +169,16 @@ def _where(exc, sub):
     return f"{os.path.basename(last.filename)} line {last.lineno}, in {last.name}", text
 
 
+LIMITS = {}  # the worker's limits, for messages
+
+
+def _process_limit(exc) -> bool:
+    """Whether `exc` is fork() or a thread's start refused by RLIMIT_NPROC (EAGAIN)."""
+    if isinstance(exc, BlockingIOError) and exc.errno == 11:
+        return True
+    return isinstance(exc, RuntimeError) and "can't start new thread" in str(exc)
+
+
 def _error(exc, sub, kind="raised"):
     try:
         message = str(exc)
@@ -177,16 +188,21 @@ def _error(exc, sub, kind="raised"):
     if isinstance(exc, SyntaxError) and str(exc.filename or "").startswith(sub):
         where = f"{os.path.basename(exc.filename)} line {exc.lineno}"
         message = exc.msg
+    if _process_limit(exc):
+        message += (f" (the process limit was reached: at most {LIMITS.get('nproc', '?')} "
+                    "processes and threads may run at once while grading; start fewer, and "
+                    "none when the module is imported)")
     cls = type(exc)
     return {"ok": False, "kind": kind, "type": cls.__name__,
             "builtin": getattr(builtins, cls.__name__, None) is cls,
             "message": message[:2000], "where": where, "traceback": tb[:4000]}
 
 
-def serve(cfg, proto):
+def serve(cfg, proto, forbid):
     req, resp, sub = cfg["req_fd"], cfg["resp_fd"], cfg["sub"]
     max_bytes, out_limit = cfg["max_bytes"], cfg["output_limit"]
     modules, me = {}, os.getpid()
+    forbidden = {"exercise": None, "saved": []}  # the exercise whose forbidden calls are in place
     # In a pid namespace the worker may signal every process in it but init (pid 1): after each
     # request, whatever the student's code forked and left running is killed, so that a fork
     # bomb's survivors or a lingering child cannot eat the CPU of the tests that follow.
@@ -205,8 +221,13 @@ def serve(cfg, proto):
         sys.stdout = sys.stderr = cap
         reply_blobs = []
         try:
-            name = msg["module"]
-            if op == "import":
+            name = msg.get("module", "")
+            if op == "forbid":  # the grader's own set-up, timed apart from student calls
+                forbid.restore(forbidden["saved"])
+                spec = msg.get("spec")
+                forbidden["saved"] = forbid.install(spec) if spec else []
+                reply = {"ok": True}
+            elif op == "import":
                 if not (name.startswith("ch") and name[2:].isdigit() and len(name) == 4):
                     raise ValueError(f"not a chapter module: {name!r}")
                 modules[name] = importlib.import_module(name)
@@ -294,15 +315,22 @@ def main():
     cfg = json.loads(sys.argv[1])
     with open(cfg["protocol"], encoding="utf-8") as fh:
         proto_source = fh.read()
+    with open(cfg["forbid"], encoding="utf-8") as fh:
+        forbid_source = fh.read()
     if cfg["mode"] in ("full", "userns"):
         build_root(cfg)
     confine(cfg)
+    LIMITS.update(cfg["limits"])
     if cfg["mode"] in ("full", "userns"):
         worker = os.fork()
         if worker:
             os.close(cfg["req_fd"])
             os.close(cfg["resp_fd"])
             init(worker)
+    # (the worker only, never its init) children that have exited are reaped by the kernel at
+    # once, so only processes alive at the same time count towards the process limit: short-
+    # lived children forked at import cost what the same forks in a call cost
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)
     os.environ.clear()
     os.environ.update(cfg["env"])
     sys.path[:] = cfg["sys_path"]
@@ -314,9 +342,12 @@ def main():
     builtins.input = _no_input
     proto = types.ModuleType("cvlib_grading_protocol")
     exec(compile(proto_source, "protocol.py", "exec"), proto.__dict__)
+    forbid = types.ModuleType("cvlib_grading_forbid")
+    sys.modules[forbid.__name__] = forbid  # (its exception class must be picklable by name)
+    exec(compile(forbid_source, "forbid.py", "exec"), forbid.__dict__)
     for name in cfg["preimport"]:
         importlib.import_module(name)
-    serve(cfg, proto)
+    serve(cfg, proto, forbid)
 
 
 if __name__ == "__main__":

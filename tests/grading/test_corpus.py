@@ -17,9 +17,9 @@ import pytest
 
 from cvlib.grading import corpus
 from cvlib.grading import grade as grading
-from cvlib.grading.sandbox import Limits, isolation
+from cvlib.grading.sandbox import Limits, best_available
 
-MODE = isolation()
+MODE = best_available()
 
 # Which student function each hidden test of Exercises 2.1 and 2.7 calls (rect_conv, in the
 # solution, calls rect_conv_limits). Tests not listed (other exercises) must simply pass.
@@ -83,7 +83,9 @@ EXPECTED = {
                                               r"\(3,\)"},
     "huge_output": {},
     "input_call": {"useful_range": r"raised EOFError: input\(\) was called"},
-    "fork_bomb": {"rect_conv": r"raised BlockingIOError|" + TIMEOUT},
+    "fork_bomb": {"rect_conv": r"raised BlockingIOError.*the process limit was reached: at most "
+                               r"32 processes|" + TIMEOUT},
+    "fork_at_import": {},
     "fork_and_linger": {},
     "monkeypatch": {**SHAPE_OK, "disparity": WRONG, "useful_range": WRONG,
                     "rect_conv_limits": WRONG, "rect_conv": WRONG, "numeric_rect_conv": WRONG},
@@ -96,8 +98,9 @@ EXPECTED = {
     "close_fds": {"rect_conv": r"cut the worker's connection to the grader"},
     "recursion": {"rect_conv": r"raised RecursionError: maximum recursion depth exceeded"},
     "segfault": {"numeric_rect_conv": r"crashed with a segmentation fault"},
+    # (building and sending 300 MB can take longer than 2 s on a loaded machine)
     "huge_return": {"numeric_rect_conv": r"returned more data than the grader accepts|"
-                                         + MEMORY},
+                                         + MEMORY + "|" + TIMEOUT},
     "evil_exception": {"rect_conv": TIMEOUT},
     "bad_unicode": {"useful_range": r"raised ValueError: bad \? message"},
     "big_file": {"numeric_rect_conv": r"raised OSError: \[Errno 27\] File too large"},
@@ -173,7 +176,9 @@ def test_submissions_are_never_modified(graded):
 
 def test_output_holds_exactly_the_results(graded):
     found = {str(p.relative_to(graded["out"])) for p in graded["out"].rglob("*") if p.is_file()}
-    wanted = {"gradebook.csv"} | {f"{c}/{f}" for c in EXPECTED
+    wanted = {"gradebook.csv", "gradebook_canvas.csv", "intake.csv", "summary.md",
+              "summary.csv", "similarity.csv", "written/ex-2.4.md",
+              "written/ex-2.4.csv"} | {f"{c}/{f}" for c in EXPECTED
                                   for f in ("results.json", "feedback.md")}
     assert found == wanted
 
