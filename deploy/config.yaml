@@ -89,7 +89,8 @@ singleuser:
         command: [sh, -c, "[ -d \"$HOME/course\" ] || cp -r /opt/course \"$HOME/course\"; mkdir -p \"$HOME/feedback\""]
   storage:
     capacity: 1Gi
-  # measured on one machine (bench/HUB.md): ~150 MB idle, ~300 MB with a kernel after a check
+  # measured on one machine (bench/HUB.md): ~100 MB idle, ~150 MB with a kernel after a check
+  # (PSS, 21 servers sharing their libraries); a pod shares less, hence the margin
   memory:
     guarantee: 400M
     limit: 1.5G
