@@ -86,8 +86,7 @@ hub: venv
 # A class on the hub, end to end (needs root, as in CI): 20 students through the REST API, one
 # in Chromium, hand-ins, collection, sandboxed grading, return; measurements in bench/HUB.md.
 test-hub: venv
-	tools/hub/install.sh
-	tools/install-chromium.sh
+	tools/hub/install.sh --chromium
 	$(TEST_ENV) $(BIN)/python -m pytest tests/hub -p no:cacheprovider
 
 site: venv

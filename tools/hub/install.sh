@@ -4,8 +4,12 @@
 #
 # From the npm registry only, with `npm ci` (exactly the locked versions). Node.js and npm come
 # from Debian's packages where they are missing (root or sudo needed only then).
+# With --chromium, also Debian's Chromium for the end-to-end test (tools/install-chromium.sh).
 set -euo pipefail
 cd "$(dirname "$0")"
+if [ "${1:-}" = "--chromium" ]; then
+    ../install-chromium.sh
+fi
 PROXY=node_modules/.bin/configurable-http-proxy
 if [ -x "$PROXY" ] && [ node_modules/.package-lock.json -nt package-lock.json ]; then
     exit 0
