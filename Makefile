@@ -17,20 +17,24 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
             JUPYTER_RUNTIME_DIR=$(CACHE)/jupyter/runtime JUPYTER_PLATFORM_DIRS=1 \
             PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1
 # Notebooks in 2 workers, one notebook per worker at a time: 74 s against 138 s serial for book/
-# on this 2-core machine (measured 2026-12-13, quiet machine).
-NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
+# on this 2-core machine (measured 2026-12-13, quiet machine). tests/nbval_numeric.py compares
+# the numbers in text outputs with a tolerance (per cell where its metadata says so).
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile \
+          -p tests.nbval_numeric
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book test-browser hub test-hub site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-perturbed test-browser hub test-hub site doctor coverage exercises notebooks bench clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
+	@echo "make reset-book   forget the notebooks Lab saved (my-notebooks/): the book as committed"
 	@echo "make test   run the whole test suite (creates .venv on first use)"
 	@echo "make bench  benchmarks against scikit-image/scipy/OpenCV"
 	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
 	@echo "make exercises   regenerate exercises/ from solutions/"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
+	@echo "make test-perturbed   nbval under other threads/SIMD/BLAS kernels, notebooks reversed"
 	@echo "make hub COURSE=course.toml   the course's JupyterHub for a class (see README, Instructors)"
 	@echo "make test-hub   a class of 21 on the hub, end to end (root; CI runs it)"
 
@@ -55,8 +59,16 @@ $(EDIT): $(STAMP) pyproject.toml
 
 venv: $(EDIT)
 
+# Lab saves the book's notebooks (and the exercise notebooks) into my-notebooks/, never into the
+# files git tracks (tools/lab.py); reset-book forgets those copies. lab-edit saves in place.
 lab: venv
 	@$(BIN)/python tools/lab.py
+
+lab-edit: venv
+	@$(BIN)/python tools/lab.py --edit-book
+
+reset-book:
+	rm -rf my-notebooks
 
 test: venv
 	@mkdir -p $(CACHE)
@@ -69,6 +81,12 @@ test-lib: venv
 
 test-book: venv
 	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) $(NOTEBOOKS) -p no:cacheprovider
+
+# nbval again, with other thread counts, numpy's SIMD dispatch narrowed to its baseline and other
+# OpenBLAS kernels, notebooks in reverse order: a stored output that only this machine's rounding
+# reproduces fails here, not on a user's CPU. CI runs it after `make test`.
+test-perturbed: venv
+	$(TEST_ENV) $(BIN)/python -m pytest $(NBVAL) --nbval-perturb $(NOTEBOOKS) -p no:cacheprovider
 
 # JupyterLab and the static site in Debian's Chromium (installed here where missing; never a
 # browser download). Screenshots in test-output/.

@@ -12,7 +12,7 @@ import numpy as np
 from scipy import ndimage as ndi
 
 from .. import _validate as v
-from ..geometry import angdiff, wrap_angle
+from ..geometry import angdiff, angle_of, wrap_angle
 
 __all__ = ["resample_curve", "sample_gradient", "fit_circle", "adjust_prior", "curve_support"]
 
@@ -71,7 +71,7 @@ def sample_gradient(s, phi, points):
     pts = v.as_points(points, "points", min_count=0)
     gx = ndi.map_coordinates(s * np.cos(phi), pts.T, order=1, mode="nearest")
     gy = ndi.map_coordinates(s * np.sin(phi), pts.T, order=1, mode="nearest")
-    return np.hypot(gx, gy), np.arctan2(gy, gx)
+    return np.hypot(gx, gy), angle_of(gy, gx)
 
 
 def fit_circle(points):
@@ -259,8 +259,8 @@ def curve_support(mask, curves, tol=3.0):
     Examples
     --------
     >>> m = np.zeros((10, 10), bool); m[5, :5] = True; m[0, 9] = True
-    >>> curve_support(m, [np.array([[5, c] for c in range(10)])], tol=1)
-    (0.6, 0.8333333333333334)
+    >>> [round(x, 12) for x in curve_support(m, [np.array([[5, c] for c in range(10)])], tol=1)]
+    [0.6, 0.833333333333]
     """
     m = v.as_array(mask, "mask", ndim=2, dtype_kind="bui") != 0
     tol = v.positive(tol, "tol")

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib import colormaps
 
 from .. import _validate as v
 from . import draw_points, image, subplots
@@ -34,7 +35,8 @@ def matrix(arr, ax=None, *, title=None, fmt="{:g}", undefined=None, cmap="Greys"
     text = fmt.format if isinstance(fmt, str) else fmt
     for (r, c), val in np.ndenumerate(a):
         label = "x" if und[r, c] else text(val)
-        light = not und[r, c] and abs(val) > 0.6 * max(abs(vmin), abs(vmax))
+        shade = colormaps[cmap](np.clip((val - vmin) / ((vmax - vmin) or 1.0), 0, 1))
+        light = not und[r, c] and 0.299 * shade[0] + 0.587 * shade[1] + 0.114 * shade[2] < 0.5
         ax.text(c, r, label, ha="center", va="center", fontsize=fontsize,
                 color="white" if light else "black")
     ax.set_xticks(np.arange(a.shape[1] + 1) - 0.5, minor=True)
@@ -100,6 +102,8 @@ def match_maps(img, template, maps, *, peaks=None, best=None, suptitle=None):
         Title -> (N, 2) (row, col) peak positions in map coordinates, marked with '+'.
     best : dict, optional
         Title -> 'max' or 'min': the best entry of that map is circled.
+
+    Each map carries its colour bar, so its values (an NCC of 1, an SSD of 0) can be read.
     """
     img = v.as_image(img, "img")
     t = v.as_image(template, "template")
@@ -111,7 +115,8 @@ def match_maps(img, template, maps, *, peaks=None, best=None, suptitle=None):
     for ax, (name, m) in zip(axes[2:], maps.items()):
         m = v.as_float_array(m, f"maps[{name!r}]", ndim=2)
         ext = (ox - 0.5, ox + m.shape[1] - 0.5, oy + m.shape[0] - 0.5, oy - 0.5)
-        ax.imshow(m, cmap="magma", extent=ext, interpolation="nearest")
+        shown = ax.imshow(m, cmap="magma", extent=ext, interpolation="nearest")
+        fig.colorbar(shown, ax=ax, shrink=0.7)
         ax.set_xlim(-0.5, img.shape[1] - 0.5)
         ax.set_ylim(img.shape[0] - 0.5, -0.5)
         ax.set_title(name)
