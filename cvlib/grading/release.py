@@ -38,7 +38,8 @@ TOP_FILES = ("environment.txt", "pyproject.toml", "tools/lab-overrides.json", "t
              "tests/nbval_sanitize.cfg")
 TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
-            "tests/test_bench.py", "tests/browser/", "cvlib/grading/")
+            "tests/test_bench.py", "tests/browser/", "cvlib/grading/", "tests/hub/",
+            "tests/test_deploy.py", "deploy/")
 DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site", "hub", "test-hub",
                    "lab-edit")
 MIN_LINE = 20
