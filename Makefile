@@ -21,7 +21,7 @@ TEST_ENV := MPLCONFIGDIR=$(CACHE)/matplotlib IPYTHONDIR=$(CACHE)/ipython \
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current-env -n 2 --dist loadfile
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench clean
+.PHONY: help venv lab test test-lib test-book test-browser site doctor coverage exercises notebooks bench mutation clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -29,6 +29,7 @@ help:
 	@echo "make bench  benchmarks against scikit-image/scipy/OpenCV"
 	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
 	@echo "make exercises   regenerate exercises/ from solutions/"
+	@echo "make mutation    mutation testing of the hidden tests: tests/exercises/MUTATION.md"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
 
@@ -92,6 +93,11 @@ notebooks: venv
 
 bench: venv
 	$(TEST_ENV) $(BIN)/python -m bench
+
+# Mutants of the SOLUTION blocks against the hidden tests (2 workers, <= 30 mutants per exercise,
+# seeded): writes tests/exercises/MUTATION.md. About 20 min on 2 cores.
+mutation: venv
+	$(TEST_ENV) $(BIN)/python tools/mutate.py --cap 30 --jobs 2
 
 clean:
 	rm -rf $(CACHE) .pytest_cache .hypothesis build *.egg-info

@@ -8,7 +8,7 @@ self-contained block; other exercises' blocks are added below without touching t
 import numpy as np
 import pytest
 
-from _expect import array, close, number, reference
+from _expect import array, boolean, close, fail, number, pair, reference, is_seq
 
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.1 - binocular range
@@ -48,11 +48,11 @@ def test_ex2_1_disparity_falls_with_distance_to_zero(impl):
     got = np.asarray(array(impl.ch02.disparity(z, F_EYE, D_EYE),
                            "disparity for depths from -0.1 m to -10^6 m", shape=z.shape), float)
     if not np.all(np.diff(got) < 0):
-        pytest.fail("disparity for depths from -0.1 m to -10^6 m: it must decrease strictly as "
-                    "the point moves away (as -z grows)", pytrace=False)
+        fail("disparity for depths from -0.1 m to -10^6 m: it must decrease strictly as "
+                    "the point moves away (as -z grows)")
     if not (0 < got[-1] < 1e-6):
-        pytest.fail("disparity of a point 10^6 m away: it must be positive and tend to 0 as "
-                    "z goes to minus infinity", pytrace=False)
+        fail("disparity of a point 10^6 m away: it must be positive and tend to 0 as "
+                    "z goes to minus infinity")
 
 
 @pytest.mark.points(3)
@@ -98,8 +98,8 @@ def test_ex2_7_integration_limits(impl):
     lo = array(lo, "rect_conv_limits(x) where the Rects do not overlap: lo", shape=out.shape)
     hi = array(hi, "rect_conv_limits(x) where the Rects do not overlap: hi", shape=out.shape)
     if not np.all(hi <= lo):
-        pytest.fail("rect_conv_limits(x) for x < 0 and x > 2: the interval must be empty "
-                    "(hi <= lo)", pytrace=False)
+        fail("rect_conv_limits(x) for x < 0 and x > 2: the interval must be empty "
+                    "(hi <= lo)")
 
 
 @pytest.mark.points(4)
@@ -117,18 +117,18 @@ def test_ex2_7_numeric_convolution_matches_the_closed_form(impl):
     for dx in (1e-3, 1e-2):
         case = f"numeric_rect_conv(dx={dx})"
         out = impl.ch02.numeric_rect_conv(dx)
-        if not (isinstance(out, (tuple, list)) and len(out) == 2):
-            pytest.fail(f"{case}: expected a pair (x, h)", pytrace=False)
+        if not (is_seq(out) and len(out) == 2):
+            fail(f"{case}: expected a pair (x, h)")
         x = np.asarray(array(out[0], f"{case}: x"), float)
         h = np.asarray(array(out[1], f"{case}: h", shape=x.shape), float)
         if x.ndim != 1 or not np.all(np.diff(x) > 0):
-            pytest.fail(f"{case}: x must be 1-D and increasing", pytrace=False)
+            fail(f"{case}: x must be 1-D and increasing")
         if x[0] > 0.01 or x[-1] < 1.99:
-            pytest.fail(f"{case}: x must cover 0 < x < 2", pytrace=False)
+            fail(f"{case}: x must cover 0 < x < 2")
         err = np.max(np.abs(h - _triangle(x)))
         if not err <= 2 * dx:
-            pytest.fail(f"{case}: h differs from the exact convolution by {err:.3g}, more than "
-                        f"2 dx", pytrace=False)
+            fail(f"{case}: h differs from the exact convolution by {err:.3g}, more than "
+                        f"2 dx")
         close(np.trapezoid(h, x), 1.0, f"{case}: the area under h (the product of the two "
               "Rects' areas)", rtol=3 * dx)
 
@@ -158,8 +158,7 @@ def test_ex2_2_naming_rule(impl):
     for opp, expected in cases.items():
         got = impl.ch02.name_color(np.array(opp))
         if not isinstance(got, str) or got != expected:
-            pytest.fail(f"name_color({opp}): not the colour the rule gives (got {got!r})",
-                        pytrace=False)
+            fail(f"name_color({opp}): not the colour the rule gives (got {got!r})")
 
 
 @pytest.mark.points(2)
@@ -167,7 +166,7 @@ def test_ex2_2_answers(impl):
     """answers_2_2 names the three colours of the exercise."""
     got = impl.ch02.answers_2_2()
     if list(got) != ["blue", "yellow", "yellow"]:
-        pytest.fail("answers_2_2(): at least one of the three names is wrong", pytrace=False)
+        fail("answers_2_2(): at least one of the three names is wrong")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -186,8 +185,7 @@ def test_ex2_3_six_distinct_neighbours_at_unit_distance(impl):
         nb = np.asarray(array(impl.ch02.hex_neighbors(i, j), case, shape=(6, 2)))
         if len({tuple(int(v) for v in row) for row in nb}) != 6 or any(
                 tuple(row) == (i, j) for row in nb.tolist()):
-            pytest.fail(f"{case}: the six neighbours must be distinct and differ from the cell",
-                        pytrace=False)
+            fail(f"{case}: the six neighbours must be distinct and differ from the cell")
         centre = _xy(impl, i, j, f"hex_to_xy({i}, {j})")
         dist = np.hypot(*(_xy(impl, nb[:, 0], nb[:, 1], f"hex_to_xy of {case}") - centre).T)
         close(dist, np.ones(6), f"{case}: distances of the neighbours' centres", rtol=1e-9)
@@ -202,6 +200,9 @@ def test_ex2_3_distance_is_euclidean_between_centres(impl):
     a, b = rng.integers(-30, 30, (1000, 2)), rng.integers(-30, 30, (1000, 2))
     xy = lambda p: _xy(impl, p[:, 0], p[:, 1], "hex_to_xy of 1000 random cells")
     expected = np.hypot(*(xy(a) - xy(b)).T)
+    if not np.all(expected[np.any(a != b, axis=1)] > 0.99):
+        fail("hex_to_xy of 1000 random cells: different cells must have centres at least one "
+             "spacing apart")
     close(impl.ch02.hex_distance(a, b), expected, "hex_distance of 1000 random pairs",
           rtol=1e-9, atol=1e-9)
 
@@ -212,12 +213,15 @@ def test_ex2_3_metric_axioms_and_translation_invariance(impl):
     rng = np.random.default_rng(230)
     p, q, r = (rng.integers(-10, 10, (300, 2)) for _ in range(3))
     dist = lambda a, b: np.asarray(impl.ch02.hex_distance(a, b), float)
+    differ = np.any(p != q, axis=1)
+    if not np.all(dist(p[differ], q[differ]) >= 1 - 1e-9):
+        fail("hex_distance between two different cells must be at least 1 (the spacing)")
     if not np.allclose(dist(p, p), 0, atol=1e-12):
-        pytest.fail("hex_distance(a, a) must be 0", pytrace=False)
+        fail("hex_distance(a, a) must be 0")
     if not np.allclose(dist(p, q), dist(q, p), atol=1e-12):
-        pytest.fail("hex_distance(a, b) must equal hex_distance(b, a)", pytrace=False)
+        fail("hex_distance(a, b) must equal hex_distance(b, a)")
     if np.any(dist(p, q) + dist(q, r) < dist(p, r) - 1e-9):
-        pytest.fail("hex_distance violates the triangle inequality", pytrace=False)
+        fail("hex_distance violates the triangle inequality")
     step = np.array([2, 2])
     close(dist(p + step, q + step), dist(p, q), "hex_distance after moving both cells by "
           "(2, 2)", rtol=1e-12, atol=1e-12)
@@ -231,13 +235,12 @@ def test_ex2_3_centres_form_a_regular_hexagonal_lattice(impl):
     d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(d, np.inf)
     if d.min() < 0.99:
-        pytest.fail("hex_to_xy: two cells have centres less than 1 apart (or coincide)",
-                    pytrace=False)
+        fail("hex_to_xy: two cells have centres less than 1 apart (or coincide)")
     inner = np.hypot(*xy.T) < 2.5
     counts = np.sum(d[inner] < 1.01, axis=1)
     if not np.all(counts == 6):
-        pytest.fail("hex_to_xy: a cell near the origin does not have exactly 6 neighbours "
-                    "at distance 1", pytrace=False)
+        fail("hex_to_xy: a cell near the origin does not have exactly 6 neighbours "
+                    "at distance 1")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -277,8 +280,8 @@ def test_ex2_4_the_graphical_answer(impl):
     for u0, off in [(1.0, 0.1), (2.5, 0.03), (0.4, -0.7)]:
         close(impl.ch02.reconstructed_cosine(x, u0, off), np.full(11, np.cos(2 * np.pi * u0 * off)),
               f"reconstructed_cosine(x, u0={u0}, x_offset={off})", rtol=1e-12, atol=1e-12)
-    if impl.ch02.is_reconstruction_original_2_4() is not False:
-        pytest.fail("is_reconstruction_original_2_4(): not the right answer", pytrace=False)
+    if boolean(impl.ch02.is_reconstruction_original_2_4(), "is_reconstruction_original_2_4()"):
+        fail("is_reconstruction_original_2_4(): not the right answer")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -324,10 +327,10 @@ def test_ex2_5_rectangular_rates(impl):
         close(got, [2 * rho, np.sqrt(3) * rho], f"rect_min_rates({rho})", rtol=1e-12)
     us, vs = (float(x) for x in impl.ch02.rect_min_rates(1.0))
     if _overlap_area((us, 0.0), (0.0, vs), 1.0) > 1e-9:
-        pytest.fail("rect_min_rates(1): the replicas on that lattice overlap", pytrace=False)
+        fail("rect_min_rates(1): the replicas on that lattice overlap")
     if _overlap_area((0.95 * us, 0.0), (0.0, 0.95 * vs), 1.0) == 0:
-        pytest.fail("rect_min_rates(1): 5% lower rates would still not make the replicas "
-                    "overlap, so the rates are not the smallest", pytrace=False)
+        fail("rect_min_rates(1): 5% lower rates would still not make the replicas "
+                    "overlap, so the rates are not the smallest")
 
 
 @pytest.mark.points(3)
@@ -342,10 +345,10 @@ def test_ex2_5_hexagonal_lattice(impl):
         close(cos, 0.5, f"hex_lattice({rho}): the angle between the vectors", rtol=1e-9)
     t = _lattice(array(impl.ch02.hex_lattice(1.0), "hex_lattice(1.0)", shape=(2, 2)))
     if _overlap_area(*t, 1.0) > 1e-9:
-        pytest.fail("hex_lattice(1): the replicas on that lattice overlap", pytrace=False)
+        fail("hex_lattice(1): the replicas on that lattice overlap")
     if _overlap_area(*_lattice(t, 0.95), 1.0) == 0:
-        pytest.fail("hex_lattice(1): a 5% smaller lattice would still not overlap, so it is "
-                    "not the sparsest", pytrace=False)
+        fail("hex_lattice(1): a 5% smaller lattice would still not overlap, so it is "
+                    "not the sparsest")
 
 
 @pytest.mark.points(1)
@@ -449,7 +452,7 @@ def test_ex2_9_answers(impl):
     """answers_2_9 classifies the four images."""
     got = [bool(x) for x in impl.ch02.answers_2_9()]
     if got != [True, False, False, False]:
-        pytest.fail("answers_2_9(): at least one of the four answers is wrong", pytrace=False)
+        fail("answers_2_9(): at least one of the four answers is wrong")
 
 
 @pytest.mark.points(2)
@@ -465,8 +468,8 @@ def test_ex2_9_alias_of_image_b(impl):
         mid = n + 0.37 * delta
         b_mid = np.cos(np.pi * mid / (2 * delta)) * np.cos(3 * np.pi * mid / (4 * delta))
         if np.allclose(np.asarray(impl.ch02.aliased_version_b(mid, delta), float), b_mid):
-            pytest.fail(f"aliased_version_b(x, {delta}) equals (b) between the samples too: it "
-                        "must be the band-limited alias, not (b) itself", pytrace=False)
+            fail(f"aliased_version_b(x, {delta}) equals (b) between the samples too: it "
+                        "must be the band-limited alias, not (b) itself")
 
 
 @pytest.mark.points(2)

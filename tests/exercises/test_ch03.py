@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 # --- Exercises 3.1-3.3 ---
-from _expect import array, close, reference
+from _expect import array, close, reference, is_seq, fail
 
 import cvlib
 from cvlib.data.step_edges import step_edge, step_volume
@@ -86,6 +86,12 @@ def test_ex3_2_kernel_values(impl):
     for idx in [(4, 2, 2), (4, 3, 2), (3, 4, 4), (4, 4, 4), (0, 1, 3), (3, 2, 0)]:
         o = np.array(idx) - 2.0
         close(k[idx], o[0] / np.linalg.norm(o), f"zh_kernel(5) at index {idx}", rtol=0, atol=1e-12)
+    for size in (7, 9):
+        k = array(impl.ch03.zh_kernel(size), f"zh_kernel({size})", shape=(size,) * 3)
+        o = np.indices((size,) * 3) - size // 2.0
+        r = np.sqrt((o ** 2).sum(axis=0))
+        expected = np.divide(o[0], r, out=np.zeros_like(r), where=r > 0)
+        close(k, expected, f"zh_kernel({size})", rtol=1e-12, scale=1.0)
 
 
 @pytest.mark.points(1)
@@ -113,6 +119,22 @@ def test_ex3_2_normal_of_a_unit_step(impl):
 
 
 @pytest.mark.points(2)
+def test_ex3_2_normal_of_any_volume(impl):
+    """zh_normal is the three projections of Eq. 3.32 (correlation form) on any volume."""
+    rng = np.random.default_rng(32)
+    for size in (3, 5, 7):
+        f = rng.normal(size=(size,) * 3)
+        o = np.indices((size,) * 3) - size // 2.0
+        r = np.sqrt((o ** 2).sum(axis=0))
+        r[(size // 2,) * 3] = np.inf
+        expected = np.array([np.sum(o[k] / r * f) for k in range(3)])
+        n = array(impl.ch03.zh_normal(f.copy()), f"zh_normal of a random {size}^3 volume",
+                  shape=(3,))
+        close(n, expected, f"zh_normal of a random {size}^3 volume", rtol=1e-9,
+              scale=np.abs(f).sum())
+
+
+@pytest.mark.points(2)
 def test_ex3_2_normals_of_planar_steps(impl):
     rng = np.random.default_rng(7)
     for size in (3, 5):
@@ -123,17 +145,16 @@ def test_ex3_2_normals_of_planar_steps(impl):
             n = array(impl.ch03.zh_normal(step_volume(normal, size=size, supersample=12)),
                       f"zh_normal on a {size}^3 planar step", shape=(3,))
             if not np.linalg.norm(n) > 0:
-                pytest.fail(f"zh_normal returned a zero vector on a {size}^3 planar step",
-                            pytrace=False)
+                fail(f"zh_normal returned a zero vector on a {size}^3 planar step")
             worst = max(worst, np.degrees(np.arccos(np.clip(n @ normal / np.linalg.norm(n), -1, 1))))
         if worst >= 7.0:
-            pytest.fail(f"zh_normal on 20 random planar steps ({size}^3): the angle to the true "
-                        f"normal reached {worst:.1f} degrees (must stay below 7)", pytrace=False)
+            fail(f"zh_normal on 20 random planar steps ({size}^3): the angle to the true "
+                        f"normal reached {worst:.1f} degrees (must stay below 7)")
 
 
 def _offsets(result, case):
-    if not isinstance(result, (tuple, list)) or len(result) != 2:
-        pytest.fail(f"{case}: end_neighbours must return (ahead, behind)", pytrace=False)
+    if not is_seq(result) or len(result) != 2:
+        fail(f"{case}: end_neighbours must return (ahead, behind)")
     return [array(r, f"{case}, {name}", shape=(3, 2)) for r, name in zip(result, ("ahead", "behind"))]
 
 
@@ -141,25 +162,22 @@ def _offsets(result, case):
 def test_ex3_3_end_neighbours_horizontal(impl):
     ahead, behind = _offsets(impl.ch03.end_neighbours(0.0), "end_neighbours(0)")
     if tuple(ahead[0]) != (0, 1) or tuple(behind[0]) != (0, -1):
-        pytest.fail("end_neighbours(0): the central neighbours ahead/behind are wrong",
-                    pytrace=False)
+        fail("end_neighbours(0): the central neighbours ahead/behind are wrong")
     if {tuple(p) for p in ahead} != {(0, 1), (-1, 1), (1, 1)} or \
             {tuple(p) for p in behind} != {(0, -1), (-1, -1), (1, -1)}:
-        pytest.fail("end_neighbours(0): the three neighbours at an end are wrong", pytrace=False)
+        fail("end_neighbours(0): the three neighbours at an end are wrong")
 
 
 @pytest.mark.points(1)
 def test_ex3_3_end_neighbours_diagonal_and_vertical(impl):
     ahead, behind = _offsets(impl.ch03.end_neighbours(np.pi / 4), "end_neighbours(pi/4)")
     if tuple(ahead[0]) != (1, 1) or {tuple(p) for p in ahead} != {(1, 1), (0, 1), (1, 0)}:
-        pytest.fail("end_neighbours(pi/4) (down-right on screen): the neighbours ahead are wrong",
-                    pytrace=False)
+        fail("end_neighbours(pi/4) (down-right on screen): the neighbours ahead are wrong")
     if {tuple(p) for p in behind} != {(-1, -1), (0, -1), (-1, 0)}:
-        pytest.fail("end_neighbours(pi/4): the neighbours behind are wrong", pytrace=False)
+        fail("end_neighbours(pi/4): the neighbours behind are wrong")
     ahead, behind = _offsets(impl.ch03.end_neighbours(-np.pi / 2), "end_neighbours(-pi/2)")
     if tuple(ahead[0]) != (-1, 0) or tuple(behind[0]) != (1, 0):
-        pytest.fail("end_neighbours(-pi/2) (up on screen): the central neighbours are wrong",
-                    pytrace=False)
+        fail("end_neighbours(-pi/2) (up on screen): the central neighbours are wrong")
 
 
 def _line_scene():
@@ -176,10 +194,10 @@ def test_ex3_3_gap_in_a_line_fills(impl):
     C = array(impl.ch03.relax_gradient_edges(mag, theta, 0.2, 0.1, 5),
               "relax_gradient_edges on a line with a two-pixel gap", shape=mag.shape)
     if not (C[5, 7] >= 0.9 and C[5, 8] >= 0.9):
-        pytest.fail("relax_gradient_edges: a two-pixel weak gap in a strong straight line was "
-                    "not filled in after 5 iterations", pytrace=False)
+        fail("relax_gradient_edges: a two-pixel weak gap in a strong straight line was "
+                    "not filled in after 5 iterations")
     if not np.all(C[5, :7] >= 0.99):
-        pytest.fail("relax_gradient_edges: the strong line itself lost confidence", pytrace=False)
+        fail("relax_gradient_edges: the strong line itself lost confidence")
 
 
 @pytest.mark.points(1)
@@ -201,8 +219,8 @@ def test_ex3_3_perpendicular_neighbour_is_not_reinforced(impl):
     C = array(impl.ch03.relax_gradient_edges(mag, theta, 0.2, 0.1, 1),
               "relax_gradient_edges with a perpendicular weak pixel", shape=mag.shape)
     if C[6, 8] > 0.2 + 1e-9:
-        pytest.fail("relax_gradient_edges: a weak pixel beside a line, but at right angles to "
-                    "it, was incremented", pytrace=False)
+        fail("relax_gradient_edges: a weak pixel beside a line, but at right angles to "
+                    "it, was incremented")
     aligned = mag.copy()
     aligned[5, 8] = 0.2                      # the same weak value, but part of the line
     C2 = array(impl.ch03.relax_gradient_edges(aligned, theta, 0.2, 0.1, 1),
@@ -218,8 +236,8 @@ def test_ex3_3_parallel_row_beside_a_line_does_not_grow(impl):
     C = array(impl.ch03.relax_gradient_edges(mag, theta, 0.2, 0.1, 5),
               "relax_gradient_edges on a line with a gap", shape=mag.shape)
     if np.any(C[4] > 1e-9) or np.any(C[6] > 1e-9):
-        pytest.fail("relax_gradient_edges: the empty rows beside a strong line gained confidence "
-                    "(a neighbour beside the edge is not a continuation of it)", pytrace=False)
+        fail("relax_gradient_edges: the empty rows beside a strong line gained confidence "
+                    "(a neighbour beside the edge is not a continuation of it)")
 
 
 @pytest.mark.points(1)
@@ -229,8 +247,62 @@ def test_ex3_3_diagonal_gap_fills(impl):
     C = array(impl.ch03.relax_gradient_edges(mag, np.full((12, 12), np.pi / 4), 0.2, 0.1, 5),
               "relax_gradient_edges on a diagonal line with a gap", shape=(12, 12))
     if not (C[5, 5] >= 0.9 and C[6, 6] >= 0.9):
-        pytest.fail("relax_gradient_edges: a gap in a diagonal line (theta = pi/4) was not "
-                    "filled in after 5 iterations", pytrace=False)
+        fail("relax_gradient_edges: a gap in a diagonal line (theta = pi/4) was not "
+                    "filled in after 5 iterations")
+
+
+def _relax_reference(mag, theta, delta, q, n_iter):
+    """Prager's relaxation for pixel edges as the docstring states it, one pixel at a time."""
+    C = mag / mag.max()
+    H, W = C.shape
+    step = lambda k: (int(round(np.sin(k * np.pi / 4))), int(round(np.cos(k * np.pi / 4))))
+    table = {(0, 0): -1, (0, 2): -1, (0, 3): -1, (1, 1): 1, (1, 2): 1, (1, 3): 1}
+    for _ in range(n_iter):
+        new = C.copy()
+        for i in range(H):
+            for j in range(W):
+                t = theta[i, j]
+                base = int(np.round(t / (np.pi / 4)))
+                types = []
+                for dirs in ((base, base - 1, base + 1), (base + 4, base + 3, base + 5)):
+                    vals = []
+                    for k in dirs:
+                        dr, dc = step(k % 8)
+                        r, c = i + dr, j + dc
+                        if not (0 <= r < H and 0 <= c < W):
+                            vals.append(0.0)
+                            continue
+                        tn = theta[r, c]
+                        w = abs(np.cos(tn - t)) * max(0.0, 1 - abs(dr * np.cos(tn) - dc * np.sin(tn)))
+                        vals.append(C[r, c] * w)
+                    a, b, cc = sorted(vals, reverse=True)
+                    m = max(a, q)
+                    conf = [(m - a) * (m - b) * (m - cc), a * (m - b) * (m - cc),
+                            a * b * (m - cc), a * b * cc]
+                    types.append(int(np.argmax(conf)))
+                key = tuple(sorted(types))
+                new[i, j] = min(1.0, max(0.0, C[i, j] + delta * table.get(key, 0)))
+        C = new
+    return C
+
+
+@pytest.mark.points(3)
+def test_ex3_3_relaxation_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(33)
+    for shape, delta, q, n_iter in [((9, 12), 0.2, 0.1, 3), ((10, 8), 0.15, 0.05, 2)]:
+        # a few noisy lines in random directions, plus clutter
+        mag = 0.3 * rng.random(shape)
+        theta = rng.uniform(-np.pi, np.pi, shape)
+        r0 = shape[0] // 2
+        mag[r0, :] = 0.8 + 0.2 * rng.random(shape[1])
+        theta[r0, :] = rng.normal(0, 0.1, shape[1])
+        mag[:, 2] = 0.7
+        theta[:, 2] = np.pi / 2 + rng.normal(0, 0.1, shape[0])
+        C = array(impl.ch03.relax_gradient_edges(mag.copy(), theta.copy(), delta, q, n_iter),
+                  f"relax_gradient_edges on a {shape} image", shape=shape)
+        close(C, _relax_reference(mag, theta, delta, q, n_iter),
+              f"relax_gradient_edges on a {shape[0]} x {shape[1]} image of lines and clutter, "
+              f"delta={delta}, q={q}, {n_iter} iterations", rtol=1e-9, scale=1.0)
 
 
 @pytest.mark.points(1)
@@ -240,7 +312,7 @@ def test_ex3_3_output_range_and_shape(impl):
     C = array(impl.ch03.relax_gradient_edges(mag, theta, 0.3, 0.1, 4),
               "relax_gradient_edges on random data", shape=(9, 12))
     if not (np.all(np.isfinite(C)) and C.min() >= 0 and C.max() <= 1):
-        pytest.fail("relax_gradient_edges: confidences must stay within [0, 1]", pytrace=False)
+        fail("relax_gradient_edges: confidences must stay within [0, 1]")
 
 
 # --- Exercises 3.4-3.7 ---
@@ -266,16 +338,17 @@ def _angle_deg(a, b):
 
 def _light(impl, normals, intensities, case, **kw):
     result = impl.ch03.estimate_light(normals, intensities, **kw)
-    if not isinstance(result, (tuple, list)) or len(result) != 2:
-        pytest.fail(f"{case}: estimate_light must return (source, albedo)", pytrace=False)
+    if not is_seq(result) or len(result) != 2:
+        fail(f"{case}: estimate_light must return (source, albedo)")
     return array(result[0], case + ", source", shape=(3,)), number(result[1], case + ", albedo")
 
 
 @pytest.mark.points(2)
-@pytest.mark.parametrize("ps, qs", [(0.0, 0.0), (0.7, 0.2), (-0.4, 0.9)])
+@pytest.mark.parametrize("ps, qs", [(0.0, 0.0), (0.7, 0.2), (-0.4, 0.9)],
+                         ids=["first", "second", "third"])
 def test_ex3_4_light_exact_without_noise(impl, ps, qs):
     normals, intensities = _sphere((ps, qs), albedo=0.6)
-    case = f"noise-free sphere lit from gradient ({ps}, {qs})"
+    case = "a noise-free calibration sphere"
     s, albedo = _light(impl, normals, intensities, case)
     close(s, cvlib.reflectance.source_direction(ps, qs), case + ", source direction", atol=1e-6)
     close(albedo, 0.6, case + ", albedo", rtol=1e-6)
@@ -290,8 +363,7 @@ def test_ex3_4_light_with_noise_excludes_shadow(impl, seed):
     s, albedo = _light(impl, normals, intensities, case, tau=0.03)
     err = _angle_deg(s, cvlib.reflectance.source_direction(0.5, -0.3))
     if not err < 0.5:
-        pytest.fail(f"{case}: the source direction is off by {err:.2f} degrees (allowed 0.5)",
-                    pytrace=False)
+        fail(f"{case}: the source direction is off by {err:.2f} degrees (allowed 0.5)")
     close(albedo, 0.8, case + ", albedo", rtol=0.01)
 
 
@@ -319,44 +391,54 @@ def test_ex3_5_flow_upsample(impl):
           "a linear flow field carried down one level, u (interior)", atol=1e-9)
     close(np.asarray(v2)[inner], (2 * 0.05 * ((fr + 0.5) / 2 - 0.5))[inner],
           "a linear flow field carried down one level, v (interior)", atol=1e-9)
+    # an ordinary field and an odd target size: bilinear at (r + 0.5) / 2 - 0.5, doubled
+    from scipy.interpolate import RegularGridInterpolator
+    rng = np.random.default_rng(35)
+    u, v = rng.normal(size=(7, 9)), rng.normal(size=(7, 9))
+    u2, v2 = impl.ch03.flow_upsample(u.copy(), v.copy(), (13, 18))
+    fr, fc = np.mgrid[0:13, 0:18].astype(float)
+    pts = np.column_stack([((fr + 0.5) / 2 - 0.5).ravel(), ((fc + 0.5) / 2 - 0.5).ravel()])
+    inside = (pts[:, 0] >= 0) & (pts[:, 0] <= 6) & (pts[:, 1] >= 0) & (pts[:, 1] <= 8)
+    for got, a, name in ((u2, u, "u"), (v2, v, "v")):
+        ref = 2 * RegularGridInterpolator((np.arange(7.0), np.arange(9.0)), a)(pts[inside])
+        got = array(got, f"a random 7 x 9 flow carried to 13 x 18, {name}", shape=(13, 18))
+        close(got.ravel()[inside], ref, f"a random 7 x 9 flow carried to 13 x 18, {name} "
+              "(where the sample positions fall inside the coarse grid)", rtol=1e-9, scale=1.0)
 
 
 @reference
-def _big_motion():
+def _big_motion(u=4.0, v=-3.0):
     tex = ndi.gaussian_filter(np.random.default_rng(0).normal(size=(128, 128)), 3)
     tex = (tex - tex.min()) / (tex.max() - tex.min())
-    return tex, ndi.shift(tex, (-3.0, 4.0), order=3, mode="wrap")     # (u, v) = (4, -3)
+    return tex, ndi.shift(tex, (v, u), order=3, mode="wrap")
 
 
 @reference
-def _single_level_error():
+def _single_level_error(u=4.0, v=-3.0):
     """Mean flow error of plain (one-level) Horn-Schunck on the large motion (interior)."""
-    f0, f1 = _big_motion()
+    f0, f1 = _big_motion(u, v)
     us, vs = cvlib.flow.horn_schunck(f0, f1, lam=0.1, n_iter=300)
     inner = (slice(16, -16), slice(16, -16))
-    return float(np.hypot(us - 4.0, vs + 3.0)[inner].mean())
-
-
-@pytest.fixture(scope="module")
-def big_motion():
-    return tuple(a.copy() for a in _big_motion())
+    return float(np.hypot(us - u, vs - v)[inner].mean())
 
 
 @pytest.mark.points(4)
-def test_ex3_5_pyramid_recovers_a_large_motion(impl, big_motion):
-    f0, f1 = big_motion
+@pytest.mark.parametrize("motion", [(4.0, -3.0), (-2.5, 3.5)], ids=["first", "second"])
+def test_ex3_5_pyramid_recovers_a_large_motion(impl, motion):
+    mu, mv = motion
+    f0, f1 = (a.copy() for a in _big_motion(mu, mv))
     result = impl.ch03.horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=100)
-    case = "coarse-to-fine flow of a texture moving by (4, -3) px"
+    case = "coarse-to-fine flow of a texture moving by several pixels"
     u = array(result[0], case + ", u", shape=(128, 128))
     v = array(result[1], case + ", v", shape=(128, 128))
     inner = (slice(16, -16), slice(16, -16))
-    close(u[inner].mean(), 4.0, case + ", mean u over the interior", rtol=0.1)
-    close(v[inner].mean(), -3.0, case + ", mean v over the interior", rtol=0.1)
-    pyramid_error = np.hypot(u - 4.0, v + 3.0)[inner].mean()
-    single_error = _single_level_error()
+    close(u[inner].mean(), mu, case + ", mean u over the interior", rtol=0.1)
+    close(v[inner].mean(), mv, case + ", mean v over the interior", rtol=0.1)
+    pyramid_error = np.hypot(u - mu, v - mv)[inner].mean()
+    single_error = _single_level_error(mu, mv)
     if not single_error >= 2 * pyramid_error:
-        pytest.fail(f"{case}: the pyramid is not clearly better than one level (mean error "
-                    f"{pyramid_error:.3f} px against {single_error:.3f} px)", pytrace=False)
+        fail(f"{case}: the pyramid is not clearly better than one level (its mean error "
+                    "is more than half that of plain Horn-Schunck)")
 
 
 @pytest.mark.points(1)
@@ -365,8 +447,8 @@ def test_ex3_5_one_level_is_plain_horn_schunck_on_small_motion(impl):
                                             kind="texture")
     u, v = impl.ch03.horn_schunck_pyramid(frames[0], frames[1], levels=1, lam=0.05, n_iter=400)
     inner = (slice(8, -8), slice(8, -8))
-    close(np.asarray(u)[inner].mean(), 0.3, "one level, motion (0.3, 0.2), mean u", rtol=0.1)
-    close(np.asarray(v)[inner].mean(), 0.2, "one level, motion (0.3, 0.2), mean v", rtol=0.1)
+    close(np.asarray(u)[inner].mean(), 0.3, "one level, a small motion, mean u", rtol=0.1)
+    close(np.asarray(v)[inner].mean(), 0.2, "one level, a small motion, mean v", rtol=0.1)
 
 
 def _random_triples(n, seed):
@@ -385,8 +467,7 @@ def test_ex3_6_grazing_reflectance_range(impl):
         L = array(impl.ch03.grazing_reflectance(ci, ce, cg, F0=F0, n=n),
                   f"500 random geometries, F0={F0}, n={n}", shape=(500,))
         if not (np.all(np.isfinite(L)) and L.min() >= -1e-12 and L.max() <= 1 + 1e-12):
-            pytest.fail(f"500 random geometries, F0={F0}, n={n}: radiance outside [0, 1]",
-                        pytrace=False)
+            fail(f"500 random geometries, F0={F0}, n={n}: radiance outside [0, 1]")
 
 
 @pytest.mark.points(2)
@@ -397,7 +478,23 @@ def test_ex3_6_fresnel_weight_grows_toward_grazing(impl):
     close(F[0], 0.04, "F at normal incidence", rtol=1e-9)
     close(F[-1], 1.0, "F at grazing incidence", atol=1e-9)
     if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[10:]) > 0)):
-        pytest.fail("F(i) for i = 0..90 degrees: not increasing", pytrace=False)
+        fail("F(i) for i = 0..90 degrees: not increasing")
+
+
+@pytest.mark.points(3)
+def test_ex3_6_exact_values_at_ordinary_geometries(impl):
+    """Schlick's weight and the mixed reflectance against the formulas, at random geometries
+    (where F(i) differs from any constant: the weight must depend on the angle)."""
+    ci, ce, cg = _random_triples(300, 2)
+    for F0, n in ((0.04, 20), (0.25, 3), (0.6, 8)):
+        F = F0 + (1 - F0) * (1 - np.clip(ci, 0, 1)) ** 5
+        close(impl.ch03.fresnel_weight(ci.copy(), F0=F0), F,
+              f"fresnel_weight at 300 random incidence angles, F0={F0}", rtol=1e-9, scale=1.0)
+        C = np.where(ci > 0, np.maximum(2 * ci * ce - cg, 0), 0)
+        L = F * C ** n + (1 - F) * np.maximum(ci, 0)
+        close(impl.ch03.grazing_reflectance(ci.copy(), ce.copy(), cg.copy(), F0=F0, n=n), L,
+              f"grazing_reflectance at 300 random geometries, F0={F0}, n={n}", rtol=1e-9,
+              scale=1.0)
 
 
 @pytest.mark.points(2)
@@ -418,8 +515,8 @@ def test_ex3_6_specular_share_increases_at_the_mirror(impl):
     F = np.asarray(impl.ch03.fresnel_weight(ci, F0=0.04), float)
     share = F / L
     if not (np.all(np.diff(share) > 0) and share[-1] > 0.5):
-        pytest.fail("mirror geometry, incidence 0..85 degrees: the specular share of the "
-                    "radiance does not grow toward grazing incidence", pytrace=False)
+        fail("mirror geometry, incidence 0..85 degrees: the specular share of the "
+                    "radiance does not grow toward grazing incidence")
 
 
 # Exercise 3.7: a reference energy and gradient, written independently of the solution: the
@@ -514,8 +611,8 @@ def test_ex3_7_gradient_matches_finite_differences(impl, smooth):
     got = np.concatenate([gp[inside], gq[inside]])
     rel = np.linalg.norm(got - numeric) / np.linalg.norm(numeric)
     if not rel < 1e-5:
-        pytest.fail(f"{case}: relative difference {rel:.1e} from finite differences "
-                    "(allowed 1e-5)", pytrace=False)
+        fail(f"{case}: relative difference {rel:.1e} from finite differences "
+                    "(allowed 1e-5)")
 
 
 @pytest.mark.points(2)
@@ -531,8 +628,8 @@ def test_ex3_7_gradient_descent_decreases_the_energy(impl, lam):
             pp, qq = pp - step * np.asarray(gp, float), qq - step * np.asarray(gq, float)
             energies.append(_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth))
         if not np.all(np.diff(energies) < 0):
-            pytest.fail(f"100 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
-                        "the energy does not decrease at every step", pytrace=False)
+            fail(f"100 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
+                        "the energy does not decrease at every step")
 
 
 @reference
@@ -573,6 +670,39 @@ def test_ex3_7_minimiser_is_a_fixed_point_of_the_update(impl, minimiser):
     close(array(q_new, case + ", q", shape=qstar.shape), qstar, case + ", q", rtol=0, atol=1e-5)
 
 
+def _ref_update(p, q, I, lam, ps, qs, smooth):
+    """Solve dE/dp_ij = 0 for p_ij with R, R_p, R_q frozen at the current field:
+    (D^T D p)_ij = (I - R) R_p / lam, i.e. p_ij = ((I - R) R_p / lam - off-diagonal) / diagonal."""
+    R, Rp, Rq = (f(p, q) for f in cvlib.shading.lambert_R(ps, qs))
+    D = _operators(p.shape[0], smooth)
+    M = (D.T @ D).tocsr()
+    diag = M.diagonal().reshape(p.shape)
+    out = []
+    for a, Ra in ((p, Rp), (q, Rq)):
+        off = (M @ a.ravel()).reshape(a.shape) - diag * a
+        b = a.copy()
+        inside = _interior(a.shape[0])
+        with np.errstate(divide="ignore", invalid="ignore"):   # diag is 0 only on the frame
+            b[inside] = (((I - R) * Ra / lam - off) / diag)[inside]
+        out.append(b)
+    return out
+
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("smooth", ["gradient", "laplacian"])
+def test_ex3_7_update_at_ordinary_inputs(impl, smooth):
+    """The update itself, away from the minimum: a wrong step size or neighbour weights would
+    still leave the minimiser fixed, so the minimiser alone does not judge it."""
+    for seed, lam in ((4, 0.5), (5, 0.07)):
+        p, q, I = _field(seed)
+        case = f"one update of a random 12 x 12 field ({smooth} smoothness, lam={lam})"
+        p_new, q_new = impl.ch03.sfs_total_update(p.copy(), q.copy(), I.copy(), lam, 0.3, -0.2,
+                                                  smooth=smooth)
+        ep, eq = _ref_update(p, q, I, lam, 0.3, -0.2, smooth)
+        close(array(p_new, case + ", p", shape=p.shape), ep, case + ", p", rtol=1e-9, scale=1.0)
+        close(array(q_new, case + ", q", shape=q.shape), eq, case + ", q", rtol=1e-9, scale=1.0)
+
+
 @pytest.mark.points(1)
 def test_ex3_7_update_is_not_a_plain_average(impl, minimiser):
     """A field away from the minimum must move (guards against returning the input)."""
@@ -581,5 +711,5 @@ def test_ex3_7_update_is_not_a_plain_average(impl, minimiser):
     p_new, _ = impl.ch03.sfs_total_update(p0, q0, I, 0.5, 0.3, 0.2, smooth=smooth)
     p_new = np.asarray(p_new, float)
     if np.allclose(p_new[2:-2, 2:-2], p0[2:-2, 2:-2]):
-        pytest.fail(f"update of a random field ({smooth}): nothing changed", pytrace=False)
+        fail(f"update of a random field ({smooth}): nothing changed")
     close(p_new[~_interior()], p0[~_interior()], f"update ({smooth}): the fixed frame", atol=0)

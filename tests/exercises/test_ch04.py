@@ -12,11 +12,11 @@ from skimage.transform import hough_circle
 
 import cvlib
 
-from _expect import array, close, equal, number, reference
+from _expect import array, close, equal, number, reference, is_seq, fail, _fail
 
 
 def _fail(msg):
-    pytest.fail(msg, pytrace=False)
+    fail(msg)
 
 
 # --- Exercise 4.1 -------------------------------------------------------------------------------------
@@ -50,7 +50,7 @@ def _step(seed, flat_rows=None, level=None):
 
 def _crack_result(impl, f, case, eps=1e-3):
     out = impl.ch04.crack_edge_search(f, (0, 10), (20, 10), eps=eps)
-    if not isinstance(out, (tuple, list)) or len(out) != 2:
+    if not is_seq(out) or len(out) != 2:
         _fail(f"{case}: crack_edge_search must return (vertices, cost)")
     verts = array(out[0], case + ", vertices", dtype_kind="iuf")
     if verts.ndim != 2 or verts.shape[1] != 2:
@@ -94,16 +94,21 @@ K_GRID = np.round(np.arange(0.005, 0.0401, 0.0025), 4)
 
 
 @pytest.mark.points(3)
-def test_ex4_2_parabola_analytic_points(impl):
-    x = 64 + np.linspace(-40, 40, 200)
-    y = 40 + 0.02 * (x - 64) ** 2
-    A = array(impl.ch04.hough_parabola(np.column_stack([y, x]), 2 * 0.02 * (x - 64), K_GRID,
+@pytest.mark.parametrize("k, r0, c0, half", [(0.02, 40, 64, 40), (0.0325, 21, 77, 30)],
+                         ids=["first", "second"])
+def test_ex4_2_parabola_analytic_points(impl, k, r0, c0, half):
+    x = c0 + np.linspace(-half, half, 200)
+    y = r0 + k * (x - c0) ** 2
+    A = array(impl.ch04.hough_parabola(np.column_stack([y, x]), 2 * k * (x - c0), K_GRID,
                                        (128, 128)), "200 exact points of a parabola",
               shape=(len(K_GRID), 128, 128))
     m, r, c = np.unravel_index(np.argmax(A), A.shape)
-    equal((float(K_GRID[m]), int(r), int(c)), (0.02, 40, 64),
-          "exact parabola k = 0.02, vertex (40, 64): (k, row, col) of the maximum")
+    if (float(K_GRID[m]), int(r), int(c)) != (k, r0, c0):
+        _fail("200 exact points of a parabola: the accumulator's maximum is not at the "
+              "parabola's (k, vertex row, vertex col)")
     close(A.max(), 200, "exact parabola: votes at the maximum")
+    # each point votes once per k: the accumulator holds one vote per point (inside) per k
+    close(A.sum(axis=(1, 2)).max(), 200, "exact parabola: the most votes cast for one k")
 
 
 @pytest.mark.points(3)
@@ -122,8 +127,8 @@ def test_ex4_2_parabola_rendered_with_sobel_slopes(impl):
     m, r, c = np.unravel_index(np.argmax(ndi.uniform_filter(A, size=(1, 3, 3))), A.shape)
     k_true = int(np.argmin(np.abs(K_GRID - 0.015)))
     if abs(m - k_true) > 1 or abs(r - 30) > 2 or abs(c - 60) > 2:
-        _fail("rendered parabola (k = 0.015, vertex (30, 60)), slopes from Sobel: the smoothed "
-              "accumulator's maximum is not within 1 k-bin and 2 px of the truth")
+        _fail("a rendered parabola, slopes from Sobel: the smoothed accumulator's maximum is "
+              "not within 1 k-bin and 2 px of the truth")
 
 
 # --- Exercise 4.3 -------------------------------------------------------------------------------------
@@ -147,7 +152,7 @@ def test_ex4_3_cycle_equals_brute_force(impl, seed):
     tables = _cycle_tables(seed)
     case = f"random cycle of 6 variables with 4 values (seed {seed})"
     out = impl.ch04.dp_cycle(tables)
-    if not isinstance(out, (tuple, list)) or len(out) != 2:
+    if not is_seq(out) or len(out) != 2:
         _fail(f"{case}: dp_cycle must return (value, assignment)")
     value = number(out[0], case + ", value")
     assign = array(out[1], case + ", assignment", shape=(6,), dtype_kind="iu")
@@ -170,12 +175,28 @@ def test_ex4_3_cost_growth(impl):
 @pytest.mark.points(2)
 @pytest.mark.parametrize("R", [3, 7, 12])
 def test_ex4_4_votes_are_a_convolution_with_the_ring(impl, R):
-    E = np.random.default_rng(R).random((64, 64)) < 0.05
+    rng = np.random.default_rng(R)
+    E = rng.random((64, 64)) < 0.05
     case = f"random sparse edges (64 x 64, 5%), R = {R}"
     T = array(impl.ch04.ring_template(R), case + ", template", shape=(2 * R + 1, 2 * R + 1))
     A = array(impl.ch04.circle_votes(E, R), case + ", votes", shape=(64, 64))
     close(A, ndi.convolve(E.astype(float), T.astype(float), mode="constant"),
           case + ": votes against the convolution with your template", rtol=0, atol=1e-9)
+    # edge strengths, on an oblong image: every edge pixel votes once, whatever its strength
+    strength = np.where(rng.random((40, 70)) < 0.05, rng.uniform(0.5, 3.0, (40, 70)), 0.0)
+    A = array(impl.ch04.circle_votes(strength, R), f"votes of graded edges (40 x 70), R = {R}",
+              shape=(40, 70))
+    close(A, ndi.convolve((strength != 0).astype(float), T.astype(float), mode="constant"),
+          f"votes of an edge image of varying strengths (40 x 70), R = {R}: each edge pixel "
+          "votes once", rtol=0, atol=1e-9)
+    # one edge pixel: its votes are the ring around it (vote at p + d), cut at the border
+    E1 = np.zeros((40, 70))
+    E1[5, 60] = 1
+    A = array(impl.ch04.circle_votes(E1, R), f"votes of one edge pixel, R = {R}", shape=(40, 70))
+    expected = np.zeros((40 + 2 * R, 70 + 2 * R))
+    expected[5:5 + 2 * R + 1, 60:60 + 2 * R + 1] = T
+    close(A, expected[R:R + 40, R:R + 70], f"votes of a single edge pixel near the border, "
+          f"R = {R}", rtol=0, atol=1e-9)
 
 
 @pytest.mark.points(2)
@@ -199,9 +220,9 @@ def test_ex4_4_template_is_a_digital_circle(impl, R):
 def test_ex4_4_votes_find_a_circle(impl):
     E = np.zeros((64, 64), dtype=bool)
     E[circle_perimeter(30, 34, 9)] = True
-    A = array(impl.ch04.circle_votes(E, 9), "a digital circle R = 9 at (30, 34)", shape=(64, 64))
-    equal(tuple(int(i) for i in np.unravel_index(np.argmax(A), A.shape)), (30, 34),
-          "a digital circle R = 9 at (30, 34): the position of the maximum vote")
+    A = array(impl.ch04.circle_votes(E, 9), "a digital circle of radius 9", shape=(64, 64))
+    if tuple(int(i) for i in np.unravel_index(np.argmax(A), A.shape)) != (30, 34):
+        _fail("a digital circle of radius 9: the maximum vote is not at its centre")
 
 
 @pytest.mark.points(2)
@@ -254,36 +275,43 @@ def test_ex4_5_two_points_recover_rotated_ellipses(impl):
 
 
 @pytest.mark.points(4)
-def test_ex4_5_rotated_ellipse_in_an_image(impl):
+@pytest.mark.parametrize("r0, c0, a0, b0, deg", [(70, 80, 35, 20, 30), (85, 70, 30, 16, 124)],
+                         ids=["first", "second"])
+def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg):
     img = np.zeros((160, 160))
-    rr, cc = ellipse(70, 80, 20, 35, shape=img.shape, rotation=-np.deg2rad(30))
+    rr, cc = ellipse(r0, c0, b0, a0, shape=img.shape, rotation=-np.deg2rad(deg))
     img[rr, cc] = 1.0
     img = ndi.gaussian_filter(img, 1.0)
     E = canny(img, sigma=1.0)
     pts = np.argwhere(E)
     _, phi = cvlib.edges.gradient(img)
-    case = "rendered ellipse a = 35, b = 20, rotated 30 deg, centre (70, 80)"
-    # 4000 of the 17578 pairs: enough for the right bin to win by far (checked for 20 seeds
-    # of the pair sampling), and a fifth of the votes
+    case = "a rendered rotated ellipse"
+    # 4000 pairs: enough for the right bin to win by far (checked for 20 seeds of the pair
+    # sampling), and a fifth of the votes
     out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, 2)),
                                                 img.shape, (25, 45), (12, 30), max_pairs=4000),
                 case, shape=(5,))
     row0, col0, a, b, theta = out
     model = EllipseModel.from_estimate(pts[:, ::-1].astype(float))
-    if np.hypot(row0 - 70, col0 - 80) > 1.5 or np.hypot(row0 - model.center[1], col0 - model.center[0]) > 1.5:
+    if np.hypot(row0 - r0, col0 - c0) > 1.5 or np.hypot(row0 - model.center[1], col0 - model.center[0]) > 1.5:
         _fail(f"{case}: the centre is more than 1.5 px off")
-    if abs(a - 35) > 1.5 or abs(b - 20) > 1.5:
+    if abs(a - a0) > 1.5 or abs(b - b0) > 1.5:
         _fail(f"{case}: the semi-axes (canonical a >= b) are more than 1.5 px off")
-    err = abs((np.degrees(theta) - 30 + 90) % 180 - 90)
+    if not 0 <= theta < np.pi:
+        _fail(f"{case}: theta must be canonical, in [0, pi)")
+    err = abs((np.degrees(theta) - deg + 90) % 180 - 90)
     if err > 3:
-        _fail(f"{case}: the orientation is {err:.1f} deg off (mod 180; allowed 3)")
+        _fail(f"{case}: the orientation is more than 3 deg off (mod 180)")
 
 
 # --- Exercise 4.6 -------------------------------------------------------------------------------------
 
+HEXAGONS = {0: ((40, 40, 0.0), (85, 90, 20.0)), 1: ((90, 35, 40.0), (38, 80, 10.0))}
+
+
 def _hexagons(seed=0):
     img = np.full((128, 128), 0.2)
-    for r0, c0, rot in ((40, 40, 0.0), (85, 90, np.deg2rad(20))):
+    for r0, c0, rot in ((r, c, np.deg2rad(d)) for r, c, d in HEXAGONS[seed]):
         ang = np.arange(6) * np.pi / 3 + rot
         rr, cc = polygon(r0 + 15 * np.sin(ang), c0 + 15 * np.cos(ang), img.shape)
         img[rr, cc] = 0.8
@@ -301,19 +329,44 @@ def test_ex4_6_hexagon_rtable_has_six_orientations(impl):
     dist = np.hypot(*disp.T)
     if dist.min() < 15 * np.sqrt(3) / 2 - 0.5 or dist.max() > 15 + 0.5:
         _fail("side-15 hexagon: displacements must reach the centre from points on the sides")
+    # bin counts whose edges do not fall on a side's normal (30 + 60 k degrees): no rounding tie
+    for side, n_bins in ((8, 40), (21, 90)):
+        rt = impl.ch04.hexagon_rtable(side, n_bins=n_bins)
+        case = f"side-{side} hexagon, {n_bins} bins"
+        bins = array(rt["bins"], case + ": bins", dtype_kind="iu")
+        disp = array(rt["displacements"], case + ": displacements", shape=(len(bins), 2))
+        equal(len(np.unique(bins)), 6, case + ": the number of non-empty bins")
+        if bins.min() < 0 or bins.max() >= n_bins:
+            _fail(f"{case}: bins must lie in 0 .. n_bins - 1")
+        # each side's points reach the centre along that side's inward normal (the gradient
+        # of a bright hexagon): d . n = apothem, and the bin is the normal's orientation bin
+        apothem = side * np.sqrt(3) / 2
+        mids = np.radians(np.arange(6) * 60 + 30)
+        inward = -np.column_stack([np.sin(mids), np.cos(mids)])          # (d_row, d_col)
+        phi = np.arctan2(inward[:, 0], inward[:, 1])
+        want = np.floor((phi + np.pi) / (2 * np.pi) * n_bins).astype(int) % n_bins
+        equal(sorted(int(b) for b in np.unique(bins)), sorted(want.tolist()),
+              f"{case}: the orientation bins of the six sides")
+        for b, normal in zip(want, inward):
+            d = disp[bins == b]
+            close(d @ normal, np.full(len(d), apothem), f"{case}: the component along the "
+                  "side's inward normal of each displacement stored in its bin", rtol=1e-6)
+        dist = np.hypot(*disp.T)
+        if dist.min() < apothem - 0.5 or dist.max() > side + 0.5:
+            _fail(f"{case}: displacements must reach the centre from points on the sides")
 
 
 @pytest.mark.points(4)
 @pytest.mark.parametrize("seed", [0, 1])
 def test_ex4_6_two_hexagons_found_with_their_rotations(impl, seed):
-    case = f"two hexagons of side 15 at (40, 40) rotated 0 deg and (85, 90) rotated 20 deg (seed {seed})"
+    case = f"two rotated hexagons of side 15 (scene {seed})"
     out = array(impl.ch04.detect_hexagons(_hexagons(seed), 15, np.deg2rad(np.arange(0, 60, 5))),
                 case, shape=(2, 3))
-    for r0, c0, rot in ((40, 40, 0.0), (85, 90, 20.0)):
+    for n, (r0, c0, rot) in enumerate(HEXAGONS[seed]):
         d = np.hypot(out[:, 0] - r0, out[:, 1] - c0)
         k = int(np.argmin(d))
         if d[k] > 1.0:
-            _fail(f"{case}: no hexagon found within 1 px of ({r0}, {c0})")
+            _fail(f"{case}: hexagon {n + 1} of 2 is not found within 1 px of its centre")
         err = abs((np.degrees(out[k, 2]) - rot + 30) % 60 - 30)
         if err > 5:
-            _fail(f"{case}: the hexagon at ({r0}, {c0}) is found {err:.0f} deg from its rotation")
+            _fail(f"{case}: hexagon {n + 1} of 2 is found more than 5 deg from its rotation")

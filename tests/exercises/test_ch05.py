@@ -5,7 +5,7 @@ import pytest
 import scipy.ndimage as ndi
 import skimage.filters
 import skimage.graph
-from _expect import array, close, equal, number, reference
+from _expect import array, close, equal, number, reference, is_seq, fail
 from scipy.optimize import minimize_scalar
 from scipy.stats import norm
 from skimage.data import binary_blobs
@@ -27,10 +27,10 @@ def _bijective(a, b):
 def _partition_check(got, ref, case):
     got = array(got, case, shape=ref.shape, dtype_kind="iu")
     if not _bijective(got, ref):
-        pytest.fail(f"{case}: the labels do not describe the expected regions (two regions "
-                    "share a label, or one region has several)", pytrace=False)
+        fail(f"{case}: the labels do not describe the expected regions (two regions "
+                    "share a label, or one region has several)")
     if np.any((got == 0) != (ref == 0)):
-        pytest.fail(f"{case}: background pixels must be 0 and blob pixels non-zero", pytrace=False)
+        fail(f"{case}: background pixels must be 0 and blob pixels non-zero")
 
 
 def _perimeters(lab):
@@ -60,8 +60,8 @@ def _pairs(lab, f=None, T1=None):
 
 def _dict(value, case):
     if not isinstance(value, dict):
-        pytest.fail(f"{case}: expected a dict, got {type(value).__name__}", pytrace=False)
-    return {(tuple(int(x) for x in k) if isinstance(k, (tuple, list)) else int(k)): v
+        fail(f"{case}: expected a dict, got {type(value).__name__}")
+    return {(tuple(int(x) for x in k) if is_seq(k) else int(k)): v
             for k, v in value.items()}
 
 
@@ -89,20 +89,81 @@ def test_ex5_1_blob_labels_equal_connected_components(impl):
 @pytest.mark.points(2)
 def test_ex5_1_first_pass_colours_a_u_twice(impl):
     got = impl.ch05.blob_first_pass(U_MASK)
-    if not (isinstance(got, (tuple, list)) and len(got) == 2):
-        pytest.fail("blob_first_pass must return (provisional, equivalences)", pytrace=False)
+    if not (is_seq(got) and len(got) == 2):
+        fail("blob_first_pass must return (provisional, equivalences)")
     prov = array(got[0], "blob_first_pass(U) provisional colours", shape=U_MASK.shape,
                  dtype_kind="iu")
     if np.any((prov > 0) != (U_MASK > 0)):
-        pytest.fail("blob_first_pass(U): every 1-pixel, and only those, must get a colour",
-                    pytrace=False)
+        fail("blob_first_pass(U): every 1-pixel, and only those, must get a colour")
     u = ndi.label(U_MASK)[0] == 1
     colours = set(np.unique(prov[u]).tolist())
     equal(len(colours), 2, "blob_first_pass(U): number of first-scan colours inside the U")
     recorded = {frozenset(map(int, p)) for p in got[1]}
     if frozenset(colours) not in recorded:
-        pytest.fail("blob_first_pass(U): the two colours of the U must be recorded as "
-                    "equivalent", pytrace=False)
+        fail("blob_first_pass(U): the two colours of the U must be recorded as "
+                    "equivalent")
+
+
+def _first_pass_reference(mask):
+    """The corrected Algorithm 5.1 first scan, as the docstring states it."""
+    colour = np.zeros(mask.shape, int)
+    pairs, k = [], 1
+    for r in range(mask.shape[0]):
+        for c in range(mask.shape[1]):
+            if not mask[r, c]:
+                continue
+            left = colour[r, c - 1] if c else 0
+            up = colour[r - 1, c] if r else 0
+            if left and up:
+                colour[r, c] = left
+                if left != up:
+                    pairs.append((left, up))
+            elif left or up:
+                colour[r, c] = left or up
+            else:
+                colour[r, c], k = k, k + 1
+    return colour, pairs
+
+
+@pytest.mark.points(2)
+def test_ex5_1_first_pass_at_ordinary_inputs(impl):
+    for seed in range(3):
+        mask = np.random.default_rng(51 + seed).random((9, 13)) < 0.55
+        got = impl.ch05.blob_first_pass(mask.astype(int))
+        case = f"blob_first_pass on a random 9 x 13 mask (seed {seed})"
+        if not (is_seq(got) and len(got) == 2):
+            fail(f"{case}: expected (provisional, equivalences)")
+        colour, pairs = _first_pass_reference(mask)
+        close(array(got[0], case + ", provisional colours", shape=mask.shape, dtype_kind="iu",
+                    why="integer colours"), colour, case + ", provisional colours", rtol=0)
+        # repeated pairs may be recorded once or every time; the order is the scan's
+        got_pairs = [tuple(int(v) for v in p) for p in got[1]]
+        if list(dict.fromkeys(got_pairs)) != list(dict.fromkeys(pairs)):
+            fail(f"{case}: the equivalent pairs (colour of x_L, colour of x_U), in scan "
+                        "order, are not the expected ones")
+
+
+@pytest.mark.points(2)
+def test_ex5_1_resolve_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(510)
+    for trial in range(3):
+        n = 30
+        # every colour 1..n occurs (as after a real first scan), with background 0 between
+        prov = rng.permutation(np.r_[np.arange(1, n + 1), np.arange(1, n + 1), np.zeros(20, int)])
+        prov = prov.reshape(8, 10)
+        pairs = [tuple(int(v) for v in rng.choice(np.arange(1, n + 1), 2, replace=False))
+                 for _ in range(18)]
+        G = nx.Graph()
+        G.add_nodes_from(range(1, n + 1))
+        G.add_edges_from(pairs)
+        cls = {v: k + 1 for k, comp in enumerate(nx.connected_components(G)) for v in comp}
+        ref = np.vectorize(lambda v: cls.get(v, 0))(prov)
+        _partition_check(impl.ch05.resolve_equivalences(prov.copy(), list(pairs)), ref,
+                         f"resolve_equivalences of random colours and 18 random pairs "
+                         f"(trial {trial})")
+        got = np.asarray(impl.ch05.resolve_equivalences(prov.copy(), list(pairs)))
+        equal(int(got.max()), len({cls[v] for v in np.unique(prov) if v}),
+              f"resolve_equivalences (trial {trial}): the labels must be numbered 1..K")
 
 
 @pytest.mark.points(2)
@@ -138,8 +199,8 @@ def test_ex5_2_crack_statistics(impl):
         f = np.random.default_rng(seed).random(lab.shape)
         got = impl.ch05.crack_statistics(lab, f, 0.5)
         if not isinstance(got, dict) or not {"perimeters", "common", "weak"} <= set(got):
-            pytest.fail("crack_statistics must return a dict with 'perimeters', 'common' and "
-                        "'weak'", pytrace=False)
+            fail("crack_statistics must return a dict with 'perimeters', 'common' and "
+                        "'weak'")
         common, weak = _pairs(lab, f, 0.5)
         case = f"crack_statistics on a Voronoi partition (seed {seed})"
         equal(_dict(got["perimeters"], case), _perimeters(lab), case + ", perimeters")
@@ -203,8 +264,8 @@ def test_ex5_2_critical_T2(impl):
 
 def _modes(impl, hist, case, **kw):
     got = impl.ch05.histogram_modes(hist, **kw)
-    if not (isinstance(got, (tuple, list)) and len(got) == 2):
-        pytest.fail(f"{case}: histogram_modes must return (peaks, valleys)", pytrace=False)
+    if not (is_seq(got) and len(got) == 2):
+        fail(f"{case}: histogram_modes must return (peaks, valleys)")
     return (np.asarray(array(got[0], case + " peaks", dtype_kind="iuf"), int).ravel(),
             np.asarray(array(got[1], case + " valleys", dtype_kind="iuf"), int).ravel())
 
@@ -222,15 +283,14 @@ def test_ex5_3_three_modes(impl):
     peaks, valleys = _modes(impl, hist, "three-normal histogram")
     equal(len(peaks), 3, "three-normal histogram: number of peaks")
     if np.any(np.abs(np.sort(peaks) - m) > 3):
-        pytest.fail("three-normal histogram: a peak is more than 3 bins from its mode",
-                    pytrace=False)
+        fail("three-normal histogram: a peak is more than 3 bins from its mode")
     density = lambda t: sum(a * norm.pdf(t, b, c) for a, b, c in zip(w, m, s))
     minima = [minimize_scalar(density, bounds=b, method="bounded").x
               for b in ((50, 120), (120, 200))]
     equal(len(valleys), 2, "three-normal histogram: number of valleys")
     if np.any(np.abs(np.sort(valleys) + 0.5 - minima) > 4):
-        pytest.fail("three-normal histogram: a valley is more than 4 bins from the density's "
-                    "minimum", pytrace=False)
+        fail("three-normal histogram: a valley is more than 4 bins from the density's "
+                    "minimum")
 
 
 @pytest.mark.points(2)
@@ -245,14 +305,50 @@ def test_ex5_3_one_and_two_modes(impl):
     equal(len(valleys), 1, "two normals: number of valleys")
     ref = skimage.filters.threshold_minimum(hist=(hist, centers))
     if abs(centers[valleys[0]] - ref) > 3:
-        pytest.fail("two normals: the valley is more than 3 bins from the histogram minimum",
-                    pytrace=False)
+        fail("two normals: the valley is more than 3 bins from the histogram minimum")
 
 
 @pytest.mark.points(1)
 def test_ex5_3_flat_histogram(impl):
     peaks, valleys = _modes(impl, np.full(256, 100), "constant histogram")
     equal((len(peaks), len(valleys)), (0, 0), "constant histogram: (peaks, valleys)")
+    peaks, valleys = _modes(impl, np.r_[np.full(100, 7.0), 9.0, np.full(100, 7.0)],
+                            "a constant histogram with one higher bin", smooth_sigma=0)
+    equal((peaks.tolist(), valleys.tolist()), ([100], []),
+          "a constant histogram with one higher bin, no smoothing: (peaks, valleys)")
+
+
+def _bumpy(seed, n=120):
+    rng = np.random.default_rng(seed)
+    x = np.arange(n)
+    h = sum(rng.uniform(200, 1000) * np.exp(-0.5 * ((x - c) / rng.uniform(2, 6)) ** 2)
+            for c in rng.uniform(15, n - 15, int(rng.integers(3, 7))))
+    ramp = np.minimum(1.0, np.minimum(x, n - 1 - x) / 10.0)    # no mode at either end
+    return (h + rng.uniform(0, 30, n)) * ramp
+
+
+@pytest.mark.points(2)
+def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
+    """Random bumpy histograms, against scipy's prominence (the same definition)."""
+    from scipy.signal import find_peaks
+    for seed in range(4):
+        h = _bumpy(seed)
+        for prom in (0.02, 0.1):
+            case = f"a random histogram of 120 bins, no smoothing, min_prominence={prom}"
+            peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=0, min_prominence=prom)
+            ref = find_peaks(h, prominence=prom * h.max())[0]
+            equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
+            ref_v = [int(a + np.argmin(h[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
+            equal(valleys.tolist(), ref_v, case + ": the valleys")
+    h = _bumpy(9)
+    s = ndi.gaussian_filter1d(h, 2.5, mode="nearest", truncate=4.0)
+    ref = find_peaks(s, prominence=0.05 * s.max())[0]
+    peaks, valleys = _modes(impl, h.copy(), "a random histogram smoothed with sigma 2.5",
+                            smooth_sigma=2.5, min_prominence=0.05)
+    equal(len(peaks), len(ref), "a random histogram smoothed with sigma 2.5: number of peaks")
+    if np.any(np.abs(peaks - ref) > 1):
+        fail("a random histogram smoothed with sigma 2.5: a peak is more than one bin "
+                    "from the smoothed histogram's")
 
 
 # --- Exercise 5.4 ---------------------------------------------------------------------------
@@ -298,16 +394,15 @@ def test_ex5_4_fifteen_merges(impl):
     lists = impl.ch05.neighbour_lists(_voronoi(0))
     for step, (i, j, degree, rag_sets, graph_sets) in enumerate(_fifteen_merges()):
         got = impl.ch05.merge_regions(lists, i, j)
-        if not (isinstance(got, (tuple, list)) and len(got) == 2):
-            pytest.fail("merge_regions must return (new_lists, touched)", pytrace=False)
+        if not (is_seq(got) and len(got) == 2):
+            fail("merge_regions must return (new_lists, touched)")
         lists, touched = got
         case = f"merge_regions, merge {step + 1} of 15 ({j} into {i})"
         sets = {k: set(map(int, v)) for k, v in _dict(lists, case).items()}
         equal(sets, rag_sets, case + ": neighbour lists vs the merged image")
         equal(sets, graph_sets, case + ": vs the contracted graph")
         if int(number(touched, case + ": touched")) > degree + 2:
-            pytest.fail(f"{case}: the merge visited more lists than the neighbours of i and j",
-                        pytrace=False)
+            fail(f"{case}: the merge visited more lists than the neighbours of i and j")
 
 
 # --- Exercise 5.5 ---------------------------------------------------------------------------
@@ -328,8 +423,8 @@ def test_ex5_5_junction_degrees(impl):
         three += got.get(3, 0)
         total += got.get(3, 0) + got.get(4, 0)
     if not total or three / total < 0.9:
-        pytest.fail("junction_degrees on digital Voronoi partitions: junctions of three "
-                    "should be at least 90% of all junctions", pytrace=False)
+        fail("junction_degrees on digital Voronoi partitions: junctions of three "
+                    "should be at least 90% of all junctions")
 
 
 @pytest.mark.points(1)
@@ -350,7 +445,7 @@ def test_ex5_6_cell_complex_of_octants_and_columns(impl):
                             "four columns")):
         got = impl.ch05.cell_complex_3d(vol)
         if not isinstance(got, dict):
-            pytest.fail(f"cell_complex_3d({name}) must return a dict", pytrace=False)
+            fail(f"cell_complex_3d({name}) must return a dict")
         equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
 
 

@@ -1,7 +1,7 @@
 """Hidden tests of the Chapter 6 exercises (graded against ``impl.ch06``)."""
 import numpy as np
 import pytest
-from _expect import _fail, array, close, equal, number, reference
+from _expect import _fail, array, boolean, close, equal, fail, number, reference, is_seq
 from scipy import ndimage as ndi
 from scipy import stats
 
@@ -20,7 +20,7 @@ def _windows(seed, n_windows=6, n=30, area=40.0, shift=0.0):
 
 
 def _verdict(result, case):
-    if not (isinstance(result, tuple) and len(result) == 2 and isinstance(result[1], dict)):
+    if not (is_seq(result) and len(result) == 2 and isinstance(result[1], dict)):
         _fail(f"{case}: expected a (bool, dict) pair, got {type(result).__name__}")
     ok, diag = result
     if not isinstance(ok, (bool, np.bool_)):
@@ -42,11 +42,28 @@ def test_ex6_1_accepts_windows_that_look_the_same(impl):
               rtol=1e-9)
 
 
+def _verdict_of(impl, sets, areas, case, **kw):
+    return _verdict(impl.ch06.resolution_is_appropriate(sets, areas, **kw), case)
+
+
 @pytest.mark.points(1)
 def test_ex6_1_rejects_too_few_texels(impl):
+    # each rejection is paired with a scene just on the right side of the rule, so a verdict
+    # that is always False earns nothing here
     sets, areas = _windows(1, n=2)
-    ok, _ = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), "windows of 2 texels")
+    ok, _ = _verdict_of(impl, sets, areas, "windows of 2 texels")
     equal(ok, False, "windows holding only 2 texels each (too close)")
+    sets, areas = _windows(1, n=12)
+    ok, diag = _verdict_of(impl, sets, areas, "windows of 12 texels")
+    equal(ok, True, "windows of 12 texels each from one distribution (min_texels = 10)")
+    sets, areas = _windows(3, n=12)
+    sets[2], areas[2] = sets[2][:7], areas[2][:7]
+    ok, diag = _verdict_of(impl, sets, areas, "one window of 7 texels among windows of 12")
+    equal(int(number(diag["min_count"], "min_count")), 7, "min_count when one window holds 7 "
+          "texels and the others 12")
+    equal(ok, False, "one window of 7 texels among windows of 12 (min_texels = 10)")
+    ok, _ = _verdict_of(impl, sets, areas, "min_texels=5", min_texels=5)
+    equal(ok, True, "the same windows with min_texels=5")
 
 
 @pytest.mark.points(1)
@@ -54,18 +71,59 @@ def test_ex6_1_rejects_blurred_texels(impl):
     sets, areas = _windows(2, area=1.5)
     sets = [np.column_stack([np.abs(s[:, 0]) * 0.04 + 1.0, s[:, 1]]) for s in sets]
     areas = [s[:, 0] for s in sets]
-    ok, _ = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), "tiny texels")
+    ok, _ = _verdict_of(impl, sets, areas, "tiny texels")
     equal(ok, False, "texels of 1-2 pixels (too far: blurred into tone)")
+    ok, _ = _verdict_of(impl, sets, areas, "tiny texels, min_area=1", min_area=1.0)
+    equal(ok, True, "the same tiny texels with min_area=1")
 
 
 @pytest.mark.points(2)
 def test_ex6_1_rejects_windows_that_differ(impl):
     for seed in range(5):
         sets, areas = _windows(seed, shift=25.0)
-        ok, diag = _verdict(impl.ch06.resolution_is_appropriate(sets, areas), f"seed {seed}")
+        ok, diag = _verdict_of(impl, sets, areas, f"seed {seed}")
         equal(ok, False, f"half the windows with texel areas shifted by 5 sigma (seed {seed})")
         if not number(diag["max_window_discrepancy"], "max_window_discrepancy") > 1.0:
             _fail(f"seed {seed}: max_window_discrepancy should exceed 1 for a 5-sigma shift")
+        ok, _ = _verdict_of(impl, sets, areas, f"seed {seed}, tol=1e6", tol=1e6)
+        equal(ok, True, f"the same windows with a huge tolerance (seed {seed})")
+    # a change in the second feature only (elongation): every feature counts
+    rng = np.random.default_rng(61)
+    sets = [np.column_stack([rng.normal(40, 5, 30), rng.normal(2.0 + (k % 2), 0.3, 30)])
+            for k in range(6)]
+    ok, _ = _verdict_of(impl, sets, [s[:, 0] for s in sets], "elongation shifted")
+    equal(ok, False, "windows that differ only in their second feature (elongation)")
+
+
+def _discrepancy_reference(sets, ddof=1):
+    means = np.array([np.mean(s, axis=0) for s in sets])
+    pooled = np.sqrt(np.mean([np.var(s, axis=0, ddof=ddof) for s in sets], axis=0))
+    return np.max(np.abs(means - np.median(means, axis=0)) / pooled)
+
+
+@pytest.mark.points(2)
+def test_ex6_1_diagnostics_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(610)
+    for trial in range(4):
+        sizes = rng.integers(8, 40, 5)
+        sets = [np.column_stack([rng.normal(30 + 3 * rng.random(), 4, n),
+                                 rng.normal(1.5, 0.2 + 0.1 * rng.random(), n),
+                                 rng.gamma(2.0, 1.0, n)]) for n in sizes]
+        areas = [np.abs(s[:, 0]) for s in sets]
+        ok, diag = _verdict_of(impl, sets, areas, f"five windows of unequal size (trial {trial})")
+        equal(int(number(diag["min_count"], "min_count")), int(sizes.min()),
+              f"min_count of five windows of unequal size (trial {trial})")
+        close(diag["mean_area"], np.concatenate(areas).mean(),
+              f"mean_area over five windows of unequal size (trial {trial})", rtol=1e-9)
+        # the docstring does not say sample or population variance: either is accepted
+        got = number(diag["max_window_discrepancy"], "max_window_discrepancy")
+        refs = [_discrepancy_reference(sets, ddof) for ddof in (1, 0)]
+        close(got, min(refs, key=lambda r: abs(r - got)),
+              f"max_window_discrepancy of five windows of three features (trial {trial})",
+              rtol=1e-6)
+        if not 0.9 < refs[0] < 1.1:
+            equal(ok, bool(sizes.min() >= 10 and refs[0] <= 1.0),
+                  f"the verdict for five windows of unequal size (trial {trial})")
 
 
 # --- Exercise 6.2 ---
@@ -75,7 +133,7 @@ def test_ex6_1_rejects_windows_that_differ(impl):
                                                   ((6, 4), (5, 0), 0), ((1, 9), (0, 4), 1)])
 def test_ex6_2_parallel_checkerboard(impl, shape, seed_pos, start):
     out = impl.ch06.checkerboard_parallel(shape[0], shape[1], seed_pos[0], seed_pos[1], start)
-    if not (isinstance(out, tuple) and len(out) == 2):
+    if not (is_seq(out) and len(out) == 2):
         _fail("checkerboard_parallel must return (array, steps)")
     arr = array(out[0], f"the board for shape {shape}", shape=shape)
     rows, cols = np.indices(shape)
@@ -118,6 +176,13 @@ def test_ex6_3_context_free_decision(impl):
     equal(bool(impl.ch06.is_context_free(shape_rules)), False, "the hexagon shape grammar")
     equal(bool(impl.ch06.is_context_free([(["S"], ["a", "S"]), (["S"], ["a"])])), True,
           "the string grammar S -> aS | a")
+    # "a single non-terminal": one symbol is not enough, it must be a non-terminal
+    equal(bool(impl.ch06.is_context_free([(["S"], ["a", "S"]), (["a"], ["b"])])), False,
+          "a grammar with a rule whose left side is one terminal symbol")
+    equal(bool(impl.ch06.is_context_free([(["Tree"], ["x"]), (["Leaf"], ["y", "Tree"])])), True,
+          "a grammar whose left sides are single multi-letter non-terminals")
+    equal(bool(impl.ch06.is_context_free([(["A", "B"], ["c"])])), False,
+          "a rule with two non-terminals on its left side")
 
 
 @pytest.mark.points(1)
@@ -127,6 +192,14 @@ def test_ex6_3_raster_strings_separate_vertical_neighbours(impl):
               f"vertically adjacent cells, width {width}")
         equal(int(impl.ch06.raster_string_distance(width, (2, 3), (2, 2))), 1,
               f"horizontally adjacent cells, width {width}")
+    rng = np.random.default_rng(63)
+    for _ in range(20):
+        width = int(rng.integers(3, 40))
+        a = (int(rng.integers(0, 9)), int(rng.integers(0, width)))
+        b = (int(rng.integers(0, 9)), int(rng.integers(0, width)))
+        equal(int(impl.ch06.raster_string_distance(width, a, b)),
+              abs((a[0] - b[0]) * width + a[1] - b[1]),
+              f"the string distance of two cells of an array {width} wide")
 
 
 # --- Exercise 6.4 ---
@@ -189,7 +262,7 @@ def _slanted_grass(slant):
     return img, valid, tuple(r for r in range(256) if valid[r].mean() > 0.5)
 
 
-@pytest.mark.points(2)
+@pytest.mark.points(1)
 @pytest.mark.parametrize("slant", [50, 60, 70])
 def test_ex6_5_scale_grows_towards_the_viewer(impl, slant):
     img, valid, rows = _slanted_grass(slant)
@@ -199,6 +272,36 @@ def test_ex6_5_scale_grows_towards_the_viewer(impl, slant):
     if not stats.spearmanr(rows, profile)[0] > 0.8:
         _fail(f"slant {slant}: the scale does not grow steadily from far (top) to near "
               "(bottom) rows (Spearman correlation <= 0.8)")
+
+
+def _scale_reference(f, window):
+    """sqrt(local variance / local mean squared gradient), brute force over whole windows.
+
+    Only pixels whose window lies inside the image are returned (the docstring does not fix
+    how the border is handled). Population variance; a student's sample variance differs by
+    (w^2 - 1)/w^2, inside the tolerance.
+    """
+    from numpy.lib.stride_tricks import sliding_window_view
+    gr, gc = np.gradient(f)
+    win = sliding_window_view(f, (window, window))
+    var = win.var(axis=(-2, -1))
+    g2 = sliding_window_view(gr ** 2 + gc ** 2, (window, window)).mean(axis=(-2, -1))
+    return np.sqrt(var / g2)
+
+
+@pytest.mark.points(3)
+def test_ex6_5_the_scale_map_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(65)
+    for shape, sigma, window in [((48, 60), 1.5, 9), ((40, 40), (1.0, 3.0), 7),
+                                 ((80, 72), 2.0, 31)]:
+        f = ndi.gaussian_filter(rng.normal(size=shape), sigma) + np.linspace(0, 1, shape[1])
+        args = (f.copy(), window) if window != 31 else (f.copy(),)
+        m = array(impl.ch06.local_scale_map(*args), f"local_scale_map of a {shape} texture",
+                  shape=shape)
+        h = window // 2
+        close(m[h:shape[0] - h, h:shape[1] - h], _scale_reference(f, window),
+              f"local_scale_map of a smooth random {shape[0]} x {shape[1]} texture with window "
+              f"{window}, away from the border", rtol=2e-3)
 
 
 @pytest.mark.points(1)
@@ -215,7 +318,7 @@ def test_ex6_5_scale_follows_magnification(impl):
 
 def _dist(impl, name, n=64, **kw):
     out = impl.ch06.mask_spectral_distribution(cvlib.texture_laws.laws_mask(name), n, **kw)
-    if not (isinstance(out, tuple) and len(out) == 2):
+    if not (is_seq(out) and len(out) == 2):
         _fail("mask_spectral_distribution must return (ring_fractions, sector_fractions)")
     return np.asarray(out[0], float), np.asarray(out[1], float)
 
@@ -252,6 +355,60 @@ def test_ex6_6_sectors_see_edge_direction(impl):
     close(rr[:4], rr[4:], "R5R5's sectors rotated by 90 degrees (odd n)", rtol=0, atol=1e-9)
 
 
+def _fractions_reference(h, n, radii, edges):
+    """Ring and sector fractions from an explicit DFT, with the signed frequencies built by hand
+    (U = col - n//2 and V = n//2 - row after centring, i.e. U = k_c, V = -k_r signed)."""
+    h = np.asarray(h, float)
+    k = np.arange(n)
+    W = np.exp(-2j * np.pi * np.outer(k, np.arange(h.shape[0])) / n)
+    Wc = np.exp(-2j * np.pi * np.outer(k, np.arange(h.shape[1])) / n)
+    P = np.abs(W @ h @ Wc.T) ** 2
+    signed = (k + n // 2) % n - n // 2
+    U = np.broadcast_to(signed[None, :], (n, n))
+    V = -np.broadcast_to(signed[:, None], (n, n))
+    r, th = np.hypot(U, V), np.mod(np.arctan2(V, U), np.pi)
+    rings = [P[(r >= a) & (r < b)].sum() for a, b in zip(radii[:-1], radii[1:])]
+    sectors = [P[(th >= a) & (th < b)].sum() for a, b in zip(edges[:-1], edges[1:])]
+    return np.array(rings) / P.sum(), np.array(sectors) / P.sum()
+
+
+@pytest.mark.points(2)
+def test_ex6_6_fractions_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(66)
+    default_r = np.linspace(0, np.sqrt(2) * 32 / 2, 5)
+    default_r[-1] += 1e-9
+    default_e = np.linspace(0, np.pi, 5)
+    for name in ("E5S5", "W5R5", "L5S5"):
+        h = cvlib.texture_laws.laws_mask(name)
+        rings, sectors = _dist(impl, name, n=32)
+        er, es = _fractions_reference(h, 32, default_r, default_e)
+        close(rings, er, f"the ring fractions of {name} (n=32, default rings)", rtol=1e-6,
+              scale=1.0)
+        close(sectors, es, f"the sector fractions of {name} (n=32, default sectors)", rtol=1e-6,
+              scale=1.0)
+    h = rng.normal(size=(5, 5))
+    radii, edges = np.array([0.0, 2.5, 6.0, 11.0, 30.0]), np.array([0.0, 0.4, 1.5, 2.2, np.pi])
+    out = impl.ch06.mask_spectral_distribution(h.copy(), 40, radii=radii.copy(),
+                                               edges=edges.copy())
+    er, es = _fractions_reference(h, 40, radii, edges)
+    close(out[0], er, "the ring fractions of a random 5 x 5 mask for given ring radii",
+          rtol=1e-6, scale=1.0)
+    close(out[1], es, "the sector fractions of a random 5 x 5 mask for given sector edges",
+          rtol=1e-6, scale=1.0)
+
+
+@pytest.mark.points(1)
+def test_ex6_6_separable_response_of_any_two_vectors(impl):
+    rng = np.random.default_rng(660)
+    a, b = rng.normal(size=3), rng.normal(size=5)
+    for n in (16, 21):
+        got = array(impl.ch06.separable_response(a.copy(), b.copy(), n),
+                    f"separable_response of a 3-vector down the rows and a 5-vector along the "
+                    f"columns, n={n}", shape=(n, n))
+        close(got, np.abs(np.fft.fft2(np.outer(a, b), (n, n))), f"the response of outer(a, b) "
+              f"for two random vectors, n={n}", rtol=1e-9, scale=np.abs(a).sum() * np.abs(b).sum())
+
+
 @pytest.mark.points(1)
 def test_ex6_6_separable_response(impl):
     V = cvlib.texture_laws.LAWS_VECTORS
@@ -276,6 +433,17 @@ def test_ex6_7_area_law_gives_the_normal(impl):
         est = np.array([coef[0], coef[1], coef[2] / f])
         close(est / np.linalg.norm(est), n, f"the normal from the coefficients (slant {slant})",
               rtol=0, atol=1e-6)
+        # the coefficients themselves: A^(1/3) = 2.5^(1/3) (n . (x, y, f))
+        close(coef, np.cbrt(2.5) * np.array([n[0], n[1], f * n[2]]),
+              f"(alpha, beta, gamma) for exact cubic areas (slant {slant})", rtol=1e-6)
+    # noisy areas: the least-squares fit, not an exact solve of three equations
+    rng = np.random.default_rng(670)
+    xy = rng.uniform(-100, 100, (60, 2))
+    areas = (0.01 * xy[:, 0] - 0.02 * xy[:, 1] + 4.0 + rng.normal(0, 0.05, 60)) ** 3
+    A = np.column_stack([xy, np.ones(60)])
+    expected = np.linalg.solve(A.T @ A, A.T @ np.cbrt(areas))
+    close(np.asarray(impl.ch06.area_law_coefficients(xy.copy(), areas.copy()), float), expected,
+          "(alpha, beta, gamma) fitted to 60 noisy texel areas", rtol=1e-6, scale=4.0)
 
 
 @reference
@@ -284,7 +452,48 @@ def _perspective_texels(slant):
     return img, np.asarray(truth["normal"], float), truth["focal"]
 
 
-@pytest.mark.points(3)
+def _rectify_reference(f, normal, focal, out_shape, zoom):
+    """The rectification as one homography (output (col, row) -> input (col, row)), warped by
+    skimage; returns the image and where the source point lies safely inside `f`."""
+    from skimage.transform import ProjectiveTransform, warp
+    n = np.asarray(normal, float) / np.linalg.norm(normal)
+    t = np.arctan2(n[1], n[0])
+    e1 = np.array([-np.sin(t), np.cos(t), 0.0])
+    e2 = np.cross(n, e1)
+    h, w = out_shape
+    s = 1.0 / (focal * zoom)
+    M = np.column_stack([s * e1, -s * e2,
+                         np.array([0, 0, 1.0]) - s * (w - 1) / 2 * e1 + s * (h - 1) / 2 * e2])
+    H_in, W_in = f.shape
+    A = np.array([[focal, 0, (W_in - 1) / 2], [0, -focal, (H_in - 1) / 2], [0, 0, 1.0]])
+    T = ProjectiveTransform(matrix=A @ M)
+    out = warp(f, T, output_shape=out_shape, order=1, mode="constant", cval=0.0,
+               preserve_range=True)
+    rows, cols = np.indices(out_shape)
+    src = T(np.column_stack([cols.ravel(), rows.ravel()]))
+    inside = ((src[:, 0] > 1) & (src[:, 0] < W_in - 2) & (src[:, 1] > 1)
+              & (src[:, 1] < H_in - 2)).reshape(out_shape)
+    return out, inside
+
+
+@pytest.mark.points(2)
+def test_ex6_7_rectify_plane_at_ordinary_inputs(impl):
+    rng = np.random.default_rng(67)
+    f = ndi.gaussian_filter(rng.random((90, 120)), 2.0)
+    for slant, tilt, focal, shape, zoom in [(40, 20, 150.0, (60, 70), 1.0),
+                                            (55, -110, 90.0, (50, 64), 1.7)]:
+        n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), np.radians(tilt))
+        got = array(impl.ch06.rectify_plane(f.copy(), n.copy(), focal, shape, zoom),
+                    f"rectify_plane of a {f.shape} image", shape=shape)
+        exp, inside = _rectify_reference(f, n, focal, shape, zoom)
+        if inside.mean() < 0.3:
+            raise AssertionError("test scene: too little of the plane is in view")
+        close(np.where(inside, got, 0.0), np.where(inside, exp, 0.0),
+              f"rectify_plane of a random smooth image, a plane of slant {slant} and tilt "
+              f"{tilt} degrees, focal {focal}, zoom {zoom}", rtol=1e-6, scale=1.0)
+
+
+@pytest.mark.points(2)
 def test_ex6_7_rectified_texels_are_equal_circles(impl):
     from skimage.measure import label, regionprops
     for slant in (50, 60):
@@ -311,10 +520,10 @@ def _stripes():
     return np.hstack([left, right])
 
 
-@pytest.mark.points(3)
+@pytest.mark.points(1)
 def test_ex6_8_separates_two_stripe_textures(impl):
     lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(256, 256),
-                dtype_kind="iu")
+                dtype_kind="iu", why="integer region labels")
     counts = np.bincount(lab.ravel())
     big = np.argsort(counts)[::-1][:2]
     if counts[big].sum() < 0.9 * lab.size:
@@ -329,6 +538,30 @@ def test_ex6_8_separates_two_stripe_textures(impl):
     truth = (cols >= 128).astype(int)[None, :].repeat(256, axis=0)
     if np.mean(pred[:, keep] == truth[:, keep]) < 0.95:
         _fail("fewer than 95% of the pixels away from the boundary are in their texture's region")
+
+
+@reference
+def _stripe_shapes(kind):
+    """Vertical stripes inside a disc (off centre) or a top band, horizontal ones around."""
+    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
+    r, c = np.indices((256, 256))
+    inside = (r - 150) ** 2 + (c - 100) ** 2 < 70 ** 2 if kind == "disc" else r < 96
+    return np.where(inside, b, a), inside.astype(int) + 1
+
+
+@pytest.mark.points(3)
+@pytest.mark.parametrize("kind", ["disc", "band"])
+def test_ex6_8_region_of_any_shape(impl, kind):
+    from skimage.metrics import adapted_rand_error
+    f, truth = _stripe_shapes(kind)
+    lab = array(impl.ch06.texture_region_grow(f.copy()), "labels", shape=(256, 256),
+                dtype_kind="iu", why="integer region labels")
+    err = adapted_rand_error(truth, lab)[0]
+    if err > 0.2:
+        fail(f"a region of one stripe texture ({'a disc' if kind == 'disc' else 'a band'}) in "
+             "another: the segmentation is too far from the truth (adapted Rand error above "
+             "0.2)")
 
 
 @reference
@@ -348,16 +581,18 @@ def test_ex6_8_four_natural_textures(impl):
     for off in (0, 2):
         lab = array(impl.ch06.texture_region_grow(_four_textures(off).copy()), "labels",
                     shape=(256, 256),
-                    dtype_kind="iu")
+                    dtype_kind="iu", why="integer region labels")
         if lab.min() < 1:
             _fail("labels must start at 1 (0 is not a region)")
-        if adapted_rand_error(truth, lab)[0] > 0.40:
+        # 0.30: the reference solution reaches 0.23 (it merges two of the four); splitting the
+        # image into left and right halves scores 0.33
+        if adapted_rand_error(truth, lab)[0] > 0.30:
             _fail(f"crop offset {off}: the segmentation of brick | grass over gravel | paper "
-                  "is too far from the truth (adapted Rand error above 0.40)")
+                  "is too far from the truth (adapted Rand error above 0.30)")
 
 
 @pytest.mark.points(1)
 def test_ex6_8_constant_image_is_one_region(impl):
     lab = array(impl.ch06.texture_region_grow(np.full((96, 96), 0.4)), "labels", shape=(96, 96),
-                dtype_kind="iu")
+                dtype_kind="iu", why="integer region labels")
     equal(sorted(np.unique(lab).tolist()), [1], "labels of a constant image")
