@@ -273,6 +273,31 @@ def test_ex2_4_adequate_sampling_reconstructs_the_cosine(impl):
           rtol=1e-10, atol=1e-10)
 
 
+def _trig_interpolant(f, n_out):
+    """The lowest-frequency trigonometric polynomial through n samples, summed term by term,
+    the Nyquist term of even n split as F cos(pi t) (half at +n/2, half at -n/2)."""
+    n = len(f)
+    t = np.arange(n_out) * n / n_out
+    F = [np.sum(f * np.exp(-2j * np.pi * k * np.arange(n) / n)) for k in range(n)]
+    out = np.zeros(n_out, complex)
+    for k in range(-((n - 1) // 2), (n - 1) // 2 + 1):
+        out += F[k % n] * np.exp(2j * np.pi * k * t / n)
+    if n % 2 == 0:
+        out += F[n // 2] * np.cos(np.pi * t)
+    return out.real / n
+
+
+@pytest.mark.points(2)
+def test_ex2_4_reconstruction_of_ordinary_samples(impl):
+    """Random samples, even and odd n (with a Nyquist component for even n), several n_out."""
+    rng = np.random.default_rng(24)
+    for n, n_out in ((8, 16), (10, 35), (9, 27), (12, 12)):
+        f = rng.normal(size=n)
+        close(impl.ch02.reconstruct_periodic(f.copy(), n_out), _trig_interpolant(f, n_out),
+              f"reconstruct_periodic of {n} random samples onto {n_out} points", rtol=1e-9,
+              scale=np.abs(f).max())
+
+
 @pytest.mark.points(2)
 def test_ex2_4_the_graphical_answer(impl):
     """reconstructed_cosine is the constant cos(2 pi u0 x_offset), and it is not the original."""

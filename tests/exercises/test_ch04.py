@@ -88,6 +88,34 @@ def test_ex4_1_crack_search_crosses_a_gap(impl, level):
           rtol=0, atol=1e-9)
 
 
+@pytest.mark.points(3)
+def test_ex4_1_crack_search_on_ordinary_images(impl):
+    """Random smooth images and vertices in different rows and columns: the path bends, so
+    every kind of move and crack is used; its cost is the shortest path's (networkx)."""
+    rng = np.random.default_rng(41)
+    for trial, (shape, start, goal) in enumerate([((12, 15), (0, 3), (12, 11)),
+                                                  ((10, 10), (2, 9), (9, 1)),
+                                                  ((9, 14), (9, 13), (0, 0))]):
+        f = ndi.gaussian_filter(rng.random(shape), 1.0) * 4
+        case = f"a random smooth {shape[0]} x {shape[1]} image (trial {trial})"
+        out = impl.ch04.crack_edge_search(f.copy(), start, goal, eps=0.05)
+        if not is_seq(out) or len(out) != 2:
+            _fail(f"{case}: crack_edge_search must return (vertices, cost)")
+        verts = np.asarray(array(out[0], case + ", vertices", dtype_kind="iuf"), int)
+        if verts.ndim != 2 or verts.shape[1] != 2:
+            _fail(f"{case}: the vertices must be a (K, 2) array, got shape {verts.shape}")
+        if tuple(verts[0]) != tuple(start) or tuple(verts[-1]) != tuple(goal):
+            _fail(f"{case}: the path must start at start and end at goal")
+        if not np.all(np.abs(np.diff(verts, axis=0)).sum(axis=1) == 1):
+            _fail(f"{case}: consecutive vertices must be one crack apart")
+        G = _crack_graph(f, 0.05)
+        cost = number(out[1], case + ", cost")
+        close(cost, nx.dijkstra_path_length(G, start, goal), case + ", the cost (the least "
+              "cost over all crack paths)", rtol=1e-9)
+        close(nx.path_weight(G, [tuple(v) for v in verts], "weight"), cost,
+              case + ", the cost of the returned path", rtol=1e-9)
+
+
 # --- Exercise 4.2 -------------------------------------------------------------------------------------
 
 K_GRID = np.round(np.arange(0.005, 0.0401, 0.0025), 4)
@@ -109,6 +137,26 @@ def test_ex4_2_parabola_analytic_points(impl, k, r0, c0, half):
     close(A.max(), 200, "exact parabola: votes at the maximum")
     # each point votes once per k: the accumulator holds one vote per point (inside) per k
     close(A.sum(axis=(1, 2)).max(), 200, "exact parabola: the most votes cast for one k")
+
+
+@pytest.mark.points(2)
+def test_ex4_2_accumulator_at_ordinary_inputs(impl):
+    """Random points and slopes (off the pixel grid, so no rounding ties), several k: the whole
+    accumulator against votes counted one by one, including votes that fall outside."""
+    rng = np.random.default_rng(42)
+    pts = np.column_stack([rng.uniform(0, 40, 60), rng.uniform(0, 50, 60)])
+    slopes = rng.uniform(-3, 3, 60)
+    ks = np.array([0.05, 0.11, -0.08, 0.3])
+    A = array(impl.ch04.hough_parabola(pts.copy(), slopes.copy(), ks.copy(), (40, 50)),
+              "votes of 60 random points", shape=(4, 40, 50))
+    ref = np.zeros((4, 40, 50))
+    for m, k in enumerate(ks):
+        for (y, x), t in zip(pts, slopes):
+            r, c = int(np.floor(y - t * t / (4 * k) + 0.5)), int(np.floor(x - t / (2 * k) + 0.5))
+            if 0 <= r < 40 and 0 <= c < 50:
+                ref[m, r, c] += 1
+    close(A, ref, "the accumulator of 60 random points with random slopes, four k (some "
+          "negative), on a 40 x 50 image", rtol=0, atol=1e-9)
 
 
 @pytest.mark.points(3)

@@ -396,13 +396,19 @@ def test_ex5_4_fifteen_merges(impl):
         got = impl.ch05.merge_regions(lists, i, j)
         if not (is_seq(got) and len(got) == 2):
             fail("merge_regions must return (new_lists, touched)")
+        before = {int(k): set(map(int, v)) for k, v in _dict(lists, "the lists").items()}
         lists, touched = got
-        case = f"merge_regions, merge {step + 1} of 15 ({j} into {i})"
+        case = f"merge_regions, merge {step + 1} of 15"
         sets = {k: set(map(int, v)) for k, v in _dict(lists, case).items()}
         equal(sets, rag_sets, case + ": neighbour lists vs the merged image")
         equal(sets, graph_sets, case + ": vs the contracted graph")
-        if int(number(touched, case + ": touched")) > degree + 2:
+        touched = int(number(touched, case + ": touched"))
+        if touched > degree + 2:
             fail(f"{case}: the merge visited more lists than the neighbours of i and j")
+        # from below too: every neighbour of j other than i must have its list changed
+        if touched < len(before[j] - {i}):
+            fail(f"{case}: 'touched' is smaller than the number of j's neighbours (besides i), "
+                 "whose lists must all change")
 
 
 # --- Exercise 5.5 ---------------------------------------------------------------------------
