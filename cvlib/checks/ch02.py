@@ -6,6 +6,7 @@ hidden tests' inputs and answers are not here. Each exercise's checks are a self
 import numpy as np
 
 from . import public_check
+from ._diagnose import assert_close
 
 # --- Exercise 2.1: binocular range ------------------------------------------------------------
 
@@ -169,7 +170,8 @@ def _reconstructed_cosine_shape(ch02):
     """reconstructed_cosine is shaped like x and the answer is a bool"""
     out = np.asarray(ch02.reconstructed_cosine(np.linspace(0, 1, 7), 2.0, 0.0), dtype=float)
     assert out.shape == (7,), f"it returned shape {out.shape}"
-    assert isinstance(ch02.is_reconstruction_original_2_4(), bool), "answer True or False"
+    assert isinstance(ch02.is_reconstruction_original_2_4(), (bool, np.bool_)), \
+        "answer True or False"
 
 
 # --- Exercise 2.5: hexagonally band-limited spectrum --------------------------------------------
@@ -263,3 +265,37 @@ def _energy_fraction_behaves(ch02):
     e = [float(ch02.energy_above_nyquist(0.8, d)) for d in (3.0, 1.5, 0.5)]
     assert all(0 <= x <= 1 for x in e), f"fractions {e} are not in [0, 1]"
     assert e[0] > e[1] > e[2], "finer sampling (smaller delta) should leave less energy above"
+
+
+# --- exact values at inputs of the checks' own (never the hidden tests') ----------------------
+
+
+@public_check("2.2", hint="apply the printed matrix to (R, G, B): a matrix-vector product per "
+                          "colour")
+def _opponent_values(ch02):
+    """opponent applies the printed matrix to one colour and to a stack of colours"""
+    M = np.array([[1.0, -2.0, 1.0], [-1.0, -1.0, 2.0], [1.0, 1.0, 1.0]])
+    rgb = np.array([[0.9, 0.2, 0.4], [0.1, 0.8, 0.3]])
+    assert_close(ch02.opponent(rgb), rgb @ M.T, "opponent of two colours")
+    assert_close(ch02.opponent(rgb[0]), M @ rgb[0], "opponent of one colour")
+
+
+@public_check("2.2", hint="follow the rule in the docstring step by step: achromatic first, "
+                          "then compare |B-Y| with |R-G|")
+def _naming_rule(ch02):
+    """name_color follows the stated rule on a few made-up triples"""
+    for opp, name in (((0.3, 2.0, 1.0), "blue"), ((-3.0, 0.5, 2.0), "green"),
+                      ((0.2, -0.9, 1.0), "yellow"), ((1.0, 1.0, 100.0), "achromatic"),
+                      ((2.0, -2.0, 1.0), "yellow"), ((2.5, 0.1, 1.0), "red")):
+        got = ch02.name_color(np.array(opp))
+        assert got == name, f"the triple {opp} is named {got!r} by your rule"
+
+
+@public_check("2.4", hint="for even n, split the Nyquist coefficient equally between +n/2 and "
+                          "-n/2: alternating samples become cos(pi t)")
+def _nyquist_split(ch02):
+    """reconstruct_periodic of alternating samples (pure Nyquist) is a cosine through them"""
+    n, up = 6, 4
+    got = ch02.reconstruct_periodic(np.array([1.0, -1.0] * (n // 2)), n * up)
+    assert_close(got, np.cos(np.pi * np.arange(n * up) / up), "6 alternating samples onto 24 "
+                 "points", rtol=1e-9, scale=1.0)

@@ -2,6 +2,7 @@
 import numpy as np
 
 from . import public_check
+from ._diagnose import assert_close
 
 # --- Exercises 3.1-3.3 ---
 
@@ -228,3 +229,45 @@ def check_consistent_field_is_a_fixed_point(ch03):
         pn, qn = ch03.sfs_total_update(p, q, R, 0.4, 0.3, 0.2, smooth=smooth)
         assert np.allclose(pn, p, atol=1e-12) and np.allclose(qn, q, atol=1e-12), \
             f"{smooth}: a solution of the problem is not a fixed point of your update"
+
+
+# --- exact values at inputs of the checks' own (never the hidden tests') ----------------------
+
+
+@public_check("3.6", hint="the weight depends on the angle of incidence: F(i) = F0 + (1 - F0) "
+                          "(1 - cos i)^5, not a constant")
+def check_weight_and_mixture_values(ch03):
+    """F(i) and the mixed reflectance at a few geometries, from the formulas in the docstring"""
+    ci = np.array([0.9, 0.6, 0.3, 0.1])
+    ce = np.array([0.8, 0.7, 0.5, 0.2])
+    cg = np.array([0.5, 0.4, -0.2, 0.1])
+    F = 0.15 + 0.85 * (1 - ci) ** 5
+    assert_close(ch03.fresnel_weight(ci, F0=0.15), F, "fresnel_weight at four angles, F0=0.15")
+    C = np.maximum(2 * ci * ce - cg, 0)
+    assert_close(ch03.grazing_reflectance(ci, ce, cg, F0=0.15, n=4), F * C ** 4 + (1 - F) * ci,
+                 "grazing_reflectance at four geometries, F0=0.15, n=4")
+
+
+@public_check("3.7", hint="the neighbour combination must reproduce a linear field: its "
+                          "weights sum to 1 and are symmetric")
+def check_update_keeps_a_linear_field_when_smoothness_dominates(ch03):
+    """with a huge lam the update leaves a linear field p = a x + b y + c unchanged"""
+    r, c = np.mgrid[0:10, 0:11].astype(float)
+    p, q = 0.03 * r - 0.02 * c + 0.1, -0.01 * r + 0.04 * c - 0.2
+    I = np.full(p.shape, 0.9)
+    for smooth in ("gradient", "laplacian"):
+        pn, qn = ch03.sfs_total_update(p, q, I, 1e12, 0.3, 0.2, smooth=smooth)
+        assert_close(pn, p, f"{smooth}: p of a linear field after one update (lam = 1e12)",
+                     rtol=1e-9, scale=1.0)
+        assert_close(qn, q, f"{smooth}: q of a linear field after one update (lam = 1e12)",
+                     rtol=1e-9, scale=1.0)
+
+
+@public_check("3.2", hint="K[x, y, z] = x / r at offsets -size//2 .. size//2; 0 at the centre")
+def check_zh_kernel_corner(ch03):
+    """zh_kernel(7) at a corner and on the axis"""
+    k = np.asarray(ch03.zh_kernel(7), float)
+    assert k.shape == (7, 7, 7), f"expected shape (7, 7, 7), got {k.shape}"
+    assert_close([k[6, 6, 6], k[6, 3, 3], k[0, 3, 3], k[3, 3, 3]],
+                 [1 / np.sqrt(3), 1.0, -1.0, 0.0], "zh_kernel(7) at a corner, on the x axis "
+                 "and at the centre", rtol=1e-9, scale=1.0)

@@ -2,6 +2,7 @@
 import numpy as np
 
 from . import public_check
+from ._diagnose import assert_close
 
 
 @public_check("4.1", hint="arcs join lattice vertices one unit apart; cost = M - |f(p) - f(q)| + eps")
@@ -84,7 +85,8 @@ def check_rotated_reduces_to_aligned(ch04):
     ph = lambda t: float(np.arctan2(-np.sin(t) / 10, -np.cos(t) / 25))
     got = ch04.ellipse_from_two_points_rotated(pt(0.5), ph(0.5), pt(2.2), ph(2.2), 0.0)
     ref = cvlib.hough.ellipse_from_two_points(pt(0.5), ph(0.5), pt(2.2), ph(2.2))
-    assert got is not None and np.allclose(got, ref, atol=1e-6), "theta = 0 must match"
+    assert got is not None, "this pair has an ellipse (None returned)"
+    assert np.allclose(np.asarray(got, float), ref, atol=1e-6), "theta = 0 must match"
 
 
 @public_check("4.5", hint="rotate points by -theta about the origin, subtract theta from phi")
@@ -114,3 +116,28 @@ def check_hexagon_table_geometry(ch04):
     r = np.hypot(*d.T)
     assert r.min() >= 10 * np.sqrt(3) / 2 - 0.5 and r.max() <= 10.5, \
         "displacements must run from the sides to the centre"
+
+
+# --- exact values at inputs of the checks' own (never the hidden tests') ----------------------
+
+
+@public_check("4.2", hint="each point votes once per k at the rounded vertex "
+                          "(y - t^2/(4k), x - t/(2k)); votes outside the image are dropped")
+def check_single_point_votes(ch04):
+    """one edge point votes once per k, at the vertex the docstring's formulas give"""
+    A = np.asarray(ch04.hough_parabola(np.array([[30.0, 20.0]]), np.array([1.2]),
+                                       [0.25, -0.5, 0.02], (60, 40)), float)
+    want = np.zeros((3, 60, 40))
+    want[0, 29, 18] = want[1, 31, 21] = 1          # k = 0.02 puts the vertex outside
+    assert_close(A, want, "the votes of one point (row 30, col 20) with slope 1.2", rtol=0,
+                 atol=1e-9)
+
+
+@public_check("4.4", hint="each edge pixel votes once, whatever its value: count pixels, do "
+                          "not sum strengths")
+def check_votes_ignore_strength(ch04):
+    """circle_votes counts edge pixels, not their strengths"""
+    E = np.zeros((30, 30))
+    E[10, 12], E[20, 5] = 3.0, 0.5
+    assert_close(ch04.circle_votes(E, 4), ch04.circle_votes(E != 0, 4),
+                 "votes of two edge pixels of strengths 3 and 0.5", rtol=0, atol=1e-9)

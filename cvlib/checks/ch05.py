@@ -73,6 +73,7 @@ def check_merge_three_regions(ch05):
     new = {int(k): sorted(map(int, v)) for k, v in new.items()}
     assert 2 not in new, "the merged region j must disappear"
     assert new[1] == [3] and new[3] == [1], "1 and 3 are now neighbours, and 1 is not its own"
+    assert int(touched) >= 1, "region 3's list had to change, so touched is at least 1"
 
 
 @public_check("5.5", hint="look at the 2 x 2 pixels around every interior lattice vertex")

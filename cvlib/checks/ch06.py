@@ -17,6 +17,12 @@ def check_resolution_diagnostics(ch06):
     assert diag["min_count"] == 25, "min_count is the number of texels in the smallest window"
     few, _ = ch06.resolution_is_appropriate([s[:3] for s in sets], [s[:3, 0] for s in sets])
     assert not few, "windows of 3 texels are too few for a texture (min_texels = 10)"
+    assert ch06.resolution_is_appropriate(sets, [s[:, 0] for s in sets], tol=1e9)[0], \
+        "four windows from one distribution, with a huge tolerance, must be accepted"
+    assert not ch06.resolution_is_appropriate(sets, [s[:, 0] for s in sets], tol=0.0)[0], \
+        "with tolerance 0 no real windows can be accepted"
+    assert abs(diag["mean_area"] - np.concatenate([s[:, 0] for s in sets]).mean()) < 1e-9, \
+        "mean_area is the mean texel area over all windows"
 
 
 @public_check("6.2", hint="in each parallel step every blank with a non-blank 4-neighbour takes "
@@ -43,7 +49,9 @@ def check_grammar_classes_shape(ch06):
     assert set(classes) == {"shape", "tree", "array"}, "give a class for each grammar kind"
     assert set(classes.values()) <= {"context-free", "context-sensitive"}, \
         "each class is 'context-free' or 'context-sensitive'"
-    assert ch06.is_context_free([(["A"], ["a", "A"])]) is not None
+    assert ch06.is_context_free([(["A"], ["a", "A"])]), "A -> aA is context free"
+    assert not ch06.is_context_free([(["b"], ["a"])]), \
+        "a left side of one *terminal* symbol is not a non-terminal"
     assert not ch06.is_context_free([(["a", "A"], ["a", "a"])]), \
         "a rule with context on its left side is not context free"
     assert ch06.raster_string_distance(10, (0, 0), (0, 1)) == 1, \
@@ -76,6 +84,13 @@ def check_scale_map(ch06):
     assert fine.shape == (96, 96), f"expected shape (96, 96), got {fine.shape}"
     assert np.median(coarse) > 1.5 * np.median(fine), \
         "smoothing the texture more should increase its scale"
+    # a sinusoid of period P: variance 1/2, mean squared np.gradient sin(2 pi/P)^2 / 2
+    P = 12
+    wave = np.tile(np.cos(2 * np.pi * np.arange(96) / P), (96, 1))
+    m = np.asarray(ch06.local_scale_map(wave, window=P * 2 + 1), float)
+    from ._diagnose import assert_close
+    assert_close(m[30:-30, 30:-30], np.full((36, 36), 1 / np.sin(2 * np.pi / P)),
+                 "local_scale_map of a sinusoid of period 12, away from the border", rtol=0.05)
 
 
 @public_check("6.6", hint="zero-pad to n x n, |DFT|^2, fftshift; fractions of the total power")
