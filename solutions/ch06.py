@@ -12,7 +12,7 @@ from scipy import ndimage as ndi
 # --- Exercise 6.1 ---
 
 
-def resolution_is_appropriate(texel_sets, areas, min_texels=10, min_area=4.0, tol=1.0):
+def resolution_is_appropriate(texel_sets, areas, min_texels=10, min_area=4.0, tol=None):
     """Exercise 6.1: decide from the texels of several windows whether the resolution suits.
 
     §6.2 says a texture exists only over a range of resolutions: with too few texels per window
@@ -21,22 +21,28 @@ def resolution_is_appropriate(texel_sets, areas, min_texels=10, min_area=4.0, to
     that an algorithm. Each window k gives a feature matrix ``texel_sets[k]`` (n_k texels x m
     *linear* features, e.g. area and elongation) and the texels' areas ``areas[k]`` (pixels).
 
-    Compute the diagnostics
-      * ``min_count``: the fewest texels in any window;
-      * ``mean_area``: the mean texel area over all windows;
-      * ``max_window_discrepancy``: the largest, over windows and features, of
-        ``|window mean - median of the window means| / pooled within-window SD`` (the pooled SD
-        is the square root of the mean of the windows' variances of that feature);
-    and return True when ``min_count >= min_texels``, ``mean_area >= min_area`` and
-    ``max_window_discrepancy <= tol``.
+    Accept the resolution when every window holds at least `min_texels` texels, the texels'
+    mean area is at least `min_area` pixels, and the windows look the same: design a statistic
+    ``max_window_discrepancy`` that says how far the windows' features differ from one window
+    to the next, *relative to how much they vary within a window* (so that it does not depend
+    on a feature's units, and every feature counts), and accept when it is at most `tol`
+    (``None``: a default tolerance of your choice, which must accept windows drawn from one
+    distribution and reject windows whose means differ by several within-window deviations).
 
     Returns
     -------
     (bool, dict)
         The verdict and ``{"min_count": int, "mean_area": float,
-        "max_window_discrepancy": float}``.
+        "max_window_discrepancy": float}`` (the fewest texels in any window, the mean texel
+        area over all windows, and your statistic: 0 for identical windows, growing as they
+        differ).
     """
     ### BEGIN SOLUTION
+    # One design: |window mean - median of the window means| / pooled within-window SD (the
+    # square root of the mean of the windows' variances), the largest over windows and
+    # features; tolerance 1 (windows of 30 texels drawn from one distribution stay below 0.5).
+    if tol is None:
+        tol = 1.0
     sets = [np.atleast_2d(np.asarray(s, dtype=float)) for s in texel_sets]
     counts = [len(s) for s in sets]
     all_areas = np.concatenate([np.ravel(np.asarray(a, dtype=float)) for a in areas])

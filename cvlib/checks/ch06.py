@@ -4,8 +4,8 @@ import numpy as np
 from . import public_check
 
 
-@public_check("6.1", hint="compare each window's mean of every feature with the median of the "
-                          "window means, in units of the pooled within-window SD")
+@public_check("6.1", hint="compare how much the windows' features differ from window to window "
+                          "with how much they vary inside a window, for every feature")
 def check_resolution_diagnostics(ch06):
     """resolution_is_appropriate returns (bool, diagnostics) and reacts to window size"""
     rng = np.random.default_rng(11)

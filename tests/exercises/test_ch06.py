@@ -95,35 +95,39 @@ def test_ex6_1_rejects_windows_that_differ(impl):
     equal(ok, False, "windows that differ only in their second feature (elongation)")
 
 
-def _discrepancy_reference(sets, ddof=1):
-    means = np.array([np.mean(s, axis=0) for s in sets])
-    pooled = np.sqrt(np.mean([np.var(s, axis=0, ddof=ddof) for s in sets], axis=0))
-    return np.max(np.abs(means - np.median(means, axis=0)) / pooled)
-
-
 @pytest.mark.points(2)
 def test_ex6_1_diagnostics_at_ordinary_inputs(impl):
+    """min_count and mean_area exactly; the student's own discrepancy statistic by what the
+    exercise asks of it: 0 for identical windows, independent of a feature's units, growing
+    as the windows drift apart, and judged against `tol`."""
     rng = np.random.default_rng(610)
-    for trial in range(4):
-        sizes = rng.integers(8, 40, 5)
-        sets = [np.column_stack([rng.normal(30 + 3 * rng.random(), 4, n),
-                                 rng.normal(1.5, 0.2 + 0.1 * rng.random(), n),
-                                 rng.gamma(2.0, 1.0, n)]) for n in sizes]
+    for trial in range(3):
+        sizes = rng.integers(12, 40, 5)
+        sets = [np.column_stack([rng.normal(30, 4, n), rng.normal(1.5, 0.25, n),
+                                 rng.gamma(2.0, 1.0, n) + 1]) for n in sizes]
         areas = [np.abs(s[:, 0]) for s in sets]
-        ok, diag = _verdict_of(impl, sets, areas, f"five windows of unequal size (trial {trial})")
-        equal(int(number(diag["min_count"], "min_count")), int(sizes.min()),
-              f"min_count of five windows of unequal size (trial {trial})")
-        close(diag["mean_area"], np.concatenate(areas).mean(),
-              f"mean_area over five windows of unequal size (trial {trial})", rtol=1e-9)
-        # the docstring does not say sample or population variance: either is accepted
-        got = number(diag["max_window_discrepancy"], "max_window_discrepancy")
-        refs = [_discrepancy_reference(sets, ddof) for ddof in (1, 0)]
-        close(got, min(refs, key=lambda r: abs(r - got)),
-              f"max_window_discrepancy of five windows of three features (trial {trial})",
-              rtol=1e-6)
-        if not 0.9 < refs[0] < 1.1:
-            equal(ok, bool(sizes.min() >= 10 and refs[0] <= 1.0),
-                  f"the verdict for five windows of unequal size (trial {trial})")
+        case = f"five windows of unequal size (trial {trial})"
+        ok, diag = _verdict_of(impl, sets, areas, case)
+        equal(int(number(diag["min_count"], "min_count")), int(sizes.min()), f"min_count of {case}")
+        close(diag["mean_area"], np.concatenate(areas).mean(), f"mean_area over {case}",
+              rtol=1e-9)
+        same = [sets[0].copy() for _ in range(4)]
+        _, d0 = _verdict_of(impl, same, [s[:, 0] for s in same], "four identical windows")
+        close(d0["max_window_discrepancy"], 0.0, "max_window_discrepancy of four identical "
+              "windows", rtol=0, atol=1e-9)
+        base = number(diag["max_window_discrepancy"], "max_window_discrepancy")
+        scaled = [s * [1.0, 1000.0, 0.01] for s in sets]
+        _, d1 = _verdict_of(impl, scaled, areas, "the same windows in other units")
+        close(d1["max_window_discrepancy"], base, f"max_window_discrepancy of {case} with two "
+              "features in other units (it must not depend on units)", rtol=1e-6)
+        drift = [s + [0.0, 0.0, 3.0 * k] for k, s in enumerate(sets)]
+        ok2, d2 = _verdict_of(impl, drift, areas, "the third feature drifting")
+        if not number(d2["max_window_discrepancy"], "max_window_discrepancy") > base:
+            fail(f"{case}: letting the third feature drift from window to window must raise "
+                 "max_window_discrepancy")
+        equal(ok2, False, f"{case} with the third feature drifting by several deviations")
+        ok3, _ = _verdict_of(impl, drift, areas, "tol=1e9", tol=1e9)
+        equal(ok3, True, f"{case} with the third feature drifting, tol=1e9")
 
 
 # --- Exercise 6.2 ---
@@ -159,8 +163,15 @@ def test_ex6_2_which_grammars_run_in_parallel(impl):
 @pytest.mark.points(1)
 def test_ex6_3_grammar_classes(impl):
     got = impl.ch06.grammar_classes()
-    equal(got, {"shape": "context-sensitive", "tree": "context-free",
-                "array": "context-sensitive"}, "the classes of shape, tree and array grammars")
+    if not isinstance(got, dict) or set(got) != {"shape", "tree", "array"}:
+        fail("grammar_classes must return a dict with keys 'shape', 'tree', 'array'")
+    # shape grammars: context-sensitive as §6.3 defines them; a shape rule that erases markers
+    # makes them unrestricted, so that answer is accepted too
+    if got["shape"] not in ("context-sensitive", "unrestricted"):
+        fail("grammar_classes: the class of shape grammars is not right")
+    equal({k: got[k] for k in ("tree", "array")},
+          {"tree": "context-free", "array": "context-sensitive"},
+          "the classes of tree and array grammars")
 
 
 @pytest.mark.points(2)
