@@ -48,7 +48,80 @@ _EXERCISE = re.compile(r"Exercise\s+(\d+\.\d+)")
 # "equivalent": the mutant computes the same answer on every input the exercise allows.
 # "tolerated": it changes the answer by less than the exercise's own tolerance (a vote moved by
 # under a pixel, a choice the docstring leaves open), so no test may reject it.
+_CONVERSION = ("equivalent: it drops a conversion (np.asarray, float, int) of a value that is "
+               "already of that type wherever the docstring allows")
+_ROBUST = ("tolerated: a detector's internal threshold, margin or border test; the answer is "
+           "judged by where the objects are found (within the exercise's pixel tolerance), and "
+           "the change moves no detection beyond it")
 EQUIVALENT: list[tuple[str, str, str, str, str]] = [
+    ("*", "", "np.asarray(", "delete the statement", _CONVERSION),
+    ("*", "", "", "forget float()", _CONVERSION),
+    ("*", "", "goal = (int(", "delete the statement", _CONVERSION),
+    ("2.4", "reconstruct_periodic", "if n % 2 == 0", "",
+     "equivalent: for real samples the Nyquist coefficient is real, so leaving it all at -n/2 "
+     "has the same real part (F cos(pi t)) as splitting it; the function returns the real part"),
+    ("2.5", "hex_lattice", "", "negate the returned value",
+     "equivalent: -t1, -t2 generate the same lattice"),
+    ("2.5", "density_ratio", "rho = 1.0", "", "equivalent: the ratio does not depend on rho"),
+    ("2.7", "numeric_rect_conv", "n = int(round(1.0 / dx))", "",
+     "tolerated: one sample more or less of Rect changes h by at most dx, inside the 2 dx "
+     "the exercise allows for a Riemann sum"),
+    ("3.2", "zh_normal", "zh_kernel(f.shape[0])", "", "equivalent: the volume is cubic"),
+    ("3.3", "relax_gradient_edges", "update = np.zeros((4, 4))", "",
+     "equivalent: only indices 0..3 are used"),
+    ("3.3", "relax_gradient_edges", "for c in range(8)}", "",
+     "equivalent: direction class 8 never occurs (the classes are taken mod 8)"),
+    ("3.4", "estimate_light", "lit = I > tau", "GtE",
+     "equivalent: a pixel exactly at tau has probability 0"),
+    ("3.5", "horn_schunck_pyramid", "order=1", "", "tolerated: nearest-neighbour warping "
+     "changes the mean flow by far less than the 10% the test allows"),
+    ("3.6", "fresnel_weight", "np.clip(", "constant 1.0 +1", "equivalent: cos i <= 1"),
+    ("4.3", "dp_cycle", "range(tabs[0].shape[0])", "", "equivalent: the tables are K x K"),
+    *[("4.5", "hough_ellipse_rotated", t, "", _ROBUST) for t in (
+        "len(i) > max_pairs", "far = np.hypot(", "ok = ((row0 >= 0)", "& (((a >= a_range[0])",
+        "| ((b >= a_range[0])")],
+    ("4.6", "hexagon_rtable", "np.arange(6) * np.pi / 3", "",
+     "equivalent: the first six of twelve corners at 60-degree steps are the same six"),
+    ("4.6", "hexagon_rtable", "(k + 1) % 6", "", "equivalent: the same sides, walked backwards"),
+    ("4.6", "hexagon_rtable", "mid = (p + q) / 2", "",
+     "equivalent: only the direction of mid is used (arctan2)"),
+    ("4.6", "hexagon_rtable", "np.linspace(0.05, 0.95", "",
+     "tolerated: how many points sample a side (and in which order) is free"),
+    ("4.6", "detect_hexagons", "RTable(n_bins, entries, np.zeros(2), -rt", "",
+     "equivalent: the model-point field of RTable is not used for voting"),
+    *[("4.6", "detect_hexagons", t, "", _ROBUST) for t in (
+        "n_bins = 72", "mag_thresh=0.3", "tol_bins=1", "accumulator_peaks(best")],
+    ("5.1", "resolve_equivalences", "parent = list(range(", "",
+     "equivalent: an extra, unused colour changes no class number"),
+    ("5.2", "crack_statistics", "int(s < T1)", "LtE",
+     "equivalent: a difference exactly equal to T1 has probability 0 with random grey levels"),
+    ("5.4", "neighbour_lists", "zip(a[diff]", "swap", "equivalent: adjacency is symmetric"),
+    ("5.4", "merge_regions", "touched", "", "tolerated: the count may include a list read "
+     "once more; the test bounds it from below (the lists that must change) and above"),
+    ("5.5", "junction_degrees", "if np.any(cracks == k)", "",
+     "equivalent: a key with count 0 may be left out or kept (the docstring allows both)"),
+    ("5.6", "cell_complex_3d", "zip(a[1:][diff]", "swap", "equivalent: adjacency is symmetric"),
+    ("6.2", "checkerboard_parallel", "B = -1", "", "equivalent: any blank marker other than 0 "
+     "and 1 works"),
+    ("6.3", "is_context_free", "", "negate the returned value",
+     "equivalent: -True is truthy and -False falsy, and the tests judge bool(verdict)"),
+    ("6.3", "is_context_free", "str(lhs[0])[:1]", "", "equivalent: a one-symbol left side is "
+     "read the same from either end"),
+    ("6.4", "detect_texels_ght", "bins = ((t_phi[rr, cc] + np.pi)", "",
+     "equivalent: a shift by a whole turn (n_bins bins) disappears mod n_bins"),
+    *[("6.4", "detect_texels_ght", t, "", _ROBUST) for t in (
+        "background = float(", "if not sel.any()", "votes = np.rint(", "ok = (votes[:, 0] >= 0)",
+        "(votes[:, 1] < acc.shape[1])", "exclude_border=False")],
+    ("6.5", "local_scale_map", "np.maximum(g2, 1e-12)", "",
+     "equivalent: the floor only guards a flat window"),
+    ("6.5", "local_scale_map", "- mean ** 2, 0.0)", "",
+     "tolerated: the clamp only removes rounding below 0 in flat windows"),
+    ("6.7", "rectify_plane", "cval=0.0", "x2", "equivalent: 0 x 2 = 0"),
+    *[("6.8", "texture_region_grow", t, "", "tolerated: the merge order of equal small regions, "
+     "the bounds of the grid walk and the labels of the last partial blocks move labels only "
+     "at block boundaries, inside the segmentation tolerance (adapted Rand error)") for t in (
+        "k = small[0]", "if 0 <= rr < nr", "np.minimum(np.arange(f.shape",
+        "nr, nc = f.shape[0] // block")],
     ("2.2", "answers_2_2", "", "constant",
      "equivalent: the exercise's colours moved, but their three names are unchanged (the answer "
      "is the names)"),
@@ -66,7 +139,7 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
 def justification(ex, func, line, desc):
     """The reason a surviving mutant is not a gap in the tests, or None."""
     for e, f, text, mut, why in EQUIVALENT:
-        if e == ex and (not f or f == func) and text in line and mut in desc:
+        if e in (ex, "*") and (not f or f == func) and text in line and mut in desc:
             return why
     return None
 
@@ -150,20 +223,21 @@ def _sites(node: ast.AST, assigned_before: set):
                     lambda n, p, f, i: setattr(n, "value", not n.value)))
     elif isinstance(node, ast.Call):
         name = _func_name(node)
+        shown = ast.unparse(node.func)
         pos = [a for a in node.args if not isinstance(a, ast.Starred)]
         if len(pos) >= 2 and len(pos) == len(node.args) and name not in _COMMUTATIVE:
             def swap(n, p, f, i):
                 n.args[0], n.args[1] = n.args[1], n.args[0]
-            out.append((f"swap the first two arguments of {name}()", swap))
+            out.append((f"swap the first two arguments of {shown}()", swap))
         if name in _FUNC_SWAP and _FUNC_SWAP[name] != name:
             def rename(n, p, f, i, new=_FUNC_SWAP[name]):
                 if isinstance(n.func, ast.Attribute):
                     n.func.attr = new
                 else:
                     n.func.id = new
-            out.append((f"{name}() -> {_FUNC_SWAP[name]}()", rename))
+            out.append((f"{shown}() -> {_FUNC_SWAP[name]}()", rename))
         if name in _DROP_CALL and len(node.args) == 1 and not node.keywords:
-            out.append((f"forget {name}()", lambda n, p, f, i: _replace(p, f, i, n.args[0])))
+            out.append((f"forget {shown}()", lambda n, p, f, i: _replace(p, f, i, n.args[0])))
         for k, kw in enumerate(node.keywords):
             if kw.arg == "axis" and isinstance(kw.value, (ast.Constant, ast.UnaryOp)):
                 def other_axis(n, p, f, i, k=k):

@@ -443,8 +443,8 @@ def test_ex3_5_pyramid_recovers_a_large_motion(impl, motion):
 
 @pytest.mark.points(1)
 def test_ex3_5_one_level_is_plain_horn_schunck_on_small_motion(impl):
-    frames = cvlib.data.translating_pattern(shape=(48, 48), n_frames=2, velocity=(0.3, 0.2),
-                                            kind="texture")
+    frames = cvlib.data.translating_pattern(shape=(48, 56), n_frames=2, velocity=(0.3, 0.2),
+                                            kind="texture")    # not square: rows and columns
     u, v = impl.ch03.horn_schunck_pyramid(frames[0], frames[1], levels=1, lam=0.05, n_iter=400)
     inner = (slice(8, -8), slice(8, -8))
     close(np.asarray(u)[inner].mean(), 0.3, "one level, a small motion, mean u", rtol=0.1)
@@ -486,14 +486,18 @@ def test_ex3_6_exact_values_at_ordinary_geometries(impl):
     """Schlick's weight and the mixed reflectance against the formulas, at random geometries
     (where F(i) differs from any constant: the weight must depend on the angle)."""
     ci, ce, cg = _random_triples(300, 2)
+    # some back-lit geometries (cos i < 0) and exactly grazing ones (cos i = 0) too
+    ci = np.r_[ci, -np.abs(ci[:40]), np.zeros(5)]
+    ce, cg = np.r_[ce, ce[:40], ce[:5]], np.r_[cg, -np.abs(cg[:40]), -np.abs(cg[:5])]
     for F0, n in ((0.04, 20), (0.25, 3), (0.6, 8)):
         F = F0 + (1 - F0) * (1 - np.clip(ci, 0, 1)) ** 5
         close(impl.ch03.fresnel_weight(ci.copy(), F0=F0), F,
-              f"fresnel_weight at 300 random incidence angles, F0={F0}", rtol=1e-9, scale=1.0)
+              f"fresnel_weight at 345 random incidence angles, F0={F0}", rtol=1e-9, scale=1.0)
         C = np.where(ci > 0, np.maximum(2 * ci * ce - cg, 0), 0)
         L = F * C ** n + (1 - F) * np.maximum(ci, 0)
         close(impl.ch03.grazing_reflectance(ci.copy(), ce.copy(), cg.copy(), F0=F0, n=n), L,
-              f"grazing_reflectance at 300 random geometries, F0={F0}, n={n}", rtol=1e-9,
+              f"grazing_reflectance at 345 random geometries (some back-lit), F0={F0}, n={n}",
+              rtol=1e-9,
               scale=1.0)
 
 

@@ -95,8 +95,11 @@ def test_ex4_1_crack_search_on_ordinary_images(impl):
     rng = np.random.default_rng(41)
     for trial, (shape, start, goal) in enumerate([((12, 15), (0, 3), (12, 11)),
                                                   ((10, 10), (2, 9), (9, 1)),
-                                                  ((9, 14), (9, 13), (0, 0))]):
+                                                  ((9, 14), (9, 13), (0, 0)),
+                                                  ((10, 13), (5, 0), (6, 13))]):
         f = ndi.gaussian_filter(rng.random(shape), 1.0) * 4
+        if trial == 3:                    # a horizontal step: the strongest cracks horizontal
+            f[5:] += 2.0
         case = f"a random smooth {shape[0]} x {shape[1]} image (trial {trial})"
         out = impl.ch04.crack_edge_search(f.copy(), start, goal, eps=0.05)
         if not is_seq(out) or len(out) != 2:
@@ -108,6 +111,8 @@ def test_ex4_1_crack_search_on_ordinary_images(impl):
             _fail(f"{case}: the path must start at start and end at goal")
         if not np.all(np.abs(np.diff(verts, axis=0)).sum(axis=1) == 1):
             _fail(f"{case}: consecutive vertices must be one crack apart")
+        if verts.min() < 0 or np.any(verts.max(axis=0) > shape):
+            _fail(f"{case}: the path leaves the lattice of pixel corners")
         G = _crack_graph(f, 0.05)
         cost = number(out[1], case + ", cost")
         close(cost, nx.dijkstra_path_length(G, start, goal), case + ", the cost (the least "
@@ -147,15 +152,18 @@ def test_ex4_2_accumulator_at_ordinary_inputs(impl):
     pts = np.column_stack([rng.uniform(0, 40, 60), rng.uniform(0, 50, 60)])
     slopes = rng.uniform(-3, 3, 60)
     ks = np.array([0.05, 0.11, -0.08, 0.3])
+    # two points whose vertex for k = -0.08 rounds to row 40 / col 50, just outside
+    pts = np.r_[pts, [[39.4, 25.0], [20.0, 49.45]]]
+    slopes = np.r_[slopes, np.sqrt(0.6 * 4 * 0.08) * 0.999, 2 * 0.08 * 0.55 * 1.001]
     A = array(impl.ch04.hough_parabola(pts.copy(), slopes.copy(), ks.copy(), (40, 50)),
-              "votes of 60 random points", shape=(4, 40, 50))
+              "votes of 62 random points", shape=(4, 40, 50))
     ref = np.zeros((4, 40, 50))
     for m, k in enumerate(ks):
         for (y, x), t in zip(pts, slopes):
             r, c = int(np.floor(y - t * t / (4 * k) + 0.5)), int(np.floor(x - t / (2 * k) + 0.5))
             if 0 <= r < 40 and 0 <= c < 50:
                 ref[m, r, c] += 1
-    close(A, ref, "the accumulator of 60 random points with random slopes, four k (some "
+    close(A, ref, "the accumulator of 62 random points with random slopes, four k (some "
           "negative), on a 40 x 50 image", rtol=0, atol=1e-9)
 
 
@@ -276,10 +284,11 @@ def test_ex4_4_votes_find_a_circle(impl):
 @pytest.mark.points(2)
 @pytest.mark.parametrize("deg", [-90, -37, 0, 45, 89])
 def test_ex4_4_line_projection(impl, deg):
-    E = np.random.default_rng(deg + 200).random((30, 40)) < 0.1
+    shape = (30, 40) if deg % 2 else (31, 40)        # the diagonal: an integer, or not
+    E = np.random.default_rng(deg + 200).random(shape) < 0.1
     theta = np.deg2rad(deg)
-    case = f"random edges 30 x 40, theta = {deg} deg"
-    D = int(np.ceil(np.hypot(30, 40)))
+    case = f"random edges {shape[0]} x {shape[1]}, theta = {deg} deg"
+    D = int(np.ceil(np.hypot(*shape)))
     got = array(impl.ch04.line_projection(E, theta), case, shape=(2 * D + 1,))
     rows, cols = np.nonzero(E)
     rho = cols * np.cos(theta) + rows * np.sin(theta)
@@ -323,9 +332,10 @@ def test_ex4_5_two_points_recover_rotated_ellipses(impl):
 
 
 @pytest.mark.points(4)
-@pytest.mark.parametrize("r0, c0, a0, b0, deg", [(70, 80, 35, 20, 30), (85, 70, 30, 16, 124)],
+@pytest.mark.parametrize("r0, c0, a0, b0, deg, step", [(70, 80, 35, 20, 30, 2),
+                                                      (85, 70, 30, 16, 124, 4)],
                          ids=["first", "second"])
-def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg):
+def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
     img = np.zeros((160, 160))
     rr, cc = ellipse(r0, c0, b0, a0, shape=img.shape, rotation=-np.deg2rad(deg))
     img[rr, cc] = 1.0
@@ -336,7 +346,7 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg):
     case = "a rendered rotated ellipse"
     # 4000 pairs: enough for the right bin to win by far (checked for 20 seeds of the pair
     # sampling), and a fifth of the votes
-    out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, 2)),
+    out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, step)),
                                                 img.shape, (25, 45), (12, 30), max_pairs=4000),
                 case, shape=(5,))
     row0, col0, a, b, theta = out
@@ -348,8 +358,8 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg):
     if not 0 <= theta < np.pi:
         _fail(f"{case}: theta must be canonical, in [0, pi)")
     err = abs((np.degrees(theta) - deg + 90) % 180 - 90)
-    if err > 3:
-        _fail(f"{case}: the orientation is more than 3 deg off (mod 180)")
+    if err > 1.5 * step:
+        _fail(f"{case}: the orientation is more than 1.5 orientation steps off (mod 180)")
 
 
 # --- Exercise 4.6 -------------------------------------------------------------------------------------

@@ -468,9 +468,12 @@ def _rectify_reference(f, normal, focal, out_shape, zoom):
     skimage; returns the image and where the source point lies safely inside `f`."""
     from skimage.transform import ProjectiveTransform, warp
     n = np.asarray(normal, float) / np.linalg.norm(normal)
-    t = np.arctan2(n[1], n[0])
-    e1 = np.array([-np.sin(t), np.cos(t), 0.0])
-    e2 = np.cross(n, e1)
+    if np.hypot(n[0], n[1]) == 0:                          # fronto-parallel: x and y
+        e1, e2 = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
+    else:
+        t = np.arctan2(n[1], n[0])
+        e1 = np.array([-np.sin(t), np.cos(t), 0.0])
+        e2 = np.cross(n, e1)
     h, w = out_shape
     s = 1.0 / (focal * zoom)
     M = np.column_stack([s * e1, -s * e2,
@@ -492,7 +495,8 @@ def test_ex6_7_rectify_plane_at_ordinary_inputs(impl):
     rng = np.random.default_rng(67)
     f = ndi.gaussian_filter(rng.random((90, 120)), 2.0)
     for slant, tilt, focal, shape, zoom in [(40, 20, 150.0, (60, 70), 1.0),
-                                            (55, -110, 90.0, (50, 64), 1.7)]:
+                                            (55, -110, 90.0, (50, 64), 1.7),
+                                            (0, 0, 120.0, (40, 45), 0.8)]:
         n = cvlib.plane_projection.normal_from_slant_tilt(np.radians(slant), np.radians(tilt))
         got = array(impl.ch06.rectify_plane(f.copy(), n.copy(), focal, shape, zoom),
                     f"rectify_plane of a {f.shape} image", shape=shape)
@@ -566,7 +570,9 @@ def _stripe_shapes(kind):
 def test_ex6_8_region_of_any_shape(impl, kind):
     from skimage.metrics import adapted_rand_error
     f, truth = _stripe_shapes(kind)
-    lab = array(impl.ch06.texture_region_grow(f.copy()), "labels", shape=(256, 256),
+    if kind == "band":       # not a whole number of blocks: the last pixels take a block's label
+        f, truth = f[:250, :251], truth[:250, :251]
+    lab = array(impl.ch06.texture_region_grow(f.copy()), "labels", shape=f.shape,
                 dtype_kind="iu", why="integer region labels")
     err = adapted_rand_error(truth, lab)[0]
     if err > 0.2:
