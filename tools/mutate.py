@@ -375,7 +375,8 @@ def __lazy_answer__(kind, name, scope):
             cache[name] = func(**args)
         return cache[name]
     answer = func(**args)
-    rng = _np.random.default_rng(abs(hash(name)) % 2**32)
+    import zlib
+    rng = _np.random.default_rng(zlib.crc32(name.encode()))     # the same in every run
     first_input = next(iter(args.values()), None)
 
     def lazy(x):

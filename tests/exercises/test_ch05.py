@@ -424,8 +424,14 @@ def test_ex5_5_junction_degrees(impl):
     three = total = 0
     for seed in range(5):
         sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
-        got = _dict(impl.ch05.junction_degrees(cvlib.data.voronoi_labels(shape=(96, 96),
-                                                                         seeds=sites)), "Voronoi")
+        lab = cvlib.data.voronoi_labels(shape=(96, 96), seeds=sites)
+        got = _dict(impl.ch05.junction_degrees(lab.copy()), "Voronoi")
+        # the four cracks at every interior vertex, counted directly
+        a, b, c, d = lab[:-1, :-1], lab[:-1, 1:], lab[1:, :-1], lab[1:, 1:]
+        deg = (a != b).astype(int) + (c != d) + (a != c) + (b != d)
+        equal({k: v for k, v in got.items() if v},
+              {k: int(np.sum(deg == k)) for k in (3, 4) if np.any(deg == k)},
+              f"junction_degrees of a digital Voronoi partition of 30 random sites (seed {seed})")
         three += got.get(3, 0)
         total += got.get(3, 0) + got.get(4, 0)
     if not total or three / total < 0.9:
