@@ -7,7 +7,10 @@ on the whole book, ``all``, the default, and/or on single chapters: per-chapter 
 a course grades one chapter per assignment), ``--out DIR`` (default: bench/), ``--merge``
 (keep the records of the previous results.json that this run does not replace: to re-time a few
 cases, or the notebooks alone, without running everything again), ``--report`` (only rewrite
-RESULTS.md from results.json).
+RESULTS.md from results.json), ``--interaction`` (only the interaction timings: explorer steps
+and self-checks, into interaction.json and the "Interaction" section of RESULTS.md; with
+``--only``, just the explorers whose name contains it; ``--interaction-baseline`` makes this
+run the "before" column).
 """
 from __future__ import annotations
 
@@ -131,9 +134,20 @@ def main(argv=None) -> int:
     p.add_argument("--out", default=str(HERE))
     p.add_argument("--merge", action="store_true")
     p.add_argument("--report", action="store_true")
+    p.add_argument("--interaction", action="store_true")
+    p.add_argument("--interaction-baseline", action="store_true")
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.interaction or args.interaction_baseline:
+        from . import interaction
+        os.chdir(HERE.parent / "book")            # the notebooks run from their folder
+        result = interaction.run(out / "interaction.json", only=args.only,
+                                 baseline=args.interaction_baseline)
+        interaction.write_section(result, out / "RESULTS.md")
+        print(f"wrote {out / 'interaction.json'} and the Interaction section of "
+              f"{out / 'RESULTS.md'}")
+        return 0
     if args.report:
         result = _merge(json.loads((out / "results.json").read_text()), None)
         meta = {c.name: dict(plan=c.plan) for c in discover(include_unavailable=True)}

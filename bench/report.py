@@ -4,8 +4,10 @@ The targets (issue 10) are reported, never asserted: timings on a shared machine
 """
 from __future__ import annotations
 
+import json
 import math
 from collections import defaultdict
+from pathlib import Path
 
 RATIO_TARGET = 2.0          # cvlib within 2x of its peer at 512 x 512
 RATIO_SIZE = 512
@@ -246,4 +248,8 @@ def write_markdown(result: dict, path, cases_meta: dict | None = None) -> None:
         lines += ["", "## Cases waiting for their chapter", "",
                   "Written, but their cvlib module is not in this checkout yet: "
                   + ", ".join(result["pending"]) + "."]
+    interaction_json = Path(path).parent / "interaction.json"
+    if interaction_json.exists():                 # measured by ``--interaction``, kept
+        from .interaction import markdown
+        lines += [""] + markdown(json.loads(interaction_json.read_text()))
     path.write_text("\n".join(lines) + "\n")

@@ -16,14 +16,21 @@ import importlib
 import pkgutil
 
 
-def _png(fig) -> str:
-    """The figure as a base64 PNG, drawn as the notebook's inline backend draws it."""
-    import base64
+def _png_bytes(fig, tight: bool = True) -> bytes:
+    """The figure as PNG bytes; ``tight`` crops as the notebook's inline backend does (one
+    extra draw of the figure to measure it)."""
     import io
 
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight")
-    return base64.b64encode(buf.getvalue()).decode("ascii")
+    fig.savefig(buf, format="png", bbox_inches="tight" if tight else None)
+    return buf.getvalue()
+
+
+def _png(fig) -> str:
+    """The figure as a base64 PNG, drawn as the notebook's inline backend draws it."""
+    import base64
+
+    return base64.b64encode(_png_bytes(fig)).decode("ascii")
 
 
 def _explorer_class():
@@ -61,8 +68,11 @@ def interact(plot, **controls):
         The controls and an Output area; the figure is redrawn on every change. Displayed
         without a kernel (stored output, the site), it shows the figure at the default values.
     """
+    import base64
+
     import ipywidgets as w
-    from IPython.display import display
+    import matplotlib.pyplot as plt
+    from IPython.display import Image, display
 
     if not callable(plot):
         raise TypeError(f"`plot` must be callable, got {plot!r}")
@@ -71,20 +81,31 @@ def interact(plot, **controls):
             raise TypeError(f"control `{name}` must be an ipywidgets value widget, got {c!r}")
     out = w.Output()
 
+    last = {}
+
     def redraw(*_):
         fig = plot(**{name: c.value for name, c in controls.items()})
+        # one draw, not the inline backend's two (it measures a tight box first): a figure
+        # with a layout engine already fits its canvas; closed, so pyplot keeps no stale copies
+        shown = fig
+        if hasattr(fig, "savefig"):
+            shown = Image(data=_png_bytes(fig, tight=fig.get_layout_engine() is None),
+                          format="png")
+            last["png"] = shown.data
+            plt.close(fig)
         out.clear_output(wait=True)
         with out:
-            display(fig)
+            display(shown)
         return fig
 
     for c in controls.values():
         c.observe(redraw, names="value")
-    first = redraw()
+    redraw()
     # wrap the controls onto several rows rather than squeezing sliders to nothing
     row = w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap"))
     box = _explorer_class()([row, out])
-    box._default_png = _png(first) if first is not None and hasattr(first, "savefig") else None
+    box._default_png = (base64.b64encode(last["png"]).decode("ascii") if "png" in last
+                        else None)
     box.add_class("cvlib-explorer")
     return box
 

@@ -40,8 +40,10 @@ def horn_schunck():
 
     return interact(
         plot,
-        log_lam=w.FloatSlider(value=-1.0, min=-2.5, max=0.5, step=0.1, description="log10 λ"),
-        n_iter=w.IntSlider(value=100, min=0, max=600, step=10, description="iterations"),
+        log_lam=w.FloatSlider(value=-1.0, min=-2.5, max=0.5, step=0.1, description="log10 λ",
+                              continuous_update=False),
+        n_iter=w.IntSlider(value=100, min=0, max=600, step=10, description="iterations",
+                            continuous_update=False),
         avg=w.Dropdown(options=["hs", "four"], value="hs", description="u_av kernel"),
         scene=w.Dropdown(options=["rotating sphere", "translating texture"],
                          value="rotating sphere", description="scene"),

@@ -17,10 +17,12 @@ def line_accumulator(edges):
     from cvlib.plot import hough as hplot, subplots
 
     edges = np.asarray(edges, dtype=bool)
+    points, _ = hough.edge_points(edges)          # once: no control moves them
 
     def plot(n_theta, rho_step, threshold):
         theta = np.linspace(-np.pi / 2, np.pi / 2, n_theta, endpoint=False)
-        H, th, rho = hough.hough_lines(edges, theta=theta, rho_step=rho_step)
+        H, th, rho = hough.hough_lines(points=points, shape=edges.shape, theta=theta,
+                                       rho_step=rho_step)
         votes, ts, rs = hough.line_peaks(H, th, rho, threshold=threshold * H.max(),
                                          min_angle=max(1, n_theta // 18), min_distance=max(1, int(9 / rho_step)))
         fig, axes = subplots(1, 2, size=(11, 4.2))
@@ -32,8 +34,10 @@ def line_accumulator(edges):
 
     return interact(
         plot,
-        n_theta=w.IntSlider(value=180, min=18, max=720, step=18, description="theta bins"),
-        rho_step=w.FloatSlider(value=1.0, min=0.5, max=8.0, step=0.5, description="rho bin (px)"),
+        n_theta=w.IntSlider(value=180, min=18, max=720, step=18, description="theta bins",
+                             continuous_update=False),
+        rho_step=w.FloatSlider(value=1.0, min=0.5, max=8.0, step=0.5, description="rho bin (px)",
+                               continuous_update=False),
         threshold=w.FloatSlider(value=0.5, min=0.1, max=0.95, step=0.05, description="threshold"))
 
 
@@ -50,11 +54,12 @@ def circle_radii(img):
     from cvlib.plot import hough as hplot
 
     img = np.asarray(img, dtype=float)
-    s, phi = ed.gradient(img)
+    s, phi = ed.gradient(img)                     # once, with the vote threshold
+    mag_thresh = np.percentile(s, 90)
 
     def plot(radii, dphi_deg, frac):
         radii = np.arange(radii[0], radii[1] + 1)
-        A = hough.hough_circle_gradient(s, phi, radii, mag_thresh=np.percentile(s, 90),
+        A = hough.hough_circle_gradient(s, phi, radii, mag_thresh=mag_thresh,
                                         dphi=np.deg2rad(dphi_deg))
         found = hough.detect_circles(A, radii, frac=frac)
         return hplot.circles_overlay(img, found, title=f"{len(found)} circles, radii "
@@ -62,6 +67,7 @@ def circle_radii(img):
 
     return interact(
         plot,
-        radii=w.IntRangeSlider(value=(18, 34), min=5, max=45, description="radii"),
+        radii=w.IntRangeSlider(value=(18, 34), min=5, max=45, description="radii",
+                               continuous_update=False),
         dphi_deg=w.FloatSlider(value=5, min=0, max=30, step=2.5, description="dphi (deg)"),
         frac=w.FloatSlider(value=0.3, min=0.1, max=0.9, step=0.05, description="fraction"))

@@ -33,7 +33,8 @@ def homogeneity(f):
 
     return interact(plot,
                     T=w.FloatSlider(value=round(0.15 * spread, 3), min=0.01 * spread,
-                                    max=0.6 * spread, step=0.01 * spread, description="T"),
+                                    max=0.6 * spread, step=0.01 * spread, description="T",
+                                    continuous_update=False),
                     start=w.Dropdown(options=[2 ** k for k in range(1, int(np.log2(side)) + 1)],
                                      value=min(16, side), description="start"),
                     predicate=w.Dropdown(options=list(predicates), description="H"))

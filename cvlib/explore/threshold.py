@@ -63,7 +63,8 @@ def chow_kaneko(f, truth=None):
         return varying_threshold(f, T_map, mask, info, truth=truth)
 
     return interact(plot,
-                    block=w.IntSlider(value=32, min=16, max=128, step=8, description="block"),
+                    block=w.IntSlider(value=32, min=16, max=128, step=8, description="block",
+                                      continuous_update=False),
                     overlap=w.FloatSlider(value=0.5, min=0, max=0.75, step=0.25,
-                                          description="overlap"),
+                                          description="overlap", continuous_update=False),
                     interp=w.Dropdown(options=["bilinear", "block"], description="interp"))

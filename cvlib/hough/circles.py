@@ -351,8 +351,9 @@ def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
         d = max(int(R), 1) if min_distance is None else min_distance
         idx, votes = accumulator_peaks(A[k], min_distance=d, threshold=thr[k])
         cand += [(i, j, R, val / sizes[k], val) for (i, j), val in zip(idx, votes)]
-    # Step 2: suppression across radii, best score first.
-    cand.sort(key=lambda c: (-c[4], -c[2], c[0], c[1]))
+    # Step 2: suppression across radii, best score first (the score, not the raw votes: a
+    # complete small circle beats a partial larger one around it); ties: more votes, larger R.
+    cand.sort(key=lambda c: (-c[3], -c[4], -c[2], c[0], c[1]))
     kept = []
     for c in cand:
         if all(np.hypot(c[0] - k[0], c[1] - k[1]) >= (max(c[2], k[2]) if min_distance is None

@@ -1,0 +1,226 @@
+"""Interaction timings: what a reader waits for after moving a control or asking for a check.
+
+* Explorers: every ``cvlib.explore.<topic>.<name>(...)`` call in ``book/*.ipynb`` is built with
+  the notebook's own arguments (the notebook's code cells before it run in one namespace, as
+  Run All does, headless), then each control is set to a new value and the time until the new
+  figure exists as a PNG (drawn as the inline backend draws it: ``bbox_inches="tight"``) is
+  taken; the median of `repeats` changes per control. An explorer's step is its slowest control.
+* Self-checks: ``cvlib.check("N.M")`` on the reference solutions (``solutions/chNN.py``), as the
+  reader calls it in the exercise notebook: the chapter module is re-imported on every call.
+
+Targets (issue 23): an explorer step within 0.3 s, a self-check within 1 s.
+"""
+from __future__ import annotations
+
+import ast
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+STEP_TARGET = 0.3
+CHECK_TARGET = 1.0
+
+
+def _code_cells(nb: Path) -> list[str]:
+    cells = json.loads(nb.read_text())["cells"]
+    return ["\n".join(line for line in "".join(c["source"]).splitlines()
+                      if not line.lstrip().startswith(("%", "!")))
+            for c in cells if c["cell_type"] == "code"]
+
+
+def _run_cell(src: str, ns: dict):
+    """Execute `src` in `ns`; return the value of its last expression (None otherwise)."""
+    tree = ast.parse(src)
+    last = tree.body.pop() if tree.body and isinstance(tree.body[-1], ast.Expr) else None
+    exec(compile(tree, "<cell>", "exec"), ns)
+    if last is not None:
+        return eval(compile(ast.Expression(last.value), "<cell>", "eval"), ns)
+    return None
+
+
+def _other_value(c):
+    """A different legal value for control `c` (and the original, to go back to)."""
+    v = c.value
+    options = getattr(c, "options", None)
+    if options:
+        labels = [o[1] if isinstance(o, tuple) else o for o in options]
+        return next(o for o in labels if o != v)
+    if isinstance(v, bool):
+        return not v
+    if isinstance(v, tuple):                          # a range slider: shift the upper end
+        lo, hi = v
+        step = c.step or 1
+        return (lo, hi - step) if hi - step > lo else (lo, hi + step)
+    step = getattr(c, "step", None) or 1
+    hi = getattr(c, "max", None)
+    return v + step if hi is None or v + step <= hi else v - step
+
+
+def _time_explorer(box, repeats: int) -> dict:
+    controls = list(box.children[0].children)
+    per = {}
+    for c in controls:
+        name = c.description or type(c).__name__
+        original, other = c.value, _other_value(c)
+        times = []
+        for k in range(repeats):
+            t = time.perf_counter()
+            c.value = other if k % 2 == 0 else original
+            times.append(time.perf_counter() - t)
+        c.value = original
+        per[name] = statistics.median(times)
+    return per
+
+
+def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print) -> list[dict]:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import IPython.display
+    import cvlib.explore as explore
+
+    def display(fig, *_, **__):               # what the inline backend does with the figure
+        if hasattr(fig, "savefig"):
+            explore._png(fig)
+            plt.close(fig)
+
+    IPython.display.display = display         # the explorers bind it when built
+    records = []
+    for nb in sorted((ROOT / "book").glob("*.ipynb")):
+        cells = _code_cells(nb)
+        if not any("cvlib.explore." in c for c in cells):
+            continue
+        ns: dict = {"__name__": "__main__"}
+        try:
+            for src in cells:
+                calls = [n for n in ast.walk(ast.parse(src)) if isinstance(n, ast.Call)
+                         and ast.unparse(n.func).startswith("cvlib.explore.")]
+                if not calls:
+                    _run_cell(src, ns)
+                    plt.close("all")
+                    continue
+                name = ast.unparse(calls[0].func)[len("cvlib.explore."):]
+                if only and not any(o in name for o in only):
+                    _run_cell(src.replace(ast.unparse(calls[0]), "None"), ns)
+                    continue
+                t = time.perf_counter()
+                box = _run_cell(src, ns)
+                build = time.perf_counter() - t
+                per = _time_explorer(box, repeats)
+                rec = dict(explorer=name, notebook=nb.name, build_s=build, controls=per,
+                           step_s=max(per.values()))
+                records.append(rec)
+                log(f"  {name}: build {build:.2f} s, step {rec['step_s']:.3f} s "
+                    + ", ".join(f"{k} {v:.3f}" for k, v in per.items()))
+                plt.close("all")
+        except Exception as exc:  # noqa: BLE001 - a broken notebook is reported, not fatal
+            log(f"  {nb.name}: FAILED {type(exc).__name__}: {exc}")
+            records.append(dict(explorer=f"({nb.name})", notebook=nb.name, error=str(exc)))
+    return records
+
+
+def check_timings(repeats: int = 3, log=print) -> list[dict]:
+    import cvlib
+    from cvlib import checks
+
+    checks._load_all()
+    sys.path.insert(0, str(ROOT / "solutions"))
+    records = []
+    try:
+        for ex in sorted(checks._CHECKS, key=lambda e: tuple(map(int, e.split(".")))):
+            times, ok = [], None
+            for _ in range(repeats):
+                t = time.perf_counter()
+                ok = bool(cvlib.check(ex))
+                times.append(time.perf_counter() - t)
+            rec = dict(exercise=ex, check_s=statistics.median(times), first_s=times[0],
+                       passed=ok)
+            records.append(rec)
+            log(f"  check {ex}: {rec['check_s']:.3f} s (first {times[0]:.3f} s)"
+                + ("" if ok else " FAILED"))
+    finally:
+        sys.path.remove(str(ROOT / "solutions"))
+    return records
+
+
+def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=print) -> dict:
+    """Time explorers and checks; store them in `path` (JSON) as "after", and as "before" too
+    when there is no earlier baseline (or `baseline`)."""
+    import contextlib
+    import io
+    import os
+
+    log("interaction: explorers")
+    explorers = explorer_timings(repeats, only, log)
+    log("interaction: self-checks")
+    with contextlib.redirect_stdout(io.StringIO()):
+        checks_ = [] if only else check_timings(repeats, log=lambda s: print(s, file=sys.stderr))
+    now = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"),
+               load_average=os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
+               explorers=explorers, checks=checks_)
+    old = json.loads(path.read_text()) if path.exists() else {}
+    if only and old.get("after"):                 # re-time a few explorers, keep the rest
+        done = {r["explorer"] for r in explorers}
+        now["explorers"] = [r for r in old["after"]["explorers"] if r["explorer"] not in done] \
+            + explorers
+        now["checks"] = old["after"]["checks"]
+    result = dict(before=old.get("before") if old.get("before") and not baseline else now,
+                  after=now)
+    path.write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def markdown(result: dict) -> list[str]:
+    """The "Interaction" section of RESULTS.md."""
+    before, after = result["before"], result["after"]
+    b_ex = {r["explorer"]: r for r in before["explorers"]}
+    b_ch = {r["exercise"]: r for r in before["checks"]}
+
+    def cell(x):
+        return "—" if x is None else f"{x:.3f}"
+
+    lines = ["## Interaction", "",
+             f"What a reader waits for. Explorer step: from a control change to the new figure "
+             f"rendered as PNG (the inline backend's work), median of a few changes, slowest "
+             f"control; built with the notebook's own arguments. Self-check: "
+             f"`cvlib.check(\"N.M\")` on the solutions, the chapter module re-imported as in "
+             f"the exercise notebook. Targets: step <= {STEP_TARGET} s, self-check <= "
+             f"{CHECK_TARGET} s. Before: {before['date']} (load {cell(before['load_average'])}); "
+             f"after: {after['date']} (load {cell(after['load_average'])}). "
+             f"`python -m bench --interaction` re-measures.", "",
+             "| explorer | notebook | build s | step s before | step s after | slowest control "
+             "| met |", "|---|---|---|---|---|---|---|"]
+    for r in sorted(after["explorers"], key=lambda r: r["explorer"]):
+        if "error" in r:
+            lines.append(f"| {r['explorer']} | {r['notebook']} | failed: {r['error']} | | | | |")
+            continue
+        b = b_ex.get(r["explorer"], {}).get("step_s")
+        slow = max(r["controls"], key=r["controls"].get)
+        lines.append(f"| `{r['explorer']}` | {r['notebook']} | {r['build_s']:.2f} | {cell(b)} | "
+                     f"{r['step_s']:.3f} | {slow} | "
+                     f"{'yes' if r['step_s'] <= STEP_TARGET else '**no**'} |")
+    lines += ["", "| self-check | s before | s after | first call s | passes | met |",
+              "|---|---|---|---|---|---|"]
+    for r in after["checks"]:
+        b = b_ch.get(r["exercise"], {}).get("check_s")
+        lines.append(f"| {r['exercise']} | {cell(b)} | {r['check_s']:.3f} | {r['first_s']:.3f} | "
+                     f"{'yes' if r['passed'] else '**no**'} | "
+                     f"{'yes' if r['check_s'] <= CHECK_TARGET else '**no**'} |")
+    return lines
+
+
+def write_section(result: dict, results_md: Path) -> None:
+    """Replace (or append) the "## Interaction" section of `results_md`."""
+    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
+    lines = text.rstrip("\n").split("\n")
+    if "## Interaction" in lines:
+        start = lines.index("## Interaction")
+        end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")),
+                   len(lines))
+        lines[start:end] = markdown(result) + ([""] if end < len(lines) else [])
+    else:
+        lines += [""] + markdown(result)
+    results_md.write_text("\n".join(lines) + "\n")
