@@ -40,7 +40,7 @@ def _square(img, circle):
                              "(or use circle=False)")
     else:
         side = int(np.ceil(n * np.sqrt(2)))
-        lo = (side - n) // 2
+        lo = side // 2 - n // 2      # the image centre n // 2 onto the rotation centre side // 2
         f = np.pad(f, ((lo, side - n - lo), (lo, side - n - lo)))
     return f
 
@@ -208,8 +208,10 @@ def fourier_slice(img, theta_deg: float, pad: int = 2, order: int = 1):
     k = np.arange(P) - P // 2                 # frequency index along the line
     col = P // 2 + k * np.cos(th)             # u along columns
     row = P // 2 - k * np.sin(th)             # v up = rows down
-    re = ndimage.map_coordinates(F2.real, [row, col], order=order, mode="wrap")
-    im = ndimage.map_coordinates(F2.imag, [row, col], order=order, mode="wrap")
+    # "grid-wrap" is the DFT's periodicity P ("wrap" has period P - 1: at 90 and 180 degrees the
+    # -0.5 cycles/pixel sample would be read one bin off)
+    re = ndimage.map_coordinates(F2.real, [row, col], order=order, mode="grid-wrap")
+    im = ndimage.map_coordinates(F2.imag, [row, col], order=order, mode="grid-wrap")
     return omega, S, re + 1j * im
 
 

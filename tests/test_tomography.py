@@ -160,3 +160,22 @@ def test_more_views_reduce_the_error(phantom):
 def test_bad_input(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
+
+
+@pytest.mark.parametrize("n", [81, 35])
+def test_radon_unpadded_odd_size_centred_like_skimage(phantom, n):
+    """circle=False pads odd images so the centre pixel n // 2 is the rotation centre."""
+    img = phantom[64 - n // 2:64 - n // 2 + n, 60 - n // 2:60 - n // 2 + n]
+    th = [0.0, 30.0, 90.0, 135.0]
+    assert np.allclose(tm.radon(img, th, circle=False),
+                       transform.radon(img, th, circle=False), atol=1e-9)
+
+
+@pytest.mark.parametrize("theta", [0.0, 90.0, 180.0])
+def test_fourier_slice_exact_on_the_axes_including_nyquist(phantom, theta):
+    """On the axes the slice is exact: the 1-D DFT of the projection (numpy's FFT of the
+    column/row sums) equals the 2-D DFT's central line at every sample, -0.5 cycles/px too."""
+    img = phantom[::4, ::4]                       # 32 x 32, zero outside the inscribed circle
+    omega, S, F = tm.fourier_slice(img, theta)
+    assert omega[0] == -0.5
+    assert np.allclose(F, S, atol=1e-8 * np.abs(S).max())
