@@ -5,6 +5,7 @@ Ballard & Brown §2.2.5, Fig. 2.8.
 from __future__ import annotations
 
 from . import interact
+from .. import _validate as _v
 
 __all__ = ["transforms", "ihs_edit"]
 
@@ -12,7 +13,7 @@ __all__ = ["transforms", "ihs_edit"]
 def _image(img):
     import numpy as np
     from .. import data
-    return data.astronaut()[::2, ::2] / 255.0 if img is None else np.asarray(img, float)
+    return data.astronaut()[::2, ::2] / 255.0 if img is None else _v.as_image(img, "img", ndim=3, channels=3)
 
 
 def transforms(img=None):

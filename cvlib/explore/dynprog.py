@@ -16,7 +16,10 @@ def smoothness(img, center, r_max):
     from cvlib.explore import interact
     from cvlib.plot import image
 
-    img = np.asarray(img, dtype=float)
+    from cvlib import _validate as v
+    img = v.as_image(img, "img")
+    center = v.as_float_array(center, "center", shape=(2,))
+    r_max = v.positive(r_max, "r_max")
 
     def plot(alpha, n_theta):
         pts, radii = dynprog.dp_closed_contour(img, center, r_max, alpha=alpha, n_theta=n_theta)

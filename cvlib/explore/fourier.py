@@ -5,6 +5,7 @@ Ballard & Brown §2.2.4, Fig. 2.5.
 from __future__ import annotations
 
 from . import interact
+from .. import _validate as _v
 
 __all__ = ["filtering"]
 
@@ -21,7 +22,7 @@ def filtering(img=None):
     from .. import data
     from ..fourier import filters as ff
     from ..plot.fourier import spectra
-    img = data.camera()[::2, ::2].astype(float) if img is None else np.asarray(img, float)
+    img = data.camera()[::2, ::2].astype(float) if img is None else _v.as_image(img, "img")
 
     def show(filter, kind, cutoff):
         if filter == "low-pass":

@@ -19,7 +19,8 @@ def evaluation_weights(img, start, goal):
     from cvlib.explore import interact
     from cvlib.plot import graph_search as gplot
 
-    img = np.asarray(img, dtype=float)
+    from cvlib import _validate as v
+    img = v.as_image(img, "img")
     s, phi = edges.gradient(img)
 
     def plot(c_k, h_weight, threshold):

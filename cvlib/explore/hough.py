@@ -16,7 +16,8 @@ def line_accumulator(edges):
     from cvlib.explore import interact
     from cvlib.plot import hough as hplot, subplots
 
-    edges = np.asarray(edges, dtype=bool)
+    from cvlib import _validate as v
+    edges = v.as_array(edges, "edges", ndim=2) != 0
     points, _ = hough.edge_points(edges)          # once: no control moves them
 
     def plot(n_theta, rho_step, threshold):
@@ -53,7 +54,8 @@ def circle_radii(img):
     from cvlib.explore import interact
     from cvlib.plot import hough as hplot
 
-    img = np.asarray(img, dtype=float)
+    from cvlib import _validate as v
+    img = v.as_image(img, "img")
     s, phi = ed.gradient(img)                     # once, with the vote threshold
     mag_thresh = np.percentile(s, 90)
 

@@ -19,6 +19,9 @@ def resolution(img=None):
     from .. import data
     from ..sampling import digital as sampling
     from ..plot import image
+    from .. import _validate as v
+    if img is not None:
+        v.as_image(img, "img")                   # checked; its dtype is kept (bits)
     img = data.camera() if img is None else np.asarray(img)
 
     def show(N, bits, method):

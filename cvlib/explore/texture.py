@@ -12,6 +12,8 @@ def laws_energy(f, truth=None):
     import ipywidgets as w
     from ..plot import images
     from ..texture.laws import LAWS_ZERO_SUM, laws_energy as energy, laws_mask
+    from .. import _validate as v
+    f = v.as_image(f, "f")
 
     def plot(mask, window):
         E = energy(f, masks=(mask,), window=window)[..., 0]
@@ -31,6 +33,8 @@ def cooccurrence(f, levels: int = 8):
     import ipywidgets as w
     from ..texture.cooccurrence import quantize, sgld, sgld_features
     from ..plot import images
+    from .. import _validate as v
+    f = v.as_image(f, "f")
     q = quantize(f, levels, method="equalize")
 
     def plot(d, theta_deg):

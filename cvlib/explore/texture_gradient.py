@@ -14,7 +14,9 @@ def vanishing_point_hough(segments, truths=()):
     from ..plot.texture_gradient import second_stage
     from ..texture.vanishing import vanishing_points
 
-    rho = float(np.max(np.linalg.norm(np.asarray(segments)[:, :2], axis=1)))
+    from .. import _validate as v
+    segments = v.as_float_array(segments, "segments", ndim=2, min_shape=(1, 4))
+    rho = float(np.max(np.linalg.norm(segments[:, :2], axis=1)))
 
     def plot(n_theta, n_r, k_scale, rho_min, refine):
         out = vanishing_points(segments, k=k_scale * rho ** 2, n_peaks=max(len(truths), 2),
