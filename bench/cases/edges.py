@@ -133,12 +133,12 @@ CASES = [
     Case("edges.laplacian_bb (vs OpenCV)", "cv2.Laplacian(ksize=1)", _image, _cvlib_laplacian,
          _cv2_laplacian, **exact, plan="As for Sobel: OpenCV's SIMD filter against "
                                        "scipy.ndimage.correlate."),
-    Case("edge_templates.kirsch", "cv2.filter2D x 8 masks + max", _image, _cvlib_kirsch,
+    Case("edges.kirsch", "cv2.filter2D x 8 masks + max", _image, _cvlib_kirsch,
          _cv2_kirsch, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
          plan="Eight scipy.ndimage correlations (0.031 s at 512², 4.3x) are now 5 S_k - 3 T_k "
               "from the eight neighbour images, Eq. 3.27 as written (exact on integer "
               "images): 0.024-0.025 s, 3.3x. The rest is the 8-deep stack and its argmax "
               "against OpenCV's SIMD filters."),
-    Case("edge_relaxation.relax (5 iterations)", None, _relax_input, _relax, chapter="3",
+    Case("edges.relax (5 iterations)", None, _relax_input, _relax, chapter="3",
          note="Algorithm 3.1; no library peer"),
 ]

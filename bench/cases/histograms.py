@@ -28,11 +28,11 @@ def _cv2(f):
 
 
 CASES = [
-    Case("histograms.equalize", "skimage.exposure.equalize_hist (x 255)", _image,
+    Case("filtering.equalize", "skimage.exposure.equalize_hist (x 255)", _image,
          _equalize("book"), _skimage, max_abs, "max abs diff (grey levels)", tolerance=1.0,
          chapter="3", note="skimage interpolates the cumulative histogram at bin centres and "
                            "does not round; within one grey level of the book's q(p)"),
-    Case("histograms.equalize (opencv)", "cv2.equalizeHist", _image, _equalize("opencv"), _cv2,
+    Case("filtering.equalize (opencv)", "cv2.equalizeHist", _image, _equalize("opencv"), _cv2,
          max_abs, "max abs diff (grey levels)", tolerance=0.0, chapter="3",
          plan="cv2.equalizeHist is a single SIMD pass on uint8; cvlib's is numpy bincount + "
               "cumsum + lookup, all O(N) and under 5 ms at 512²: not worth changing."),

@@ -137,23 +137,23 @@ CASES = [
     Case("tomography.fbp (book kernel)", "skimage.transform.iradon (ramp)", _sinogram, _fbp,
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
          tolerance=0.05, requires=("cvlib.tomography",), **ch2),
-    Case("color_spaces.rgb2yiq (ntsc)", "skimage.color.rgb2yiq", _astronaut, _yiq, _sk_yiq,
+    Case("color.rgb2yiq (ntsc)", "skimage.color.rgb2yiq", _astronaut, _yiq, _sk_yiq,
          max_abs, "max abs diff", tolerance=1e-6, requires=("cvlib.color.spaces",), **ch2),
-    Case("color_spaces.rgb2ihs", "skimage.color.rgb2hsv", _astronaut, _ihs, _sk_hsv,
+    Case("color.rgb2ihs", "skimage.color.rgb2hsv", _astronaut, _ihs, _sk_hsv,
          requires=("cvlib.color.spaces",), **ch2,
          note="different spaces (the book's IHS: I = R + G + B, hue by arccos; HSV: hexcone); "
               "timing only"),
-    Case("pixel_grids.distance_map (euclidean)", "scipy.ndimage.distance_transform_edt",
+    Case("sampling.distance_map (euclidean)", "scipy.ndimage.distance_transform_edt",
          _centre, _distance_map, _edt, max_abs, "max abs diff", tolerance=1e-9,
          requires=("cvlib.sampling.grids",), **ch2),
-    Case("pixel_grids.path_distance_map (4-paths)", "scipy.ndimage.distance_transform_cdt "
+    Case("sampling.path_distance_map (4-paths)", "scipy.ndimage.distance_transform_cdt "
          "(taxicab)", _centre, _path_distance(4), _cdt("taxicab"), max_abs, "max abs diff",
          tolerance=0.0, requires=("cvlib.sampling.grids",), **ch2,
          plan="A breadth-first wavefront, one whole-image step per unit of distance: O(n³) for "
               "an n x n image (exponent 1.5), where the two-pass chamfer transform is O(n²). "
               "The wavefront handles masks (geodesic distance), which the chamfer passes do not; "
               "for the unmasked case the closed form (distance_map) is the fast route."),
-    Case("pixel_grids.path_distance_map (8-paths)", "scipy.ndimage.distance_transform_cdt "
+    Case("sampling.path_distance_map (8-paths)", "scipy.ndimage.distance_transform_cdt "
          "(chessboard)", _centre, _path_distance(8), _cdt("chessboard"), max_abs,
          "max abs diff", tolerance=0.0, requires=("cvlib.sampling.grids",), **ch2,
          plan="As for 4-paths."),

@@ -53,25 +53,25 @@ def _pearson(a, b):
 
 
 CASES = [
-    Case("correlation.ncc_map (direct)", "skimage.feature.match_template", _image_and_template,
+    Case("matching.ncc_map (direct)", "skimage.feature.match_template", _image_and_template,
          _ncc("direct"), _match_template, max_abs, "max abs diff", tolerance=1e-6, chapter="3",
          smoke_size=64, note="32 x 32 template; direct = shift-multiply-add over the template",
          plan="The direct route makes one pass over the image per template pixel (1024 for 32 x "
               "32), the book's O(n² m²); match_template uses the FFT. Use method='fft' for "
               "templates larger than about 8 x 8 (it is a parameter, and the notebook shows "
               "both)."),
-    Case("correlation.ncc_map (fft)", "skimage.feature.match_template", _image_and_template,
+    Case("matching.ncc_map (fft)", "skimage.feature.match_template", _image_and_template,
          _ncc("fft"), _match_template, max_abs, "max abs diff", tolerance=1e-6, chapter="3",
          smoke_size=64, plan="The FFT route of correlate_map (see below) dominated: 2.8x "
          "before, 0.9x with real FFTs at fast sizes."),
-    Case("correlation.correlate_map (fft)", "scipy.signal.fftconvolve (flipped template)",
+    Case("matching.correlate_map (fft)", "scipy.signal.fftconvolve (flipped template)",
          _image_and_template, _correlate_fft, _fftconvolve, max_abs, "max abs diff",
          tolerance=1e-6, chapter="3", smoke_size=64,
          plan="cvlib transformed the zero-padded (H + h - 1, W + w - 1) arrays with complex "
               "np.fft.fft2 at whatever size that is (0.042 s, 5.6x). correlation._periodic_fft "
               "now uses real transforms (rfft2, half the work) at scipy.fft.next_fast_len "
               "sizes, as fftconvolve: 0.006 s, 1.0x, F conj(T) still in plain view."),
-    Case("correlation.moravec (classic)", "skimage.feature.corner_moravec", lambda n: gray("camera", n),
+    Case("matching.moravec (classic)", "skimage.feature.corner_moravec", lambda n: gray("camera", n),
          _moravec, _corner_moravec, _pearson, "correlation of the response maps",
          chapter="3", note="different variants: Moravec's four directions against skimage's "
                            "eight neighbour shifts; timing only"),

@@ -110,7 +110,7 @@ CASES = [
          note="different low-pass: 5 x 5 binomial instead of the book's 2 x 2 mean",
          plan="As for consolidate: a whole pyramid costs a few milliseconds; OpenCV's "
               "compiled pyrDown is faster still, and computes a different filter."),
-    Case("pyramid_search.binary_search_correlation", "skimage.feature.match_template + argmax",
+    Case("matching.binary_search_correlation", "skimage.feature.match_template + argmax",
          _search_input, _binary_search, _match_template, point_distance,
          "peak distance (px)", tolerance=0.0, error=_search_error,
          error_metric="distance to the true position (px)", chapter="3", smoke_size=64,

@@ -124,14 +124,14 @@ CASES = [
     Case("threshold.valley", "skimage.filters.threshold_minimum", _grey, _valley, _sk_minimum,
          max_abs, "threshold difference (grey levels)", tolerance=1.0,
          requires=("cvlib.threshold",), **ch5),
-    Case("rag.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
+    Case("regions.region_adjacency_graph", "skimage.graph.rag_mean_color", _superpixels, _rag,
          _sk_rag, _edge_jaccard, "Jaccard index of the edge sets", tolerance=1.0,
          higher_is_better=True, requires=("cvlib.regions.rag",), note="SLIC superpixels of coffee",
          plan="Superlinear growth: every region's centroid is computed with a mask over the "
               "whole image (coords[:, lab.ravel() == k] in region_adjacency_graph), O(regions x "
               "pixels); np.bincount(lab.ravel(), weights=coords[i]) / area gives all centroids in "
               "one pass. The segment count per edge (dual_graph) is the other cost.", **ch5),
-    Case("split_merge.split_and_merge", None, _split_merge_input, _split_and_merge,
+    Case("regions.split_and_merge", None, _split_merge_input, _split_and_merge,
          sizes=(128, 256, 512), requires=("cvlib.regions.split_merge",),
          note="Algorithm 5.3 on the camera image, T = 12; no library peer",
          plan="The merge step tests the union of two regions ~800 000 times at 512². It did "
@@ -141,7 +141,7 @@ CASES = [
               "the same partition. What is left is the priority queue's Python bookkeeping "
               "(~12 rescored pairs per merge, 65 000 merges) and the split phase (~1.5 s).",
               **ch5),
-    Case("melting.boundary_melting", None, _melting_input, _melting,
+    Case("regions.boundary_melting", None, _melting_input, _melting,
          sizes=(128, 256, 512), requires=("cvlib.regions.melting",),
          note="Algorithm 5.4 on the camera image quantised to 16 levels, T1 = 1.5; no library "
               "peer", plan="The merge loop rescored every boundary of the merged region "

@@ -60,7 +60,7 @@ CASES = [
          **ch3),
     Case("flow.horn_schunck_multiframe (8 frames)", None, _frames, _multiframe,
          note="Algorithm 3.5, 10 sweeps a frame; no library peer", **ch3),
-    Case("pyramid_search.hierarchical_edges", None, lambda n: gray("camera", n), _hierarchical,
+    Case("matching.hierarchical_edges", None, lambda n: gray("camera", n), _hierarchical,
          note="Algorithm 3.7 from three levels above the image, max-difference operator; no "
               "library peer", **ch3),
 ]

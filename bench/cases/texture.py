@@ -94,7 +94,7 @@ def _rings_numpy(f):
 
 ch6 = dict(chapter="6")
 CASES = [
-    Case("cooccurrence.sgld_stack", "skimage.feature.graycomatrix", _quantized, _sgld,
+    Case("texture.sgld_stack", "skimage.feature.graycomatrix", _quantized, _sgld,
          _graycomatrix, max_abs, "max abs diff of the matrices", tolerance=1e-12,
          requires=("cvlib.texture.cooccurrence",), note="16 levels, d = 1, four directions; brick",
          **ch6),
@@ -103,10 +103,10 @@ CASES = [
          requires=("cvlib.texture.cooccurrence",),
          note="energy (ASM), inertia (contrast), correlation, homogeneity, matrices included",
          **ch6),
-    Case("texture_laws.laws_energy", "scipy.signal.fftconvolve (same transform)", _texture,
+    Case("texture.laws_energy", "scipy.signal.fftconvolve (same transform)", _texture,
          _laws, _laws_fft, rel_max_abs, "max abs diff / max", tolerance=1e-9,
          requires=("cvlib.texture.laws",), note="four masks, 15 x 15 window", **ch6),
-    Case("texture_spectral.fourier_ring_features", "numpy FFT + bincount (direct)", _texture,
+    Case("texture.fourier_ring_features", "numpy FFT + bincount (direct)", _texture,
          _rings, _rings_numpy, rel_max_abs, "max abs diff / max", tolerance=1e-9,
          requires=("cvlib.texture.spectral",), **ch6),
 ]
