@@ -173,6 +173,31 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
     return result
 
 
+NOTES = [
+    "Reading the columns: both runs were on the shared 2-core machine with other engineers' "
+    "jobs (load 10-17); the same step varies 2-3x with the load between runs, so before/after "
+    "across runs is not an A/B. Measured A/B in one process (same figure, alternating): the "
+    "explorer redraw now draws a laid-out figure once instead of the inline backend's twice "
+    "(`bbox_inches=\"tight\"` measures with a full draw first), 1.15-1.33x faster rendering "
+    "(Hough lines 1.15x, perspective 1.33x, light source 1.20x).",
+    "What was changed: `cvlib.explore.interact` renders the PNG itself (one draw, figure closed "
+    "after); the Hough line explorer computes its edge points once and the circle explorer its "
+    "vote threshold once; expensive sliders (Hough theta bins / rho bin / radii, Chow-Kaneko "
+    "block and overlap, split-and-merge T, Horn-Schunck lambda and iterations) redraw on "
+    "release (`continuous_update=False`), so a drag costs one step, not one per position.",
+    "What stays: for almost every explorer the step is matplotlib drawing the figure (profile "
+    "of the Hough line step: 82% in `savefig`, 40% of that in constrained layout), not the "
+    "algorithm; meeting 0.3 s at this load needs figures updated in place (`set_data` on the "
+    "existing artists, a persistent canvas) - not done yet. Algorithm-bound: "
+    "`split_merge.homogeneity` with the pairs predicate (Eq. 5.7, tens of seconds: "
+    "`cvlib.regions.split_merge`, not in this explorer) and `threshold.chow_kaneko` (seconds "
+    "per step in `cvlib.threshold.chow_kaneko`); both now update on release only.",
+    "Self-checks are all far under 1 s once cvlib is imported (these timings are warm: the "
+    "1.7 s a reader sees for the first `cvlib.check` in a fresh kernel is mostly importing "
+    "cvlib and the chapter's dependencies).",
+]
+
+
 def markdown(result: dict) -> list[str]:
     """The "Interaction" section of RESULTS.md."""
     before, after = result["before"], result["after"]
@@ -209,7 +234,7 @@ def markdown(result: dict) -> list[str]:
         lines.append(f"| {r['exercise']} | {cell(b)} | {r['check_s']:.3f} | {r['first_s']:.3f} | "
                      f"{'yes' if r['passed'] else '**no**'} | "
                      f"{'yes' if r['check_s'] <= CHECK_TARGET else '**no**'} |")
-    return lines
+    return lines + [""] + [f"- {n}" for n in NOTES]
 
 
 def write_section(result: dict, results_md: Path) -> None:
