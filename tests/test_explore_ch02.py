@@ -34,7 +34,7 @@ def test_explorers_accept_an_image_and_reject_bad_ones():
     assert len(_controls(fourier.filtering(img[..., 0]))) == 3
     with pytest.raises((ValueError, TypeError), match="`img` must be 2-D"):
         fourier.filtering(np.ones(5))
-    with pytest.raises((ValueError, TypeError), match="`rgb` must have shape"):
+    with pytest.raises((ValueError, TypeError), match="`img` must have 3 channels"):
         color.transforms(np.ones((4, 4, 2)))
     with pytest.raises((ValueError, TypeError), match="`size` must be"):
         tomography.reconstruction(size=7)
