@@ -175,7 +175,7 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
 
 NOTES = [
     "Reading the columns: both runs were on the shared 2-core machine with other engineers' "
-    "jobs (load 10-17); the same step varies 2-3x with the load between runs, so before/after "
+    "jobs (load about 11 for the before run, about 6 for the after run); the same step varies 2-3x with the load between runs, so before/after "
     "across runs is not an A/B. Measured A/B in one process (same figure, alternating): the "
     "explorer redraw now draws a laid-out figure once instead of the inline backend's twice "
     "(`bbox_inches=\"tight\"` measures with a full draw first), 1.15-1.33x faster rendering "
