@@ -225,8 +225,18 @@ def _instructor_commands(sub) -> None:
     p.set_defaults(run=lambda a: importlib.import_module("cvlib.classroom.cli").main(a))
 
 
+INSTRUCTOR_COMMANDS = ("generate", "grade", "release", "gradescope", "hub")
+
+
 def main(argv=None) -> int:
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if _student() and argv and argv[0] in INSTRUCTOR_COMMANDS:
+        print(f"cvlib: `cvlib {argv[0]}` is an instructor's command; the student release "
+              "leaves it out (it has no solutions and no grader). Students: `cvlib --help` "
+              "lists your commands; hand in with `cvlib submit` or as your course says.",
+              file=sys.stderr)
+        return 2
     args = parser.parse_args(argv)
     if not getattr(args, "run", None):
         parser.print_help()

@@ -140,7 +140,8 @@ def test_explorers_build_and_reject_bad_input():
              cvlib.explore.split_merge.homogeneity(f[:32, :32]),
              cvlib.explore.melting.melting(np.round(f[:24, :24] / 20)),
              cvlib.explore.rag.merge_decisions(lab, np.random.default_rng(0).random((24, 24)))]
-    assert all(type(b).__name__ == "VBox" for b in boxes)
+    import ipywidgets
+    assert all(isinstance(b, ipywidgets.VBox) for b in boxes)
     with pytest.raises(ValueError, match="`f` must be 2-D"):
         cvlib.explore.threshold.histogram_threshold(np.zeros((4, 4, 3)))
     with pytest.raises(ValueError, match="`f` must be finite"):

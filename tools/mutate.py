@@ -158,8 +158,10 @@ def blocks(text: str):
         if line.strip() == BEGIN:
             start = lineno
         elif line.strip() == END and start is not None:
-            owner = max((f for f in funcs if f[0] <= start <= f[1]), key=lambda f: f[0])
-            out.append((start, lineno, owner[2], owner[3].group(1) if owner[3] else None))
+            owners = [f for f in funcs if f[0] <= start <= f[1]]
+            if owners:  # a module-level block is a written answer (ANSWER_N_M): graded by hand
+                owner = max(owners, key=lambda f: f[0])
+                out.append((start, lineno, owner[2], owner[3].group(1) if owner[3] else None))
             start = None
     return out
 

@@ -40,7 +40,7 @@ TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
             "tests/test_bench.py", "tests/browser/", "cvlib/grading/", "tests/hub/",
             "tests/test_deploy.py", "deploy/")
-DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site", "hub", "test-hub",
+DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site", "hub", "test-hub", "mutation",
                    "lab-edit")
 MIN_LINE = 20
 
