@@ -39,7 +39,8 @@ TOP_FILES = ("environment.txt", "pyproject.toml", "tools/lab-overrides.json", "t
 TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
             "tests/test_bench.py", "tests/browser/", "cvlib/grading/", "tests/hub/",
-            "tests/test_deploy.py", "deploy/")
+            "tests/test_deploy.py", "deploy/", "tests/test_lazy_answers.py",
+            "tests/test_expect_diagnose.py")
 DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site", "hub", "test-hub", "mutation",
                    "lab-edit")
 MIN_LINE = 20
