@@ -163,8 +163,6 @@ def test_every_stored_nbval_metadata_is_valid():
     assert bad == []
 
 
-@pytest.mark.xfail(strict=False, reason="issue 15: 33 stored cells still print round-off "
-                   "noise or 9+ digits; the book passes (issues 20 and 21) rewrite those pins")
 def test_no_stored_output_prints_noise():
     problems = nn.scan(STORED)
     assert problems == [], "\n".join(problems)
