@@ -20,6 +20,7 @@ Screenshots of the front page, the figure index and a notebook go to ``test-outp
 from __future__ import annotations
 
 import json
+import os
 import re
 import sys
 import urllib.parse
@@ -275,3 +276,24 @@ def test_a_linked_caption_is_not_hidden_under_the_header(site, page, crawl):
             .map(e => e.getBoundingClientRect().bottom))]""", fragment)
     assert header > 0, "no sticky header found: the check would check nothing"
     assert top >= header - 1, f"#{fragment} is at {top:.0f} px, under the header ({header:.0f})"
+
+
+def test_an_explorer_shows_its_stored_figure_on_the_site(site):
+    # Explorers store their figure at the default values (image/png beside the widget view);
+    # the site has no kernel, so it must show that figure, then the note about the controls.
+    import urllib.request
+
+    reduced = os.environ.get("CVLIB_SITE", "full") == "reduced"
+    for path in build_site.book_notebooks(reduced=reduced):
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        if any(build_site.EXPLORER_MIME in o.get("data", {}) and "image/png" in o["data"]
+               for c in nb["cells"] for o in c.get("outputs", [])):
+            break
+    else:
+        pytest.fail("no notebook stores an explorer with its default figure")
+    url = site.url(path.relative_to(ROOT).with_suffix(".html").as_posix())
+    html = urllib.request.urlopen(url, timeout=30).read().decode("utf-8")
+    note = html.find("Interactive explorer, shown at its default values")
+    assert note > 0, f"{url}: no explorer note"
+    assert "<img" in html[max(0, note - 4000):note], f"{url}: the explorer's figure is missing"
+    assert "VBox(" not in html
