@@ -87,7 +87,16 @@ def test_a_lab_session_with_autosave_leaves_git_status_unchanged(lab, page):
         assert page.query_selector(".jp-Dialog") is None, page.inner_text(".jp-Dialog")
     finally:
         _settings(lab, "@jupyterlab/docmanager-extension:plugin", {"autosave": False})
-    saved = nbformat.read(copy, as_version=4)
+    # Jupyter's "atomic" save rewrites the file in place (keeping a backup beside it), so a read
+    # that meets a save in progress sees a partial file: read again until it parses.
+    deadline = time.monotonic() + 30
+    while True:
+        try:
+            saved = nbformat.read(copy, as_version=4)
+            break
+        except ValueError:  # nbformat.reader.NotJSONError is one
+            assert time.monotonic() < deadline, "the working copy stayed unreadable for 30 s"
+            time.sleep(0.5)
     assert any(PROBE in c.source for c in saved.cells), "the copy lacks the cell added"
     assert notebook.read_bytes() == committed, "Lab wrote into book/index.ipynb"
     assert _git_status() == before, "the Lab session changed what git sees"
