@@ -19,6 +19,7 @@ True
 from __future__ import annotations
 
 import ast
+import collections
 import csv
 import difflib
 import io
@@ -86,24 +87,77 @@ def _dedent(code: str) -> str:
     return textwrap.dedent(code)
 
 
-def compare(a: dict, b: dict) -> tuple[float, list[str]]:
-    """Token-weighted similarity over the functions both wrote, and those functions."""
+def _ratio(x: tuple, y: tuple, cache: dict | None = None) -> float:
+    """difflib's ratio of two token streams (1.0 when equal); memoised in `cache`.
+
+    Streams whose lengths alone bound the ratio at 0.5 or less (difflib's real_quick_ratio)
+    count as 0: they are not copies of each other.
+    """
+    if x == y:
+        return 1.0
+    if _length_bound(x, y) <= 0.5:
+        return 0.0
+    key = (x, y) if hash(x) <= hash(y) else (y, x)
+    if cache is None or key not in cache:
+        value = difflib.SequenceMatcher(None, x, y, autojunk=False).ratio()
+        if cache is None:
+            return value
+        cache[key] = value
+    return cache[key]
+
+
+def _length_bound(x, y) -> float:
+    return 2.0 * min(len(x), len(y)) / max(1, len(x) + len(y))
+
+
+def _bound(x: tuple, y: tuple, counts: dict | None = None) -> float:
+    """An upper bound of :func:`_ratio`: difflib's quick_ratio, 2 x (tokens in common as
+    multisets) / (len x + len y); `counts` memoises each stream's token counts."""
+    if x == y:
+        return 1.0
+    if _length_bound(x, y) <= 0.5:
+        return 0.0
+    if counts is None:
+        counts = {}
+    for t in (x, y):
+        if t not in counts:
+            counts[t] = collections.Counter(t)
+    shared = sum((counts[x] & counts[y]).values())
+    return 2.0 * shared / (len(x) + len(y))
+
+
+def compare(a: dict, b: dict, *, cache: dict | None = None, counts: dict | None = None,
+            at_least: float = 0.0) -> tuple[float, list[str]]:
+    """Token-weighted similarity over the functions both wrote, and those functions.
+
+    With `at_least`, a pair whose upper bound (quick ratios in place of ratios) is below it
+    returns that bound without the exact comparison; `cache` and `counts` memoise the
+    per-function ratios and token counts across pairs, so a class of near-identical
+    submissions costs one exact comparison per distinct pair of function bodies.
+    """
     common = sorted(set(a) & set(b))
     if not common:
         return 0.0, []
-    num = den = 0.0
-    for f in common:
-        weight = len(a[f]) + len(b[f])
-        m = difflib.SequenceMatcher(None, a[f], b[f], autojunk=False)
-        num += weight * (m.ratio() if m.real_quick_ratio() > 0.5 else 0.0)
-        den += weight
+    pairs = [(tuple(a[f]), tuple(b[f])) for f in common]
+    weights = [len(x) + len(y) for x, y in pairs]
+    den = float(sum(weights))
+    if at_least > 0:
+        bound = sum(w * _bound(x, y, counts) for w, (x, y) in zip(weights, pairs)) / den
+        if bound < at_least:
+            return bound, common
+    num = sum(w * _ratio(x, y, cache) for w, (x, y) in zip(weights, pairs))
     return num / den, common
 
 
-def _functions(folder: Path) -> dict[str, list[str]]:
-    funcs = {}
+def _functions(folder: Path, memo: dict | None = None) -> dict[str, list[str]]:
+    """``{"chNN.function": tokens}`` of a student's files; `memo` keeps the tokens of each
+    distinct file text (a class hands in many identical files: the handed-out ones, copies)."""
+    funcs, memo = {}, {} if memo is None else memo
     for f in sorted(folder.glob("ch[0-9][0-9].py")):
-        for name, toks in tokens(f.read_text(encoding="utf-8", errors="replace")).items():
+        text = f.read_text(encoding="utf-8", errors="replace")
+        if text not in memo:
+            memo[text] = tokens(text)
+        for name, toks in memo[text].items():
             funcs[f"{f.stem}.{name}"] = toks
     return funcs
 
@@ -117,13 +171,13 @@ def pairs(folder, threshold: float = 0.9, handed_out=STUBS
     """
     folder = Path(folder)
     given = _functions(Path(handed_out)) if handed_out and Path(handed_out).is_dir() else {}
-    code = {}
+    code, memo = {}, {}
     for student in sorted(p for p in folder.iterdir() if p.is_dir()):
-        code[student.name] = {f: t for f, t in _functions(student).items()
+        code[student.name] = {f: tuple(t) for f, t in _functions(student, memo).items()
                               if given.get(f) != t}
-    found = []
+    found, cache, counts = [], {}, {}
     for (s1, a), (s2, b) in itertools.combinations(code.items(), 2):
-        score, common = compare(a, b)
+        score, common = compare(a, b, cache=cache, counts=counts, at_least=threshold)
         if score >= threshold:
             found.append((s1, s2, score, common))
     return sorted(found, key=lambda p: -p[2])
