@@ -264,6 +264,8 @@ def test_ellipse_votes_translate_with_the_points(dr, dc):
      ValueError, "`weight`"),
     (lambda: hough.detect_circles(np.ones((2, 4, 4)), [1]), ValueError, "`radii` must have one"),
     (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], frac=0), ValueError, "`frac`"),
+    (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], ring_gap=-1), ValueError, "`ring_gap`"),
+    (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], num_peaks=0), ValueError, "`num_peaks`"),
     (lambda: hough.ellipse_center_from_gradient([[0, 0]], [0, 1], 2, 1), ValueError, "`phi`"),
     (lambda: hough.ellipse_center_from_gradient([[0, 0]], [0], 0, 1), ValueError, "`a`"),
     (lambda: hough.ellipse_center_book_form([[0, 0]], [0], 1, 1, printed="no"), TypeError,

@@ -288,7 +288,7 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
 
 
 def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
-                   num_peaks=np.inf):
+                   num_peaks=np.inf, ring_gap=2.0):
     """Circles from a stack of accumulators, with a radius-dependent threshold.
 
     Ballard & Brown §4.3.2, Fig. 4.7(d).
@@ -306,23 +306,36 @@ def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
         The fraction used by the default threshold.
     min_distance : int, optional
         Centres closer than this (px) compete, within a radius and across radii. Default: the
-        radius itself within ``A[k]``, and ``max(R1, R2)`` between circles of radii R1, R2
-        (a circle whose centre lies inside a stronger one is suppressed).
+        radius itself within ``A[k]``; between circles of radii R1, R2 at centre distance d,
+        they compete when they draw the same edge pixels: one centre lies inside the other
+        circle (``d < max(R1, R2)``) and the two rings pass within ``ring_gap`` px of each
+        other (``|R1 - R2| - d <= ring_gap``).
     num_peaks : int or inf
+    ring_gap : float
+        Rings closer than this (px) share their edge pixels; default 2, the width of a
+        3 x 3 gradient operator's response to a step (one pixel either side of each ring).
 
     Returns
     -------
     circles : (P, 4) ndarray
-        Rows ``[row, col, R, score]``, best first; ``score = votes / ring_size(R)``.
+        Rows ``[row, col, R, score]``, best score first; ``score = votes / ring_size(R)``
+        (ties: larger R, then row, then col).
 
     Notes
     -----
     Steps: (1) the local maxima of each ``A[k]`` above its threshold
-    (:func:`cvlib.hough.accumulator_peaks`); (2) non-maximum suppression across radii: among
-    candidates whose centres are closer than `min_distance`, keep the best score. The book
-    says only "a radius-dependent threshold"; scaling it with the circumference is the choice
-    made here (it is close to, but not the same as, skimage's ``normalize=True``, which divides
-    by the offset count with duplicates).
+    (:func:`cvlib.hough.accumulator_peaks`); (2) suppression across radii between competing
+    candidates (see `min_distance`): the one with more votes, which accounts for more of the
+    shared edge pixels, is kept; (3) the survivors, best score first (the fraction of the
+    circumference found, so a complete small circle comes before a half of a larger one).
+    Two circles compete only when their rings come close: a small circle well inside a
+    larger concentric one (a coin's rim inside a plate, §4.3.2) is a second circle, not a
+    duplicate, and both are kept. Resolving a competition by the score instead would let a
+    small spurious circle, voted for by a few pixels of a larger disk's edge, suppress that
+    disk (its score is high because its ring is short). The book says only "a
+    radius-dependent threshold"; scaling it with the circumference is the choice made here
+    (it is close to, but not the same as, skimage's ``normalize=True``, which divides by the
+    offset count with duplicates).
 
     Examples
     --------
@@ -345,21 +358,31 @@ def detect_circles(A, radii, *, threshold=None, frac=0.5, min_distance=None,
         thr = np.broadcast_to(v.as_float_array(threshold, "threshold", ndim=(0, 1)), len(r))
     if min_distance is not None:
         min_distance = v.integer(min_distance, "min_distance", min=0)
+    ring_gap = v.positive(ring_gap, "ring_gap", strict=False)
+    if not (num_peaks == np.inf):
+        num_peaks = v.integer(num_peaks, "num_peaks", min=1)
     # Step 1: per-radius peaks above the radius-dependent threshold.
     cand = []
     for k, R in enumerate(r):
         d = max(int(R), 1) if min_distance is None else min_distance
         idx, votes = accumulator_peaks(A[k], min_distance=d, threshold=thr[k])
         cand += [(i, j, R, val / sizes[k], val) for (i, j), val in zip(idx, votes)]
-    # Step 2: suppression across radii, by raw votes (issue 17: the docstring promises the
-    # score; ordering by score loses the R = 6 disk of the Fig. 4.7 test to a spurious R = 2
-    # inside it, tests/test_hough_shapes.py seed 2 - open, see tests/test_hough_score_order.py).
+    # Step 2: suppression between competing circles, the one with more votes first.
     cand.sort(key=lambda c: (-c[4], -c[2], c[0], c[1]))
     kept = []
     for c in cand:
-        if all(np.hypot(c[0] - k[0], c[1] - k[1]) >= (max(c[2], k[2]) if min_distance is None
-                                                      else min_distance) for k in kept):
-            kept.append(c[:4])
-        if len(kept) >= num_peaks:
-            break
+        if not any(_compete(c, k, min_distance, ring_gap) for k in kept):
+            kept.append(c)
+    # Step 3: the survivors, best score first.
+    kept.sort(key=lambda c: (-c[3], -c[2], c[0], c[1]))
+    kept = [c[:4] for c in (kept if num_peaks == np.inf else kept[:num_peaks])]
     return np.array(kept, dtype=float).reshape(-1, 4)
+
+
+def _compete(c, k, min_distance, ring_gap):
+    """Whether candidates ``c`` and ``k`` (row, col, R, ...) explain the same edge pixels."""
+    d = np.hypot(c[0] - k[0], c[1] - k[1])
+    if min_distance is not None:
+        return d < min_distance
+    big, small = max(c[2], k[2]), min(c[2], k[2])
+    return d < big and (big - small) - d <= ring_gap
