@@ -285,3 +285,16 @@ def test_ellipse_votes_translate_with_the_points(dr, dc):
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (1, 5), (3, 3)])
+def test_gradient_circle_hough_with_every_vote_outside_is_empty(shape):
+    """Radius 4 down the rows from any pixel of these images lands outside: zeros, no error."""
+    s = np.ones(shape)
+    A = hough.hough_circle_gradient(s, np.full(shape, np.pi / 2), [4], dphi=0.3)
+    assert A.shape == (1,) + shape
+    assert not A.any()
+    # along the row, pointing left, the last pixel's vote lands inside, in column 0
+    if shape == (1, 5):
+        A = hough.hough_circle_gradient(s, np.full(shape, np.pi), [4], dphi=0)
+        assert A[0].tolist() == [[1, 0, 0, 0, 0]]

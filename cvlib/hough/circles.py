@@ -281,7 +281,8 @@ def hough_circle_gradient(s, phi, radii, *, mag_thresh=0.0, dphi=np.pi / 8, n_di
             # one vote per cell of each pixel's arc: along the arc, consecutive samples that
             # round to the same cell count once
             cell, who = vr[ok] * N + vc[ok], owner[ok]
-            new = np.r_[True, (cell[1:] != cell[:-1]) | (who[1:] != who[:-1])]
+            new = np.ones(len(cell), dtype=bool)            # no votes inside: none new
+            new[1:] = (cell[1:] != cell[:-1]) | (who[1:] != who[:-1])
             wk = None if weight == "unit" else w[who[new]]     # unit votes: a plain count
             A[k] += np.bincount(cell[new], weights=wk, minlength=M * N).reshape(M, N)
     return A

@@ -36,12 +36,7 @@ FIXED_IMAGE = {
 # NaN is a documented result of these (an undefined hue, the printed formula's breakdown).
 NAN_DOCUMENTED = {"cvlib.color.hue", "cvlib.color.hue_as_printed", "cvlib.color.rgb2ihs",
                   "cvlib.threshold.colour_features"}
-# Defects found here in files outside this test's reach, reported: strict xfail, so that the
-# fix shows up as a failure to remove the entry.
-KNOWN = {"cvlib.hough.hough_circle_gradient":
-         "IndexError on a 1 x 1 image (no vote inside: np.r_[True, empty] in circles.py)"}
-FUNCTIONS = [pytest.param(q, fn, first, id=q, marks=[pytest.mark.xfail(
-                 strict=True, reason=KNOWN[q])] if q in KNOWN else [])
+FUNCTIONS = [pytest.param(q, fn, first, id=q)
              for q, fn, first in image_functions() if q not in FIXED_IMAGE]
 SHAPED = {id(GREY): "grey", id(LABELS): "labels", id(BINARY): "binary"}
 
