@@ -4,10 +4,10 @@ Each test here failed before its fix (least total cost among best-bottleneck pat
 regions under an irregular mask, OpenCV's equalisation of one grey level, variance on a large
 offset, the angle range (-pi, pi], Otsu on a single-valued image).
 """
-import itertools
+import sys
+from pathlib import Path
 
 import cv2
-import networkx as nx
 import numpy as np
 import pytest
 from scipy import ndimage as ndi
@@ -22,29 +22,8 @@ from cvlib.matching import local_mean_std
 from cvlib.regions import split_and_merge, state_space_merge
 from cvlib.threshold import otsu
 
-EIGHT = [(dr, dc) for dr, dc in itertools.product((-1, 0, 1), repeat=2) if (dr, dc) != (0, 0)]
-
-
-def grid_digraph(cost, moves=EIGHT):
-    """Pixels as nodes; an arc into a pixel costs that pixel's cost."""
-    G = nx.DiGraph()
-    M, N = cost.shape
-    for r, c in itertools.product(range(M), range(N)):
-        G.add_node((r, c))
-        for dr, dc in moves:
-            if 0 <= r + dr < M and 0 <= c + dc < N:
-                G.add_edge((r, c), (r + dr, c + dc), weight=float(cost[r + dr, c + dc]))
-    return G
-
-
-def networkx_least_max(cost, start, goal):
-    """Bottleneck: the least tau joining start and goal in {cost <= tau}; then Dijkstra there."""
-    G = grid_digraph(cost)
-    for tau in np.unique(cost):
-        sub = G.subgraph([n for n in G if cost[n] <= tau])
-        if start in sub and goal in sub and nx.has_path(sub, start, goal):
-            return float(tau), float(cost[start]) + nx.dijkstra_path_length(sub, start, goal)
-    raise AssertionError("unreachable")
+sys.path.insert(0, str(Path(__file__).resolve().parent / "properties"))
+from _strategies import networkx_least_max  # noqa: E402
 
 
 def test_least_max_cost_breaks_bottleneck_ties_by_least_total_cost():

@@ -1,10 +1,14 @@
 """Hypothesis strategies for images: tiny to odd non-square, constant, single-pixel, every dtype.
 
 Values stay in the range every accepting function documents: [0, 1] for floats, 0..255 for
-integers (so an image is valid grey levels for ``levels=256``), False/True for bool.
+integers (so an image is valid grey levels for ``levels=256``), False/True for bool. Also the
+networkx reference graph of a pixel grid, for the path searches.
 """
 from __future__ import annotations
 
+import itertools
+
+import networkx as nx
 import numpy as np
 from hypothesis import strategies as st
 
@@ -65,3 +69,32 @@ def masks(draw, shape):
     if not m.any():
         m.flat[int(rng.integers(0, m.size))] = True
     return m
+
+
+EIGHT = [d for d in itertools.product((-1, 0, 1), repeat=2) if d != (0, 0)]
+FOUR = [(0, 1), (1, 0), (0, -1), (-1, 0)]
+
+
+def grid_digraph(cost, moves=EIGHT):
+    """Pixels as nodes; an arc into a pixel costs that pixel's cost (networkx's reference)."""
+    G = nx.DiGraph()
+    M, N = cost.shape
+    for r, c in itertools.product(range(M), range(N)):
+        G.add_node((r, c))
+        for dr, dc in moves:
+            if 0 <= r + dr < M and 0 <= c + dc < N:
+                G.add_edge((r, c), (r + dr, c + dc), weight=float(cost[r + dr, c + dc]))
+    return G
+
+
+def networkx_least_max(cost, start, goal, moves=EIGHT):
+    """Bottleneck: the least tau joining start and goal in {cost <= tau}; then Dijkstra there.
+
+    Returns ``(tau, total)``, the total counting the start pixel's cost.
+    """
+    G = grid_digraph(cost, moves)
+    for tau in np.unique(cost):
+        sub = G.subgraph([n for n in G if cost[n] <= tau])
+        if start in sub and goal in sub and nx.has_path(sub, start, goal):
+            return float(tau), float(cost[start]) + nx.dijkstra_path_length(sub, start, goal)
+    raise AssertionError("unreachable")

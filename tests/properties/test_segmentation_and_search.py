@@ -18,7 +18,7 @@ from skimage import feature, filters, segmentation
 
 from cvlib import contours, dynprog, graph_search, hough, regions, texture, threshold
 
-from _strategies import images, masks
+from _strategies import EIGHT, FOUR, grid_digraph, images, masks, networkx_least_max
 
 
 def structure(connectivity):
@@ -81,21 +81,6 @@ def test_common_boundaries_count_the_cracks(f):
     assert regions.common_boundaries(labels) == ref
 
 
-def grid(cost, moves):
-    G = nx.DiGraph()
-    M, N = cost.shape
-    for r, c in itertools.product(range(M), range(N)):
-        G.add_node((r, c))
-        for dr, dc in moves:
-            if 0 <= r + dr < M and 0 <= c + dc < N:
-                G.add_edge((r, c), (r + dr, c + dc), weight=float(cost[r + dr, c + dc]))
-    return G
-
-
-EIGHT = [d for d in itertools.product((-1, 0, 1), repeat=2) if d != (0, 0)]
-FOUR = [(0, 1), (1, 0), (0, -1), (-1, 0)]
-
-
 @given(images(dtypes=(np.uint8,), max_side=6), st.sampled_from(["4", "8"]), st.data())
 def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
     cost = 1.0 + (np.asarray(f) % 5)
@@ -103,13 +88,8 @@ def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
     start = (data.draw(st.integers(0, M - 1)), data.draw(st.integers(0, N - 1)))
     goal = (data.draw(st.integers(0, M - 1)), data.draw(st.integers(0, N - 1)))
     path, worst, total = graph_search.least_max_cost_path(cost, start, goal, moves=moves)
-    G = grid(cost, EIGHT if moves == "8" else FOUR)
-    for tau in np.unique(cost):                                  # the bottleneck
-        sub = G.subgraph([n for n in G if cost[n] <= tau])
-        if start in sub and goal in sub and nx.has_path(sub, start, goal):
-            break
-    assert worst == tau
-    assert total == cost[start] + nx.dijkstra_path_length(sub, start, goal)
+    assert (worst, total) == networkx_least_max(cost, start, goal,
+                                                EIGHT if moves == "8" else FOUR)
     step = np.abs(np.diff(path, axis=0))
     assert tuple(path[0]) == start and tuple(path[-1]) == goal
     assert len(path) == 1 or (step.max() <= 1 and (moves == "8" or step.sum(axis=1).max() == 1))
@@ -120,7 +100,7 @@ def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
 def test_astar_on_a_grid_is_networkx_s_dijkstra(f):
     cost = 1.0 + (np.asarray(f) % 7)
     M, N = cost.shape
-    G = grid(cost, EIGHT)
+    G = grid_digraph(cost, EIGHT)
 
     def succ(node):
         return [(m, G.edges[node, m]["weight"]) for m in G.successors(node)]
