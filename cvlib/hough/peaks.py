@@ -41,8 +41,11 @@ def candidates(A, dist, threshold, wrap_axis=None):
         local_max = ndi.maximum_filter1d(local_max, 2 * d + 1, axis=axis, mode=mode, cval=0.0)
     # Step 2: candidates.
     candidate = (A == local_max) & (A > threshold)
-    # Step 3: one candidate per plateau, at its centroid.
-    labels, n = ndi.label(candidate, structure=np.ones((3,) * A.ndim))
+    # Step 3: one candidate per plateau, at its centroid. Neighbours join only along axes
+    # with d >= 1, where two adjacent candidates lie in each other's box and so are equal.
+    structure = np.zeros((3,) * A.ndim, dtype=bool)
+    structure[tuple(slice(None) if d >= 1 else slice(1, 2) for d in dist)] = True
+    labels, n = ndi.label(candidate, structure=structure)
     if n == 0:
         return np.zeros((0, A.ndim), dtype=int), np.zeros(0)
     centres = np.rint(np.array(ndi.center_of_mass(candidate, labels, range(1, n + 1)))
@@ -83,7 +86,9 @@ def accumulator_peaks(A, *, min_distance=1, threshold=None, num_peaks=np.inf, wr
     -----
     Steps: (1) separable maximum filters (``scipy.ndimage.maximum_filter1d``, zero outside);
     (2) candidates are cells equal to the filtered maximum and above the threshold;
-    (3) each connected plateau of candidates is replaced by its rounded centroid;
+    (3) each connected plateau of candidates is replaced by its rounded centroid (cells join
+    a plateau along the axes whose ``min_distance`` is at least 1: with 0, neighbours are
+    separate maxima);
     (4) candidates are visited from the strongest down; one that has not been suppressed
     becomes a peak and suppresses every cell within ``min_distance`` of it.
 

@@ -182,3 +182,20 @@ def test_moore_trace_visits_the_boundary_of_the_first_blob(f):
 def test_hough_lines_casts_one_vote_per_point_and_angle(f):
     H, theta, rho = hough.hough_lines(f)[:3]
     assert np.allclose(H.sum(axis=0), f.sum())
+
+
+@given(st.integers(1, 9), st.integers(1, 9), st.integers(0, 2), st.integers(0, 999))
+def test_accumulator_peaks_is_the_brute_force_greedy_maxima(m, n, d, seed):
+    """Distinct random votes: local maxima of the (2d + 1) box above the threshold, taken
+    strongest first, each shutting out the cells within d of it along every axis."""
+    A = np.random.default_rng(seed).permutation(m * n).reshape(m, n) / (m * n)
+    threshold = 0.3
+    ref = []
+    for r, c in sorted(np.ndindex(m, n), key=lambda rc: -A[rc]):
+        box = A[max(r - d, 0):r + d + 1, max(c - d, 0):c + d + 1]
+        if A[r, c] == box.max() and A[r, c] > threshold and all(
+                max(abs(r - p), abs(c - q)) > d for p, q in ref):
+            ref.append((r, c))
+    idx, values = hough.accumulator_peaks(A, min_distance=d, threshold=threshold)
+    assert [tuple(i) for i in idx.tolist()] == ref
+    assert values.tolist() == [A[p] for p in ref]
