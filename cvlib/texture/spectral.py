@@ -77,7 +77,8 @@ def power_spectrum(f, window=None, remove_mean: bool = True):
     g = f - f.mean() if remove_mean else f.copy()
     if window == "hann":
         g = g * np.outer(np.hanning(g.shape[0]), np.hanning(g.shape[1]))
-    P = np.abs(np.fft.fftshift(np.fft.fft2(g))) ** 2
+    F = np.fft.fftshift(np.fft.fft2(g))
+    P = F.real ** 2 + F.imag ** 2
     U, V = frequency_grid(f.shape)
     return P, U, V
 
@@ -213,9 +214,16 @@ def fourier_ring_features(f, radii=None, window=None, remove_mean: bool = True,
     [0.0, 1.0, 0.0]
     """
     P, U, V = power_spectrum(f, window=window, remove_mean=remove_mean)
-    rings, _ = fourier_bin_masks(P.shape, radii=radii)
+    radii = default_radii(P.shape) if radii is None else _check_edges(radii, "radii", 0, None)
     v.boolean(normalize, "normalize")
-    return _binned(P, rings, normalize, P.sum() - P[U.shape[0] // 2, U.shape[1] // 2])
+    # the rings of fourier_bin_masks, radii[k] <= r < radii[k + 1], all counted at once
+    ring = np.searchsorted(radii, np.hypot(U, V), side="right") - 1
+    inside = (ring >= 0) & (ring < len(radii) - 1)
+    out = np.bincount(ring[inside], weights=P[inside], minlength=len(radii) - 1)
+    total = P.sum() - P[U.shape[0] // 2, U.shape[1] // 2]
+    if normalize:
+        out = out / total if total > 0 else np.zeros_like(out)
+    return out
 
 
 def fourier_sector_features(f, edges=None, r_min: float = 1.0, r_max=None, window="hann",
