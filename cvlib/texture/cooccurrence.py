@@ -145,12 +145,7 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
     >>> sgld(q).tolist()
     [[0.25, 0.25], [0.25, 0.25]]
     """
-    q = v.as_array(q, "q", ndim=2, dtype_kind="iub").astype(np.int64)
-    if q.min() < 0:
-        raise ValueError(f"`q` must hold non-negative grey levels, got minimum {q.min()}")
-    levels = int(q.max()) + 1 if levels is None else v.integer(levels, "levels", min=1)
-    if q.max() >= levels:
-        raise ValueError(f"`q` has grey level {q.max()}, not below `levels` = {levels}")
+    q, levels = _grey_levels(q, levels)
     v.boolean(symmetric, "symmetric")
     v.boolean(normed, "normed")
     # Step 1: the displacement.
@@ -158,15 +153,32 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
         dr, dc = sgld_offset(d, theta)
     else:
         dr, dc = v.pair(offset, "offset", kind=v.integer)
+    return _count(q * levels, q, levels, (dr, dc), symmetric, normed)
+
+
+def _grey_levels(q, levels):
+    """Check the quantised image once: int64 grey levels in [0, levels)."""
+    q = v.as_array(q, "q", ndim=2, dtype_kind="iub").astype(np.int64)
+    if q.min() < 0:
+        raise ValueError(f"`q` must hold non-negative grey levels, got minimum {q.min()}")
+    levels = int(q.max()) + 1 if levels is None else v.integer(levels, "levels", min=1)
+    if q.max() >= levels:
+        raise ValueError(f"`q` has grey level {q.max()}, not below `levels` = {levels}")
+    return q, levels
+
+
+def _count(qL, q, levels, offset, symmetric, normed):
+    """Steps 2-5 of :func:`sgld` for one offset; ``qL = q * levels``, shared by all offsets."""
+    dr, dc = offset
     H, W = q.shape
     if abs(dr) >= H or abs(dc) >= W:
         raise ValueError(f"`d`/`theta` (or `offset`): the offset ({dr}, {dc}) does not fit in "
                          f"`q` of shape {q.shape}")
     # Step 2: x runs over the pixels whose partner x + (dr, dc) is inside the image.
-    a = q[max(0, -dr):H - max(0, dr), max(0, -dc):W - max(0, dc)]
+    a = qL[max(0, -dr):H - max(0, dr), max(0, -dc):W - max(0, dc)]
     b = q[max(0, dr):H - max(0, -dr), max(0, dc):W - max(0, -dc)]
-    # Step 3: count.
-    S = np.bincount((a * levels + b).ravel(), minlength=levels * levels)
+    # Step 3: count the pair codes i * L + j.
+    S = np.bincount((a + b).ravel(), minlength=levels * levels)
     S = S.reshape(levels, levels).astype(float)
     # Step 4: merge theta and theta + pi.  Step 5: normalise.
     if symmetric:
@@ -176,10 +188,12 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
     return S
 
 
-def sgld_stack(q, ds, thetas, **kwargs):
+def sgld_stack(q, ds, thetas, *, levels=None, symmetric: bool = True, normed: bool = True):
     """SGLD matrices for every distance and direction, shape ``(L, L, len(ds), len(thetas))``.
 
     The same layout as :func:`skimage.feature.graycomatrix`. Ballard & Brown §6.4.2.
+    `levels`, `symmetric` and `normed` as in :func:`sgld`; the image is checked and
+    ``q * levels`` formed once for all the offsets.
 
     Examples
     --------
@@ -190,8 +204,15 @@ def sgld_stack(q, ds, thetas, **kwargs):
     thetas = [v.number(t, "thetas[...]") for t in np.atleast_1d(thetas).tolist()]
     if not ds or not thetas:
         raise ValueError("`ds` and `thetas` must each hold at least one value")
-    mats = [[sgld(q, d, t, **kwargs) for t in thetas] for d in ds]
-    return np.stack([np.stack(row, axis=-1) for row in mats], axis=-2)
+    q, levels = _grey_levels(q, levels)
+    symmetric = v.boolean(symmetric, "symmetric")
+    normed = v.boolean(normed, "normed")
+    qL = q * levels                          # once for every offset
+    out = np.empty((levels, levels, len(ds), len(thetas)))
+    for m, d in enumerate(ds):
+        for k, t in enumerate(thetas):
+            out[:, :, m, k] = _count(qL, q, levels, sgld_offset(d, t), symmetric, normed)
+    return out
 
 
 def _normalized(P, name="P"):
