@@ -70,11 +70,14 @@ def kirsch(f, absolute: bool = False):
     With the neighbours A0..A7 clockwise from the top-left, S_k = A_k + A_k+1 + A_k+2 and T_k
     the sum of the other five (indices mod 8). Eq. 3.27 as printed, max[1, max_k sum_{k-1}^{k+1}
     f(x_k)], lost the weights 5 and -3, the T_k term and the absolute value: it just sums three
-    neighbours. The corrected formula is computed here as written: the eight neighbour images
-    A_j (the image shifted, borders reflected as ``scipy.ndimage``'s 'reflect'), S_k from
-    three of them and T_k = (A_0 + ... + A_7) - S_k. This is the correlation with
-    ``kirsch_masks()[k]`` (equal for integer images, to rounding otherwise) at half the cost of
-    eight 3 x 3 correlations.
+    neighbours. The corrected formula is computed from the eight neighbour images A_j (the
+    image shifted, borders reflected as ``scipy.ndimage``'s 'reflect'): with the ring sum
+    R = A_0 + ... + A_7, T_k = R - S_k and ``5 S_k - 3 T_k = 8 S_k - 3 R``. R does not depend
+    on k, so the best mask is the one with the largest S_k, and
+    ``max_k (5 S_k - 3 T_k) = 8 max_k S_k - 3 R`` (with `absolute`, the largest of that and
+    ``3 R - 8 min_k S_k``): a running maximum over the eight S_k, no stack of responses. This
+    is the correlation with ``kirsch_masks()[k]`` (equal for integer images, to rounding
+    otherwise) at a fraction of the cost of eight 3 x 3 correlations.
 
     Examples
     --------
@@ -88,16 +91,22 @@ def kirsch(f, absolute: bool = False):
     H, W = f.shape
     p = np.pad(f, 1, mode="symmetric")                 # = ndimage's 'reflect'
     A = [p[1 + dr:1 + dr + H, 1 + dc:1 + dc + W] for dr, dc in KIRSCH_RING]   # A_j(x)
-    ring = sum(A)
-    responses = []
-    for k in range(8):
-        S = A[k] + A[(k + 1) % 8] + A[(k + 2) % 8]
-        responses.append(5 * S - 3 * (ring - S))       # 5 S_k - 3 T_k
-    responses = np.stack(responses)
-    if absolute:
-        responses = np.abs(responses)
-    k = np.argmax(responses, axis=0)
-    return np.maximum(1.0, np.take_along_axis(responses, k[None], 0)[0]), k
+    ring = sum(A)                                      # R, the same for every mask
+    s_max, k_max = A[0] + A[1] + A[2], np.zeros((H, W), dtype=np.intp)     # S_0
+    s_min, k_min = s_max.copy(), k_max.copy()
+    for k in range(1, 8):
+        S = A[k] + A[(k + 1) % 8] + A[(k + 2) % 8]     # S_k
+        larger = S > s_max                             # strictly: ties keep the lowest k
+        s_max[larger], k_max[larger] = S[larger], k
+        if absolute:
+            smaller = S < s_min
+            s_min[smaller], k_min[smaller] = S[smaller], k
+    best = 8 * s_max - 3 * ring                        # max_k 5 S_k - 3 T_k
+    if not absolute:
+        return np.maximum(1.0, best), k_max
+    worst = 3 * ring - 8 * s_min                       # max_k -(5 S_k - 3 T_k)
+    use_min = (worst > best) | ((worst == best) & (k_min < k_max))
+    return np.maximum(1.0, np.where(use_min, worst, best)), np.where(use_min, k_min, k_max)
 
 
 def compass_templates(span: int = 1):
