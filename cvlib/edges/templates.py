@@ -96,11 +96,11 @@ def kirsch(f, absolute: bool = False):
     s_min, k_min = s_max.copy(), k_max.copy()
     for k in range(1, 8):
         S = A[k] + A[(k + 1) % 8] + A[(k + 2) % 8]     # S_k
-        larger = S > s_max                             # strictly: ties keep the lowest k
-        s_max[larger], k_max[larger] = S[larger], k
+        np.copyto(k_max, k, where=S > s_max)           # strictly: ties keep the lowest k
+        np.maximum(s_max, S, out=s_max)
         if absolute:
-            smaller = S < s_min
-            s_min[smaller], k_min[smaller] = S[smaller], k
+            np.copyto(k_min, k, where=S < s_min)
+            np.minimum(s_min, S, out=s_min)
     best = 8 * s_max - 3 * ring                        # max_k 5 S_k - 3 T_k
     if not absolute:
         return np.maximum(1.0, best), k_max
