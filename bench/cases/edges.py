@@ -137,8 +137,10 @@ CASES = [
          _cv2_kirsch, max_abs, "max abs diff", tolerance=1e-9, chapter="3",
          plan="Eight scipy.ndimage correlations (0.031 s at 512², 4.3x) are now 5 S_k - 3 T_k "
               "from the eight neighbour images, Eq. 3.27 as written (exact on integer "
-              "images): 0.024-0.025 s, 3.3x. The rest is the 8-deep stack and its argmax "
-              "against OpenCV's SIMD filters."),
+              "images): 0.024-0.025 s, 3.3x. Then: 5 S_k - 3 T_k = 8 S_k - 3 R with the ring "
+              "sum R the same for every k, so the best mask is the largest S_k, kept as a "
+              "running maximum (np.maximum, copyto where larger) instead of an 8-deep stack "
+              "and its argmax: 3.0x -> 1.7x, the same magnitudes and directions."),
     Case("edges.relax (5 iterations)", None, _relax_input, _relax, chapter="3",
          note="Algorithm 3.1; no library peer"),
 ]

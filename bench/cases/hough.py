@@ -173,7 +173,10 @@ CASES = [
               "at 512², 20x. Now the votes go into an array padded by the largest radius, "
               "where none can fall outside, as the flat index of the pixel plus that of the "
               "offset, counted with an unweighted bincount: 0.31-0.35 s, 2.7-3.0x, the same "
-              "accumulator.", **ch4),
+              "accumulator. Counting in blocks of 2 million votes gained nothing measurable; "
+              "the sum of the votes is the convolution of the edges with the ring (§4.3's "
+              "matched filter), now by real FFTs rounded to the integer counts: 0.3-0.4x, "
+              "the same accumulator.", **ch4),
     Case("hough.hough_circle_gradient + detect_circles", "cv2.HoughCircles (HOUGH_GRADIENT)",
          _disks, _gradient_circles, _cv2_circles, point_distance,
          "Hausdorff distance between the centre sets (px)", tolerance=3.0,

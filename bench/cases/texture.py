@@ -97,16 +97,21 @@ CASES = [
     Case("texture.sgld_stack", "skimage.feature.graycomatrix", _quantized, _sgld,
          _graycomatrix, max_abs, "max abs diff of the matrices", tolerance=1e-12,
          requires=("cvlib.texture.cooccurrence",), note="16 levels, d = 1, four directions; brick",
-         **ch6),
+         plan="It checked the image and formed q * levels once per offset (2.9x); now once "
+              "for all the offsets, one add and one bincount of the pair codes per offset: "
+              "1.7x, the same matrices.", **ch6),
     Case("cooccurrence features", "skimage.feature.graycoprops", _quantized, _features,
          _graycoprops, rel_max_abs, "max abs diff / max", tolerance=1e-9,
          requires=("cvlib.texture.cooccurrence",),
          note="energy (ASM), inertia (contrast), correlation, homogeneity, matrices included",
-         **ch6),
+         plan="As for texture.sgld_stack (2.7x before, 1.7-1.8x now).", **ch6),
     Case("texture.laws_energy", "scipy.signal.fftconvolve (same transform)", _texture,
          _laws, _laws_fft, rel_max_abs, "max abs diff / max", tolerance=1e-9,
          requires=("cvlib.texture.laws",), note="four masks, 15 x 15 window", **ch6),
     Case("texture.fourier_ring_features", "numpy FFT + bincount (direct)", _texture,
          _rings, _rings_numpy, rel_max_abs, "max abs diff / max", tolerance=1e-9,
-         requires=("cvlib.texture.spectral",), **ch6),
+         requires=("cvlib.texture.spectral",),
+         plan="It built the ring and the sector masks and summed P over each ring mask "
+              "(2.3x); now one searchsorted of the radius and one weighted bincount: 1.3x.",
+         **ch6),
 ]

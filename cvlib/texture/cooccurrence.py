@@ -157,14 +157,15 @@ def sgld(q, d: int = 1, theta: float = 0.0, levels=None, symmetric: bool = True,
 
 
 def _grey_levels(q, levels):
-    """Check the quantised image once: int64 grey levels in [0, levels)."""
+    """Check the quantised image once: integer grey levels in [0, levels)."""
     q = v.as_array(q, "q", ndim=2, dtype_kind="iub").astype(np.int64)
     if q.min() < 0:
         raise ValueError(f"`q` must hold non-negative grey levels, got minimum {q.min()}")
     levels = int(q.max()) + 1 if levels is None else v.integer(levels, "levels", min=1)
     if q.max() >= levels:
         raise ValueError(f"`q` has grey level {q.max()}, not below `levels` = {levels}")
-    return q, levels
+    # the pair codes i L + j in 32 bits when they fit: half the memory traffic of int64
+    return q.astype(np.int32 if levels * levels < 2 ** 31 else np.int64), levels
 
 
 def _count(qL, q, levels, offset, symmetric, normed):
