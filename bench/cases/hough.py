@@ -160,7 +160,9 @@ CASES = [
               "when a min/max test finds a vote outside, half-away rounding takes three "
               "passes, and the points go in blocks of 4000 whose temporaries stay in cache: "
               "0.08 s at 512², 5.8-6.1x, the same accumulator. The rest is numpy's passes "
-              "(outer products, rounding, flat index) against one compiled loop.", **ch4),
+              "(outer products, rounding, flat index) against one compiled loop. Not changed "
+              "since; re-timed at load 13-20 it measured 3.9x (the ratio moves with the load, so "
+              "the table keeps the quiet-machine run).", **ch4),
     Case("hough.hough_lines (vs OpenCV)", "cv2.HoughLines (strongest line)", _line_edges,
          _cvlib_best_line, _cv2_best_line, point_distance,
          "distance between the strongest lines (px, degrees)", tolerance=1.5,

@@ -133,7 +133,9 @@ CASES = [
               "512², 2.5x); it now hands the rotation matrix to ndimage.affine_transform: "
               "1.2-1.25 s, 2.3x. The rest is ndimage's general spline interpolation "
               "(~6.5 ms per 512² sampling) against skimage's compiled bilinear warp; the "
-              "'grid-constant' mode is slower still.", **ch2),
+              "'grid-constant' mode is slower still. Not changed since; re-timed at load 13-20 "
+              "it measured 1.3x and 3.4x in two runs, so the table keeps the quiet-machine run.",
+         **ch2),
     Case("tomography.fbp (book kernel)", "skimage.transform.iradon (ramp)", _sinogram, _fbp,
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
          tolerance=0.05, requires=("cvlib.tomography",), **ch2),
