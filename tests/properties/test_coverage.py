@@ -1,10 +1,11 @@
 """Every public algorithm module has a property test over generated inputs.
 
-A module counts as covered when one of its public functions is called by name in a module
-property test (tests/properties/test_*.py) or is an image function of the generated-image
-sweep (test_any_image.py). UNCOVERED lists the modules that have neither yet; the test fails
+A module counts as covered when one of its public functions is called by name in a property
+test (a test function decorated with hypothesis's ``@given``, anywhere under tests/, outside
+the two sweeps) or is an image function of the generated-image sweep (test_any_image.py). UNCOVERED lists the modules that have neither yet; the test fails
 when a new module arrives without one, and when a listed module gains one (take it off).
 """
+import ast
 import functools
 import importlib
 import pkgutil
@@ -20,8 +21,7 @@ SUPPORT = {"_validate", "geometry", "book", "cli", "doctor", "exercises", "noteb
            "classroom"}
 # Not yet covered by a property test (library tests compare them with references).
 UNCOVERED = {"cvlib.fourier.tables", "cvlib.grammars.array", "cvlib.grammars.hexagon",
-             "cvlib.grammars.reptile", "cvlib.grammars.shape", "cvlib.grammars.tree",
-             "cvlib.hough.ellipses", "cvlib.imaging.reflectance", "cvlib.ranging.raycast",
+             "cvlib.grammars.reptile", "cvlib.grammars.shape", "cvlib.ranging.raycast",
              "cvlib.ranging.stripes", "cvlib.semantic.trees", "cvlib.stereo.cooperative",
              "cvlib.texture.patrec", "cvlib.texture.tessellations"}
 HERE = Path(__file__).parent
@@ -42,11 +42,17 @@ def algorithm_modules():
 
 @functools.cache
 def _property_tests():
-    """The text of the module property tests, and the names the image sweep calls."""
-    text = "".join(p.read_text() for p in HERE.glob("test_*.py")
-                   if p.name not in {"test_any_image.py", "test_bad_inputs.py",
-                                     Path(__file__).name})
-    return text, {q for q, _, _ in image_functions()}
+    """The source of every @given test function, and the names the image sweep calls."""
+    sources = []
+    for path in sorted(HERE.parent.rglob("test_*.py")):
+        if path.name in {"test_any_image.py", "test_bad_inputs.py", Path(__file__).name}:
+            continue
+        text = path.read_text()
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, ast.FunctionDef) and any(
+                    "given" in ast.unparse(d) for d in node.decorator_list):
+                sources.append(ast.get_source_segment(text, node))
+    return "\n".join(sources), {q for q, _, _ in image_functions()}
 
 
 def covered(module, names):
