@@ -23,7 +23,7 @@ SUPPORT = {"_validate", "geometry", "book", "cli", "doctor", "exercises", "noteb
 UNCOVERED = {"cvlib.fourier.tables", "cvlib.grammars.array", "cvlib.grammars.hexagon",
              "cvlib.grammars.reptile", "cvlib.grammars.shape", "cvlib.ranging.raycast",
              "cvlib.ranging.stripes", "cvlib.semantic.trees", "cvlib.stereo.cooperative",
-             "cvlib.texture.patrec", "cvlib.texture.tessellations"}
+             "cvlib.texture.tessellations"}
 HERE = Path(__file__).parent
 
 

@@ -199,3 +199,26 @@ def test_accumulator_peaks_is_the_brute_force_greedy_maxima(m, n, d, seed):
     idx, values = hough.accumulator_peaks(A, min_distance=d, threshold=threshold)
     assert [tuple(i) for i in idx.tolist()] == ref
     assert values.tolist() == [A[p] for p in ref]
+
+
+@given(st.integers(1, 12), st.integers(1, 3), st.integers(1, 4), st.integers(0, 999))
+def test_kmeans_ends_at_a_lloyd_fixed_point(n, m, k, seed):
+    """Every vector is nearest to its own centre; every centre is the mean of its vectors."""
+    X = np.random.default_rng(seed).random((n, m))
+    k = min(k, n)
+    centres, labels = texture.kmeans(X, k, seed=seed)
+    for x, j in zip(X, labels):
+        d = [np.sqrt(np.sum((x - c) ** 2)) for c in centres]
+        assert d[j] <= min(d) + 1e-12
+    for j in set(labels.tolist()):
+        assert np.allclose(centres[j], X[labels == j].mean(axis=0), rtol=0, atol=1e-12)
+
+
+@given(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=1, max_size=30))
+def test_confusion_matrix_counts_every_pair_once(pairs):
+    y_true, y_pred = map(list, zip(*pairs))
+    C = texture.confusion_matrix(y_true, y_pred)
+    labels = sorted(set(y_true) | set(y_pred))
+    for i, a in enumerate(labels):
+        for j, b in enumerate(labels):
+            assert C[i, j] == sum(1 for t, p in pairs if (t, p) == (a, b))
