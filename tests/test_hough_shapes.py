@@ -264,6 +264,8 @@ def test_ellipse_votes_translate_with_the_points(dr, dc):
      ValueError, "`weight`"),
     (lambda: hough.detect_circles(np.ones((2, 4, 4)), [1]), ValueError, "`radii` must have one"),
     (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], frac=0), ValueError, "`frac`"),
+    (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], ring_gap=-1), ValueError, "`ring_gap`"),
+    (lambda: hough.detect_circles(np.ones((1, 4, 4)), [1], num_peaks=0), ValueError, "`num_peaks`"),
     (lambda: hough.ellipse_center_from_gradient([[0, 0]], [0, 1], 2, 1), ValueError, "`phi`"),
     (lambda: hough.ellipse_center_from_gradient([[0, 0]], [0], 0, 1), ValueError, "`a`"),
     (lambda: hough.ellipse_center_book_form([[0, 0]], [0], 1, 1, printed="no"), TypeError,
@@ -283,3 +285,16 @@ def test_ellipse_votes_translate_with_the_points(dr, dc):
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (1, 5), (3, 3)])
+def test_gradient_circle_hough_with_every_vote_outside_is_empty(shape):
+    """Radius 4 down the rows from any pixel of these images lands outside: zeros, no error."""
+    s = np.ones(shape)
+    A = hough.hough_circle_gradient(s, np.full(shape, np.pi / 2), [4], dphi=0.3)
+    assert A.shape == (1,) + shape
+    assert not A.any()
+    # along the row, pointing left, the last pixel's vote lands inside, in column 0
+    if shape == (1, 5):
+        A = hough.hough_circle_gradient(s, np.full(shape, np.pi), [4], dphi=0)
+        assert A[0].tolist() == [[1, 0, 0, 0, 0]]

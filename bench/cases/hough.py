@@ -160,7 +160,9 @@ CASES = [
               "when a min/max test finds a vote outside, half-away rounding takes three "
               "passes, and the points go in blocks of 4000 whose temporaries stay in cache: "
               "0.08 s at 512², 5.8-6.1x, the same accumulator. The rest is numpy's passes "
-              "(outer products, rounding, flat index) against one compiled loop.", **ch4),
+              "(outer products, rounding, flat index) against one compiled loop. Not changed "
+              "since; re-timed at load 13-20 it measured 3.9x (the ratio moves with the load, so "
+              "the table keeps the quiet-machine run).", **ch4),
     Case("hough.hough_lines (vs OpenCV)", "cv2.HoughLines (strongest line)", _line_edges,
          _cvlib_best_line, _cv2_best_line, point_distance,
          "distance between the strongest lines (px, degrees)", tolerance=1.5,
@@ -173,7 +175,10 @@ CASES = [
               "at 512², 20x. Now the votes go into an array padded by the largest radius, "
               "where none can fall outside, as the flat index of the pixel plus that of the "
               "offset, counted with an unweighted bincount: 0.31-0.35 s, 2.7-3.0x, the same "
-              "accumulator.", **ch4),
+              "accumulator. Counting in blocks of 2 million votes gained nothing measurable; "
+              "the sum of the votes is the convolution of the edges with the ring (§4.3's "
+              "matched filter), now by real FFTs rounded to the integer counts: 0.3-0.4x, "
+              "the same accumulator.", **ch4),
     Case("hough.hough_circle_gradient + detect_circles", "cv2.HoughCircles (HOUGH_GRADIENT)",
          _disks, _gradient_circles, _cv2_circles, point_distance,
          "Hausdorff distance between the centre sets (px)", tolerance=3.0,

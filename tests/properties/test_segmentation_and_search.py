@@ -18,7 +18,7 @@ from skimage import feature, filters, segmentation
 
 from cvlib import contours, dynprog, graph_search, hough, regions, texture, threshold
 
-from _strategies import images, masks
+from _strategies import EIGHT, FOUR, grid_digraph, images, masks, networkx_least_max
 
 
 def structure(connectivity):
@@ -81,21 +81,6 @@ def test_common_boundaries_count_the_cracks(f):
     assert regions.common_boundaries(labels) == ref
 
 
-def grid(cost, moves):
-    G = nx.DiGraph()
-    M, N = cost.shape
-    for r, c in itertools.product(range(M), range(N)):
-        G.add_node((r, c))
-        for dr, dc in moves:
-            if 0 <= r + dr < M and 0 <= c + dc < N:
-                G.add_edge((r, c), (r + dr, c + dc), weight=float(cost[r + dr, c + dc]))
-    return G
-
-
-EIGHT = [d for d in itertools.product((-1, 0, 1), repeat=2) if d != (0, 0)]
-FOUR = [(0, 1), (1, 0), (0, -1), (-1, 0)]
-
-
 @given(images(dtypes=(np.uint8,), max_side=6), st.sampled_from(["4", "8"]), st.data())
 def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
     cost = 1.0 + (np.asarray(f) % 5)
@@ -103,13 +88,8 @@ def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
     start = (data.draw(st.integers(0, M - 1)), data.draw(st.integers(0, N - 1)))
     goal = (data.draw(st.integers(0, M - 1)), data.draw(st.integers(0, N - 1)))
     path, worst, total = graph_search.least_max_cost_path(cost, start, goal, moves=moves)
-    G = grid(cost, EIGHT if moves == "8" else FOUR)
-    for tau in np.unique(cost):                                  # the bottleneck
-        sub = G.subgraph([n for n in G if cost[n] <= tau])
-        if start in sub and goal in sub and nx.has_path(sub, start, goal):
-            break
-    assert worst == tau
-    assert total == cost[start] + nx.dijkstra_path_length(sub, start, goal)
+    assert (worst, total) == networkx_least_max(cost, start, goal,
+                                                EIGHT if moves == "8" else FOUR)
     step = np.abs(np.diff(path, axis=0))
     assert tuple(path[0]) == start and tuple(path[-1]) == goal
     assert len(path) == 1 or (step.max() <= 1 and (moves == "8" or step.sum(axis=1).max() == 1))
@@ -120,7 +100,7 @@ def test_least_max_cost_path_is_optimal_under_its_stated_cost(f, moves, data):
 def test_astar_on_a_grid_is_networkx_s_dijkstra(f):
     cost = 1.0 + (np.asarray(f) % 7)
     M, N = cost.shape
-    G = grid(cost, EIGHT)
+    G = grid_digraph(cost, EIGHT)
 
     def succ(node):
         return [(m, G.edges[node, m]["weight"]) for m in G.successors(node)]
@@ -202,3 +182,43 @@ def test_moore_trace_visits_the_boundary_of_the_first_blob(f):
 def test_hough_lines_casts_one_vote_per_point_and_angle(f):
     H, theta, rho = hough.hough_lines(f)[:3]
     assert np.allclose(H.sum(axis=0), f.sum())
+
+
+@given(st.integers(1, 9), st.integers(1, 9), st.integers(0, 2), st.integers(0, 999))
+def test_accumulator_peaks_is_the_brute_force_greedy_maxima(m, n, d, seed):
+    """Distinct random votes: local maxima of the (2d + 1) box above the threshold, taken
+    strongest first, each shutting out the cells within d of it along every axis."""
+    A = np.random.default_rng(seed).permutation(m * n).reshape(m, n) / (m * n)
+    threshold = 0.3
+    ref = []
+    for r, c in sorted(np.ndindex(m, n), key=lambda rc: -A[rc]):
+        box = A[max(r - d, 0):r + d + 1, max(c - d, 0):c + d + 1]
+        if A[r, c] == box.max() and A[r, c] > threshold and all(
+                max(abs(r - p), abs(c - q)) > d for p, q in ref):
+            ref.append((r, c))
+    idx, values = hough.accumulator_peaks(A, min_distance=d, threshold=threshold)
+    assert [tuple(i) for i in idx.tolist()] == ref
+    assert values.tolist() == [A[p] for p in ref]
+
+
+@given(st.integers(1, 12), st.integers(1, 3), st.integers(1, 4), st.integers(0, 999))
+def test_kmeans_ends_at_a_lloyd_fixed_point(n, m, k, seed):
+    """Every vector is nearest to its own centre; every centre is the mean of its vectors."""
+    X = np.random.default_rng(seed).random((n, m))
+    k = min(k, n)
+    centres, labels = texture.kmeans(X, k, seed=seed)
+    for x, j in zip(X, labels):
+        d = [np.sqrt(np.sum((x - c) ** 2)) for c in centres]
+        assert d[j] <= min(d) + 1e-12
+    for j in set(labels.tolist()):
+        assert np.allclose(centres[j], X[labels == j].mean(axis=0), rtol=0, atol=1e-12)
+
+
+@given(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=1, max_size=30))
+def test_confusion_matrix_counts_every_pair_once(pairs):
+    y_true, y_pred = map(list, zip(*pairs))
+    C = texture.confusion_matrix(y_true, y_pred)
+    labels = sorted(set(y_true) | set(y_pred))
+    for i, a in enumerate(labels):
+        for j, b in enumerate(labels):
+            assert C[i, j] == sum(1 for t, p in pairs if (t, p) == (a, b))
