@@ -118,6 +118,46 @@ def test_rag_figures():
         plot.rag.partition(np.zeros((2, 2)))
 
 
+def _labels_along(labels, xy, samples=4000):
+    """The labels of the pixels a polyline (K, 2) (x, y) passes over (beyond the image: none)."""
+    along = np.linspace(0, len(xy) - 1, samples)
+    x = np.interp(along, np.arange(len(xy)), xy[:, 0])
+    y = np.interp(along, np.arange(len(xy)), xy[:, 1])
+    r, c = np.rint(y).astype(int), np.rint(x).astype(int)
+    ok = (r >= 0) & (r < labels.shape[0]) & (c >= 0) & (c < labels.shape[1])
+    return set(labels[r[ok], c[ok]].tolist())
+
+
+def test_rag_arcs_stay_inside_their_two_regions():
+    # A ring (3) around a disk (2); outside it region 4, and region 5 in the lower right:
+    # straight lines between the regions' inner points would cross a third region.
+    rr, cc = np.mgrid[:40, :40]
+    radius = np.hypot(rr - 19.5, cc - 19.5)
+    lab = np.where(radius < 8, 2, np.where(radius < 13, 3, 4))
+    lab[(lab == 4) & (rr > 22) & (cc > 22)] = 5
+    graphs = cvlib.regions.RegionGraphs(lab)
+    routes = plot.rag.arc_routes(lab, graphs.rag)
+    assert set(routes) == set(graphs.rag.edges)
+    crossing = 0
+    for (a, b), xy in routes.items():
+        passed = _labels_along(lab, xy)
+        assert passed <= {a, b}, ((a, b), passed)
+        if cvlib.regions.OUT in (a, b):              # runs out to the frame beyond the image
+            x, y = xy[-1]
+            assert not (0 <= x < lab.shape[1] and 0 <= y < lab.shape[0])
+        else:                                        # the straight line between its ends
+            crossing += bool(_labels_along(lab, np.array([xy[0], xy[-1]])) - {a, b})
+    assert crossing >= 1                             # so the scene tells the two apart
+    vor = cvlib.data.voronoi_labels(seeds=FIG_5_8_SEEDS)
+    vor_graphs = cvlib.regions.RegionGraphs(vor)
+    for (a, b), xy in plot.rag.arc_routes(vor, vor_graphs.rag).items():
+        assert _labels_along(vor, xy) <= {a, b}
+    with pytest.raises(TypeError, match="`graph` must be a networkx graph"):
+        plot.rag.arc_routes(lab, {})
+    with pytest.raises(TypeError, match="`labels`"):
+        plot.rag.arc_routes(np.zeros((4, 4)), graphs.rag)
+
+
 def test_semantic_figures():
     tree = cvlib.semantic.ClassificationTree.from_spec(cvlib.semantic.BOOK_REGION_TREE)
     fig = plot.semantic.tree(tree, highlight=(0, 0), show="CAR")

@@ -7,28 +7,105 @@ from .. import _validate as v
 from . import PANEL, image, subplots
 from .regions import label_colours, label_numbers
 
-__all__ = ["partition", "rag", "dual", "figure_5_8", "merge_before_after"]
+__all__ = ["partition", "rag", "arc_routes", "dual", "figure_5_8", "merge_before_after"]
 
 
 def _margin(shape):
     return 0.07 * max(shape)                           # the OUT frame's distance from the image
 
 
-def _out_xy(labels, node, anchor):
-    """Where the arc from `node` to OUT ends: on the OUT frame around the image, straight out
-    from the region's border pixel nearest its anchor (so OUT arcs stay inside their region
-    and the drawing stays planar)."""
+def _visible(a, b, allowed, labels, step=0.25):
+    """Whether the straight segment a-b ((row, col) points) stays on pixels whose labels are
+    in `allowed` (points beyond the image count as allowed: the OUT frame)."""
     h, w = labels.shape
-    m = _margin(labels.shape)
-    on_border = np.zeros(labels.shape, bool)
-    on_border[[0, -1], :] = on_border[:, [0, -1]] = True
-    rr, cc = np.nonzero((labels == node) & on_border)
-    x, y = anchor
-    k = int(np.argmin((cc - x) ** 2 + (rr - y) ** 2))
-    bx, by = float(cc[k]), float(rr[k])
-    sides = {(bx, -0.5 - m): by, (bx, h - 0.5 + m): h - 1 - by,
-             (-0.5 - m, by): bx, (w - 0.5 + m, by): w - 1 - bx}
-    return (bx, by), min(sides, key=sides.get)
+    t = np.linspace(0, 1, int(np.hypot(*(b - a)) / step) + 2)[:, None]
+    rc = np.rint(a + t * (b - a)).astype(int)
+    inside = (rc[:, 0] >= 0) & (rc[:, 0] < h) & (rc[:, 1] >= 0) & (rc[:, 1] < w)
+    return bool(np.isin(labels[rc[inside, 0], rc[inside, 1]], allowed).all())
+
+
+def _taut(path, allowed, labels):
+    """Straighten a pixel path (K, 2) (row, col) into few segments that stay on pixels whose
+    labels are in `allowed`: Douglas-Peucker, splitting a chord at the path's farthest
+    point until every chord kept is visible."""
+    path = np.asarray(path, dtype=float)
+    keep, stack = {0, len(path) - 1}, [(0, len(path) - 1)]
+    while stack:
+        i, j = stack.pop()
+        if j - i < 2 or _visible(path[i], path[j], allowed, labels):
+            continue
+        chord, rel = path[j] - path[i], path[i + 1:j] - path[i]
+        off = np.abs(chord[0] * rel[:, 1] - chord[1] * rel[:, 0])
+        k = i + 1 + int(np.argmax(off)) if np.any(chord) else (i + j) // 2
+        keep.add(k)
+        stack += [(i, k), (k, j)]
+    return path[sorted(keep)]
+
+
+def arc_routes(labels, graph, *, outside=-1) -> dict:
+    """The polyline along which :func:`rag` draws each arc, as ``{(a, b): (K, 2) (x, y)}``.
+
+    An arc between regions a and b runs from a point inside a (its pixel farthest from its
+    boundary) along a shortest path inside a to their common boundary, where the two paths
+    are shortest together, and on inside b to b's point; then it is pulled straight as far
+    as it can without leaving a and b. An arc to `outside` (OUT) runs inside its region to
+    the image border and straight out to the frame around the image. So every arc lies in
+    its own two regions: none passes over a third, and the drawing is planar like the graph.
+    """
+    from skimage.graph import MCP_Geometric
+    from scipy import ndimage as ndi
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    _graph(graph, "graph")
+    h, w = lab.shape
+    m = _margin(lab.shape)
+    anchors = _anchors(lab)
+    paths = {}
+    for k in graph.nodes:
+        if k == outside:
+            continue
+        inside = lab == k
+        depth = ndi.distance_transform_edt(np.pad(inside, 1))[1:-1, 1:-1]
+        mcp = MCP_Geometric(np.where(inside, 1 + 3 / np.maximum(depth, 1), np.inf))
+        x, y = anchors[k]
+        dist = mcp.find_costs([(int(y), int(x))])[0]
+        paths[k] = (mcp, dist)
+    routes = {}
+    for a, b in graph.edges:
+        if outside in (a, b):
+            node = b if a == outside else a
+            mcp, dist = paths[node]
+            border = np.zeros(lab.shape, bool)
+            border[[0, -1], :] = border[:, [0, -1]] = True
+            rr, cc = np.nonzero((lab == node) & border)
+            k = int(np.argmin(dist[rr, cc]))
+            path = np.array(mcp.traceback((rr[k], cc[k])))
+            by, bx = path[-1]
+            sides = {(by, -0.5 - m): bx, (by, w - 0.5 + m): w - 1 - bx,
+                     (-0.5 - m, bx): by, (h - 0.5 + m, bx): h - 1 - by}
+            end = np.array(min(sides, key=sides.get), dtype=float)
+            route = np.vstack([_taut(path, [node], lab), end])
+        else:
+            pa, pb = _common_boundary(lab, a, b)
+            k = int(np.argmin(paths[a][1][tuple(pa.T)] + paths[b][1][tuple(pb.T)]))
+            path = np.vstack([paths[a][0].traceback(tuple(pa[k])),
+                              paths[b][0].traceback(tuple(pb[k]))[::-1]])
+            route = _taut(path, [a, b], lab)
+        routes[(a, b)] = route[:, ::-1]
+    return routes
+
+
+def _common_boundary(lab, a, b):
+    """The 4-adjacent pixel pairs (pa in a, pb in b) across the common boundary of a and b."""
+    pa, pb = [], []
+    for step in ((1, 0), (0, 1)):                      # the pixel below, the pixel to the right
+        h, w = lab.shape[0] - step[0], lab.shape[1] - step[1]
+        first, second = lab[:h, :w], lab[step[0]:, step[1]:]
+        for x, y in ((a, b), (b, a)):
+            here = np.argwhere((first == x) & (second == y))
+            there = here + step
+            pa.append(here if x == a else there)
+            pb.append(there if x == a else here)
+    return np.vstack(pa), np.vstack(pb)
 
 
 def _anchors(labels) -> dict:
@@ -50,10 +127,19 @@ def _graph(g, name):
         raise TypeError(f"`{name}` must be a networkx graph, got {v.describe(g)}")
 
 
-def partition(labels, ax=None, *, title="(a) partition"):
-    """Fig. 5.8 (a): the regions in colour, each numbered at a point inside it."""
+def _tints(lab, background):
+    """Each region's colour; the `background` region (a label, or None) in light grey."""
+    colours = label_colours(lab, background=None, seed=1)
+    if background is not None:
+        colours[lab == background] = 0.8
+    return colours
+
+
+def partition(labels, ax=None, *, title="(a) partition", background=None):
+    """Fig. 5.8 (a): the regions in colour, each numbered at a point inside it (the
+    `background` region, a label, in light grey)."""
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
-    fig = image(label_colours(lab, background=None, seed=1), ax, title=title)
+    fig = image(_tints(lab, background), ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     for k, (x, y) in _anchors(lab).items():
         ax.text(x, y, str(k), ha="center", va="center", fontsize=11, weight="bold")
@@ -61,27 +147,25 @@ def partition(labels, ax=None, *, title="(a) partition"):
 
 
 def rag(labels, graph, ax=None, *, title="(b) region adjacency graph", highlight=None,
-        outside=-1):
+        outside=-1, background=None):
     """Fig. 5.8 (b): the RAG drawn over the partition: a node inside each region, the
-    surrounding region OUT as a frame around the image (each arc to it runs straight out
-    through the region's border), an edge per adjacent pair (width ~ boundary length)."""
+    surrounding region OUT as a frame around the image, an arc per adjacent pair (width ~
+    boundary length) drawn inside its two regions only (:func:`arc_routes`), so that no arc
+    passes over a third region. The `background` region (a label) is tinted light grey."""
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     _graph(graph, "graph")
     anchors = _anchors(lab)
-    fig = image(label_colours(lab, background=None, seed=1) * 0.5 + 0.5, ax, title=title)
+    fig = image(_tints(lab, background) * 0.5 + 0.5, ax, title=title)
     ax = fig.axes[0] if ax is None else ax
     longest = max((d.get("length", 1) for _, _, d in graph.edges(data=True)), default=1)
+    routes = arc_routes(lab, graph, outside=outside)
     for a, b, d in graph.edges(data=True):
         hot = highlight is not None and {a, b} == set(highlight)
         style = dict(color="red" if hot else "black", alpha=0.8, zorder=2,
-                     linewidth=0.8 + 2.5 * d.get("length", 1) / longest)
-        if outside in (a, b):
-            node = b if a == outside else a
-            (bx, by), (ox, oy) = _out_xy(lab, node, anchors[node])
-            x, y = anchors[node]
-            ax.plot([x, bx, ox], [y, by, oy], linestyle="--", **style)
-        else:
-            ax.plot([anchors[a][0], anchors[b][0]], [anchors[a][1], anchors[b][1]], **style)
+                     linewidth=0.8 + 2.5 * d.get("length", 1) / longest,
+                     linestyle="--" if outside in (a, b) else "-")
+        route = routes[(a, b)]
+        ax.plot(route[:, 0], route[:, 1], **style)
     h, w = lab.shape
     m = _margin(lab.shape)
     if outside in graph:

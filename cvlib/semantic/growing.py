@@ -254,13 +254,14 @@ def semantic_region_growing(f, labels0=None, *, T1: float, T2: float, T3: float,
     _same_plane(f, lab, "labels0")
     T1, T3 = v.positive(T1, "T1"), v.in_range(T3, "T3", 0, 1)
     T2, c1, c2 = v.number(T2, "T2"), v.number(c1, "c1"), v.number(c2, "c2")
-    names = [str(x) for x in interpretations]
     for name, fn in (("region_model", region_model), ("boundary_model", boundary_model),
                      ("measure_region", measure_region), ("measure_boundary", measure_boundary)):
         if not callable(fn):
             raise TypeError(f"`{name}` must be callable, got {v.describe(fn)}")
+    # Step 1: merge across weak cracks (names and log: the interpretations, the record kept)
+    names = [str(x) for x in interpretations]
     log = {"step2": [], "step3": [], "step4": []}
-    lab = _weak_merge(f, lab, T1)                                   # Step 1
+    lab = _weak_merge(f, lab, T1)
     log["step1"] = int(lab.max())
     log["stages"] = [lab.copy()]
     stats = BoundaryStats(lab)
