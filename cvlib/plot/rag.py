@@ -14,7 +14,7 @@ def _margin(shape):
     return 0.07 * max(shape)                           # the OUT frame's distance from the image
 
 
-def _visible(a, b, allowed, labels, step=0.25):
+def _visible(a, b, allowed, labels, step=0.05):
     """Whether the straight segment a-b ((row, col) points) stays on pixels whose labels are
     in `allowed` (points beyond the image count as allowed: the OUT frame)."""
     h, w = labels.shape
