@@ -14,25 +14,25 @@ def _margin(shape):
     return 0.07 * max(shape)                           # the OUT frame's distance from the image
 
 
-def _visible(a, b, allowed, labels, step=0.05):
-    """Whether the straight segment a-b ((row, col) points) stays on pixels whose labels are
-    in `allowed` (points beyond the image count as allowed: the OUT frame)."""
-    h, w = labels.shape
+def _visible(a, b, allowed, step=0.05):
+    """Whether the straight segment a-b ((row, col) points) stays on pixels where the boolean
+    image `allowed` is True (points beyond the image count as allowed: the OUT frame)."""
+    h, w = allowed.shape
     t = np.linspace(0, 1, int(np.hypot(*(b - a)) / step) + 2)[:, None]
     rc = np.rint(a + t * (b - a)).astype(int)
     inside = (rc[:, 0] >= 0) & (rc[:, 0] < h) & (rc[:, 1] >= 0) & (rc[:, 1] < w)
-    return bool(np.isin(labels[rc[inside, 0], rc[inside, 1]], allowed).all())
+    return bool(allowed[rc[inside, 0], rc[inside, 1]].all())
 
 
-def _taut(path, allowed, labels):
-    """Straighten a pixel path (K, 2) (row, col) into few segments that stay on pixels whose
-    labels are in `allowed`: Douglas-Peucker, splitting a chord at the path's farthest
-    point until every chord kept is visible."""
+def _taut(path, allowed):
+    """Straighten a pixel path (K, 2) (row, col) into few segments that stay on the pixels
+    where `allowed` is True: Douglas-Peucker, splitting a chord at the path's farthest point
+    until every chord kept is visible."""
     path = np.asarray(path, dtype=float)
     keep, stack = {0, len(path) - 1}, [(0, len(path) - 1)]
     while stack:
         i, j = stack.pop()
-        if j - i < 2 or _visible(path[i], path[j], allowed, labels):
+        if j - i < 2 or _visible(path[i], path[j], allowed):
             continue
         chord, rel = path[j] - path[i], path[i + 1:j] - path[i]
         off = np.abs(chord[0] * rel[:, 1] - chord[1] * rel[:, 0])
@@ -40,6 +40,43 @@ def _taut(path, allowed, labels):
         keep.add(k)
         stack += [(i, k), (k, j)]
     return path[sorted(keep)]
+
+
+def _depths(lab) -> dict:
+    """Per region k: its distance-to-boundary map over its bounding box (image border
+    included as boundary) and the box's corner, ``{k: (depth, (r0, c0))}``."""
+    from scipy import ndimage as ndi
+    out = {}
+    for k, box in enumerate(ndi.find_objects(lab + 1)):      # label k is object k + 1
+        if box is None:
+            continue
+        (r0, r1), (c0, c1) = [(max(b.start - 1, 0), b.stop + 1) for b in box]
+        depth = ndi.distance_transform_edt(np.pad(lab[r0:r1, c0:c1] == k, 1))[1:-1, 1:-1]
+        out[k] = (depth, (r0, c0))
+    return out
+
+
+def _anchors(labels, depths=None) -> dict:
+    """A point (x, y) inside each region: its pixel farthest from the region's boundary (the
+    first in raster order); for non-convex regions the centroid can lie outside."""
+    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
+    out = {}
+    for k, (depth, (r0, c0)) in (_depths(lab) if depths is None else depths).items():
+        r, c = np.unravel_index(np.argmax(depth), depth.shape)
+        out[k] = (float(c + c0), float(r + r0))
+    return out
+
+
+def _neighbour_pairs(lab):
+    """Every 4-adjacent pixel pair with two labels: positions (P, 2), (P, 2) and labels."""
+    here, there = [], []
+    for step in ((1, 0), (0, 1)):                      # the pixel below, the pixel to the right
+        h, w = lab.shape[0] - step[0], lab.shape[1] - step[1]
+        first = np.argwhere(lab[:h, :w] != lab[step[0]:, step[1]:])
+        here.append(first)
+        there.append(first + step)
+    here, there = np.vstack(here), np.vstack(there)
+    return here, there, lab[tuple(here.T)], lab[tuple(there.T)]
 
 
 def arc_routes(labels, graph, *, outside=-1) -> dict:
@@ -51,74 +88,54 @@ def arc_routes(labels, graph, *, outside=-1) -> dict:
     as it can without leaving a and b. An arc to `outside` (OUT) runs inside its region to
     the image border and straight out to the frame around the image. So every arc lies in
     its own two regions: none passes over a third, and the drawing is planar like the graph.
+    The shortest paths cost more near a region's boundary, so arcs keep to the middle.
     """
     from skimage.graph import MCP_Geometric
-    from scipy import ndimage as ndi
     lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
     _graph(graph, "graph")
     h, w = lab.shape
     m = _margin(lab.shape)
-    anchors = _anchors(lab)
+    depths = _depths(lab)
+    anchors = _anchors(lab, depths)
     paths = {}
     for k in graph.nodes:
         if k == outside:
             continue
-        inside = lab == k
-        depth = ndi.distance_transform_edt(np.pad(inside, 1))[1:-1, 1:-1]
-        mcp = MCP_Geometric(np.where(inside, 1 + 3 / np.maximum(depth, 1), np.inf))
+        depth, corner = depths[k]
+        mcp = MCP_Geometric(np.where(depth > 0, 1 + 3 / np.maximum(depth, 1), np.inf))
         x, y = anchors[k]
-        dist = mcp.find_costs([(int(y), int(x))])[0]
-        paths[k] = (mcp, dist)
+        dist = np.full(lab.shape, np.inf)
+        dist[corner[0]:corner[0] + depth.shape[0], corner[1]:corner[1] + depth.shape[1]] = \
+            mcp.find_costs([(int(y) - corner[0], int(x) - corner[1])])[0]
+        paths[k] = (mcp, dist, np.array(corner))
+    here, there, l_here, l_there = _neighbour_pairs(lab)
+    on_border = np.zeros(lab.shape, bool)
+    on_border[[0, -1], :] = on_border[:, [0, -1]] = True
     routes = {}
     for a, b in graph.edges:
         if outside in (a, b):
             node = b if a == outside else a
-            mcp, dist = paths[node]
-            border = np.zeros(lab.shape, bool)
-            border[[0, -1], :] = border[:, [0, -1]] = True
-            rr, cc = np.nonzero((lab == node) & border)
+            mcp, dist, corner = paths[node]
+            rr, cc = np.nonzero((lab == node) & on_border)
             k = int(np.argmin(dist[rr, cc]))
-            path = np.array(mcp.traceback((rr[k], cc[k])))
+            path = np.array(mcp.traceback((rr[k] - corner[0], cc[k] - corner[1]))) + corner
             by, bx = path[-1]
             sides = {(by, -0.5 - m): bx, (by, w - 0.5 + m): w - 1 - bx,
                      (-0.5 - m, bx): by, (h - 0.5 + m, bx): h - 1 - by}
             end = np.array(min(sides, key=sides.get), dtype=float)
-            route = np.vstack([_taut(path, [node], lab), end])
+            route = np.vstack([_taut(path, lab == node), end])
         else:
-            pa, pb = _common_boundary(lab, a, b)
+            forward, backward = (l_here == a) & (l_there == b), (l_here == b) & (l_there == a)
+            pa = np.vstack([here[forward], there[backward]])        # pixel pairs (in a, in b)
+            pb = np.vstack([there[forward], here[backward]])
             k = int(np.argmin(paths[a][1][tuple(pa.T)] + paths[b][1][tuple(pb.T)]))
-            path = np.vstack([paths[a][0].traceback(tuple(pa[k])),
-                              paths[b][0].traceback(tuple(pb[k]))[::-1]])
-            route = _taut(path, [a, b], lab)
+            ends = []
+            for node, p in ((a, pa[k]), (b, pb[k])):
+                mcp, _, corner = paths[node]
+                ends.append(np.array(mcp.traceback(tuple(p - corner))) + corner)
+            route = _taut(np.vstack([ends[0], ends[1][::-1]]), (lab == a) | (lab == b))
         routes[(a, b)] = route[:, ::-1]
     return routes
-
-
-def _common_boundary(lab, a, b):
-    """The 4-adjacent pixel pairs (pa in a, pb in b) across the common boundary of a and b."""
-    pa, pb = [], []
-    for step in ((1, 0), (0, 1)):                      # the pixel below, the pixel to the right
-        h, w = lab.shape[0] - step[0], lab.shape[1] - step[1]
-        first, second = lab[:h, :w], lab[step[0]:, step[1]:]
-        for x, y in ((a, b), (b, a)):
-            here = np.argwhere((first == x) & (second == y))
-            there = here + step
-            pa.append(here if x == a else there)
-            pb.append(there if x == a else here)
-    return np.vstack(pa), np.vstack(pb)
-
-
-def _anchors(labels) -> dict:
-    """A point inside each region (its pixel farthest from the region's boundary): for
-    non-convex regions the centroid can lie outside."""
-    from scipy import ndimage as ndi
-    lab = v.as_array(labels, "labels", ndim=2, dtype_kind="iu")
-    out = {}
-    for k in np.unique(lab):
-        dist = ndi.distance_transform_edt(np.pad(lab == k, 1))[1:-1, 1:-1]
-        r, c = np.unravel_index(np.argmax(dist), lab.shape)
-        out[int(k)] = (float(c), float(r))
-    return out
 
 
 def _graph(g, name):
