@@ -51,6 +51,58 @@ def test_multispectral_scene_properties():
     assert loss[0] < loss[1] < loss[2] < loss[3]                                 # band 4 worst
 
 
+
+def test_mixed_scaled_noisy_pixels_match_the_closed_form():
+    # flat spectra c_k: a band's mean reflectance is c_k, so a pixel is floor(2^b g sum f_k c_k)
+    w = np.linspace(0.5, 1.1, 61)
+    levels = np.array([0.1, 0.6, 0.3])
+    rng = np.random.default_rng(3)
+    shares = rng.dirichlet(np.ones(3), size=(5, 7))
+    gain = rng.uniform(0.5, 1.4, size=(5, 7))
+    cm = np.argmax(shares, axis=-1)
+    img = dv.multispectral_image(cm, np.repeat(levels[:, None], 61, axis=1), w, bits=8,
+                                 fractions=shares, gain=gain)
+    expected = np.clip(np.floor(256 * gain * (shares * levels).sum(-1)), 0, 255)
+    for b in range(4):
+        assert np.array_equal(img[..., b], expected)
+    flat = np.full((200, 200), 0.5)
+    clean = dv.multispectral_image(np.zeros((200, 200), int), flat[:1, :61], w, bits=8)
+    noisy = dv.multispectral_image(np.zeros((200, 200), int), flat[:1, :61], w, bits=8,
+                                   noise=0.01, seed=4)
+    assert np.all(clean == 128)
+    spread = (noisy[..., 0].astype(float) - 128).std()
+    # Gaussian of 2.56 levels, plus the floor's uniform rounding: sqrt(2.56^2 + 1/12) = 2.576
+    assert abs(spread - np.hypot(2.56, np.sqrt(1 / 12))) < 0.06
+    again = dv.multispectral_image(np.zeros((200, 200), int), flat[:1, :61], w, bits=8,
+                                   noise=0.01, seed=4)
+    assert np.array_equal(noisy, again)
+
+
+def test_coastal_scene_varies_within_each_class_and_has_a_soft_plume():
+    scene = cvlib.data.coastal_scene()
+    shares = scene["fractions"]
+    assert np.allclose(shares.sum(-1), 1.0) and shares.min() >= 0
+    cm = scene["class_map"]
+    assert np.array_equal(cm, np.argmax(shares, axis=-1))
+    img = dv.multispectral_image(cm, scene["spectra"], scene["wavelengths_um"], haze=0.15,
+                                 fractions=shares, gain=scene["gain"], noise=0.004)
+    for k in range(len(scene["classes"])):
+        values = img[cm == k].astype(float)
+        assert values.shape[0] > 300
+        assert np.all(values[:, :2].std(0) > 0.8)          # visible bands vary in every class
+    # the plume: a soft share, many intermediate values, falling off away from the river
+    sediment = shares[..., 1][shares[..., 0] + shares[..., 1] > 0.99]
+    assert np.mean((sediment > 0.1) & (sediment < 0.9)) > 0.2
+    rows, cols = np.nonzero(cm <= 1)
+    mouth = np.argwhere(cm == 1).mean(0)
+    near = np.hypot(rows - mouth[0], cols - mouth[1]) < 40
+    far = np.hypot(rows - mouth[0], cols - mouth[1]) > 120
+    assert shares[rows[near], cols[near], 1].mean() > 3 * shares[rows[far], cols[far], 1].mean()
+    # sediment is brighter than clear water in band 4 only where the share is high
+    water = (cm <= 1)
+    assert img[water & (shares[..., 1] > 0.8), 0].mean() > img[water & (shares[..., 1] < 0.1), 0].mean() + 5
+
+
 def test_band_responses_of_a_box_spectrum():
     w = np.linspace(0.5, 1.1, 601)
     s = ((w > 0.6) & (w < 0.7)).astype(float)
@@ -77,6 +129,12 @@ def test_striping_and_destriping():
     (lambda: dv.band_responses([0.5, 0.6], np.ones(3)), "`spectra` must have 2 samples"),
     (lambda: dv.multispectral_image([[3]], np.ones((2, 5)), np.linspace(0.5, 1.1, 5)), "must index"),
     (lambda: dv.multispectral_image([[0]], np.ones((1, 5)), np.linspace(0.5, 1.1, 5), haze=2), "`haze` must be in"),
+    (lambda: dv.multispectral_image([[0]], np.ones((1, 5)), np.linspace(0.5, 1.1, 5),
+                                    fractions=np.ones((1, 1, 2))), "`fractions` must have shape"),
+    (lambda: dv.multispectral_image([[0]], np.ones((1, 5)), np.linspace(0.5, 1.1, 5),
+                                    gain=np.ones((2, 1))), "`gain` must have shape"),
+    (lambda: dv.multispectral_image([[0]], np.ones((1, 5)), np.linspace(0.5, 1.1, 5),
+                                    noise=-0.1), "`noise` must be in"),
     (lambda: dv.landsat_scene_bits(0), "`rows` must be >= 1"),
     (lambda: dv.landsat_ground_sample(-1), "`width_nmi` must be > 0"),
     (lambda: dv.detector_striping(np.ones((4, 4)), [1.0], [1.0, 2.0]), "`offsets` must have shape"),

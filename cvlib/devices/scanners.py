@@ -147,13 +147,16 @@ def band_responses(wavelengths_um, spectra, bands=None) -> np.ndarray:
 
 
 def multispectral_image(class_map, class_spectra, wavelengths_um, haze: float = 0.0,
-                        bits: int = 7, bands=None) -> np.ndarray:
+                        bits: int = 7, bands=None, fractions=None, gain=None,
+                        noise: float = 0.0, seed: int = 0) -> np.ndarray:
     """Band images of a scene of material classes, as a multispectral scanner records them.
 
-    Each pixel's band value is its class's mean reflectance over the band; haze adds a path
-    radiance and removes contrast in proportion to h_b = haze (0.55 / lambda_b)^4 (Rayleigh-like,
-    so the green band suffers most and band 7 least); values in [0, 1] are quantized to
-    `bits` bits (LANDSAT: 7).
+    Each pixel's band value is the mean reflectance over the band of its spectrum: its class's,
+    or, with `fractions`, the mixture of the class spectra in those shares, times its `gain`.
+    Haze adds a path radiance and removes contrast in proportion to
+    h_b = haze (0.55 / lambda_b)^4 (Rayleigh-like, so the green band suffers most and band 7
+    least); detector noise of standard deviation `noise` (reflectance units) is added; values
+    in [0, 1] are quantized to `bits` bits (LANDSAT: 7).
 
     Parameters
     ----------
@@ -162,6 +165,16 @@ def multispectral_image(class_map, class_spectra, wavelengths_um, haze: float = 
     class_spectra : (n_classes, L) array_like
         Reflectance of each material on the wavelength grid.
     wavelengths_um : (L,) array_like
+    fractions : (M, N, n_classes) array_like, optional
+        Share of each material in each pixel (mixed pixels, a soft plume); replaces
+        `class_map`'s one material per pixel.
+    gain : (M, N) array_like, optional
+        Brightness factor of each pixel's reflectance (variation within a material).
+    noise : float
+        Standard deviation of Gaussian detector noise, in reflectance units, before
+        quantization.
+    seed : int
+        Seed of the noise.
 
     Returns
     -------
@@ -169,24 +182,48 @@ def multispectral_image(class_map, class_spectra, wavelengths_um, haze: float = 
 
     Ballard & Brown §2.3.1 ("Satellite Imagery"), Fig. 2.18.
 
+    Notes
+    -----
+    Steps: (1) band reflectance of each pixel, mixed and scaled; (2) haze; (3) noise;
+    (4) quantization, floor(value 2^bits) clipped to [0, 2^bits - 1].
+
     Examples
     --------
     >>> w = np.linspace(0.5, 1.1, 61)
     >>> img = multispectral_image([[0, 1]], [np.zeros(61), np.ones(61)], w)
     >>> img[0, :, 0].tolist()
     [0, 127]
+    >>> half = multispectral_image([[0, 1]], [np.zeros(61), np.ones(61)], w,
+    ...                            fractions=[[[0.5, 0.5], [0.0, 1.0]]], gain=[[1.0, 0.25]])
+    >>> half[0, :, 0].tolist()
+    [64, 32]
     """
     cm = v.as_array(class_map, "class_map", ndim=2, dtype_kind="iu")
     spectra = v.as_float_array(class_spectra, "class_spectra", ndim=2)
     haze = v.in_range(haze, "haze", 0, 1)
     bits = v.integer(bits, "bits", min=1, max=8)
+    noise = v.in_range(noise, "noise", 0, 1)
     if cm.min() < 0 or cm.max() >= spectra.shape[0]:
         raise ValueError(f"`class_map` values must index the {spectra.shape[0]} class spectra")
+    if fractions is not None:
+        fractions = v.as_float_array(fractions, "fractions",
+                                     shape=cm.shape + (spectra.shape[0],))
+    if gain is not None:
+        gain = v.as_float_array(gain, "gain", shape=cm.shape)
     bands = MSS_BANDS if bands is None else bands
-    refl = band_responses(wavelengths_um, spectra, bands)[cm]
+    # Step 1: band reflectance of each pixel
+    responses = band_responses(wavelengths_um, spectra, bands)
+    refl = responses[cm] if fractions is None else fractions @ responses
+    if gain is not None:
+        refl = refl * gain[..., None]
+    # Step 2: haze
     centres = np.array([(lo + hi) / 2 for lo, hi, *_ in bands.values()])
     h = np.clip(haze * (0.55 / centres) ** 4, 0, 1)
     seen = (1 - h) * refl + h * 0.8
+    # Step 3: detector noise
+    if noise > 0:
+        seen = seen + np.random.default_rng(seed).normal(0.0, noise, size=seen.shape)
+    # Step 4: quantization
     levels = 2 ** bits
     return np.clip(np.floor(seen * levels), 0, levels - 1).astype(np.uint8)
 
