@@ -109,7 +109,7 @@ def register_map(image, map_labels, angles=None, window: int = 9):
         The map in its own frame (0 water, 1 land, 2 dock).
     angles : array_like, optional
         Candidate rotations in degrees for the coarse search (default -10 to 10 in steps of 1);
-        the best is refined in quarter-degree steps.
+        the best is refined in quarter-degree steps (within +-1 degree of it).
 
     Returns
     -------
@@ -124,6 +124,13 @@ def register_map(image, map_labels, angles=None, window: int = 9):
     search around the best at full resolution. For each rotation the translation comes from an
     FFT cross-correlation of the class indicator images (one correlation per class), so the
     cost is a few FFTs per candidate angle, not one comparison per candidate shift.
+
+    Accuracy: the candidate angles are quarter degrees, but the shift is a whole number of
+    pixels, and the agreement score is nearly flat over about a degree, so a rotation off the
+    lattice can be traded for a shift rounded the other way. The result is a lattice angle
+    within about half a degree of the truth and a shift within about a pixel (for the harbour
+    scenes of Chapter 1, errors of 0.1-0.4 degree and 0.5-0.7 pixel, one of 0.9 degree and
+    2.3 pixels), not a quarter-degree estimate.
     """
     image = v.as_image(image, "image", min_shape=(16, 16))
     map_labels = v.as_array(map_labels, "map_labels", ndim=2, dtype_kind="iu")
