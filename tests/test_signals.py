@@ -69,3 +69,33 @@ def test_rect_tri_step_against_definitions():
 def test_bad_input(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
+
+
+def test_tri_of_width_is_the_transform_of_w_sinc_squared():
+    # the continuous transform of W sinc^2(W x), by quadrature, against tri(u / W)
+    width = 0.8
+    F = signals.tri_of_width(width)
+    x = np.linspace(-400, 400, 800001)
+    f = width * np.sinc(width * x) ** 2
+    for u in (0.0, 0.3, 0.55, 0.79, 1.1):
+        numeric = np.trapezoid(f * np.cos(2 * np.pi * u * x), x)
+        assert abs(numeric - F(u)) < 2e-3
+    assert np.array_equal(F([-2.0, 2.0]), [0.0, 0.0])
+
+
+def test_cosines_matches_the_written_out_sum():
+    f = signals.cosines(0.5, [0.25, 0.15], [1.3, 3.1], [-np.pi / 2, 0.4])
+    x = np.random.default_rng(2).uniform(-3, 3, 50)
+    written = 0.5 + 0.25 * np.sin(2 * np.pi * 1.3 * x) + 0.15 * np.cos(2 * np.pi * 3.1 * x + 0.4)
+    assert np.allclose(f(x), written, rtol=0, atol=1e-14)
+    assert f(np.zeros((2, 3))).shape == (2, 3)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: signals.tri_of_width(0), "`half_width` must be > 0"),
+    (lambda: signals.cosines(0, [1.0, 2.0], [1.0], [0.0, 0.0]), "`frequencies` must have shape"),
+    (lambda: signals.cosines(0, [1.0], [1.0], [0.0, 0.0]), "`phases` must have shape"),
+])
+def test_factories_bad_input(call, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        call()

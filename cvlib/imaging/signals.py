@@ -14,7 +14,7 @@ import numpy as np
 from .. import _validate as v
 
 __all__ = ["IMAGE_KINDS", "image_axes", "as_float", "as_ubyte", "rect", "tri", "step",
-           "delta_n", "sift", "sift_error_bound"]
+           "delta_n", "sift", "sift_error_bound", "tri_of_width", "cosines"]
 
 #: Array layouts of the image functions of §2.2.1 (axis names, in order).
 IMAGE_KINDS = {
@@ -127,6 +127,51 @@ def tri(x):
     x = np.abs(v.as_float_array(x, "x", nonempty=False))
     return np.clip(1.0 - x, 0.0, None)
 
+
+
+def tri_of_width(half_width: float):
+    """The triangle tri(u / W) of half-width W, as a function of u (a spectrum to pass on).
+
+    It is the transform of W sinc^2(W x) (Table 2.2, with the similarity theorem), the
+    band-limited spectrum of Fig. 2.15.
+
+    Ballard & Brown §2.2.4, Table 2.2; §2.2.6, Fig. 2.15.
+
+    Examples
+    --------
+    >>> F = tri_of_width(0.8)
+    >>> F([-1.0, -0.4, 0.0, 0.2]).tolist()
+    [0.0, 0.5, 1.0, 0.75]
+    """
+    width = v.positive(half_width, "half_width")
+
+    def triangle(u):
+        return tri(np.asarray(u, dtype=float) / width)
+
+    return triangle
+
+
+def cosines(offset: float, amplitudes, frequencies, phases):
+    """The function x -> offset + sum_k a_k cos(2 pi u_k x + phi_k): a band-limited 1-D image.
+
+    Ballard & Brown §2.2.6, Fig. 2.14 (a one-dimensional image to sample).
+
+    Examples
+    --------
+    >>> f = cosines(0.5, [0.25], [1.0], [0.0])
+    >>> np.round(f([0.0, 0.25, 0.5]), 12).tolist()
+    [0.75, 0.5, 0.25]
+    """
+    offset = v.number(offset, "offset")
+    a = v.as_float_array(amplitudes, "amplitudes", ndim=1)
+    u = v.as_float_array(frequencies, "frequencies", shape=a.shape)
+    phi = v.as_float_array(phases, "phases", shape=a.shape)
+
+    def signal(x):
+        x = np.asarray(x, dtype=float)
+        return offset + np.sum(a * np.cos(2 * np.pi * u * x[..., None] + phi), axis=-1)
+
+    return signal
 
 def step(x):
     """The unit step of Table 2.2: 1 for x > 0, 1/2 at 0, 0 for x < 0.
