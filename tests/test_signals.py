@@ -99,3 +99,12 @@ def test_cosines_matches_the_written_out_sum():
 def test_factories_bad_input(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
+
+
+def test_plane_wave_matches_the_written_out_cosine():
+    f = signals.plane_wave(1 / 20, 1 / 40, 0.3)
+    x, y = np.meshgrid(np.arange(6.0), np.arange(4.0))
+    assert np.allclose(f(x, y), np.cos(2 * np.pi * (x / 20 + y / 40) + 0.3), rtol=0, atol=1e-14)
+    assert np.allclose(signals.plane_wave(0.25, 0)(np.arange(4.0), 0), [1, 0, -1, 0], atol=1e-15)
+    with pytest.raises(TypeError, match="`ux`"):
+        signals.plane_wave("a", 0)

@@ -21,8 +21,8 @@ from .reflectance import (angles, angles_from_pq, gradient_grid, lambert, lommel
                           matte_specular, normal_from_pq, plane_gradient, pq_from_normal,
                           reflectance_map, render, source_direction, specular_cosine,
                           specular_peak)
-from .signals import (as_float, as_ubyte, cosines, delta_n, image_axes, IMAGE_KINDS, rect,
-                      sift, sift_error_bound, step, tri, tri_of_width)
+from .signals import (as_float, as_ubyte, cosines, delta_n, image_axes, IMAGE_KINDS,
+                      plane_wave, rect, sift, sift_error_bound, step, tri, tri_of_width)
 
 __all__ = ['perspective', 'project', 'perspective_matrix', 'vanishing_point', 'to_camera_depth',
            'stereo_project', 'disparity', 'depth_from_disparity', 'triangulate_parallel',
@@ -34,4 +34,4 @@ __all__ = ['perspective', 'project', 'perspective_matrix', 'vanishing_point', 't
            'angles_from_pq', 'plane_gradient', 'normal_from_pq', 'pq_from_normal',
            'source_direction', 'gradient_grid', 'reflectance_map', 'specular_peak', 'render',
            'IMAGE_KINDS', 'image_axes', 'as_float', 'as_ubyte', 'rect', 'tri', 'tri_of_width',
-           'cosines', 'step', 'delta_n', 'sift', 'sift_error_bound']
+           'cosines', 'plane_wave', 'step', 'delta_n', 'sift', 'sift_error_bound']

@@ -14,7 +14,7 @@ import numpy as np
 from .. import _validate as v
 
 __all__ = ["IMAGE_KINDS", "image_axes", "as_float", "as_ubyte", "rect", "tri", "step",
-           "delta_n", "sift", "sift_error_bound", "tri_of_width", "cosines"]
+           "delta_n", "sift", "sift_error_bound", "tri_of_width", "cosines", "plane_wave"]
 
 #: Array layouts of the image functions of §2.2.1 (axis names, in order).
 IMAGE_KINDS = {
@@ -172,6 +172,28 @@ def cosines(offset: float, amplitudes, frequencies, phases):
         return offset + np.sum(a * np.cos(2 * np.pi * u * x[..., None] + phi), axis=-1)
 
     return signal
+
+
+def plane_wave(ux: float, uy: float, phase: float = 0.0):
+    """The image function (x, y) -> cos(2 pi (ux x + uy y) + phase): ux cycles per unit along
+    x, uy along y.
+
+    Ballard & Brown §2.2.1 (an image function to sample), §2.2.4 (a single spatial frequency).
+
+    Examples
+    --------
+    >>> f = plane_wave(0.25, 0.0)
+    >>> np.round(f(np.array([0.0, 1.0, 2.0]), 0.0), 12).tolist()
+    [1.0, 0.0, -1.0]
+    """
+    ux = v.number(ux, "ux")
+    uy = v.number(uy, "uy")
+    phase = v.number(phase, "phase")
+
+    def wave(x, y):
+        return np.cos(2 * np.pi * (ux * np.asarray(x, float) + uy * np.asarray(y, float)) + phase)
+
+    return wave
 
 def step(x):
     """The unit step of Table 2.2: 1 for x > 0, 1/2 at 0, 0 for x < 0.
