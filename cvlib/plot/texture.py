@@ -45,7 +45,7 @@ def resolution_grids(textures: dict, lattices: dict, maps: dict, crop: int = 96)
     Ballard & Brown §6.2, Fig. 6.4.
     """
     n = len(_mapping(textures, "textures"))
-    fig, axes = subplots(2, n, size=(3.0 * n, 6.2), squeeze=False)
+    fig, axes = subplots(2, n, size=(4.0 * n, 7.0), squeeze=False)
     for k, (name, f) in enumerate(textures.items()):
         t1, t2, area = lattices[name]
         ax = axes[0, k]
@@ -54,10 +54,11 @@ def resolution_grids(textures: dict, lattices: dict, maps: dict, crop: int = 96)
         D = maps[name]
         m = D.shape[0] // 2
         ax = axes[1, k]
-        ax.imshow(D, cmap="magma", extent=(-m - 0.5, m + 0.5, m + 0.5, -m - 0.5))
+        shown = ax.imshow(D, cmap="magma", extent=(-m - 0.5, m + 0.5, m + 0.5, -m - 0.5))
+        fig.colorbar(shown, ax=ax, shrink=0.85, label="dissimilarity")
         for t in (t1, t2, -t1, -t2):
             ax.plot(t[1], t[0], "c+", markersize=10, mew=2)
-        ax.set_title("dissimilarity vs shift (+: t1, t2)", fontsize=9)
+        ax.set_title("dissimilarity by shift (+: ±t1, ±t2)", fontsize=9)
         ax.set_xlabel("d_col")
         ax.set_ylabel("d_row")
     return fig
@@ -274,8 +275,13 @@ def feature_ranges(texel_sets: dict):
 
 def sgld_matrices(mats: dict, title_fmt="{}"):
     """SGLD matrices as images, one panel each (§6.4.2). Ballard & Brown §6.4.2."""
-    return images([np.asarray(m) for m in mats.values()],
-                  [title_fmt.format(k) for k in mats], cmap="viridis", ncols=len(mats))
+    fig = images([np.asarray(m) for m in mats.values()],
+                 [title_fmt.format(k) for k in mats], cmap="viridis", ncols=len(mats),
+                 colorbar=True, axis_off=False)
+    for ax in fig.axes[:len(mats)]:          # the matrices; their colour bars come after
+        ax.set_xlabel("j (level at x + d)")
+        ax.set_ylabel("i (level at x)")
+    return fig
 
 
 def region_boundaries(img, labels, title=None, ax=None):
