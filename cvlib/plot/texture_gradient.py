@@ -65,7 +65,7 @@ def orientation_methods(img, texels, gradient, shape_estimate, lines, vps):
     fig, axes = subplots(1, 3, size=(14, 4.8))
     shape = np.shape(img)
     ax = axes[0]
-    image(img * 0.25, ax, vmin=0, vmax=1, title="(a) size: A^(1/3), gradient, horizon")
+    image(img * 0.25, ax, vmin=0, vmax=1, title="(a) size: A^(1/3), its gradient (and horizon)")
     sc = ax.scatter(texels["col"], texels["row"], c=np.cbrt(texels["area"]), cmap="plasma",
                     s=18)
     fig.colorbar(sc, ax=ax, shrink=0.7, label="A^(1/3) (px)")
@@ -77,13 +77,13 @@ def orientation_methods(img, texels, gradient, shape_estimate, lines, vps):
     ax.set_xlim(-0.5, shape[1] - 0.5)
     ax.set_ylim(shape[0] - 0.5, -0.5)
     ax = axes[1]
-    image(img, ax, title="(b) shape: moment ellipses")
+    image(img * 0.35, ax, vmin=0, vmax=1, title="(b) shape: moment ellipses")
     for e in texels:
         ax.add_patch(Ellipse((e["col"], e["row"]), e["a"], e["b"], angle=-np.degrees(e["theta"]),
-                             fill=False, ec="tab:orange", lw=0.8))
+                             fill=False, ec="tab:orange", lw=1.2))
     tilt, slant = shape_estimate
     ax.text(4, shape[0] - 6, f"slant {np.degrees(slant):.1f}°, tilt {np.degrees(tilt):.1f}° "
-            "(mod 180)", color="yellow", fontsize=8)
+            "(mod 180)", color="yellow", fontsize=10)
     ax = axes[2]
     image(img, ax, title="(c) texel rows and columns, extended")
     reach = 3 * max(shape)
@@ -214,11 +214,14 @@ def second_stage(result, truths=(), directions=()):
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
+    ax.set_xlabel("b1")
+    ax.set_ylabel("b2")
     ax.set_title("after the k/r inversion: b points and the predicted lines")
     ax = axes[1]
     acc, thetas, rs = result["acc"], result["thetas"], result["rs"]
-    ax.imshow(np.sqrt(acc), aspect="auto", cmap="magma", origin="lower",
-              extent=(0, 180, rs[0], rs[-1]))
+    shown = ax.imshow(np.sqrt(acc), aspect="auto", cmap="magma", origin="lower",
+                      extent=(0, 180, rs[0], rs[-1]))
+    fig.colorbar(shown, ax=ax, shrink=0.8, label="sqrt(votes)")
     for (rp, tp), inf in zip(result["peaks"], result["at_infinity"]):
         ax.plot(np.degrees(tp), rp, "c+" if not inf else "gx", markersize=14, mew=2)
     ax.set_xlabel("θ' (degrees)")
