@@ -16,9 +16,19 @@ def test_resolution_grids_draw_one_grid_and_one_map_per_texture():
     f = cvlib.data.weave(shape=(96, 96), period=8)
     lat = {"w": texture.resolution_lattice(f, 16)}
     fig = pt.resolution_grids({"w": f}, lat, {"w": texture.displacement_dissimilarity(f, 16)})
-    assert isinstance(fig, Figure) and len(fig.axes) == 2
+    assert isinstance(fig, Figure) and len(fig.axes) == 3   # grid, map, the map's colour bar
     assert len(fig.axes[0].lines) > 10          # the lattice lines
     assert len(fig.axes[1].lines) == 4          # +-t1, +-t2 marked
+    assert fig.axes[2].get_ylabel() == "dissimilarity"
+
+
+def test_sgld_matrices_have_colour_bars_and_labelled_axes():
+    mats = {"a": np.eye(4) / 4, "b": np.full((4, 4), 1 / 16)}
+    fig = pt.sgld_matrices(mats, "{}: P")
+    assert len(fig.axes) == 4                   # two matrices, then their two colour bars
+    assert [ax.get_title() for ax in fig.axes[:2]] == ["a: P", "b: P"]
+    assert all(ax.get_xlabel().startswith("j") and ax.get_ylabel().startswith("i")
+               for ax in fig.axes[:2])
 
 
 def test_laws_masks_annotate_every_value():
@@ -97,6 +107,7 @@ def test_texture_gradient_figures():
     res = vanishing_points.vanishing_points(out["segments"])
     fig = ptg.second_stage(res, truths=[out["vanishing_points"][0]])
     assert len(fig.axes[1].images) == 1
+    assert fig.axes[2].get_ylabel() == "sqrt(votes)"      # the accumulator's colour bar
     fig = ptg.surface_property({"c": img}, {"c": 0.5})
     assert len(fig.axes[0].texts) == 1   # the arrow
 
