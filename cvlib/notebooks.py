@@ -6,10 +6,12 @@ nbval then verifies them in ``make test``. :func:`lint` lists what breaks the bo
 (the tests run it on every notebook): kernelspec present, executed top to bottom in one run, no
 error outputs, the first code cell imports cvlib, no ``def``/``class`` or ``plt.show`` in cells,
 short cells, and a text output right after every figure that pins what it shows.
+:func:`free_port` finds a port on loopback for a notebook server (``make lab``, the course hub).
 """
 from __future__ import annotations
 
 import re
+import socket
 import statistics
 import sys
 import time
@@ -48,6 +50,21 @@ def _has_text(cell) -> bool:
 
 
 SHELL_POLL_SLICE = 0.25  # seconds
+
+
+def free_port(start: int, count: int = 200) -> int:
+    """The first port from `start` that can be bound on 127.0.0.1 (of `count` tried).
+
+    Raises RuntimeError naming the range when every one of them is taken.
+    """
+    for port in range(start, start + count):
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise RuntimeError(f"no free port from {start} to {start + count - 1} on 127.0.0.1")
 
 
 def notebook_client(nb, cwd, *, timeout: int = 600, kernel_name: str = "python3"):

@@ -134,6 +134,12 @@ def numeric_rect_conv(dx):
     raise NotImplementedError('Exercise 2.7 (check by computer): the convolution Rect * Rect computed from samples.')
 
 
+# Exercise 2.7, written part (graded by hand): the steps of the convolution of the two Rects
+ANSWER_2_7 = """
+Your answer to Exercise 2.7 (in words and equations; graded by hand).
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.2 - opponent-process colour naming (Section 2.2.5)
 # ---------------------------------------------------------------------------------------------
@@ -321,6 +327,13 @@ def density_ratio():
     raise NotImplementedError('Exercise 2.5(b): samples needed with the best hexagonal lattice divided by those needed')
 
 
+# Exercise 2.5, written part (graded by hand): part (b): does sampling along axes pi/3 apart
+# change the smallest rates, and why?
+ANSWER_2_5 = """
+Your answer to Exercise 2.5 (in words and equations; graded by hand).
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.6 - convergent stereo (Section 2.2.2, Fig. 2.3)
 # ---------------------------------------------------------------------------------------------
@@ -352,6 +365,13 @@ def converged_depth(x1, x2, f, d, theta):
     float or ndarray
     """
     raise NotImplementedError('Exercise 2.6(b): the depth z of a point from its image coordinates in the two converged')
+
+
+# Exercise 2.6, written part (graded by hand): derive z for the point imaged at both origins (a),
+# then for any disparity (b)
+ANSWER_2_6 = """
+Your answer to Exercise 2.6 (in words and equations; graded by hand).
+"""
 
 
 # ---------------------------------------------------------------------------------------------

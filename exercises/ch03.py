@@ -84,6 +84,13 @@ def sobel_step_response_point(d, h=1.0):
     raise NotImplementedError('Exercise 3.1: the response when pixels are point-sampled instead of area-sampled.')
 
 
+# Exercise 3.1, written part (graded by hand): derive the Sobel response to a vertical step as a
+# function of the edge's distance d
+ANSWER_3_1 = """
+Your answer to Exercise 3.1 (in words and equations; graded by hand).
+"""
+
+
 def zh_kernel(size=5):
     """Exercise 3.2: the Zucker-Hummel basis function g1 = x / r as a size^3 template.
 
@@ -233,6 +240,13 @@ def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
     raise NotImplementedError('Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.')
 
 
+# Exercise 3.4, written part (graded by hand): what is the dual formulation useful for, and how
+# does it relate to Algorithm 3.3?
+ANSWER_3_4 = """
+Your answer to Exercise 3.4 (in words and equations; graded by hand).
+"""
+
+
 def flow_upsample(u, v, shape):
     """Exercise 3.5: carry a flow field one pyramid level down (to twice the resolution).
 
@@ -374,3 +388,10 @@ def sfs_total_update(p, q, I, lam, ps, qs, smooth="gradient"):
     (p_new, q_new) : two (H, W) arrays
     """
     raise NotImplementedError('Exercise 3.7: the fixed-point update that minimising the total error gives.')
+
+
+# Exercise 3.7, written part (graded by hand): how do Eqs. 3.49-3.50 change when the total error
+# is minimised?
+ANSWER_3_7 = """
+Your answer to Exercise 3.7 (in words and equations; graded by hand).
+"""

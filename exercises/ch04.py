@@ -82,8 +82,7 @@ def dp_cycle(tables):
 
     ``h = h_1(x_1, x_2) + h_2(x_2, x_3) + ... + h_N(x_N, x_1)``: the chain of Fig. 4.18a with
     the extra relation ``h(x_N, x_1)`` that closes it. ``tables[n][i, j]`` is
-    ``h_{n+1}(x_{n+1} = i, x_{n+2} = j)`` with ``x_{N+1}`` meaning ``x_1``. Hint: fix x_1 to each
-    of its values in turn; the rest is a chain.
+    ``h_{n+1}(x_{n+1} = i, x_{n+2} = j)`` with ``x_{N+1}`` meaning ``x_1``.
 
     Parameters
     ----------
@@ -108,6 +107,13 @@ def dp_cycle_cost_exponents():
     raise NotImplementedError('Exercise 4.3 (the "show formally" part): how does the cost of your method grow?')
 
 
+# Exercise 4.3, written part (graded by hand): show formally how the cycle h(x_N, x_1) changes
+# the optimisation of Eqs. 4.11-4.13
+ANSWER_4_3 = """
+Your answer to Exercise 4.3 (in words and equations; graded by hand).
+"""
+
+
 # --- Exercise 4.4: the Hough transform as template matching ---------------------------------------------
 
 def circle_votes(edges, R):
@@ -129,9 +135,8 @@ def ring_template(R):
     """Exercise 4.4: the template T of size (2R + 1, 2R + 1) whose convolution with the edge
     image equals your circle votes, ``scipy.ndimage.convolve(E, T, mode="constant")``.
 
-    (Show it: a vote at p + d for every edge pixel p and offset d means
-    ``A(c) = sum_d E(c - d)``, a convolution with the ring.) Your ring must be a digital circle
-    of radius R centred in the template, the same in every octant.
+    Your ring must be a digital circle of radius R centred in the template, the same in every
+    octant (prove the equivalence in ``ANSWER_4_4``).
     """
     raise NotImplementedError('Exercise 4.4: the template T of size (2R + 1, 2R + 1) whose convolution with the edge')
 
@@ -149,6 +154,13 @@ def line_projection(edges, theta):
     counts : (2D + 1,) int array
     """
     raise NotImplementedError('Exercise 4.4 for lines: one column of the (rho, theta) accumulator as a projection.')
+
+
+# Exercise 4.4, written part (graded by hand): prove that the Hough transform without gradient
+# directions is template matching
+ANSWER_4_4 = """
+Your answer to Exercise 4.4 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 4.5: rotated ellipses from pairs of edge points ------------------------------------------

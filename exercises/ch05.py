@@ -56,11 +56,17 @@ def blob_labels(mask):
 def passes_needed():
     """Exercise 5.1: how many passes over the image does blob colouring need (an int)?
 
-    One raster scan is not enough by itself (a U-shaped blob gets two colours whose
-    equivalence appears only at its bottom); say how many passes over the image the whole
-    algorithm, with the equivalences resolved, needs.
+    Count every pass over the image of the whole algorithm, the equivalences resolved (argue
+    it in ``ANSWER_5_1``).
     """
     raise NotImplementedError('Exercise 5.1: how many passes over the image does blob colouring need (an int)?')
+
+
+# Exercise 5.1, written part (graded by hand): how are equivalent colours handled, and is more
+# than one pass needed?
+ANSWER_5_1 = """
+Your answer to Exercise 5.1 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 5.2 ---------------------------------------------------------------------------------
@@ -105,6 +111,12 @@ def critical_T2():
     """Exercise 5.2: above which value of T2 can a phagocyte merge never make the merged
     perimeter larger than the larger region's (return the number)?"""
     raise NotImplementedError('Exercise 5.2: above which value of T2 can a phagocyte merge never make the merged')
+
+
+# Exercise 5.2, written part (graded by hand): prove (a) and (b), and say what (b) implies about T2
+ANSWER_5_2 = """
+Your answer to Exercise 5.2 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 5.3 ---------------------------------------------------------------------------------
@@ -193,6 +205,13 @@ def needs_new_structure():
     """Exercise 5.6: does the 3-D generalisation need a structure beyond the adjacency graph and
     its dual (True or False)?"""
     raise NotImplementedError('Exercise 5.6: does the 3-D generalisation need a structure beyond the adjacency graph and')
+
+
+# Exercise 5.6, written part (graded by hand): generalise regions, boundaries and junctions to
+# 3-D; is another structure needed?
+ANSWER_5_6 = """
+Your answer to Exercise 5.6 (in words and equations; graded by hand).
+"""
 
 
 # --- Exercise 5.7 ---------------------------------------------------------------------------------

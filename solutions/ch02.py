@@ -150,6 +150,20 @@ def numeric_rect_conv(dx):
     ### END SOLUTION
 
 
+# Exercise 2.7, written part (graded by hand): the steps of the convolution of the two Rects
+ANSWER_2_7 = """
+### BEGIN SOLUTION
+h(x) = integral Rect(t) Rect(x - t) dt. The integrand is 1 where 0 < t < 1 and
+0 < x - t < 1, i.e. where max(0, x - 1) < t < min(1, x), and 0 elsewhere, so h(x) is the
+length of that interval: h(x) = max(0, min(1, x) - max(0, x - 1)).
+Cases: x <= 0 or x >= 2: the interval is empty, h = 0. 0 < x <= 1: t runs from 0 to x,
+h = x. 1 < x < 2: t runs from x - 1 to 1, h = 2 - x.
+So Rect * Rect is the triangle of height 1 at x = 1 on the support (0, 2); its area is 1,
+the product of the two Rects' areas, as it must be for a convolution.
+### END SOLUTION
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.2 - opponent-process colour naming (Section 2.2.5)
 # ---------------------------------------------------------------------------------------------
@@ -394,6 +408,23 @@ def density_ratio():
     ### END SOLUTION
 
 
+# Exercise 2.5, written part (graded by hand): part (b): does sampling along axes pi/3 apart
+# change the smallest rates, and why?
+ANSWER_2_5 = """
+### BEGIN SOLUTION
+Yes. Sampling on a lattice replicates the spectrum on the reciprocal lattice, and recovery
+needs replicas that do not overlap. With rectangular sampling the replicas sit on a
+rectangular lattice, so the hexagon must fit in a rectangular cell 2 rho by sqrt(3) rho
+(u_s = 2 rho, v_s = sqrt(3) rho), which leaves the cell's four corners empty. With axes
+pi/3 apart the replica lattice is hexagonal: hexagons tile the plane, so replicas centred
+sqrt(3) rho apart along directions 60 degrees apart touch without overlapping and no
+spectrum area is wasted. The rates along the two (oblique) axes change, and the density of
+samples falls to the hexagon's area over the rectangle's, (3 sqrt(3)/2 rho^2) /
+(2 sqrt(3) rho^2) = 3/4: a quarter fewer samples for the same image.
+### END SOLUTION
+"""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exercise 2.6 - convergent stereo (Section 2.2.2, Fig. 2.3)
 # ---------------------------------------------------------------------------------------------
@@ -431,6 +462,25 @@ def converged_depth(x1, x2, f, d, theta):
     t2 = np.tan(np.arctan(np.asarray(x2, float) / f) + theta)
     return f - 2 * d / (t2 - t1)
     ### END SOLUTION
+
+
+# Exercise 2.6, written part (graded by hand): derive z for the point imaged at both origins (a),
+# then for any disparity (b)
+ANSWER_2_6 = """
+### BEGIN SOLUTION
+(a) A point imaged at the origin of a turned camera lies on its axis: for the camera at +d,
+turned by theta toward the midline, x' = f tan(beta' + theta) = 0 gives beta' = -theta, i.e.
+(x - d) / (f - z) = -tan(theta); for the camera at -d, beta'' = theta, (x + d) / (f - z)
+= tan(theta). Both hold at x = 0 with d / (f - z) = tan(theta), so
+z = f - d / tan(theta) = f - d cot(theta) (in front of the cameras for 0 < theta < pi/2).
+(b) In a turned camera the recorded coordinate is x' = f tan(beta' + theta), so the line of
+sight's angle is beta' = arctan(x'/f) - theta, and likewise beta'' = arctan(x''/f) + theta.
+With tan(beta') = (x - d)/(f - z) and tan(beta'') = (x + d)/(f - z), subtracting eliminates x:
+tan(beta'') - tan(beta') = 2d / (f - z), so
+z = f - 2d / (tan(arctan(x''/f) + theta) - tan(arctan(x'/f) - theta)).
+At x' = x'' = 0 this is (a); at theta = 0 it is Eq. 2.9's z = f - 2df/(x'' - x').
+### END SOLUTION
+"""
 
 
 # ---------------------------------------------------------------------------------------------

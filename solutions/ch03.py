@@ -98,6 +98,24 @@ def sobel_step_response_point(d, h=1.0):
     ### END SOLUTION
 
 
+# Exercise 3.1, written part (graded by hand): derive the Sobel response to a vertical step as a
+# function of the edge's distance d
+ANSWER_3_1 = """
+### BEGIN SOLUTION
+Area sampling: the column at x in {-1, 0, 1} covers [x - 1/2, x + 1/2], so each of its three
+pixels is h clip(x + 1/2 - d, 0, 1). The Sobel Delta_x mask weighs the right column by
+1 + 2 + 1 = 4 and the left by -4, the middle column by 0, so
+S(d) = 4h [clip(3/2 - d, 0, 1) - clip(-1/2 - d, 0, 1)], i.e.
+S(d) = 4h for |d| <= 1/2, 4h (3/2 - |d|) for 1/2 <= |d| <= 3/2, and 0 for |d| >= 3/2:
+even in d, proportional to h, flat while the edge is inside the middle pixel, falling
+linearly while it crosses an outer column.
+Point sampling: a pixel is h, 0 or h/2 by where its centre lies, so S = 4h for |d| < 1,
+2h at |d| = 1 and 0 beyond: no gradual fall-off, the edge is seen only while it lies between
+the outer pixel centres.
+### END SOLUTION
+"""
+
+
 def zh_kernel(size=5):
     """Exercise 3.2: the Zucker-Hummel basis function g1 = x / r as a size^3 template.
 
@@ -311,6 +329,24 @@ def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
     n = cvlib.imaging.normal_from_pq(p, q)
     return albedo * np.maximum(n @ s, 0.0)
     ### END SOLUTION
+
+
+# Exercise 3.4, written part (graded by hand): what is the dual formulation useful for, and how
+# does it relate to Algorithm 3.3?
+ANSWER_3_4 = """
+### BEGIN SOLUTION
+Photometric stereo needs the light sources' directions (and the albedo) to be known; the
+dual problem is how they are found: image an object of known shape, such as a calibration
+sphere, whose normal is known at every pixel; each lit pixel gives one linear equation
+I = r_o n . s, and three or more of them fix m = r_o s by least squares (r_o = |m|,
+s = m / |m|). Pixels in self-shadow obey I = 0, not the linear model, so they must be left
+out (a threshold of a few noise levels, not 0, or the fit is tilted toward the viewer).
+Relation to Algorithm 3.3: shape from shading assumes the reflectance map R(p, q) is known;
+for a Lambertian surface it is fixed by the source direction and the albedo, so the dual
+problem is exactly the calibration that gives Algorithm 3.3 its R(p, q) (and gives
+photometric stereo its sources): one calibration, then shape from the unknown objects.
+### END SOLUTION
+"""
 
 
 def flow_upsample(u, v, shape):
@@ -533,3 +569,22 @@ def sfs_total_update(p, q, I, lam, ps, qs, smooth="gradient"):
         new.append(b)
     return new[0], new[1]
     ### END SOLUTION
+
+
+# Exercise 3.7, written part (graded by hand): how do Eqs. 3.49-3.50 change when the total error
+# is minimised?
+ANSWER_3_7 = """
+### BEGIN SOLUTION
+Each p(x, y) now appears in its own data term and in the smoothness terms of its
+neighbours, so dE/dp at a pixel collects all of them. Squared-gradient smoothness: each
+interior p occurs in four squared differences, dS/dp = 2(4p - sum of the 4 neighbours)
+= 8 (p - p_av), so dE/dp = -2 (I - R) R_p + 8 lam (p - p_av) = 0 gives
+p = p_av + (I - R) R_p / (4 lam) (and the same for q with R_q): the book's form, with its
+lambda equal to 4 times this one. Squared-Laplacian smoothness (Eq. 3.48's term):
+dS/dp = 2 Lap(Lap p), the biharmonic stencil 20p - 8 (sum of 4 neighbours)
++ 2 (sum of 4 diagonals) + (sum of the 4 at distance 2), so
+p = (8 sum_4 - 2 sum_diag - sum_dist2) / 20 + (I - R) R_p / (20 lam): a 13-point stencil,
+not the 4-neighbour mean of Eq. 3.51. R and its derivatives are taken at the current
+(p, q), which makes it an iteration (Gauss-Seidel or Jacobi) rather than a closed solve.
+### END SOLUTION
+"""

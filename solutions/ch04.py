@@ -117,8 +117,7 @@ def dp_cycle(tables):
 
     ``h = h_1(x_1, x_2) + h_2(x_2, x_3) + ... + h_N(x_N, x_1)``: the chain of Fig. 4.18a with
     the extra relation ``h(x_N, x_1)`` that closes it. ``tables[n][i, j]`` is
-    ``h_{n+1}(x_{n+1} = i, x_{n+2} = j)`` with ``x_{N+1}`` meaning ``x_1``. Hint: fix x_1 to each
-    of its values in turn; the rest is a chain.
+    ``h_{n+1}(x_{n+1} = i, x_{n+2} = j)`` with ``x_{N+1}`` meaning ``x_1``.
 
     Parameters
     ----------
@@ -163,6 +162,23 @@ def dp_cycle_cost_exponents():
     ### END SOLUTION
 
 
+# Exercise 4.3, written part (graded by hand): show formally how the cycle h(x_N, x_1) changes
+# the optimisation of Eqs. 4.11-4.13
+ANSWER_4_3 = """
+### BEGIN SOLUTION
+With the extra term the first variable is coupled to the last, so x_1 cannot be
+eliminated first as in Eq. 4.11: after eliminating x_2 the table depends on x_1 and x_3, and
+so on. Condition on x_1 = v: the cycle becomes a chain whose first table is the row
+h_1(v, .) and whose last stage adds h_N(., v):
+f_1(x_2) = h_1(v, x_2), f_n(x_{n+1}) = max over x_n of [f_{n-1}(x_n) + h_n(x_n, x_{n+1})],
+and max h = max over v of max over x_N of [f_{N-1}(x_N) + h_N(x_N, v)]. Back-tracking from
+the best v gives the assignment. That is K chain optimisations of about N K^2 evaluations,
+O(N K^3) instead of O(N K^2): the largest set of variables coupled in one step grows from
+two (x_n, x_{n+1}) to three (x_1, x_n, x_{n+1}).
+### END SOLUTION
+"""
+
+
 # --- Exercise 4.4: the Hough transform as template matching ---------------------------------------------
 
 def circle_votes(edges, R):
@@ -196,9 +212,8 @@ def ring_template(R):
     """Exercise 4.4: the template T of size (2R + 1, 2R + 1) whose convolution with the edge
     image equals your circle votes, ``scipy.ndimage.convolve(E, T, mode="constant")``.
 
-    (Show it: a vote at p + d for every edge pixel p and offset d means
-    ``A(c) = sum_d E(c - d)``, a convolution with the ring.) Your ring must be a digital circle
-    of radius R centred in the template, the same in every octant.
+    Your ring must be a digital circle of radius R centred in the template, the same in every
+    octant (prove the equivalence in ``ANSWER_4_4``).
     """
     ### BEGIN SOLUTION
     R = int(R)
@@ -229,6 +244,24 @@ def line_projection(edges, theta):
     idx = cvlib.geometry.round_half_away(rho) + D
     return np.bincount(idx, minlength=2 * D + 1)
     ### END SOLUTION
+
+
+# Exercise 4.4, written part (graded by hand): prove that the Hough transform without gradient
+# directions is template matching
+ANSWER_4_4 = """
+### BEGIN SOLUTION
+Without gradients every edge pixel p votes for every parameter point consistent with it:
+for circles of radius R, at c = p + d for every offset d of the ring of radius R. So
+A(c) = sum over p of sum over d of E(p) [p + d = c] = sum over d of E(c - d) = (E * K_R)(c),
+the convolution of the edge image with the ring template K_R (with the multiplicity of
+each offset). The ring is point-symmetric (K_R(d) = K_R(-d)), so the convolution equals the
+correlation sum over d of K_R(d) E(c + d): template matching (Chapter 3) of the edge image
+with a ring of 1's. For lines, a column theta of the accumulator counts the edge pixels on
+each line x cos theta + y sin theta = rho: the projection of E along direction theta, i.e.
+the match of E with a line template at every offset rho. Gradient directions break the
+equivalence: each pixel then votes for only part of the template.
+### END SOLUTION
+"""
 
 
 # --- Exercise 4.5: rotated ellipses from pairs of edge points ------------------------------------------

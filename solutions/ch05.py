@@ -94,13 +94,28 @@ def blob_labels(mask):
 def passes_needed():
     """Exercise 5.1: how many passes over the image does blob colouring need (an int)?
 
-    One raster scan is not enough by itself (a U-shaped blob gets two colours whose
-    equivalence appears only at its bottom); say how many passes over the image the whole
-    algorithm, with the equivalences resolved, needs.
+    Count every pass over the image of the whole algorithm, the equivalences resolved (argue
+    it in ``ANSWER_5_1``).
     """
     ### BEGIN SOLUTION
     return 2   # one scan plus one relabelling pass (over pixels, or over a run-length code)
     ### END SOLUTION
+
+
+# Exercise 5.1, written part (graded by hand): how are equivalent colours handled, and is more
+# than one pass needed?
+ANSWER_5_1 = """
+### BEGIN SOLUTION
+Record each equivalence (both x_U and x_L are 1 with different colours) as a pair and keep
+the pairs in a union-find forest (each colour points to a parent; union hangs one root
+under the other). After the scan every colour is replaced by the root of its tree,
+renumbered 1..K. One scan is not enough on its own: parts of one blob can be met separately
+and their equivalence discovered only later (the two arms of a U meet at its bottom), when
+the pixels already coloured cannot be revisited cheaply. Two passes suffice: the scan that
+assigns colours and records equivalences, and a relabelling pass (which may run over a table
+of colours or a run-length representation rather than the whole image).
+### END SOLUTION
+"""
 
 
 # --- Exercise 5.2 ---------------------------------------------------------------------------------
@@ -170,6 +185,22 @@ def critical_T2():
     ### BEGIN SOLUTION
     return 0.5    # 1/T2 - 2 < 0  <=>  T2 > 1/2
     ### END SOLUTION
+
+
+# Exercise 5.2, written part (graded by hand): prove (a) and (b), and say what (b) implies about T2
+ANSWER_5_2 = """
+### BEGIN SOLUTION
+(a) Weak cracks are cracks of the common boundary, so W <= I; the merge condition of
+Eq. 5.11 is W / P_min >= T2, i.e. W >= T2 P_min. Dividing by T2 > 0: I / T2 >= W / T2 >= P_min.
+(b) The I common cracks are counted once in P_i and once in P_j and are no longer boundary
+after the merge, so P_union = P_i + P_j - 2I = P_max + P_min - 2I <= P_max + I / T2 - 2I
+= P_max + I (1/T2 - 2), using P_min <= I / T2 from (a).
+What (b) implies: for T2 > 1/2 the coefficient 1/T2 - 2 is negative, so the merged region's
+perimeter is smaller than the larger region's: the larger region swallows the smaller one
+and boundaries never grow (the phagocyte heuristic smooths boundaries). For T2 <= 1/2 a merge
+may lengthen the boundary.
+### END SOLUTION
+"""
 
 
 # --- Exercise 5.3 ---------------------------------------------------------------------------------
@@ -388,6 +419,23 @@ def needs_new_structure():
     # curve/point incidence) is needed.
     return True
     ### END SOLUTION
+
+
+# Exercise 5.6, written part (graded by hand): generalise regions, boundaries and junctions to
+# 3-D; is another structure needed?
+ANSWER_5_6 = """
+### BEGIN SOLUTION
+Regions become volumes (3-cells); boundaries become faces (2-cells), each separating two
+volumes; junctions become junction curves (1-cells, where three or more volumes meet) and
+junction points (0-cells, where curves meet; generically four volumes). In 2-D the region
+adjacency graph and its dual hold the three kinds of element (regions as nodes, boundaries as
+arcs, junctions as the dual's nodes); in 3-D there are four kinds, and a face is no longer
+one arc of a graph but a surface bounded by curves. So yes, another structure is needed: a
+cell complex (volumes, faces, curves, points and their incidences), or the volume adjacency
+graph together with face-curve and curve-point incidence graphs. Example: the eight octants
+give 8 volumes, 12 faces, 6 curves (the half-axes) and 1 point.
+### END SOLUTION
+"""
 
 
 # --- Exercise 5.7 ---------------------------------------------------------------------------------

@@ -192,6 +192,7 @@ def test_the_example_course_file_loads():
     course = Course.load(example)
     assert course.instructors == ["teach"] and len(course.students) == 3
     assert set(course.due) == {"ch02.py", "ch03.py"}
+    assert course.late == {"grace_minutes": 15, "per_day": 0.10, "max_days": 7}
 
 
 @pytest.mark.filterwarnings("ignore:.*getdefaultlocale:DeprecationWarning")  # nativeauthenticator
@@ -250,3 +251,94 @@ def test_collect_and_return_away_from_the_hub(tmp_path, capsys):
     kept = Store(tmp_path / "store").feedback("ada")
     assert json.loads(kept["score.json"]) == {"score": 6, "max_score": 7}
     assert "(late)" in kept["feedback.md"].decode()
+
+
+def test_free_port_skips_a_port_in_use_and_says_when_all_are():
+    import socket
+
+    from cvlib.notebooks import free_port
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        busy = taken.getsockname()[1]
+        with pytest.raises(RuntimeError, match=f"no free port from {busy} to {busy}"):
+            free_port(busy, 1)
+        port = free_port(busy, 50)
+        assert busy < port < busy + 50
+        with socket.socket() as probe:  # the port it gave can really be bound
+            probe.bind(("127.0.0.1", port))
+
+
+def test_course_late_policy_is_checked_and_written_for_the_grader(tmp_path):
+    from cvlib.grading import course as assignment_file
+    for text, message in [("[late]\nper_week = 0.1", "unknown key"),
+                          ("[late]\nper_day = 2", "at most 1"),
+                          ('[late]\ngrace_minutes = "15"', "non-negative number")]:
+        with pytest.raises(ValueError, match=message):
+            Course.from_text('instructors = ["t"]\n' + text)
+    c = Course.from_text('name = "CV, \\"winter\\""\ninstructors = ["t"]\n'
+                         '[due]\nch02 = "2027-01-15T23:59:00+01:00"\n'
+                         'ch03 = "2027-01-29T23:59:00Z"\n'
+                         '[late]\ngrace_minutes = 15\nper_day = 0.25\nmax_days = 3\n')
+    assert Course.from_json(json.loads(json.dumps(c.to_json()))).late == c.late
+    (tmp_path / "a.toml").write_text(c.assignment_toml(chapters=[2]))
+    a = assignment_file.load(tmp_path / "a.toml")  # the grader reads what the hub wrote
+    assert a.name == 'CV, "winter"' and a.chapters == [2] and a.due is None
+    assert a.due_files == {"ch02.py": datetime(2027, 1, 15, 22, 59, tzinfo=timezone.utc),
+                           "ch03.py": datetime(2027, 1, 29, 23, 59, tzinfo=timezone.utc)}
+    assert (a.late.grace_minutes, a.late.per_day, a.late.max_days) == (15, 0.25, 3)
+
+
+def test_hours_late_per_file_against_its_own_due_date(tmp_path):
+    from cvlib.grading import course as assignment_file
+    due2 = datetime(2027, 1, 15, 23, 59, tzinfo=timezone.utc)
+    a = assignment_file.Assignment(chapters=[2, 3], due_files={
+        "ch02.py": due2, "ch03.py": due2 + timedelta(days=14)})
+    on_time = {"ch02.py": due2 - timedelta(hours=1), "ch03.py": due2 + timedelta(days=13)}
+    assert a.hours_late(on_time) == 0.0   # ch03 after ch02's date, before its own
+    late = {"ch02.py": due2 + timedelta(hours=5), "ch03.py": due2 + timedelta(days=14, hours=7)}
+    assert a.hours_late(late) == 7.0      # the later of 5 h and 7 h
+    assert a.hours_late({"ch04.py": due2 + timedelta(days=99)}) == 0.0  # not graded: no date
+    a.chapters = [2]
+    assert a.hours_late(late) == 5.0      # ch03 is not graded in this assignment
+    # a hub's handins.csv as --times: one row per student and file
+    rows = [{"student": "ada", "file": "ch02.py", "time": "2027-01-16T04:59:00+00:00",
+             "late": True, "sha256": "", "handins": 2},
+            {"student": "ada", "file": "ch03.py", "time": "2027-01-20T00:00:00+00:00",
+             "late": False, "sha256": "", "handins": 1}]
+    write_manifest(rows, tmp_path / "handins.csv")
+    times = assignment_file.submission_times(tmp_path / "handins.csv")
+    assert times == {"ada": {"ch02.py": due2 + timedelta(hours=5),
+                             "ch03.py": datetime(2027, 1, 20, tzinfo=timezone.utc)}}
+    (tmp_path / "bad.csv").write_text("student,when\nada,2027-01-16T04:59:00+00:00\n")
+    with pytest.raises(ValueError, match="student, file, time"):
+        assignment_file.submission_times(tmp_path / "bad.csv")
+
+
+def test_hub_grade_applies_the_course_late_policy_to_the_handin_times(tmp_path, capsys):
+    """`cvlib hub grade`: collected times, the course's due dates and [late], the gradebook."""
+    from cvlib.cli import main
+    root = Path(__file__).resolve().parents[1]
+    course = ('instructors = ["teach"]\nstudents = ["ada", "alan"]\n'
+              '[due]\nch02 = "2027-01-15T23:59:00+00:00"\nch03 = "2027-01-01T00:00:00+00:00"\n'
+              '[late]\nper_day = 0.25\n')
+    (tmp_path / "course.toml").write_text(course)
+    store = Store(tmp_path / "store", Course.from_text(course))
+    answer = (root / "solutions" / "ch02.py").read_bytes()
+    store.record("ada", {"ch02.py": answer, "ch03.py": b"X = 1\n"},  # ch03 late, not graded
+                 when="2027-01-15T20:00:00+00:00")
+    store.record("alan", {"ch02.py": b"first try\n"}, when="2027-01-14T00:00:00+00:00")
+    store.record("alan", {"ch02.py": answer}, when="2027-01-17T05:59:00+00:00")  # 30 h late
+    away = ["--store", str(tmp_path / "store"), "--course", str(tmp_path / "course.toml")]
+    assert main(["hub", "grade", str(tmp_path / "term"), "--chapters", "2", "--jobs", "1",
+                 *away]) == 0
+    book = {r["student"]: r for r in csv.DictReader(open(tmp_path / "term" / "graded" /
+                                                         "gradebook.csv"))}
+    full = float(book["ada"]["raw_score"])
+    assert full > 0 and float(book["alan"]["raw_score"]) == full  # the same correct file
+    assert float(book["ada"]["hours_late"]) == 0 and float(book["ada"]["total"]) == full
+    assert float(book["alan"]["hours_late"]) == 30.0
+    # two started days late at 25 % a day: half the points
+    assert float(book["alan"]["total"]) == pytest.approx(full * (1 - 0.25 * 2), abs=0.01)
+    kept = Store(tmp_path / "store").feedback("alan")["feedback.md"].decode()
+    assert "30.0 hours late" in kept and "(late)" in kept

@@ -21,10 +21,11 @@ import os
 import re
 import secrets
 import shutil
-import socket
 import sys
 import threading
 from pathlib import Path
+
+from cvlib.notebooks import free_port
 
 ROOT = Path(__file__).resolve().parent.parent
 #: API paths of the notebooks that get a working copy (book/ and exercises/, not solutions/).
@@ -33,17 +34,6 @@ COPIED = re.compile(r"^(book|exercises)/[^/]+\.ipynb$")
 
 def copy_dir() -> Path:
     return Path(os.environ.get("CVLIB_READER_COPY") or ROOT / "my-notebooks").resolve()
-
-
-def free_port(start: int = 8888) -> int:
-    for port in range(start, start + 100):
-        with socket.socket() as s:
-            try:
-                s.bind(("127.0.0.1", port))
-            except OSError:
-                continue
-            return port
-    raise SystemExit("no free port between 8888 and 8987")
 
 
 _LOCK = threading.Lock()  # the file manager calls from several threads
@@ -120,7 +110,11 @@ def main() -> None:
     argv = sys.argv[1:]
     edit = "--edit-book" in argv
     argv = [a for a in argv if a != "--edit-book"]
-    port, token = free_port(), secrets.token_hex(16)
+    try:
+        port = free_port(8888, 100)
+    except RuntimeError as exc:
+        raise SystemExit(str(exc)) from None
+    token = secrets.token_hex(16)
     page = "lab/tree/book/index.ipynb"
     args = [f"--ServerApp.root_dir={ROOT}",
             f"--ServerApp.port={port}", "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",

@@ -8,6 +8,7 @@
     cvlib hub collect OUT                OUT/submissions/NAME/chNN.py (latest), OUT/handins.csv
     cvlib hub return GRADED              GRADED/NAME/feedback.md, results.json -> ~NAME/feedback/
     cvlib hub grade OUT [--chapters 2,3] collect, `cvlib grade --batch`, return, in one go
+                                         (the course's due dates and late policy applied)
     cvlib hub remove-users               delete the course's Unix accounts and homes
 """
 from __future__ import annotations
@@ -51,6 +52,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     a.add_argument("out")
     a.add_argument("--chapters", help="chapters to grade, e.g. 2,3")
     a.add_argument("--jobs", type=int, default=2)
+    a.add_argument("--config", help="an assignment file for the grader (points, due dates, late "
+                                    "policy; default: the course file's [due] and [late])")
+    _away_from_hub(a)
     sub.add_parser("remove-users", help="delete the course's Unix accounts and their homes")
 
 
@@ -201,8 +205,13 @@ def main(args) -> int:
     if args.action == "grade":
         out = Path(args.out)
         collect(s, out)
+        config = Path(args.config) if args.config else out / "assignment.toml"
+        if not args.config:  # the course's due dates and late policy, for the grader
+            chapters = [int(c) for c in args.chapters.split(",")] if args.chapters else None
+            config.write_text(Course.from_json(s["course"]).assignment_toml(chapters))
         cmd = [sys.executable, "-m", "cvlib", "grade", "--batch", str(out / "submissions"),
-               "--out", str(out / "graded"), "--jobs", str(args.jobs), "--no-progress"]
+               "--out", str(out / "graded"), "--jobs", str(args.jobs), "--no-progress",
+               "--config", str(config), "--times", str(out / "handins.csv")]
         if args.chapters:
             cmd += ["--chapters", args.chapters]
         r = subprocess.run(cmd)

@@ -28,7 +28,6 @@ import pwd
 import secrets
 import shutil
 import signal
-import socket
 import stat
 import subprocess
 import sys
@@ -37,6 +36,7 @@ import time
 import urllib.request
 from pathlib import Path
 
+from ..notebooks import free_port
 from .course import USERNAME, Course
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -50,17 +50,6 @@ ENV_LAYOUT = 3  # bump when build_env changes what it makes: existing environmen
 
 def is_root() -> bool:
     return os.geteuid() == 0
-
-
-def free_port(start: int) -> int:
-    for port in range(start, start + 200):
-        with socket.socket() as s:
-            try:
-                s.bind(("127.0.0.1", port))
-            except OSError:
-                continue
-            return port
-    raise RuntimeError(f"no free port from {start} to {start + 199}")
 
 
 def default_state() -> Path:

@@ -16,6 +16,9 @@ One TOML file (``cvlib grade --config assignment.toml``)::
     [written]                           # optional: points of each written answer (graded by
     "6.2" = 4                           # hand; exported to written/ex-6.2.csv; default 5)
 
+    [due]                               # optional: a chapter file's own due date, instead of
+    ch03 = 2027-01-29T23:59:00Z         # [assignment] due, for times given per file
+
     [late]                              # optional
     grace_minutes = 15                  # no penalty within this
     per_day = 0.10                      # fraction of the score lost per started day late
@@ -30,14 +33,21 @@ One TOML file (``cvlib grade --config assignment.toml``)::
     threshold = 0.9                     # report pairs of submissions at least this similar
 
 Command-line options given explicitly win over the file. The submission time comes from a
-Gradescope ``submission_metadata.json`` or a ``--times`` CSV (``student,submitted_at``); file
-dates are not used (downloads reset them).
+Gradescope ``submission_metadata.json`` or a ``--times`` CSV: ``student,submitted_at``, or one
+row per chapter file, ``student,file,time`` (a course hub's ``handins.csv``), where a student
+is as late as their latest file against that file's due date; file dates are not used
+(downloads reset them).
 
 Examples
 --------
 >>> policy = LatePolicy(grace_minutes=15, per_day=0.1, max_days=3)
 >>> policy.factor(0.1), policy.factor(2.5), policy.factor(30.0), policy.factor(80)
 (1.0, 0.9, 0.8, 0.0)
+>>> a = Assignment(due=_utc("2027-01-15T23:59:00Z", "due"),
+...                due_files={"ch03.py": _utc("2027-01-29T23:59:00Z", "due")})
+>>> a.hours_late({"ch02.py": _utc("2027-01-16T05:59:00Z", "t"),
+...               "ch03.py": _utc("2027-01-29T12:00:00Z", "t")})
+6.0
 """
 from __future__ import annotations
 
@@ -52,7 +62,7 @@ from pathlib import Path
 _KNOWN = {"assignment": {"name", "chapters", "exercises", "due", "canvas_column"},
           "points": None, "late": {"grace_minutes", "per_day", "max_days"},
           "limits": {"time", "budget", "memory"}, "similarity": {"threshold"},
-          "written": None}
+          "written": None, "due": None}
 
 
 @dataclass
@@ -77,6 +87,7 @@ class Assignment:
     chapters: list | None = None
     exercises: list | None = None
     due: dt.datetime | None = None
+    due_files: dict = field(default_factory=dict)  # "ch03.py" -> its own due date
     canvas_column: str = ""
     points: dict = field(default_factory=dict)
     written: dict = field(default_factory=dict)  # max points of the written answers
@@ -85,10 +96,25 @@ class Assignment:
     threshold: float = 0.9
     source: str = ""
 
-    def hours_late(self, submitted: dt.datetime | None) -> float:
-        if self.due is None or submitted is None:
-            return 0.0
-        return max(0.0, (submitted - self.due).total_seconds() / 3600)
+    def hours_late(self, submitted) -> float:
+        """Hours after the due date of a submission time, or of the latest of the times
+        ``{"ch02.py": datetime}`` of a submission's files, each against its own due date
+        (``[due]``, else ``[assignment] due``); files of chapters not graded do not count."""
+        if not isinstance(submitted, dict):
+            submitted = {None: submitted}
+        hours = 0.0
+        for name, when in submitted.items():
+            due = self.due_files.get(name, self.due)
+            if due is None or when is None or not self._graded(name):
+                continue
+            hours = max(hours, (when - due).total_seconds() / 3600)
+        return hours
+
+    def _graded(self, filename) -> bool:
+        if filename is None or self.chapters is None:
+            return True
+        digits = "".join(ch for ch in str(filename) if ch.isdigit())
+        return not digits or int(digits) in self.chapters
 
 
 def _utc(value, what: str) -> dt.datetime:
@@ -139,6 +165,11 @@ def load(path) -> Assignment:
             out.chapters = sorted({int(e.split(".")[0]) for e in ex})
     if "due" in a:
         out.due = _utc(a["due"], "[assignment] due")
+    for key, when in data.get("due", {}).items():
+        name = key if key.endswith(".py") else f"{key}.py"
+        if not (len(name) == 7 and name.startswith("ch") and name[2:4].isdigit()):
+            raise ValueError(f"[due] key {key!r} is not a chapter file like \"ch02\"")
+        out.due_files[name] = _utc(when, f"[due] {key}")
     for ex, pts in data.get("points", {}).items():
         if not _is_exercise(ex) or isinstance(pts, bool) or not isinstance(pts, (int, float)) \
                 or pts < 0:
@@ -189,14 +220,21 @@ def weigh(result, assignment: Assignment):
     return result
 
 
-def submission_times(path) -> dict[str, dt.datetime]:
-    """``{student: submitted_at}`` from a CSV with columns student, submitted_at."""
-    out = {}
+def submission_times(path) -> dict:
+    """``{student: submitted_at}`` from a CSV with columns student, submitted_at, or
+    ``{student: {file: time}}`` from one with columns student, file, time (a hub's
+    ``handins.csv``)."""
+    out: dict = {}
     with open(path, newline="", encoding="utf-8") as fh:
         for row in csv.DictReader(fh):
-            if not {"student", "submitted_at"} <= set(row):
-                raise ValueError(f"{path} needs the columns student, submitted_at")
-            out[row["student"]] = _utc(row["submitted_at"], f"{path}: submitted_at")
+            if {"student", "submitted_at"} <= set(row):
+                out[row["student"]] = _utc(row["submitted_at"], f"{path}: submitted_at")
+            elif {"student", "file", "time"} <= set(row):
+                out.setdefault(row["student"], {})[row["file"]] = _utc(row["time"],
+                                                                      f"{path}: time")
+            else:
+                raise ValueError(f"{path} needs the columns student, submitted_at (or student, "
+                                 "file, time)")
     return out
 
 

@@ -19,16 +19,13 @@ import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
-import urllib.parse
 import urllib.request
 from pathlib import Path
 
 import pytest
 
-from .browser_env import (CACHE_ENV, CHROMIUM, CHROMIUM_ARGS, HERE, LAB_COPY, OUTPUT, ROOT,
-                          TIMINGS)
+from .browser_env import CACHE_ENV, HERE, LAB_COPY, OUTPUT, ROOT, TIMINGS, chromium
 
 LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
 
@@ -195,38 +192,8 @@ def lab(tmp_path_factory):
 @pytest.fixture(scope="session")
 def browser():
     """Debian's Chromium, headless, with a new empty profile; one for the whole session."""
-    if not Path(CHROMIUM).exists():
-        pytest.fail(f"{CHROMIUM} is missing: run tools/install-chromium.sh (make test-browser "
-                    "does), or set CHROMIUM=/path/to/chromium")
-    from playwright.sync_api import sync_playwright
-    profile = tempfile.mkdtemp(prefix="cvlib-chromium-")
-    pw = sync_playwright().start()
-    try:
-        ctx = pw.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
-            viewport={"width": 1280, "height": 900}, device_scale_factor=1)
-        # Only this machine is reachable: a request elsewhere is refused here, in the browser,
-        # and recorded, so a page that needs the network is seen (tests check `external`).
-        ctx.external = []
-
-        def refuse(route):
-            ctx.external.append(route.request.url)
-            route.abort("blockedbyclient")
-
-        ctx.route(lambda url: not _local(url), refuse)
-        try:
-            yield ctx
-        finally:
-            ctx.close()
-    finally:
-        pw.stop()
-        shutil.rmtree(profile, ignore_errors=True)
-
-
-def _local(url: str) -> bool:
-    parts = urllib.parse.urlsplit(url)
-    return parts.scheme in ("data", "blob", "about") or parts.hostname in (
-        "127.0.0.1", "localhost", "::1")
+    with chromium("cvlib-chromium-", "test-browser") as ctx:
+        yield ctx
 
 
 @pytest.fixture

@@ -11,7 +11,10 @@ from cvlib.grading import results as res
 from cvlib.grading.runner import SubmissionResult, TestResult
 
 ROOT = Path(__file__).resolve().parents[2]
-WRITTEN = {"02": ["2.4"], "05": ["5.5"], "06": ["6.2", "6.3", "6.5", "6.6", "6.7"]}
+# Every part of the book's exercises that is an essay, a derivation or a proof ("explain",
+# "discuss", "show", "derive", "why"); the other parts are answered by functions.
+WRITTEN = {"02": ["2.4", "2.5", "2.6", "2.7"], "03": ["3.1", "3.4", "3.7"], "04": ["4.3", "4.4"],
+           "05": ["5.1", "5.2", "5.5", "5.6"], "06": ["6.2", "6.3", "6.5", "6.6", "6.7"]}
 
 
 @pytest.mark.parametrize("chapter", sorted(WRITTEN))
@@ -39,6 +42,11 @@ def test_the_leaks_are_gone_from_stubs_and_notebooks():
     for hint in ("sibling subtrees expand independently", "local rules that agree",
                  "may both grow into the same site"):
         assert hint not in stub
+    # the arguments of 4.3, 4.4 and 5.1 are their written answers, not the stubs' docstrings
+    stubs = {ch: (ROOT / "exercises" / f"ch{ch}.py").read_text() for ch in ("04", "05")}
+    assert "fix x_1 to each" not in stubs["04"] and "sum_d E(c - d)" not in stubs["04"]
+    assert "equivalence appears only at its bottom" not in stubs["05"]
+    assert "recognise the convolution" not in (ROOT / "exercises" / "ch04.ipynb").read_text()
 
 
 def test_answers_are_read_by_parsing_never_by_running():

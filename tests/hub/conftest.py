@@ -182,7 +182,7 @@ instructor_group = "{INSTRUCTOR_GROUP}"
 
 
 def _port() -> int:
-    from cvlib.classroom.hub import free_port
+    from cvlib.notebooks import free_port
     return free_port(8600)
 
 
@@ -208,25 +208,6 @@ def _processes_of(uids: set) -> list:
 
 @pytest.fixture(scope="session")
 def browser():
-    """Debian's Chromium, headless, reaching only this machine (as tests/browser does)."""
-    env = _browser_env()
-    CHROMIUM, CHROMIUM_ARGS = env.CHROMIUM, env.CHROMIUM_ARGS
-    if not Path(CHROMIUM).exists():
-        pytest.fail(f"{CHROMIUM} is missing: run tools/install-chromium.sh (make test-hub does)")
-    from playwright.sync_api import sync_playwright
-    profile = tempfile.mkdtemp(prefix=f"{PREFIX}-chromium-")
-    pw = sync_playwright().start()
-    try:
-        ctx = pw.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
-            viewport={"width": 1280, "height": 900})
-        ctx.route(lambda url: not url.startswith(("http://127.0.0.1", "ws://127.0.0.1",
-                                                  "data:", "blob:")),
-                  lambda route: route.abort("blockedbyclient"))
-        try:
-            yield ctx
-        finally:
-            ctx.close()
-    finally:
-        pw.stop()
-        shutil.rmtree(profile, ignore_errors=True)
+    """Debian's Chromium, headless, reaching only this machine (tests/browser's launcher)."""
+    with _browser_env().chromium(f"{PREFIX}-chromium-", "test-hub") as ctx:
+        yield ctx
