@@ -18,7 +18,8 @@ TOP_LEVEL_MODULES = {"__init__", "__main__", "_validate", "book", "cli", "doctor
                      "tomography", "representation", "guided_search"}
 # Layers above the algorithms: an algorithm module imports none of them.
 UPPER = ("cvlib.plot", "cvlib.explore", "cvlib.checks", "cvlib.grading", "cvlib.cli",
-         "cvlib.book", "cvlib.exercises", "cvlib.notebooks", "cvlib.doctor")
+         "cvlib.book", "cvlib.exercises", "cvlib.notebooks", "cvlib.doctor",
+         "cvlib.classroom")
 TOOLING = UPPER + ("cvlib.data", "cvlib.registry", "cvlib.__main__")
 
 

@@ -154,7 +154,8 @@ class Course:
             lines += ["", "[due]"] + [f"{name[:-3]} = {when.isoformat()}"
                                       for name, when in sorted(self.due.items())]
         if self.late:
-            lines += ["", "[late]"] + [f"{key} = {value}" for key, value in sorted(self.late.items())]
+            lines += ["", "[late]"]
+            lines += [f"{key} = {value}" for key, value in sorted(self.late.items())]
         return "\n".join(lines) + "\n"
 
     def to_json(self) -> dict:

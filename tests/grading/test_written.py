@@ -77,7 +77,7 @@ def test_export_then_merge_the_filled_sheet(tmp_path):
     (graded / "dee").mkdir()
     out = tmp_path / "out"
     line = written.export(graded, out, chapters=[5], points={"5.5": 4})
-    assert "1 exercises (5.5)" in line
+    assert "4 exercises (5.1, 5.2, 5.5, 5.6)" in line  # every written part of Chapter 5
     md = (out / "written" / "ex-5.5.md").read_text()
     model = written.model_answers()["5.5"]
     assert model.splitlines()[0] in md and "Three regions meet: four is not generic." in md
