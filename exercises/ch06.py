@@ -110,8 +110,8 @@ def raster_string_distance(width, cell_a, cell_b):
 
     Translating an array grammar into a string grammar means writing the array row by row. For
     an array `width` columns wide, return the distance between the string positions of cells
-    ``cell_a`` and ``cell_b`` (each (row, col)). Vertically adjacent cells end up `width`
-    symbols apart: the 2-D adjacency that array rules use as context is lost.
+    ``cell_a`` and ``cell_b`` (each (row, col)). What this means for an array rule's context
+    belongs in ``ANSWER_6_3``.
     """
     raise NotImplementedError('Exercise 6.3: how far apart two array cells end up when the array is written as a string.')
 
