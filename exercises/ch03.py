@@ -219,11 +219,10 @@ def estimate_light(normals, intensities, tau=0.03):
 
 
 def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
-    """Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.
+    """Exercise 3.4: the Lambertian reflectance map R(p, q) of the calibrated source and albedo.
 
-    Algorithm 3.3 (shape from shading) assumes the reflectance map is known; for a Lambertian
-    surface it is fixed by the source direction and the albedo. Estimate both from the
-    calibration pixels (as in :func:`estimate_light`) and return
+    Estimate the source direction and the albedo from the calibration pixels (as in
+    :func:`estimate_light`) and return the Lambertian map
     ``R(p, q) = albedo * max(n(p, q) . s, 0)`` at the given gradients.
 
     Parameters
@@ -237,7 +236,7 @@ def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
     -------
     array, the shape of p
     """
-    raise NotImplementedError('Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.')
+    raise NotImplementedError('Exercise 3.4: the Lambertian reflectance map R(p, q) of the calibrated source and albedo.')
 
 
 # Exercise 3.4, written part (graded by hand): what is the dual formulation useful for, and how
