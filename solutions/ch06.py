@@ -130,8 +130,8 @@ of the honeycomb), so parallel application needs arbitration.
 def grammar_classes():
     """Exercise 6.3: are the three kinds of grammar, as defined in §6.3, context free?
 
-    Return ``{"shape": ..., "tree": ..., "array": ...}`` with each value "context-free" or
-    "context-sensitive".
+    Return ``{"shape": ..., "tree": ..., "array": ...}`` with each value "context-free",
+    "context-sensitive" or "unrestricted" (argue your classes in ``ANSWER_6_3``).
     """
     ### BEGIN SOLUTION
     return {"shape": "context-sensitive", "tree": "context-free", "array": "context-sensitive"}
@@ -323,8 +323,7 @@ def separable_response(row_vector, col_vector, n=64):
     A mask ``outer(a, b)`` (a down the rows, b along the columns) is separable, so its n x n
     DFT magnitude is the outer product of the two 1-D DFT magnitudes (each zero-padded to n).
     Return that product (unshifted, numpy's frequency order). Compare it with the 2-D DFT of
-    the mask to see that Laws' masks are smooth separable band-passes, not the sharp rings and
-    wedges of Fig. 6.18.
+    the mask and with the rings and wedges of Fig. 6.18 (the comparison is ``ANSWER_6_6``).
     """
     ### BEGIN SOLUTION
     a = np.abs(np.fft.fft(np.asarray(row_vector, dtype=float), n))
@@ -350,13 +349,12 @@ versions of the ring and sector features, computed without a transform.
 
 
 def area_law_coefficients(xy, areas):
-    """Exercise 6.7: quantify the texture gradient as a gradient of texel size.
+    """Exercise 6.7: fit the perspective law of the texels' image areas on a plane.
 
     On a plane seen in perspective, a texel's image area follows
     ``A^(1/3) = alpha x + beta y + gamma`` with ``(alpha, beta, gamma)`` proportional to
     ``(n_x, n_y, f n_z)`` (see §6.5 in the book notebook). Fit it by least squares to texel
     centres ``xy`` (N x 2, camera frame) and areas (N,), and return ``(alpha, beta, gamma)``.
-    The gradient is (alpha, beta): its direction is the tilt.
     """
     ### BEGIN SOLUTION
     xy = np.asarray(xy, dtype=float)
@@ -367,7 +365,7 @@ def area_law_coefficients(xy, areas):
 
 
 def rectify_plane(f, normal, focal, out_shape, zoom=1.0):
-    """Exercise 6.7: remove the texture gradient by rectifying the plane.
+    """Exercise 6.7: the fronto-parallel view of a textured plane seen in perspective.
 
     Make the fronto-parallel view of the textured plane with unit `normal` (n_z > 0): take the
     plane through the camera-frame point (0, 0, 1) on the optical axis, with in-plane axes
@@ -376,7 +374,7 @@ def rectify_plane(f, normal, focal, out_shape, zoom=1.0):
     ``X0 + s ((col - (w-1)/2) e1 - (row - (h-1)/2) e2)`` with ``s = 1 / (focal * zoom)``
     (the output's centre is the optical axis, like the input's); sample `f`
     where that point projects, ``(x, y) = focal (X/Z, Y/Z)``, with bilinear interpolation
-    (0 outside). On the result, equal texels have equal size and circles are circles.
+    (0 outside).
 
     Returns
     -------
