@@ -84,6 +84,13 @@ def sobel_step_response_point(d, h=1.0):
     raise NotImplementedError('Exercise 3.1: the response when pixels are point-sampled instead of area-sampled.')
 
 
+# Exercise 3.1, written part (graded by hand): derive the Sobel response to a vertical step as a
+# function of the edge's distance d
+ANSWER_3_1 = """
+Your answer to Exercise 3.1 (in words and equations; graded by hand).
+"""
+
+
 def zh_kernel(size=5):
     """Exercise 3.2: the Zucker-Hummel basis function g1 = x / r as a size^3 template.
 
@@ -212,11 +219,10 @@ def estimate_light(normals, intensities, tau=0.03):
 
 
 def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
-    """Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.
+    """Exercise 3.4: the Lambertian reflectance map R(p, q) of the calibrated source and albedo.
 
-    Algorithm 3.3 (shape from shading) assumes the reflectance map is known; for a Lambertian
-    surface it is fixed by the source direction and the albedo. Estimate both from the
-    calibration pixels (as in :func:`estimate_light`) and return
+    Estimate the source direction and the albedo from the calibration pixels (as in
+    :func:`estimate_light`) and return the Lambertian map
     ``R(p, q) = albedo * max(n(p, q) . s, 0)`` at the given gradients.
 
     Parameters
@@ -230,7 +236,14 @@ def calibrated_reflectance_map(normals, intensities, p, q, tau=0.03):
     -------
     array, the shape of p
     """
-    raise NotImplementedError('Exercise 3.4: the reflectance map R(p, q) that Algorithm 3.3 needs, from a calibration.')
+    raise NotImplementedError('Exercise 3.4: the Lambertian reflectance map R(p, q) of the calibrated source and albedo.')
+
+
+# Exercise 3.4, written part (graded by hand): what is the dual formulation useful for, and how
+# does it relate to Algorithm 3.3?
+ANSWER_3_4 = """
+Your answer to Exercise 3.4 (in words and equations; graded by hand).
+"""
 
 
 def flow_upsample(u, v, shape):
@@ -374,3 +387,10 @@ def sfs_total_update(p, q, I, lam, ps, qs, smooth="gradient"):
     (p_new, q_new) : two (H, W) arrays
     """
     raise NotImplementedError('Exercise 3.7: the fixed-point update that minimising the total error gives.')
+
+
+# Exercise 3.7, written part (graded by hand): how do Eqs. 3.49-3.50 change when the total error
+# is minimised?
+ANSWER_3_7 = """
+Your answer to Exercise 3.7 (in words and equations; graded by hand).
+"""
