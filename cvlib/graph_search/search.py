@@ -90,14 +90,15 @@ def astar(successors, start, goal, h=None, *, max_expansions=10 ** 7, record=Fal
     max_expansions = _check(successors, h, max_expansions)
     v.boolean(record, "record")
     h = h or (lambda node: 0.0)
-    counter = itertools.count()
-    g = {start: 0.0}
-    parent = {start: None}
-    closed = {}
-    heap = [(h(start), next(counter), 0.0, start)]                # Step 1
+    counter = itertools.count()                                   # ties: first pushed first
     stats = {"expanded": 0, "reopened": 0, "max_open": 1}
     if record:
         stats["expanded_order"], stats["pushed"] = [], [(start, 0)]
+    # Step 1: g(start) = 0 and start on OPEN (a heap on f = g + h); CLOSED empty.
+    g = {start: 0.0}
+    parent = {start: None}
+    closed = {}
+    heap = [(h(start), next(counter), 0.0, start)]
     while heap:                                                   # Step 2
         f, _, g_push, x = heapq.heappop(heap)                     # Step 3
         if g_push > g[x]:

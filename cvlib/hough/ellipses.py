@@ -63,6 +63,8 @@ def ellipse_center_from_gradient(points, phi, a, b, polarity="bright"):
     pts, phi = _points_phi(points, phi)
     a, b = v.positive(a, "a"), v.positive(b, "b")
     sign = _SIGN[v.choice(polarity, "polarity", tuple(_SIGN))]
+    # Step (the vote of Algorithm 4.2): the unit gradient g, then
+    # (x0, y0) = (x, y) + sign (a^2 g_x, b^2 g_y) / sqrt(a^2 g_x^2 + b^2 g_y^2).
     gx, gy = np.cos(phi), np.sin(phi)
     norm = np.sqrt(a ** 2 * gx ** 2 + b ** 2 * gy ** 2)
     return np.column_stack([pts[:, 0] + sign * b ** 2 * gy / norm,

@@ -229,10 +229,11 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     rotations = v.as_float_array(rotations, "rotations", ndim=(0, 1)).ravel()
     tol_bins = v.integer(tol_bins, "tol_bins", min=0)
     M, N = s.shape
+    n = rtable.n_bins
+    # Step 1: a zero accumulator; the edge points are the pixels with s > mag_thresh.
+    A = np.zeros((len(scales), len(rotations), M, N))
     pts, w = edge_points(s > mag_thresh, weights=weights)
     rows, cols = pts.astype(int).T
-    n = rtable.n_bins
-    A = np.zeros((len(scales), len(rotations), M, N))
     for j, theta in enumerate(rotations):
         # Step 2: the table is read at phi - theta.
         bins = orientation_bin(phi[rows, cols] - theta, n)

@@ -294,9 +294,11 @@ def hough_line_mc(edges=None, m_values=None, c_values=None, *, points=None, weig
     if m_values is None or c_values is None:
         raise TypeError("`m_values` and `c_values` are required")
     pts, w = edge_points(edges, points, weights)
+    # Step 1: the quantised m and c (c a uniform grid: its step is the bin width).
     m = v.as_float_array(m_values, "m_values", ndim=1)
     c = _uniform_grid(c_values, "c_values")
     step = c[1] - c[0]
+    # Step 2: a zero accumulator.
     A = np.zeros((len(c), len(m)), dtype=np.int64 if weights is None else float)
     for start in range(0, len(pts), _CHUNK):
         y, x = pts[start:start + _CHUNK, 0], pts[start:start + _CHUNK, 1]

@@ -107,9 +107,10 @@ def quadtree(f, *, T: float | None = None, H=None, start_level: int | None = Non
         raise ValueError(f"`start_level` must be a power of two <= {side}, got {start}")
     min_size = v.integer(min_size, "min_size", min=1)
     v.boolean(return_split, "return_split")
+    # Steps 1-2: split, depth first from the start blocks, on the image (and mask) padded to
+    # a power-of-two side.
     fp = np.pad(f, ((0, side - f.shape[0]), (0, side - f.shape[1])), mode="edge")
     vp = np.pad(valid, ((0, side - f.shape[0]), (0, side - f.shape[1])))
-    # Steps 1-2: split, depth first from the start blocks
     todo = [(r, c, start) for r in range(0, side, start) for c in range(0, side, start)]
     leaves = set()
     while todo:
@@ -267,10 +268,12 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
            [3, 3, 1, 1]])
     """
     v.boolean(return_leaves, "return_leaves")
+    # Step 1: the quadtree's leaves (split, then merge of homogeneous siblings).
     leaves = quadtree(f, T=T, H=H, start_level=start_level, min_size=min_size, mask=mask)
     f = np.asarray(f, dtype=np.float64)
     H = _predicate(T, H)
-    labels = leaf_labels(f.shape, leaves)                          # Step 2
+    # Step 2: merge adjacent regions, closest means first, while the union is homogeneous.
+    labels = leaf_labels(f.shape, leaves)
     if mask is not None:
         labels = _connected_pieces(labels, np.asarray(mask, bool), leaves)
     regions = _Regions(f, labels, H)

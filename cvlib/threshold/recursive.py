@@ -182,13 +182,14 @@ def ohlander(rgb, *, features=FEATURES, nbins: int = 64, min_area: int = 64,
     smooth_radius = v.integer(smooth_radius, "smooth_radius", min=0)
     v.choice(keep, "keep", ("components", "largest"))
     v.boolean(return_tree, "return_tree")
+    from skimage.morphology import closing, disk, opening
+    footprint = disk(smooth_radius) if smooth_radius else None
+    # Step 1: the feature images and their ranges; the whole image is the one region queued.
     feats = colour_features(img, features)
     ranges = {n: (float(np.nanmin(x)), float(np.nanmax(x)) + 1e-9) if n not in _CIRCULAR
               else (0.0, 360.0) for n, x in feats.items() if np.isfinite(x).any()}
-    from skimage.morphology import closing, disk, opening
-    footprint = disk(smooth_radius) if smooth_radius else None
     labels = np.zeros(img.shape[:2], dtype=np.int64)
-    queue, log, final = [np.ones(img.shape[:2], bool)], [], 0      # Step 1
+    queue, log, final = [np.ones(img.shape[:2], bool)], [], 0
     while queue:
         region = queue.pop(0)                                       # Step 2
         best = None
