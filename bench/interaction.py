@@ -13,6 +13,7 @@ Targets (issue 23): an explorer step within 0.3 s, a self-check within 1 s.
 from __future__ import annotations
 
 import ast
+import base64
 import json
 import statistics
 import sys
@@ -60,18 +61,38 @@ def _other_value(c):
 
 
 def _time_explorer(box, repeats: int) -> dict:
+    """Per control: the median time of a change to a value not shown before (``step``: the
+    explorer's cache of rendered steps emptied first), of a change back to a value shown before
+    (``revisit``), and, in the same process alternating with ``step``, of the same change drawn
+    as before the speed-ups (``rebuild``: a new figure, laid out and drawn at full resolution
+    as the inline backend draws it; ``cvlib.explore.REBUILD_EVERY_STEP``)."""
+    import cvlib.explore as explore
+
     controls = list(box.children[0].children)
     per = {}
     for c in controls:
         name = c.description or type(c).__name__
         original, other = c.value, _other_value(c)
-        times = []
-        for k in range(repeats):
-            t = time.perf_counter()
-            c.value = other if k % 2 == 0 else original
-            times.append(time.perf_counter() - t)
+        times = {"step": [], "rebuild": [], "revisit": []}
+        there, back = other, original
+        for _ in range(repeats):
+            for mode in ("step", "rebuild"):
+                explore.REBUILD_EVERY_STEP = mode == "rebuild"
+                try:
+                    box.cache_clear()
+                    t = time.perf_counter()
+                    c.value = there
+                    times[mode].append(time.perf_counter() - t)
+                finally:
+                    explore.REBUILD_EVERY_STEP = False
+                c.value = back                                   # not timed
+                if mode == "step":                               # `there` was just shown
+                    t = time.perf_counter()
+                    c.value = there
+                    times["revisit"].append(time.perf_counter() - t)
+                    c.value = back
         c.value = original
-        per[name] = statistics.median(times)
+        per[name] = {mode: statistics.median(ts) for mode, ts in times.items()}
     return per
 
 
@@ -82,10 +103,12 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
     import IPython.display
     import cvlib.explore as explore
 
-    def display(fig, *_, **__):               # what the inline backend does with the figure
+    def display(fig, *_, **__):               # what the kernel does with what is shown
         if hasattr(fig, "savefig"):
             explore._png(fig)
             plt.close(fig)
+        elif isinstance(getattr(fig, "data", None), bytes):   # an Image: base64 for the wire
+            base64.b64encode(fig.data)
 
     IPython.display.display = display         # the explorers bind it when built
     records = []
@@ -111,10 +134,13 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
                 build = time.perf_counter() - t
                 per = _time_explorer(box, repeats)
                 rec = dict(explorer=name, notebook=nb.name, build_s=build, controls=per,
-                           step_s=max(per.values()))
+                           step_s=max(p["step"] for p in per.values()),
+                           rebuild_s=max(p["rebuild"] for p in per.values()),
+                           revisit_s=max(p["revisit"] for p in per.values()))
                 records.append(rec)
-                log(f"  {name}: build {build:.2f} s, step {rec['step_s']:.3f} s "
-                    + ", ".join(f"{k} {v:.3f}" for k, v in per.items()))
+                log(f"  {name}: build {build:.2f} s, step {rec['step_s']:.3f} s (as before "
+                    f"{rec['rebuild_s']:.3f} s, revisit {rec['revisit_s']:.3f} s); "
+                    + ", ".join(f"{k} {v['step']:.3f}" for k, v in per.items()))
                 plt.close("all")
         except Exception as exc:  # noqa: BLE001 - a broken notebook is reported, not fatal
             log(f"  {nb.name}: FAILED {type(exc).__name__}: {exc}")
@@ -158,7 +184,7 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
     log("interaction: self-checks")
     with contextlib.redirect_stdout(io.StringIO()):
         checks_ = [] if only else check_timings(repeats, log=lambda s: print(s, file=sys.stderr))
-    now = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"),
+    now = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"), repeats=repeats,
                load_average=os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
                explorers=explorers, checks=checks_)
     old = json.loads(path.read_text()) if path.exists() else {}
@@ -201,32 +227,41 @@ NOTES = [
 def markdown(result: dict) -> list[str]:
     """The "Interaction" section of RESULTS.md."""
     before, after = result["before"], result["after"]
-    b_ex = {r["explorer"]: r for r in before["explorers"]}
     b_ch = {r["exercise"]: r for r in before["checks"]}
 
     def cell(x):
         return "—" if x is None else f"{x:.3f}"
 
+    steps = [r for r in after["explorers"] if "error" not in r]
+    met = sum(r["step_s"] <= STEP_TARGET for r in steps)
+    ratios = sorted(r["rebuild_s"] / r["step_s"] for r in steps if r["step_s"] > 0)
     lines = ["## Interaction", "",
              f"What a reader waits for. Explorer step: from a control change to the new figure "
-             f"rendered as PNG (the inline backend's work), median of a few changes, slowest "
-             f"control; built with the notebook's own arguments. Self-check: "
-             f"`cvlib.check(\"N.M\")` on the solutions, the chapter module re-imported as in "
-             f"the exercise notebook. Targets: step <= {STEP_TARGET} s, self-check <= "
-             f"{CHECK_TARGET} s. Before: {before['date']} (load {cell(before['load_average'])}); "
-             f"after: {after['date']} (load {cell(after['load_average'])}). "
+             f"as a PNG ready for the browser, for a value not shown before (the explorer's "
+             f"cache emptied), median of {after.get('repeats', 3)} changes, slowest control; "
+             f"built with the notebook's own arguments. \"as before\": the same change in the "
+             f"same process, alternating, drawn as before the speed-ups (a new figure laid out "
+             f"and drawn at full resolution as the inline backend draws it); \"revisit\": back "
+             f"to a value shown before (cached). Self-check: `cvlib.check(\"N.M\")` on the "
+             f"solutions, the chapter module re-imported as in the exercise notebook. Targets: "
+             f"step <= {STEP_TARGET} s, self-check <= {CHECK_TARGET} s. Run: {after['date']} "
+             f"(load average {cell(after['load_average'])} on 2 cores). "
              f"`python -m bench --interaction` re-measures.", "",
-             "| explorer | notebook | build s | step s before | step s after | slowest control "
-             "| met |", "|---|---|---|---|---|---|---|"]
+             f"**{met} of {len(steps)} explorers meet {STEP_TARGET} s**; a step is "
+             f"{statistics.median(ratios):.1f}x faster than drawn as before (median; "
+             f"{ratios[0]:.1f}x-{ratios[-1]:.1f}x)." if ratios else "", "",
+             "| explorer | notebook | build s | step s | as before s | x faster | revisit s "
+             "| slowest control | met |", "|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(after["explorers"], key=lambda r: r["explorer"]):
         if "error" in r:
-            lines.append(f"| {r['explorer']} | {r['notebook']} | failed: {r['error']} | | | | |")
+            lines.append(f"| {r['explorer']} | {r['notebook']} | failed: {r['error']} "
+                         "| | | | | | |")
             continue
-        b = b_ex.get(r["explorer"], {}).get("step_s")
-        slow = max(r["controls"], key=r["controls"].get)
-        lines.append(f"| `{r['explorer']}` | {r['notebook']} | {r['build_s']:.2f} | {cell(b)} | "
-                     f"{r['step_s']:.3f} | {slow} | "
-                     f"{'yes' if r['step_s'] <= STEP_TARGET else '**no**'} |")
+        slow = max(r["controls"], key=lambda k: r["controls"][k]["step"])
+        lines.append(f"| `{r['explorer']}` | {r['notebook']} | {r['build_s']:.2f} | "
+                     f"{r['step_s']:.3f} | {r['rebuild_s']:.3f} | "
+                     f"{r['rebuild_s'] / max(r['step_s'], 1e-9):.1f} | {r['revisit_s']:.3f} | "
+                     f"{slow} | {'yes' if r['step_s'] <= STEP_TARGET else '**no**'} |")
     lines += ["", "| self-check | s before | s after | first call s | passes | met |",
               "|---|---|---|---|---|---|"]
     for r in after["checks"]:

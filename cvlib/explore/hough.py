@@ -14,23 +14,42 @@ def line_accumulator(edges):
 
     from cvlib import hough
     from cvlib.explore import interact
+    from matplotlib.collections import LineCollection
+
     from cvlib.plot import hough as hplot, subplots
 
     from cvlib import _validate as v
     edges = v.as_array(edges, "edges", ndim=2) != 0
     points, _ = hough.edge_points(edges)          # once: no control moves them
 
-    def plot(n_theta, rho_step, threshold):
+    def plot(n_theta, rho_step, threshold, fig=None):
         theta = np.linspace(-np.pi / 2, np.pi / 2, n_theta, endpoint=False)
         H, th, rho = hough.hough_lines(points=points, shape=edges.shape, theta=theta,
                                        rho_step=rho_step)
         votes, ts, rs = hough.line_peaks(H, th, rho, threshold=threshold * H.max(),
-                                         min_angle=max(1, n_theta // 18), min_distance=max(1, int(9 / rho_step)))
-        fig, axes = subplots(1, 2, size=(11, 4.2))
-        hplot.accumulator(H, x=np.degrees(th), y=rho, peaks=np.column_stack([rs, np.degrees(ts)]),
-                          ax=axes[0], xlabel="theta (deg)", ylabel="rho (px)",
-                          title=f"{n_theta} x {len(rho)} cells")
-        hplot.lines_overlay(edges, ts, rs, ax=axes[1], title=f"{len(votes)} lines")
+                                         min_angle=max(1, n_theta // 18),
+                                         min_distance=max(1, int(9 / rho_step)))
+        segs = [hough.clip_line(float(t), float(r), edges.shape) for t, r in zip(ts, rs)]
+        segs = [s[:, ::-1] for s in segs if s is not None]          # (x, y) = (col, row)
+        if fig is None:                  # built once; later steps update its artists
+            fig, axes = subplots(1, 2, size=(11, 4.2))
+            hplot.accumulator(H, x=np.degrees(th), y=rho, ax=axes[0], xlabel="theta (deg)",
+                              ylabel="rho (px)")
+            axes[0].plot([], [], "o", markerfacecolor="none", color="cyan", markersize=9)
+            hplot.lines_overlay(edges, [], [], ax=axes[1])
+            axes[1].add_collection(LineCollection([], colors="tab:red", linewidths=1,
+                                                  alpha=0.8))
+        acc, over = fig.axes[0], fig.axes[1]
+        extent = hplot.cell_extent(np.degrees(th), rho)
+        acc.images[0].set_data(np.sqrt(H))
+        acc.images[0].set_extent(extent)
+        acc.images[0].autoscale()
+        acc.set_xlim(extent[:2])
+        acc.set_ylim(extent[2:])
+        acc.lines[0].set_data(np.degrees(ts), rs)
+        acc.set_title(f"{n_theta} x {len(rho)} cells")
+        over.collections[0].set_segments(segs)
+        over.set_title(f"{len(segs)} lines")
         return fig
 
     return interact(

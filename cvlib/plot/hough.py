@@ -51,6 +51,14 @@ def line_duality(points, m_values, *, line=None, theta=None):
     return fig
 
 
+def cell_extent(x, y) -> tuple:
+    """The ``imshow`` extent that centres the accumulator's cells on the parameter values
+    `x` (columns) and `y` (rows, top row first)."""
+    dx = (x[-1] - x[0]) / max(len(x) - 1, 1) / 2
+    dy = (y[-1] - y[0]) / max(len(y) - 1, 1) / 2
+    return (x[0] - dx, x[-1] + dx, y[-1] + dy, y[0] - dy)
+
+
 def accumulator(A, *, x=None, y=None, peaks=None, ax=None, title=None, xlabel=None, ylabel=None,
                 scale="sqrt", cmap="magma"):
     """An accumulator as an image (sqrt-scaled by default), with its peaks circled.
@@ -61,11 +69,7 @@ def accumulator(A, *, x=None, y=None, peaks=None, ax=None, title=None, xlabel=No
     fig, ax = (subplots(size=(5, 4)) if ax is None else (ax.figure, ax))
     A = np.asarray(A, float)
     shown = np.sqrt(A) if scale == "sqrt" else (np.log1p(A) if scale == "log" else A)
-    extent = None
-    if x is not None and y is not None:
-        dx = (x[-1] - x[0]) / max(len(x) - 1, 1) / 2
-        dy = (y[-1] - y[0]) / max(len(y) - 1, 1) / 2
-        extent = (x[0] - dx, x[-1] + dx, y[-1] + dy, y[0] - dy)
+    extent = None if x is None or y is None else cell_extent(x, y)
     im = ax.imshow(shown, cmap=cmap, aspect="auto", extent=extent, interpolation="nearest")
     fig.colorbar(im, ax=ax, shrink=0.8, label=f"{scale}(votes)" if scale != "linear" else "votes")
     if peaks is not None and len(peaks):
