@@ -10,7 +10,9 @@ cases, or the notebooks alone, without running everything again), ``--report`` (
 RESULTS.md from results.json), ``--interaction`` (only the interaction timings: explorer steps
 and self-checks, into interaction.json and the "Interaction" section of RESULTS.md; with
 ``--only``, just the explorers whose name contains it; ``--interaction-baseline`` makes this
-run the "before" column).
+run the "before" column), ``--startup`` (only the browser timings of ``bench/startup.py``: `make
+lab` to a rendered front page, and an explorer step through the real widget in Chromium, into
+startup.json and the "Start-up and browser" section of RESULTS.md).
 """
 from __future__ import annotations
 
@@ -136,6 +138,7 @@ def main(argv=None) -> int:
     p.add_argument("--report", action="store_true")
     p.add_argument("--interaction", action="store_true")
     p.add_argument("--interaction-baseline", action="store_true")
+    p.add_argument("--startup", action="store_true")
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -147,6 +150,12 @@ def main(argv=None) -> int:
         interaction.write_section(result, out / "RESULTS.md")
         print(f"wrote {out / 'interaction.json'} and the Interaction section of "
               f"{out / 'RESULTS.md'}")
+        return 0
+    if args.startup:
+        from . import startup
+        result = startup.run(out / "startup.json")
+        startup.write_section(result, out / "RESULTS.md")
+        print(f"wrote {out / 'startup.json'} and the Start-up section of {out / 'RESULTS.md'}")
         return 0
     if args.report:
         result = _merge(json.loads((out / "results.json").read_text()), None)
