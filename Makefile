@@ -66,7 +66,7 @@ lab: venv
 	@$(BIN)/python tools/lab.py
 
 lab-edit: venv
-	@$(BIN)/python tools/lab.py --edit-book
+	@$(BIN)/python tools/lab.py --edit-book --all-extensions
 
 reset-book:
 	rm -rf my-notebooks

@@ -7,6 +7,8 @@ step through the real widget.
   Times from the start: the URL printed (Python and the launcher loaded), the server answering
   (``/api/status``), Lab's shell drawn (its JavaScript and extensions loaded), the front page's
   cells rendered (the reader can read), and its kernel idle.
+  Each start alternates with one of ``tools/lab.py --all-extensions`` (every extension
+  installed, as before the start-up was trimmed): an A/B on the same machine state.
 * Explorer step: a notebook of two cells (the Hough line explorer on the edges of
   ``cvlib.data.camera()``, as in ``book/ch04_2_hough.ipynb``) is run in that Lab; then the
   explorer's first slider is moved one step with the keyboard (its handle focused, Right or
@@ -78,12 +80,12 @@ def _env(settings: Path, workspaces: Path) -> dict:
 class _Lab:
     """tools/lab.py in a process group of its own, with the moments of its start-up."""
 
-    def __init__(self, env: dict):
+    def __init__(self, env: dict, extra=()):
         self.log = WORK / "lab.log"
         self.t0 = time.monotonic()
         self.proc = subprocess.Popen(
             [str(ROOT / ".venv" / "bin" / "python"), str(ROOT / "tools" / "lab.py"),
-             "--no-browser"], cwd=ROOT, env=env, stdout=open(self.log, "wb"),
+             "--no-browser", *extra], cwd=ROOT, env=env, stdout=open(self.log, "wb"),
             stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True)
         self.url = self.base = self.token = None
         self.printed = self.serving = None
@@ -125,9 +127,9 @@ class _Lab:
             self.proc.wait(timeout=20)
 
 
-def _front_page(browser, env: dict) -> dict:
+def _front_page(browser, env: dict, extra=()) -> dict:
     """One start of Lab and its front page; the moments in seconds from the start."""
-    lab = _Lab(env)
+    lab = _Lab(env, extra)
     try:
         page = browser.new_page()
         page.goto(lab.url)
@@ -218,11 +220,12 @@ def run(path: Path, runs: int = 3, repeats: int = 7, log=print) -> dict:
         browser = pw.chromium.launch_persistent_context(
             profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
             viewport={"width": 1280, "height": 900}, device_scale_factor=1)
-        starts = []
-        for k in range(runs):
-            starts.append(_front_page(browser, env))
-            log(f"  front page {k + 1}: " + ", ".join(f"{n} {s:.1f}"
-                                                      for n, s in starts[-1].items()))
+        starts, every = [], []
+        for k in range(runs):                 # A/B: a reader's Lab, then every extension
+            for runs_, extra in ((starts, ()), (every, ("--all-extensions",))):
+                runs_.append(_front_page(browser, env, extra))
+                log(f"  front page {k + 1} {' '.join(extra) or '(make lab)'}: "
+                    + ", ".join(f"{n} {s:.1f}" for n, s in runs_[-1].items()))
         steps = _explorer_steps(browser, env, repeats)
         log(f"  explorer step in Chromium: median {statistics.median(steps['step']):.3f} s, "
             f"as before {statistics.median(steps['rebuild']):.3f} s")
@@ -233,7 +236,7 @@ def run(path: Path, runs: int = 3, repeats: int = 7, log=print) -> dict:
         shutil.rmtree(settings, ignore_errors=True)
         shutil.rmtree(workspaces, ignore_errors=True)
     result = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"), load_average=os.getloadavg()[0],
-                  front_page=starts, explorer_step=steps)
+                  front_page=starts, front_page_all_extensions=every, explorer_step=steps)
     path.write_text(json.dumps(result, indent=1) + "\n")
     return result
 
@@ -254,9 +257,13 @@ def markdown(result: dict) -> list[str]:
              f"{result['load_average']:.1f} on 2 cores (seconds, median of {len(starts)} "
              f"starts, with the venv ready; a fresh Lab workspace each time).", "",
              "| from the start of `make lab` until | median s | runs |", "|---|---|---|"]
+    every = result.get("front_page_all_extensions") or []
+    lines[-2:] = ["| from the start of `make lab` until | median s | runs | every extension "
+                  "loaded (`--all-extensions`), alternating: median s |", "|---|---|---|---|"]
     for key, label in names:
         lines.append(f"| {label} | {med([s[key] for s in starts]):.1f} | "
-                     + ", ".join(f"{s[key]:.1f}" for s in starts) + " |")
+                     + ", ".join(f"{s[key]:.1f}" for s in starts) + " | "
+                     + (f"{med([s[key] for s in every]):.1f}" if every else "—") + " |")
     lines += ["", f"Explorer step in Chromium through the real widget (the Hough line explorer; "
               f"one keyboard step of its first slider until the new figure has loaded in the "
               f"page; median of {len(step)}): **{med(step):.3f} s** (target {STEP_TARGET:g} s); "

@@ -15,6 +15,12 @@ for maintainers who edit the book itself.
 
 Kernels started from this Lab run ``import cvlib.checks`` first, so a self-check cell
 (``cvlib.check("2.1")``) works on its own after a kernel restart.
+
+**Start-up.** A reader's Lab loads only what reading and working the book needs: the server
+extensions for authoring (jupytext, the language-server bridge, MathJax for the site) and
+the front-end plugins nobody reading the book uses (jupytext's, the language-server client,
+the debugger, the extension manager) are left out (``bench/startup.py`` measures the
+difference). ``--all-extensions`` (``make lab-edit`` passes it) loads everything installed.
 """
 import json
 import os
@@ -105,28 +111,43 @@ def kernel_dir() -> Path:
     return spec
 
 
-def lab_settings() -> None:
+#: Server extensions a reader's Lab does not load (see the module's docstring).
+SERVER_OFF = ("jupyter_server_mathjax", "jupyterlab_jupytext", "jupyter_lsp")
+#: Front-end plugins (packages) a reader's Lab does not load.
+PLUGINS_OFF = ("jupyterlab-jupytext", "@jupyterlab/lsp-extension",
+               "@jupyterlab/debugger-extension", "@jupyterlab/extensionmanager-extension")
+
+
+def lab_settings(all_extensions: bool = False) -> None:
     """Lab's overrides (no news, long code lines wrapped): tools/lab-overrides.json, copied to
-    where Lab reads it whenever it changed (`make venv` copies it too)."""
-    target = Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings" / "overrides.json"
+    where Lab reads it whenever it changed (`make venv` copies it too); and the page config
+    that leaves out :data:`PLUGINS_OFF` (unless `all_extensions`)."""
+    settings = Path(sys.prefix) / "share" / "jupyter" / "lab" / "settings"
+    target = settings / "overrides.json"
     source = ROOT / "tools" / "lab-overrides.json"
     if source.is_file() and (not target.is_file() or target.read_bytes() != source.read_bytes()):
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(source, target)
+    page = settings / "page_config.json"
+    settings.mkdir(parents=True, exist_ok=True)
+    page.write_text(json.dumps({"disabledExtensions": [] if all_extensions else
+                                list(PLUGINS_OFF)}, indent=1) + "\n")
 
 
 def main() -> None:
-    lab_settings()
     argv = sys.argv[1:]
     edit = "--edit-book" in argv
-    argv = [a for a in argv if a != "--edit-book"]
+    every = "--all-extensions" in argv
+    argv = [a for a in argv if a not in ("--edit-book", "--all-extensions")]
+    lab_settings(every)
     port, token = free_port(), secrets.token_hex(16)
     page = "lab/tree/book/index.ipynb"
     args = [f"--ServerApp.root_dir={ROOT}",
             f"--ServerApp.port={port}", "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",
-            f"--IdentityProvider.token={token}", f"--ServerApp.default_url=/{page}",
-            # installed for the static site's MathJax; Lab has its own
-            "--ServerApp.jpserver_extensions=jupyter_server_mathjax=False"]
+            f"--IdentityProvider.token={token}", f"--ServerApp.default_url=/{page}"]
+    # MathJax's server extension is installed for the static site (Lab has its own)
+    off = SERVER_OFF[:1] if every else SERVER_OFF
+    args += [f"--ServerApp.jpserver_extensions={name}=False" for name in off]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         args.append("--allow-root")
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):

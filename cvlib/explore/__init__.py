@@ -99,6 +99,37 @@ class _Layout:
         return box
 
 
+def show_images(fig, imgs, titles, **kwargs):
+    """The figure of ``cvlib.plot.images(imgs, titles, **kwargs)``, updated in place.
+
+    With `fig` None it draws it; given the figure it drew for the same number of images, it
+    puts the new arrays and titles into its panels (``set_data``; the colour scale follows the
+    new data unless ``vmin``/``vmax`` fix it), which is what an explorer's ``plot(..., fig)``
+    returns to be redrawn without building a figure.
+    """
+    import numpy as np
+
+    from ..plot import images
+
+    panels = [] if fig is None else [ax for ax in fig.axes if ax.images]
+    if len(panels) != len(imgs):
+        return images(imgs, titles, **kwargs)
+    fixed = kwargs.get("vmin") is not None or kwargs.get("vmax") is not None
+    for ax, img, title in zip(panels, imgs, titles):
+        arr = np.asarray(img)
+        shown = ax.images[0]
+        boolean = arr.dtype == bool
+        if boolean:
+            arr = arr.astype(np.uint8)          # as cvlib.plot.image shows it (0 to 1)
+        if arr.shape[:2] != shown.get_array().shape[:2]:
+            shown.set_extent((-0.5, arr.shape[1] - 0.5, arr.shape[0] - 0.5, -0.5))
+        shown.set_data(arr)
+        if not fixed and not boolean:
+            shown.autoscale()
+        ax.set_title(title)
+    return fig
+
+
 def _explorer_class():
     import ipywidgets as w
 

@@ -4,7 +4,7 @@ Ballard & Brown §2.2.5, Fig. 2.8.
 """
 from __future__ import annotations
 
-from . import interact
+from . import interact, show_images
 from .. import _validate as _v
 
 __all__ = ["transforms", "ihs_edit"]
@@ -51,15 +51,15 @@ def ihs_edit(img=None):
     import ipywidgets as w
     import numpy as np
     from ..color import spaces as cs
-    from ..plot import images
     rgb = _image(img)
     ihs = cs.rgb2ihs(rgb, undefined_hue=0.0)
 
-    def show(hue_shift, saturation):
+    def show(hue_shift, saturation, fig=None):
         t = ihs.copy()
         t[..., 1] = (t[..., 1] + np.deg2rad(hue_shift)) % (2 * np.pi)
         t[..., 2] = np.clip(t[..., 2] * saturation, 0, 1)
-        return images([rgb, np.clip(cs.ihs2rgb(t), 0, 1)], ["original", "edited in IHS"])
+        return show_images(fig, [rgb, np.clip(cs.ihs2rgb(t), 0, 1)],
+                           ["original", "edited in IHS"])
     return interact(show,
                     hue_shift=w.FloatSlider(value=0, min=-180, max=180, step=5,
                                             description="hue shift (deg)"),

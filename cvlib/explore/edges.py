@@ -9,9 +9,8 @@ from .. import data
 from ..edges import relaxation as edge_relaxation, operators as edges
 from ..edges.cracks import crack_edges
 from ..edges.evaluation import edge_magnitude
-from ..plot import images
 from ..plot.cracks import relaxation_history
-from . import interact
+from . import interact, show_images
 
 _IMAGES = ("camera", "coins", "brick", "text", "moon")
 
@@ -28,12 +27,12 @@ def operators():
     (§3.3.2); see the magnitude and the thresholded edge map."""
     import ipywidgets as w
 
-    def plot(image, operator, noise, percentile):
+    def plot(image, operator, noise, percentile, fig=None):
         f = _grey(image) + noise * np.random.default_rng(0).normal(size=(256, 256))
         mag, _ = edge_magnitude(f, operator)
         edge_map = edges.threshold(mag, percentile=percentile)
-        return images([f, mag, edge_map], [image, f"{operator} magnitude",
-                                           f"top {100 - percentile:.0f}% ({edge_map.sum()} px)"])
+        return show_images(fig, [f, mag, edge_map], [image, f"{operator} magnitude",
+                           f"top {100 - percentile:.0f}% ({edge_map.sum()} px)"])
 
     return interact(
         plot,

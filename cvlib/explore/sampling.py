@@ -4,7 +4,7 @@ Ballard & Brown §2.2.6, Figs. 2.9, 2.10.
 """
 from __future__ import annotations
 
-from . import interact
+from . import interact, show_images
 
 __all__ = ["resolution", "aliasing"]
 
@@ -24,11 +24,13 @@ def resolution(img=None):
         v.as_image(img, "img")                   # checked; its dtype is kept (bits)
     img = data.camera() if img is None else np.asarray(img)
 
-    def show(N, bits, method):
+    def show(N, bits, method, fig=None):
         small = sampling.resample_to(img.astype(float), N, method)
         q = sampling.quantize(small / 255.0, bits, "stretch")
-        return image(q, title=f"N = {N}, m = {bits} bits ({sampling.storage_bytes(N, bits)} bytes)",
-                     vmin=0, vmax=1)
+        title = f"N = {N}, m = {bits} bits ({sampling.storage_bytes(N, bits)} bytes)"
+        if fig is None:
+            return image(q, title=title, vmin=0, vmax=1)
+        return show_images(fig, [q], [title], vmin=0, vmax=1)
     return interact(show,
                     N=w.SelectionSlider(options=[16, 32, 64, 128, 256, 512], value=64,
                                         description="N"),
@@ -45,14 +47,13 @@ def aliasing():
     import ipywidgets as w
     from .. import data
     from ..sampling import digital as sampling
-    from ..plot import images
     zp = data.zone_plate(size=512)
 
-    def show(factor, prefilter):
+    def show(factor, prefilter, fig=None):
         pf = None if prefilter == "none" else prefilter
         out = sampling.downsample(zp, factor, "decimate", prefilter=pf)
-        return images([zp, sampling.replicate(out, factor)],
-                      ["zone plate", f"every {factor}th sample, prefilter {prefilter}"])
+        return show_images(fig, [zp, sampling.replicate(out, factor)],
+                           ["zone plate", f"every {factor}th sample, prefilter {prefilter}"])
     return interact(show,
                     factor=w.IntSlider(value=4, min=1, max=16, description="factor"),
                     prefilter=w.Dropdown(options=["none", "gaussian", "box"], value="none",

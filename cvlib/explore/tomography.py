@@ -4,7 +4,7 @@ Ballard & Brown §2.3.3, Fig. 2.30.
 """
 from __future__ import annotations
 
-from . import interact
+from . import interact, show_images
 
 __all__ = ["reconstruction"]
 
@@ -18,12 +18,11 @@ def reconstruction(size: int = 100):
     import numpy as np
     from .. import _validate as v, data, tomography as tm
     from ..sampling import digital as sampling
-    from ..plot import images
     size = v.choice(size, "size", (50, 80, 100, 200, 400))   # sides that divide the phantom's
     big = data.shepp_logan_phantom()
     truth = sampling.downsample(big, big.shape[0] // size)
 
-    def show(n_views, method):
+    def show(n_views, method, fig=None):
         th = np.linspace(0, 180, n_views, endpoint=False)
         g = tm.radon(truth, th)
         if method == "summation":
@@ -34,8 +33,8 @@ def reconstruction(size: int = 100):
         else:
             rec = tm.fbp(g, th, kernel=method.split()[-1])
         err = tm.compare(rec, truth)
-        return images([truth, rec], ["phantom", f"{method}, {n_views} views: rmse "
-                                                f"{err['rmse']:.3f}"], vmin=0, vmax=1)
+        return show_images(fig, [truth, rec], ["phantom", f"{method}, {n_views} views: rmse "
+                                                      f"{err['rmse']:.3f}"], vmin=0, vmax=1)
     return interact(show,
                     n_views=w.IntSlider(value=30, min=2, max=180, description="views"),
                     method=w.Dropdown(options=["summation", "direct Fourier", "FBP book",
