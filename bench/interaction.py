@@ -200,24 +200,27 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
 
 
 NOTES = [
-    "Reading the columns: both runs were on the shared 2-core machine with other engineers' "
-    "jobs (load about 11 for the before run, about 6 for the after run); the same step varies 2-3x with the load between runs, so before/after "
-    "across runs is not an A/B. Measured A/B in one process (same figure, alternating): the "
-    "explorer redraw now draws a laid-out figure once instead of the inline backend's twice "
-    "(`bbox_inches=\"tight\"` measures with a full draw first), 1.15-1.33x faster rendering "
-    "(Hough lines 1.15x, perspective 1.33x, light source 1.20x).",
-    "What was changed: `cvlib.explore.interact` renders the PNG itself (one draw, figure closed "
-    "after); the Hough line explorer computes its edge points once and the circle explorer its "
-    "vote threshold once; expensive sliders (Hough theta bins / rho bin / radii, Chow-Kaneko "
-    "block and overlap, split-and-merge T, Horn-Schunck lambda and iterations) redraw on "
-    "release (`continuous_update=False`), so a drag costs one step, not one per position.",
-    "What stays: for almost every explorer the step is matplotlib drawing the figure (profile "
-    "of the Hough line step: 82% in `savefig`, 40% of that in constrained layout), not the "
-    "algorithm; meeting 0.3 s at this load needs figures updated in place (`set_data` on the "
-    "existing artists, a persistent canvas) - not done yet. Algorithm-bound: "
-    "`split_merge.homogeneity` with the pairs predicate (Eq. 5.7, tens of seconds: "
-    "`cvlib.regions.split_merge`, not in this explorer) and `threshold.chow_kaneko` (seconds "
-    "per step in `cvlib.threshold.chow_kaneko`); both now update on release only.",
+    "How a step is drawn now (`cvlib.explore.interact`): the live view at 72 dpi (the stored "
+    "default figure, for the book and the site, at the figure's 100 dpi); the layout computed "
+    "once per figure structure and kept (a laid-out figure is otherwise drawn twice per "
+    "`savefig`: constrained layout was 40% of a Hough step); one draw per step; zlib level 1 "
+    "for the live PNG; explorers whose `plot` takes `fig` update their artists in place "
+    "(`set_data`, `set_segments`, `set_title`: Hough lines and every explorer drawn with "
+    "`cvlib.explore.show_images`); and every combination of control values already shown is "
+    "cached (48 PNGs per explorer), so a revisit costs nothing.",
+    "Reading the columns: \"as before\" is measured in the same process, alternating with "
+    "\"step\", on the same explorer and values: the ratio is an A/B that the machine's load "
+    "(7 other engineers' jobs on 2 cores, load average 15-25 during this run) affects "
+    "equally; the absolute seconds are several times what a quiet machine gives (the previous "
+    "run, at load 6, had the Hough line step at 0.66 s drawn as before).",
+    "Algorithm-bound, not drawing: `split_merge.homogeneity` with the pairs predicate (Eq. 5.7 "
+    "must visit the union's pixels for every tested pair; seconds per step even at 64²; T "
+    "updates on release), `threshold.chow_kaneko` (its per-block mixture fits) and "
+    "`texture_gradient.vanishing_point_hough` (the second-stage accumulator). The std "
+    "predicate of split-and-merge now tests unions from the regions' moments (count, sum, sum "
+    "of squares): the same partition as `H_std`'s pixel test (tests/test_explore_interact.py), "
+    "5.7x faster at 64². Precomputing these over their controls' ranges at build time would "
+    "take minutes (the ranges have 60-120 combinations of seconds each), so it was not done.",
     "Self-checks are all far under 1 s once cvlib is imported (these timings are warm: the "
     "1.7 s a reader sees for the first `cvlib.check` in a fresh kernel is mostly importing "
     "cvlib and the chapter's dependencies).",

@@ -12,11 +12,20 @@ import cvlib.explore as explore  # noqa: E402
 from cvlib.plot import images, subplots  # noqa: E402
 
 
+SHOWN = []
+
+
+@pytest.fixture(autouse=True)
+def _capture(monkeypatch):
+    """What the live view displays (outside a kernel an Output widget captures nothing)."""
+    import IPython.display
+    SHOWN.clear()
+    monkeypatch.setattr(IPython.display, "display", lambda x, *a, **k: SHOWN.append(x))
+
+
 def _shown(box):
     """The PNG bytes the live view shows now."""
-    (out,) = box.children[1].outputs
-    import base64
-    return base64.b64decode(out["data"]["image/png"])
+    return SHOWN[-1].data
 
 
 def _size(png: bytes):
@@ -156,7 +165,7 @@ def test_the_explorers_std_predicate_merges_as_h_std_does():
 
     cam = ndi.uniform_filter(data.camera().astype(float), 4)[::8, ::8][:32, :32]
     noise = np.random.default_rng(3).normal(100, 12, (24, 24))
-    for f, T in ((cam, 40.0), (noise, 48.0)):
+    for f, T in ((cam, 16.0), (noise, 40.0)):
         fast = regions.split_and_merge(f, H=_std_summarised(T), start_level=8)
         slow = regions.split_and_merge(f, H=regions.H_std(T / 4), start_level=8)
         assert fast.max() > 1
