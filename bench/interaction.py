@@ -116,6 +116,9 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
         cells = _code_cells(nb)
         if not any("cvlib.explore." in c for c in cells):
             continue
+        if only and not any(f"cvlib.explore.{o}" in c or (o in c and "cvlib.explore." in c)
+                            for c in cells for o in only):
+            continue                          # none of the explorers asked for is here
         ns: dict = {"__name__": "__main__"}
         try:
             for src in cells:
