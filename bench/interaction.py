@@ -278,15 +278,20 @@ def markdown(result: dict) -> list[str]:
     return lines + [""] + [f"- {n}" for n in NOTES]
 
 
+def replace_section(results_md: Path, lines: list[str]) -> None:
+    """Replace the section of `results_md` whose heading is ``lines[0]`` (or append it)."""
+    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
+    old = text.rstrip("\n").split("\n")
+    if lines[0] in old:
+        start = old.index(lines[0])
+        end = next((i for i in range(start + 1, len(old)) if old[i].startswith("## ")),
+                   len(old))
+        old[start:end] = lines + ([""] if end < len(old) else [])
+    else:
+        old += [""] + lines
+    results_md.write_text("\n".join(old) + "\n")
+
+
 def write_section(result: dict, results_md: Path) -> None:
     """Replace (or append) the "## Interaction" section of `results_md`."""
-    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
-    lines = text.rstrip("\n").split("\n")
-    if "## Interaction" in lines:
-        start = lines.index("## Interaction")
-        end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")),
-                   len(lines))
-        lines[start:end] = markdown(result) + ([""] if end < len(lines) else [])
-    else:
-        lines += [""] + markdown(result)
-    results_md.write_text("\n".join(lines) + "\n")
+    replace_section(results_md, markdown(result))

@@ -274,14 +274,5 @@ def markdown(result: dict) -> list[str]:
 
 def write_section(result: dict, results_md: Path) -> None:
     """Replace (or append) the "## Start-up and browser" section of `results_md`."""
-    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
-    lines = text.rstrip("\n").split("\n")
-    head = "## Start-up and browser"
-    if head in lines:
-        start = lines.index(head)
-        end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")),
-                   len(lines))
-        lines[start:end] = markdown(result) + ([""] if end < len(lines) else [])
-    else:
-        lines += [""] + markdown(result)
-    results_md.write_text("\n".join(lines) + "\n")
+    from .interaction import replace_section
+    replace_section(results_md, markdown(result))
