@@ -256,6 +256,9 @@ def markdown(result: dict) -> list[str]:
              f"**{met} of {len(steps)} explorers meet {STEP_TARGET} s**; a step is "
              f"{statistics.median(ratios):.1f}x faster than drawn as before (median; "
              f"{ratios[0]:.1f}x-{ratios[-1]:.1f}x)." if ratios else "", "",
+             (f"Not measured in this run (cut short by the time available at this load): "
+              + ", ".join(f"`{m}`" for m in after["missing"]) + "." if after.get("missing")
+              else ""), "",
              "| explorer | notebook | build s | step s | as before s | x faster | revisit s "
              "| slowest control | met |", "|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(after["explorers"], key=lambda r: r["explorer"]):
