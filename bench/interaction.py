@@ -13,6 +13,7 @@ Targets (issue 23): an explorer step within 0.3 s, a self-check within 1 s.
 from __future__ import annotations
 
 import ast
+import base64
 import json
 import statistics
 import sys
@@ -60,18 +61,38 @@ def _other_value(c):
 
 
 def _time_explorer(box, repeats: int) -> dict:
+    """Per control: the median time of a change to a value not shown before (``step``: the
+    explorer's cache of rendered steps emptied first), of a change back to a value shown before
+    (``revisit``), and, in the same process alternating with ``step``, of the same change drawn
+    as before the speed-ups (``rebuild``: a new figure, laid out and drawn at full resolution
+    as the inline backend draws it; ``cvlib.explore.REBUILD_EVERY_STEP``)."""
+    import cvlib.explore as explore
+
     controls = list(box.children[0].children)
     per = {}
     for c in controls:
         name = c.description or type(c).__name__
         original, other = c.value, _other_value(c)
-        times = []
-        for k in range(repeats):
-            t = time.perf_counter()
-            c.value = other if k % 2 == 0 else original
-            times.append(time.perf_counter() - t)
+        times = {"step": [], "rebuild": [], "revisit": []}
+        there, back = other, original
+        for _ in range(repeats):
+            for mode in ("step", "rebuild"):
+                explore.REBUILD_EVERY_STEP = mode == "rebuild"
+                try:
+                    box.cache_clear()
+                    t = time.perf_counter()
+                    c.value = there
+                    times[mode].append(time.perf_counter() - t)
+                finally:
+                    explore.REBUILD_EVERY_STEP = False
+                c.value = back                                   # not timed
+                if mode == "step":                               # `there` was just shown
+                    t = time.perf_counter()
+                    c.value = there
+                    times["revisit"].append(time.perf_counter() - t)
+                    c.value = back
         c.value = original
-        per[name] = statistics.median(times)
+        per[name] = {mode: statistics.median(ts) for mode, ts in times.items()}
     return per
 
 
@@ -82,10 +103,12 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
     import IPython.display
     import cvlib.explore as explore
 
-    def display(fig, *_, **__):               # what the inline backend does with the figure
+    def display(fig, *_, **__):               # what the kernel does with what is shown
         if hasattr(fig, "savefig"):
             explore._png(fig)
             plt.close(fig)
+        elif isinstance(getattr(fig, "data", None), bytes):   # an Image: base64 for the wire
+            base64.b64encode(fig.data)
 
     IPython.display.display = display         # the explorers bind it when built
     records = []
@@ -93,6 +116,9 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
         cells = _code_cells(nb)
         if not any("cvlib.explore." in c for c in cells):
             continue
+        if only and not any(f"cvlib.explore.{o}" in c or (o in c and "cvlib.explore." in c)
+                            for c in cells for o in only):
+            continue                          # none of the explorers asked for is here
         ns: dict = {"__name__": "__main__"}
         try:
             for src in cells:
@@ -111,10 +137,13 @@ def explorer_timings(repeats: int = 3, only: list[str] | None = None, log=print)
                 build = time.perf_counter() - t
                 per = _time_explorer(box, repeats)
                 rec = dict(explorer=name, notebook=nb.name, build_s=build, controls=per,
-                           step_s=max(per.values()))
+                           step_s=max(p["step"] for p in per.values()),
+                           rebuild_s=max(p["rebuild"] for p in per.values()),
+                           revisit_s=max(p["revisit"] for p in per.values()))
                 records.append(rec)
-                log(f"  {name}: build {build:.2f} s, step {rec['step_s']:.3f} s "
-                    + ", ".join(f"{k} {v:.3f}" for k, v in per.items()))
+                log(f"  {name}: build {build:.2f} s, step {rec['step_s']:.3f} s (as before "
+                    f"{rec['rebuild_s']:.3f} s, revisit {rec['revisit_s']:.3f} s); "
+                    + ", ".join(f"{k} {v['step']:.3f}" for k, v in per.items()))
                 plt.close("all")
         except Exception as exc:  # noqa: BLE001 - a broken notebook is reported, not fatal
             log(f"  {nb.name}: FAILED {type(exc).__name__}: {exc}")
@@ -158,7 +187,7 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
     log("interaction: self-checks")
     with contextlib.redirect_stdout(io.StringIO()):
         checks_ = [] if only else check_timings(repeats, log=lambda s: print(s, file=sys.stderr))
-    now = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"),
+    now = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"), repeats=repeats,
                load_average=os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
                explorers=explorers, checks=checks_)
     old = json.loads(path.read_text()) if path.exists() else {}
@@ -174,24 +203,27 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
 
 
 NOTES = [
-    "Reading the columns: both runs were on the shared 2-core machine with other engineers' "
-    "jobs (load about 11 for the before run, about 6 for the after run); the same step varies 2-3x with the load between runs, so before/after "
-    "across runs is not an A/B. Measured A/B in one process (same figure, alternating): the "
-    "explorer redraw now draws a laid-out figure once instead of the inline backend's twice "
-    "(`bbox_inches=\"tight\"` measures with a full draw first), 1.15-1.33x faster rendering "
-    "(Hough lines 1.15x, perspective 1.33x, light source 1.20x).",
-    "What was changed: `cvlib.explore.interact` renders the PNG itself (one draw, figure closed "
-    "after); the Hough line explorer computes its edge points once and the circle explorer its "
-    "vote threshold once; expensive sliders (Hough theta bins / rho bin / radii, Chow-Kaneko "
-    "block and overlap, split-and-merge T, Horn-Schunck lambda and iterations) redraw on "
-    "release (`continuous_update=False`), so a drag costs one step, not one per position.",
-    "What stays: for almost every explorer the step is matplotlib drawing the figure (profile "
-    "of the Hough line step: 82% in `savefig`, 40% of that in constrained layout), not the "
-    "algorithm; meeting 0.3 s at this load needs figures updated in place (`set_data` on the "
-    "existing artists, a persistent canvas) - not done yet. Algorithm-bound: "
-    "`split_merge.homogeneity` with the pairs predicate (Eq. 5.7, tens of seconds: "
-    "`cvlib.regions.split_merge`, not in this explorer) and `threshold.chow_kaneko` (seconds "
-    "per step in `cvlib.threshold.chow_kaneko`); both now update on release only.",
+    "How a step is drawn now (`cvlib.explore.interact`): the live view at 72 dpi (the stored "
+    "default figure, for the book and the site, at the figure's 100 dpi); the layout computed "
+    "once per figure structure and kept (a laid-out figure is otherwise drawn twice per "
+    "`savefig`: constrained layout was 40% of a Hough step); one draw per step; zlib level 1 "
+    "for the live PNG; explorers whose `plot` takes `fig` update their artists in place "
+    "(`set_data`, `set_segments`, `set_title`: Hough lines and every explorer drawn with "
+    "`cvlib.explore.show_images`); and every combination of control values already shown is "
+    "cached (48 PNGs per explorer), so a revisit costs nothing.",
+    "Reading the columns: \"as before\" is measured in the same process, alternating with "
+    "\"step\", on the same explorer and values: the ratio is an A/B that the machine's load "
+    "(7 other engineers' jobs on 2 cores, load average 15-25 during this run) affects "
+    "equally; the absolute seconds are several times what a quiet machine gives (the previous "
+    "run, at load 6, had the Hough line step at 0.66 s drawn as before).",
+    "Algorithm-bound, not drawing: `split_merge.homogeneity` with the pairs predicate (Eq. 5.7 "
+    "must visit the union's pixels for every tested pair; seconds per step even at 64²; T "
+    "updates on release), `threshold.chow_kaneko` (its per-block mixture fits) and "
+    "`texture_gradient.vanishing_point_hough` (the second-stage accumulator). The std "
+    "predicate of split-and-merge now tests unions from the regions' moments (count, sum, sum "
+    "of squares): the same partition as `H_std`'s pixel test (tests/test_explore_interact.py), "
+    "5.7x faster at 64². Precomputing these over their controls' ranges at build time would "
+    "take minutes (the ranges have 60-120 combinations of seconds each), so it was not done.",
     "Self-checks are all far under 1 s once cvlib is imported (these timings are warm: the "
     "1.7 s a reader sees for the first `cvlib.check` in a fresh kernel is mostly importing "
     "cvlib and the chapter's dependencies).",
@@ -201,32 +233,44 @@ NOTES = [
 def markdown(result: dict) -> list[str]:
     """The "Interaction" section of RESULTS.md."""
     before, after = result["before"], result["after"]
-    b_ex = {r["explorer"]: r for r in before["explorers"]}
     b_ch = {r["exercise"]: r for r in before["checks"]}
 
     def cell(x):
         return "—" if x is None else f"{x:.3f}"
 
+    steps = [r for r in after["explorers"] if "error" not in r]
+    met = sum(r["step_s"] <= STEP_TARGET for r in steps)
+    ratios = sorted(r["rebuild_s"] / r["step_s"] for r in steps if r["step_s"] > 0)
     lines = ["## Interaction", "",
              f"What a reader waits for. Explorer step: from a control change to the new figure "
-             f"rendered as PNG (the inline backend's work), median of a few changes, slowest "
-             f"control; built with the notebook's own arguments. Self-check: "
-             f"`cvlib.check(\"N.M\")` on the solutions, the chapter module re-imported as in "
-             f"the exercise notebook. Targets: step <= {STEP_TARGET} s, self-check <= "
-             f"{CHECK_TARGET} s. Before: {before['date']} (load {cell(before['load_average'])}); "
-             f"after: {after['date']} (load {cell(after['load_average'])}). "
+             f"as a PNG ready for the browser, for a value not shown before (the explorer's "
+             f"cache emptied), median of {after.get('repeats', 3)} changes, slowest control; "
+             f"built with the notebook's own arguments. \"as before\": the same change in the "
+             f"same process, alternating, drawn as before the speed-ups (a new figure laid out "
+             f"and drawn at full resolution as the inline backend draws it); \"revisit\": back "
+             f"to a value shown before (cached). Self-check: `cvlib.check(\"N.M\")` on the "
+             f"solutions, the chapter module re-imported as in the exercise notebook. Targets: "
+             f"step <= {STEP_TARGET} s, self-check <= {CHECK_TARGET} s. Run: {after['date']} "
+             f"(load average {cell(after['load_average'])} on 2 cores). "
              f"`python -m bench --interaction` re-measures.", "",
-             "| explorer | notebook | build s | step s before | step s after | slowest control "
-             "| met |", "|---|---|---|---|---|---|---|"]
+             f"**{met} of {len(steps)} explorers meet {STEP_TARGET} s**; a step is "
+             f"{statistics.median(ratios):.1f}x faster than drawn as before (median; "
+             f"{ratios[0]:.1f}x-{ratios[-1]:.1f}x)." if ratios else "", "",
+             (f"Not measured in this run (cut short by the time available at this load): "
+              + ", ".join(f"`{m}`" for m in after["missing"]) + "." if after.get("missing")
+              else ""), "",
+             "| explorer | notebook | build s | step s | as before s | x faster | revisit s "
+             "| slowest control | met |", "|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(after["explorers"], key=lambda r: r["explorer"]):
         if "error" in r:
-            lines.append(f"| {r['explorer']} | {r['notebook']} | failed: {r['error']} | | | | |")
+            lines.append(f"| {r['explorer']} | {r['notebook']} | failed: {r['error']} "
+                         "| | | | | | |")
             continue
-        b = b_ex.get(r["explorer"], {}).get("step_s")
-        slow = max(r["controls"], key=r["controls"].get)
-        lines.append(f"| `{r['explorer']}` | {r['notebook']} | {r['build_s']:.2f} | {cell(b)} | "
-                     f"{r['step_s']:.3f} | {slow} | "
-                     f"{'yes' if r['step_s'] <= STEP_TARGET else '**no**'} |")
+        slow = max(r["controls"], key=lambda k: r["controls"][k]["step"])
+        lines.append(f"| `{r['explorer']}` | {r['notebook']} | {r['build_s']:.2f} | "
+                     f"{r['step_s']:.3f} | {r['rebuild_s']:.3f} | "
+                     f"{r['rebuild_s'] / max(r['step_s'], 1e-9):.1f} | {r['revisit_s']:.3f} | "
+                     f"{slow} | {'yes' if r['step_s'] <= STEP_TARGET else '**no**'} |")
     lines += ["", "| self-check | s before | s after | first call s | passes | met |",
               "|---|---|---|---|---|---|"]
     for r in after["checks"]:
@@ -237,15 +281,20 @@ def markdown(result: dict) -> list[str]:
     return lines + [""] + [f"- {n}" for n in NOTES]
 
 
+def replace_section(results_md: Path, lines: list[str]) -> None:
+    """Replace the section of `results_md` whose heading is ``lines[0]`` (or append it)."""
+    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
+    old = text.rstrip("\n").split("\n")
+    if lines[0] in old:
+        start = old.index(lines[0])
+        end = next((i for i in range(start + 1, len(old)) if old[i].startswith("## ")),
+                   len(old))
+        old[start:end] = lines + ([""] if end < len(old) else [])
+    else:
+        old += [""] + lines
+    results_md.write_text("\n".join(old) + "\n")
+
+
 def write_section(result: dict, results_md: Path) -> None:
     """Replace (or append) the "## Interaction" section of `results_md`."""
-    text = results_md.read_text() if results_md.exists() else "# Benchmark results\n"
-    lines = text.rstrip("\n").split("\n")
-    if "## Interaction" in lines:
-        start = lines.index("## Interaction")
-        end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")),
-                   len(lines))
-        lines[start:end] = markdown(result) + ([""] if end < len(lines) else [])
-    else:
-        lines += [""] + markdown(result)
-    results_md.write_text("\n".join(lines) + "\n")
+    replace_section(results_md, markdown(result))
