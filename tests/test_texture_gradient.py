@@ -5,6 +5,7 @@ from skimage.measure import label, regionprops
 
 from cvlib.texture import plane as pp
 from cvlib.texture import gradient as tg
+from cvlib.texture import vanishing as vpm
 from cvlib.data.perspective import perspective_texels
 from cvlib.geometry import angdiff
 
@@ -161,3 +162,57 @@ def test_texel_regions_split_touching_straws():
         tg.texel_regions(g, min_solidity=1.5)
     with pytest.raises(ValueError, match="`sigma`"):
         tg.texel_regions(g, sigma=-1)
+
+
+# The sweep of ch06_6 (after Fig. 6.24): five planes rendered by the scene generator, whose true
+# normal is known, and the normal recovered from the texels by the three methods of §6.5.
+# Measured on 2026-12-23 (degrees between estimated and true normal, over the five planes):
+# size 0.12-0.28, shape 0.38-1.24, vanishing points 0.07-0.20. Each bound is the worst
+# measured error plus about 50% of it, so a regression of that size in any method fails.
+SWEEP_PLANES = [(55, 20), (35, 100), (35, -60), (70, 100), (70, -60)]   # (slant, tilt), deg
+SWEEP_BOUNDS = {"size": 0.42, "shape": 1.9, "vanishing points": 0.3}     # deg
+
+
+def _off_deg(n, truth_normal):
+    """Angle (deg) between two unit normals, up to sign."""
+    return float(np.degrees(np.arccos(min(1.0, abs(float(n @ truth_normal))))))
+
+
+def _three_methods(slant, tilt):
+    img, truth = perspective_texels(slant=np.radians(slant), tilt=np.radians(tilt), depth=30.0)
+    texels = tg.region_texels(img, tg.texel_regions(img, tau=0.3))
+    xy = np.column_stack([texels["xc"], texels["yc"]])
+    # method 1: the size gradient (cube law)
+    n_size = tg.texture_gradient_from_texels(xy, texels["area"], focal=truth["focal"])["normal"]
+    # method 2: the ellipses' shape; its tilt is known mod 180 deg, so take the nearer of the two
+    s_tilt, s_slant = tg.orientation_from_ellipses(texels)
+    shape_off = min(_off_deg(pp.normal_from_slant_tilt(s_slant, s_tilt + m * np.pi),
+                             truth["normal"]) for m in (0, 1))
+    # method 3: lines through the grid's rows and columns, two vanishing points
+    nearest = np.argmin(np.linalg.norm(xy[:, None] - truth["centres"][None], axis=2), axis=1)
+    groups = [nearest // 9 == i for i in range(9)] + [nearest % 9 == j for j in range(9)]
+    lines = np.array([vpm.line_through(xy[g]) for g in groups])
+    res = vpm.vanishing_points(lines)
+    plane = pp.plane_from_vanishing_points(res["points"][0], res["points"][1], truth["focal"],
+                                           at_infinity=tuple(res["at_infinity"]))
+    return len(truth["centres"]), len(texels), {
+        "size": _off_deg(n_size, truth["normal"]), "shape": shape_off,
+        "vanishing points": _off_deg(plane["normal"], truth["normal"])}
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    return {case: _three_methods(*case) for case in SWEEP_PLANES}
+
+
+@pytest.mark.parametrize("method", sorted(SWEEP_BOUNDS))
+def test_sweep_each_method_recovers_the_true_normal_within_its_bound(sweep, method):
+    for case, (drawn, found, off) in sweep.items():
+        assert drawn == found == 81, case          # every texel segmented, none merged
+        assert off[method] < SWEEP_BOUNDS[method], (case, off)
+
+
+def test_sweep_shape_is_the_weakest_method_on_every_plane(sweep):
+    # weak perspective limits the shape method: worse than both others on each plane
+    for case, (_, _, off) in sweep.items():
+        assert off["shape"] > max(off["size"], off["vanishing points"]), (case, off)
