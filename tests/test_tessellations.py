@@ -144,3 +144,45 @@ def test_bad_inputs():
         ts.vertex_configurations([np.eye(3)[:, :2]], tol=0)
     with pytest.raises(TypeError, match="`config"):
         ts.angle_sum((3.5, 6))
+
+
+def _hexagon_twist_deg(polys):
+    """Angle (deg, mod 60) from a hexagon's corners to the direction of its nearest hexagon.
+
+    Unchanged by rotating or translating the tiling, negated by reflecting it: a tiling whose
+    value is not its own negative (mod 60) is chiral.
+    """
+    hexes = [p for p in polys if len(p) == 6]
+    centres = np.array([p.mean(axis=0) for p in hexes])
+    middle = int(np.argmin(np.linalg.norm(centres - centres.mean(axis=0), axis=1)))
+    d = np.linalg.norm(centres - centres[middle], axis=1)
+    d[middle] = np.inf
+    towards = centres[int(np.argmin(d))] - centres[middle]
+    corner = hexes[middle][0] - centres[middle]
+    twist = np.degrees(np.arctan2(towards[1], towards[0]) - np.arctan2(corner[1], corner[0]))
+    return float(np.mod(twist, 60.0))
+
+
+def test_the_two_forms_of_3_3_3_3_6_are_mirror_images_and_not_rotations():
+    # closed form: neighbouring hexagons are sqrt(7) edges apart, along (5/2, sqrt(3)/2) from
+    # a hexagon with a corner on the x axis, i.e. turned by atan(sqrt(3)/5) = 19.107 deg
+    expected = np.degrees(np.arctan(np.sqrt(3) / 5))
+    left = ts.archimedean((3, 3, 3, 3, 6), 5, 5)
+    right = ts.archimedean((3, 3, 3, 3, 6), 5, 5, mirror=True)
+    assert _hexagon_twist_deg(left) == pytest.approx(expected, abs=1e-9)
+    assert _hexagon_twist_deg(right) == pytest.approx(60 - expected, abs=1e-9)
+    # both are the tiling (3, 3, 3, 3, 6), with counter-clockwise polygons
+    for polys in (left, right):
+        assert set(ts.vertex_configurations(polys).values()) == {(3, 3, 3, 3, 6)}
+        areas = [0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+                 for p in polys]
+        assert min(areas) > 0
+    # an achiral tiling's twist is its own mirror image (mod 60): 0 or 30 deg
+    for config in ((3, 6, 3, 6), (3, 4, 6, 4), (6, 6, 6)):
+        twist = _hexagon_twist_deg(ts.archimedean(config, 5, 5))
+        assert min(twist, 60 - twist, abs(twist - 30)) < 1e-9, config
+
+
+def test_mirror_must_be_a_bool():
+    with pytest.raises(TypeError, match="`mirror`"):
+        ts.archimedean((4, 4, 4, 4), mirror="yes")

@@ -153,7 +153,8 @@ def _unit_triangles(polys):
     return out
 
 
-def archimedean(config, nx: int = 6, ny: int = 6, edge: float = 1.0) -> list:
+def archimedean(config, nx: int = 6, ny: int = 6, edge: float = 1.0,
+                mirror: bool = False) -> list:
     """The polygons of a regular or semiregular tiling over ``nx x ny`` unit cells.
 
     Ballard & Brown §6.3, Fig. 6.5 (and Fig. 2.11 for the regular ones).
@@ -166,6 +167,10 @@ def archimedean(config, nx: int = 6, ny: int = 6, edge: float = 1.0) -> list:
         Number of unit cells along the two lattice vectors.
     edge : float
         Edge length.
+    mirror : bool
+        Reflect the tiling in the y axis. Only (3, 3, 3, 3, 6) is chiral: its reflection is
+        the other of its two forms, congruent to it by no rotation; every other tiling's
+        reflection is the same tiling turned.
 
     Returns
     -------
@@ -194,6 +199,8 @@ def archimedean(config, nx: int = 6, ny: int = 6, edge: float = 1.0) -> list:
     nx = v.integer(nx, "nx", min=1)
     ny = v.integer(ny, "ny", min=1)
     edge = v.positive(edge, "edge")
+    if not isinstance(mirror, (bool, np.bool_)):
+        raise TypeError(f"`mirror` must be True or False, got {v.describe(mirror)}")
     a, b, big, gaps = _cell(config)
     # Polygons of a 3 x 3 block of cells, so every gap triangle of the centre cell is closed.
     block = [p + i * a + j * b for p in big for i in (-1, 0, 1) for j in (-1, 0, 1)]
@@ -204,6 +211,9 @@ def archimedean(config, nx: int = 6, ny: int = 6, edge: float = 1.0) -> list:
             if np.all((lambda u: (u >= -1e-9) & (u < 1 - 1e-9))(np.linalg.solve(basis,
                                                                                p.mean(axis=0))))]
     out = [edge * (p + i * a + j * b) for i in range(nx) for j in range(ny) for p in cell]
+    if mirror:
+        flip = np.array([-1.0, 1.0])          # x -> -x; reversing the order keeps them CCW
+        out = [(p * flip)[::-1] for p in out]
     return out
 
 
