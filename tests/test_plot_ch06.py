@@ -151,3 +151,31 @@ def test_explorers_build_and_redraw(make):
 def test_bad_inputs(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def _uncovered_points(ax, n=81):
+    """How many of an n x n grid of points in the panel's frame lie in none of its polygons."""
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    grid = np.stack(np.meshgrid(np.linspace(x0, x1, n), np.linspace(y0, y1, n)), -1)
+    grid = grid.reshape(-1, 2)
+    inside = np.zeros(len(grid), bool)
+    for path in ax.collections[0].get_paths():
+        inside |= path.contains_points(grid, radius=1e-6)
+    return int(np.count_nonzero(~inside))
+
+
+def test_fig_6_5_every_panel_fills_its_frame_the_mirror_form_included():
+    # the patches of ch06_2: 7 x 7 cells, 14 x 7 for (3, 3, 3, 4, 4), whose cell is one edge wide
+    panels = {}
+    for c in tessellations.SEMIREGULAR:
+        nx = 14 if c == (3, 3, 3, 4, 4) else 7
+        panels[str(c)] = tessellations.archimedean(c, nx, 7)
+    mirrored = tessellations.archimedean((3, 3, 3, 3, 6), 7, 7, mirror=True)
+    panels["(3, 3, 3, 3, 6), mirror image"] = mirrored
+    fig = pg.tilings(panels, ncols=3)
+    drawn = [ax for ax in fig.axes if ax.collections]
+    assert [ax.get_title() for ax in drawn] == list(panels)
+    assert [_uncovered_points(ax) for ax in drawn] == [0] * 9
+    # the check sees a gap: 6 x 6 cells of (3, 3, 3, 4, 4) leave part of the frame empty
+    short = pg.tilings({"short": tessellations.archimedean((3, 3, 3, 4, 4), 6, 6)})
+    assert _uncovered_points(short.axes[0]) > 100
