@@ -1,0 +1,352 @@
+"""Grade a corpus of class-style wrong answers (and right answers written differently).
+
+``make wrong-answers`` (``python tools/wrong_answers.py``) reads ``tools/wrong_answers/chNN.toml``:
+each variant is a patch of one SOLUTION block of ``solutions/chNN.py`` - a mistake a class makes
+(transposed axes, off by one, uint8 overflow, a wrong sign, degrees for radians, a forgotten
+normalisation or square root, a constant where the value depends on an angle, the docstring's
+example hard-coded, a degenerate verdict, a wrong second return value) or, with
+``correct = true``, a right answer written differently (numpy bools and scalars, a list for a
+pair, float32). For every variant it
+
+1. grades it with the real grader (``cvlib grade --batch``: sandboxed workers, the hidden tests)
+   and reads the exercise's score and failure messages from ``results.json``;
+2. runs the exercise's public self-check (``cvlib.check("N.M")``) on it, in this process;
+3. looks for the diagnosis the variant declares (``diagnosis``, a kind of
+   :mod:`cvlib.checks._diagnose`) in both sets of messages;
+
+and writes the table ``tests/exercises/WRONG_ANSWERS.md``. Targets: every wrong answer loses
+points, with a message naming its kind where a diagnosis applies; every right answer keeps full
+marks; the self-checks flag at least half of the wrong answers.
+
+``--in-process`` runs the hidden tests in this process instead of the grader (fast, the same
+tests and messages: what ``tests/test_wrong_answers.py`` uses for a few variants per chapter).
+"""
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib.util
+import io
+import json
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORPUS = ROOT / "tools" / "wrong_answers"
+BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
+sys.path.insert(0, str(ROOT))
+
+
+@dataclass
+class Variant:
+    id: str
+    exercise: str
+    kind: str
+    old: str
+    new: str
+    diagnosis: str = ""
+    correct: bool = False
+
+    @property
+    def chapter(self) -> str:
+        return f"{int(self.exercise.split('.')[0]):02d}"
+
+    @property
+    def folder_name(self) -> str:
+        return re.sub(r"[^A-Za-z0-9_-]", "_", self.id)
+
+
+@dataclass
+class Outcome:
+    variant: Variant
+    score: float = 0.0
+    max_score: float = 0.0
+    hidden_messages: list = field(default_factory=list)
+    flagged: bool | None = None
+    check_text: str = ""
+
+    @property
+    def full(self) -> bool:
+        return self.max_score > 0 and self.score >= self.max_score - 1e-9
+
+    def named(self, messages: str) -> bool | None:
+        """Whether `messages` name the variant's diagnosis (None when none applies)."""
+        from cvlib.checks._diagnose import _SENTENCES
+        d = self.variant.diagnosis
+        return None if not d else _SENTENCES[d] in messages
+
+    @property
+    def hidden_named(self):
+        return self.named("\n".join(self.hidden_messages))
+
+    @property
+    def check_named(self):
+        return self.named(self.check_text)
+
+
+def load(chapters=None, ids=None) -> list[Variant]:
+    """The variants of the corpus (of `chapters`, e.g. {"02"}; or only those in `ids`)."""
+    from cvlib.checks._diagnose import _SENTENCES
+    out = []
+    for path in sorted(CORPUS.glob("ch[0-9][0-9].toml")):
+        if chapters and path.stem[2:] not in chapters:
+            continue
+        for row in tomllib.loads(path.read_text(encoding="utf-8"))["variant"]:
+            v = Variant(**row)
+            if v.diagnosis and v.diagnosis not in _SENTENCES:
+                raise ValueError(f"{path.name}: {v.id}: unknown diagnosis {v.diagnosis!r}")
+            if ids is None or v.id in ids:
+                out.append(v)
+    seen = set()
+    for v in out:
+        if v.id in seen:
+            raise ValueError(f"variant id {v.id!r} appears twice")
+        seen.add(v.id)
+    return out
+
+
+def _solution_lines(text: str) -> set[int]:
+    inside, lines = False, set()
+    for k, line in enumerate(text.splitlines(), 1):
+        if line.strip() == BEGIN:
+            inside = True
+        elif line.strip() == END:
+            inside = False
+        elif inside:
+            lines.add(k)
+    return lines
+
+
+def source(v: Variant) -> str:
+    """solutions/chNN.py with the variant's patch applied (inside a SOLUTION block only)."""
+    text = (ROOT / "solutions" / f"ch{v.chapter}.py").read_text(encoding="utf-8")
+    if text.count(v.old) != 1:
+        raise ValueError(f"{v.id}: the text to replace occurs {text.count(v.old)} times in "
+                         f"solutions/ch{v.chapter}.py (it must occur once)")
+    at = text.index(v.old)
+    first = text[:at].count("\n") + 1
+    lines = text.splitlines()
+    span = {k for k in range(first, first + v.old.count("\n") + 1)
+            if lines[k - 1].strip() not in (BEGIN, END)}   # a marker kept for context
+    if not span <= _solution_lines(text) or any(
+            v.old.count(m) != v.new.count(m) for m in (BEGIN, END)):
+        raise ValueError(f"{v.id}: the patch is not inside a SOLUTION block")
+    return text.replace(v.old, v.new)
+
+
+def write_submissions(variants, folder: Path) -> None:
+    """One student folder per variant, holding its patched chNN.py."""
+    for v in variants:
+        sub = folder / v.folder_name
+        sub.mkdir(parents=True, exist_ok=True)
+        (sub / f"ch{v.chapter}.py").write_text(source(v), encoding="utf-8")
+
+
+# ------------------------------------------------------------------------------------------
+# The hidden tests: through the grader, or in this process
+# ------------------------------------------------------------------------------------------
+
+def grade(variants, work: Path, jobs: int) -> dict[str, tuple]:
+    """{variant id: (score, max, [messages])} of its exercise, from ``cvlib grade --batch``."""
+    out = {}
+    by_chapter: dict[str, list] = {}
+    for v in variants:
+        by_chapter.setdefault(v.chapter, []).append(v)
+    for ch, vs in sorted(by_chapter.items()):
+        subs, graded = work / f"submissions{ch}", work / f"graded{ch}"
+        write_submissions(vs, subs)
+        cmd = [str(ROOT / ".venv" / "bin" / "cvlib"), "grade", "--batch", str(subs), "--out",
+               str(graded), "--chapters", str(int(ch)), "--jobs", str(jobs), "--no-progress"]
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        if proc.returncode not in (0, 1):
+            raise RuntimeError(f"cvlib grade failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
+        for v in vs:
+            res = json.loads((graded / v.folder_name / "results.json").read_text())
+            mine = [t for t in res["tests"] if t["number"] == v.exercise]
+            out[v.id] = (sum(t["score"] for t in mine), sum(t["max_score"] for t in mine),
+                         [t["output"] for t in mine if t["score"] < t["max_score"]])
+    return out
+
+
+class _Messages:
+    """A pytest plugin: per test, its points, whether it passed and its failure message."""
+
+    def __init__(self):
+        self.results: dict[str, list] = {}
+
+    def pytest_runtest_logreport(self, report):
+        import pytest  # noqa: F401 - a plugin object; pytest calls this hook
+        row = self.results.setdefault(report.nodeid.split("::")[-1], [True, 1, ""])
+        if report.failed or (report.when == "setup" and report.skipped):
+            row[0] = False
+            row[2] = row[2] or report.longreprtext
+
+    def pytest_collection_modifyitems(self, items):
+        for item in items:
+            mark = item.get_closest_marker("points")
+            self.results.setdefault(item.name, [True, 1, ""])[1] = mark.args[0] if mark else 1
+
+
+def hidden_in_process(folder: Path, exercise: str, plugins=()) -> tuple:
+    """(score, max, [messages]) of `exercise`'s hidden tests on the chapter file in `folder`,
+    run in this process (``pytest --impl folder``)."""
+    import pytest
+    ch = f"{int(exercise.split('.')[0]):02d}"
+    a, b = exercise.split(".")
+    collector = _Messages()
+    args = [str(ROOT / "tests" / "exercises" / f"test_ch{ch}.py"), "-q", "--impl", str(folder),
+            "-k", f"test_ex{a}_{b}_", "-p", "no:cacheprovider", "-p", "no:randomly",
+            "-o", "addopts=", "-p", "no:nbval", "-p", "no:xdist", "--no-header", "--tb=line"]
+    with contextlib.redirect_stdout(io.StringIO()):
+        pytest.main(args, plugins=[collector, *plugins])
+    rows = collector.results.values()
+    return (sum(p for ok, p, _ in rows if ok), sum(p for _, p, _ in rows),
+            [m for ok, _, m in rows if not ok])
+
+
+# ------------------------------------------------------------------------------------------
+# The public self-check
+# ------------------------------------------------------------------------------------------
+
+class _Timeout(Exception):
+    pass
+
+
+def _alarm(signum, frame):
+    raise _Timeout("the self-check took too long")
+
+
+def self_check(path: Path, exercise: str, timeout: int = 60) -> tuple[bool, str]:
+    """(flagged, the report's text) of ``cvlib.check(exercise)`` on the module at `path`."""
+    from cvlib.checks import check
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(timeout)
+    try:
+        spec = importlib.util.spec_from_file_location(f"wrong_{path.parent.name}", path)
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        with contextlib.redirect_stdout(io.StringIO()):
+            report = check(exercise, module=mod)
+        return not bool(report), report.text()
+    except _Timeout as exc:
+        return True, str(exc)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
+# ------------------------------------------------------------------------------------------
+# The table
+# ------------------------------------------------------------------------------------------
+
+def _mark(x) -> str:
+    return "-" if x is None else ("yes" if x else "no")
+
+
+def summary(outcomes) -> dict:
+    wrong = [o for o in outcomes if not o.variant.correct]
+    right = [o for o in outcomes if o.variant.correct]
+    diag = [o for o in wrong if o.variant.diagnosis]
+    return {"wrong": len(wrong), "caught_hidden": sum(not o.full for o in wrong),
+            "flagged_check": sum(bool(o.flagged) for o in wrong),
+            "diagnosable": len(diag), "named_hidden": sum(bool(o.hidden_named) for o in diag),
+            "named_check": sum(bool(o.check_named) for o in diag),
+            "right": len(right), "right_full": sum(o.full for o in right),
+            "right_check_pass": sum(not o.flagged for o in right)}
+
+
+def table(outcomes, how: str, secs: float) -> str:
+    s = summary(outcomes)
+    lines = [
+        "# Class-style answers against the hidden tests and the self-checks", "",
+        "Generated by `make wrong-answers` (`tools/wrong_answers.py`) from the corpus "
+        "`tools/wrong_answers/chNN.toml`: each variant patches one SOLUTION block of "
+        "`solutions/chNN.py` with a mistake a class makes, or (*right*) with a correct answer "
+        f"written differently. Hidden tests run {how}; *hidden* is the exercise's score / its "
+        "full marks; *self-check* says whether `cvlib.check(\"N.M\")` flags the variant; "
+        "*named* whether the hidden tests' (and the self-check's) messages name the declared "
+        "diagnosis (`-`: no structural diagnosis applies to that mistake).",
+        f"Run time {secs:.0f} s.", "",
+        "## Summary", "",
+        f"- Wrong answers caught by the hidden tests (lose points): **{s['caught_hidden']} of "
+        f"{s['wrong']}**",
+        f"- Wrong answers flagged by the public self-checks: **{s['flagged_check']} of "
+        f"{s['wrong']}** ({s['flagged_check'] / max(s['wrong'], 1):.0%})",
+        f"- Diagnosis named, of the {s['diagnosable']} wrong answers that have one: hidden "
+        f"tests **{s['named_hidden']}**, self-checks **{s['named_check']}**",
+        f"- Right answers written differently at full marks: **{s['right_full']} of "
+        f"{s['right']}**; passing their self-check: **{s['right_check_pass']} of {s['right']}**",
+        "", "## Variants", "",
+        "| variant | exercise | mistake | hidden | self-check | named (hidden / check) |",
+        "|---|---|---|---|---|---|"]
+    for o in outcomes:
+        v = o.variant
+        verdict = ("full" if o.full else "LOSES") if v.correct else (
+            "NOT CAUGHT" if o.full else "caught")
+        flag = ("passes" if not o.flagged else "FLAGS") if v.correct else (
+            "flags" if o.flagged else "misses")
+        named = "-" if not v.diagnosis else \
+            f"{_mark(o.hidden_named)} / {_mark(o.check_named)} ({v.diagnosis})"
+        kind = ("*right*: " if v.correct else "") + v.kind.replace("|", "/")
+        lines.append(f"| `{v.id}` | {v.exercise} | {kind} | {o.score:g}/{o.max_score:g} "
+                     f"{verdict} | {flag} | {named} |")
+    return "\n".join(lines) + "\n"
+
+
+def run(variants, jobs=2, in_process=False, timeout=60) -> list[Outcome]:
+    outcomes = []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        if not in_process:
+            graded = grade(variants, work, jobs)
+        for v in variants:
+            folder = work / "local" / v.folder_name
+            write_submissions([v], work / "local")
+            if in_process:
+                sc, mx, msgs = hidden_in_process(folder, v.exercise)
+            else:
+                sc, mx, msgs = graded[v.id]
+            flagged, text = self_check(folder / f"ch{v.chapter}.py", v.exercise, timeout)
+            outcomes.append(Outcome(v, sc, mx, msgs, flagged, text))
+    return outcomes
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--chapters", default="2,3,4,5,6")
+    ap.add_argument("--ids", default="", help="comma-separated variant ids")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--in-process", action="store_true",
+                    help="run the hidden tests in this process instead of the grader")
+    ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "WRONG_ANSWERS.md"))
+    ap.add_argument("--json", default=None, help="also write the outcomes as JSON here")
+    a = ap.parse_args(argv)
+    chapters = {f"{int(c):02d}" for c in a.chapters.split(",") if c}
+    ids = {i for i in a.ids.split(",") if i} or None
+    variants = load(chapters, ids)
+    t0 = time.perf_counter()
+    outcomes = run(variants, a.jobs, a.in_process)
+    secs = time.perf_counter() - t0
+    how = "in-process (`--in-process`)" if a.in_process else \
+        "through the grader (`cvlib grade --batch`, sandboxed)"
+    Path(a.out).write_text(table(outcomes, how, secs), encoding="utf-8")
+    if a.json:
+        Path(a.json).write_text(json.dumps([{
+            "id": o.variant.id, "exercise": o.variant.exercise, "correct": o.variant.correct,
+            "diagnosis": o.variant.diagnosis, "score": o.score, "max_score": o.max_score,
+            "flagged": o.flagged, "hidden_named": o.hidden_named, "check_named": o.check_named,
+            "hidden_messages": o.hidden_messages, "check_text": o.check_text}
+            for o in outcomes], indent=1))
+    print(json.dumps(summary(outcomes)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
