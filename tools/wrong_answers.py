@@ -28,6 +28,7 @@ import contextlib
 import importlib.util
 import io
 import json
+import os
 import re
 import signal
 import subprocess
@@ -37,6 +38,8 @@ import time
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = ROOT / "tools" / "wrong_answers"
@@ -162,9 +165,11 @@ def grade(variants, work: Path, jobs: int) -> dict[str, tuple]:
     for ch, vs in sorted(by_chapter.items()):
         subs, graded = work / f"submissions{ch}", work / f"graded{ch}"
         write_submissions(vs, subs)
-        cmd = [str(ROOT / ".venv" / "bin" / "cvlib"), "grade", "--batch", str(subs), "--out",
+        cmd = [sys.executable, "-m", "cvlib", "grade", "--batch", str(subs), "--out",
                str(graded), "--chapters", str(int(ch)), "--jobs", str(jobs), "--no-progress"]
-        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        # this checkout's cvlib and hidden tests (a copy of another version can be measured)
+        env = dict(os.environ, PYTHONPATH=str(ROOT))
+        proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
         if proc.returncode not in (0, 1):
             raise RuntimeError(f"cvlib grade failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
         for v in vs:
@@ -182,22 +187,19 @@ class _Messages:
         self.results: dict[str, list] = {}
 
     def pytest_runtest_logreport(self, report):
-        import pytest  # noqa: F401 - a plugin object; pytest calls this hook
         row = self.results.setdefault(report.nodeid.split("::")[-1], [True, 1, ""])
         if report.failed or (report.when == "setup" and report.skipped):
             row[0] = False
             row[2] = row[2] or report.longreprtext
 
-    def pytest_collection_modifyitems(self, items):
-        for item in items:
-            mark = item.get_closest_marker("points")
-            self.results.setdefault(item.name, [True, 1, ""])[1] = mark.args[0] if mark else 1
+    def pytest_runtest_setup(self, item):
+        mark = item.get_closest_marker("points")
+        self.results.setdefault(item.name, [True, 1, ""])[1] = mark.args[0] if mark else 1
 
 
 def hidden_in_process(folder: Path, exercise: str, plugins=()) -> tuple:
     """(score, max, [messages]) of `exercise`'s hidden tests on the chapter file in `folder`,
     run in this process (``pytest --impl folder``)."""
-    import pytest
     ch = f"{int(exercise.split('.')[0]):02d}"
     a, b = exercise.split(".")
     collector = _Messages()
@@ -209,6 +211,188 @@ def hidden_in_process(folder: Path, exercise: str, plugins=()) -> tuple:
     rows = collector.results.values()
     return (sum(p for ok, p, _ in rows if ok), sum(p for _, p, _ in rows),
             [m for ok, _, m in rows if not ok])
+
+
+# ------------------------------------------------------------------------------------------
+# Item 5: no message shows an expected value or a scene parameter
+# ------------------------------------------------------------------------------------------
+
+_SMALL = 64           # arrays up to this size count as values a message could print
+
+
+def _numbers(value, into: set, limit=_SMALL) -> None:
+    """Add the finite numbers in `value` (scalars, small arrays, sequences, dicts) to `into`."""
+    import numpy as np
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _numbers(k, into, limit)
+            _numbers(v, into, limit)
+        return
+    if isinstance(value, (str, bytes)) or value is None:
+        return
+    if isinstance(value, (list, tuple)):
+        if len(value) <= limit:
+            for v in value:
+                _numbers(v, into, limit)
+        return
+    try:
+        arr = np.asarray(value)
+    except Exception:  # noqa: BLE001 - anything that is not numeric holds no number
+        return
+    if arr.dtype.kind not in "biuf" or arr.size > limit:
+        if arr.dtype.kind in "biuf" and arr.ndim:
+            into.update(float(n) for n in arr.shape)       # a big array: its size is generic
+        return
+    into.update(float(x) for x in np.ravel(arr) if np.isfinite(x))
+
+
+_BOILERPLATE = [r"\b(rtol|atol)=\S+", r"of order 1e-?\d+", r"\d+ of \d+ values \(\d+%\)",
+                r"\b(Eqs?|Figs?|Tables?|Algorithm|Exercise|Section|line)\.?\s*[\d.]+[a-z]?",
+                r"§[\d.]+", r"\bch\d\d\b", r"\b[a-z_]\w*\d\w*", r"\d+(\.\d+)?%",
+                r"\b1e-?\d+\b", r"\^\d+", r"\b\d+(st|nd|rd|th)\b", r"\b\d+-D\b"]
+_NUMBER = re.compile(r"(?<![\w.])-?\d+(\.\d+)?(e-?\d+)?(?![\w])")
+
+
+def leaks(message: str, secret: set, allowed: set) -> list[str]:
+    """The numbers printed in `message` that are a secret (an expected value or a scene
+    parameter) and not known to the student (an input or their own output), beyond generic
+    sizes: integers up to 10 and the sizes of the arrays involved."""
+    text = message
+    for pat in _BOILERPLATE:
+        text = re.sub(pat, " ", text)
+    out = []
+    for m in _NUMBER.finditer(text):
+        token = m.group(0)
+        value = float(token)
+        decimals = len(m.group(1)) - 1 if m.group(1) else 0
+        if m.group(2):
+            continue                                        # 1e-3-style: magnitudes, limits
+        half = 0.5 * 10.0 ** -decimals
+        if not decimals and (abs(value) <= 10 or value in allowed):
+            continue
+        near = lambda pool: any(abs(value - x) <= half * (1 + 1e-9) and x != 0 for x in pool)
+        if decimals:
+            hit = near(secret) and not near(allowed)
+        else:
+            hit = value in secret
+        if hit:
+            out.append(token)
+    return out
+
+
+class Watch:
+    """A pytest plugin that records, for every hidden test, the numbers its messages must not
+    show - the `expected` of every comparison (`close`, `equal` of the tests' `_expect`), what
+    the reference solution returns for the same calls, the parameters of the scenes built with
+    ``cvlib.data`` - and those a student may see (the inputs of their functions and their own
+    results); :meth:`found` lists the secrets that failure messages printed."""
+
+    def __init__(self, chapter: str):
+        self.secret: set = set()
+        self.allowed: set = set()
+        self.found: dict[str, list] = {}
+        self._depth = 0
+        path = ROOT / "solutions" / f"ch{chapter}.py"
+        spec = importlib.util.spec_from_file_location(f"watch_solution_ch{chapter}", path)
+        self.solution = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(self.solution)
+
+    # -- the student's side: called by the footer written into the variant's chNN.py
+    def instrument(self, namespace: dict) -> None:
+        import copy
+        import functools
+        import types
+        for name, func in list(namespace.items()):
+            if name.startswith("_") or not isinstance(func, types.FunctionType) or \
+                    func.__module__ != namespace["__name__"]:
+                continue
+            reference = getattr(self.solution, name, None)
+
+            @functools.wraps(func)
+            def watched(*args, _func=func, _ref=reference, **kwargs):
+                outer = self._depth == 0
+                if outer:
+                    _numbers(args, self.allowed)
+                    _numbers(kwargs, self.allowed)
+                    if _ref is not None:
+                        with contextlib.suppress(Exception):
+                            _numbers(_ref(*copy.deepcopy(args), **copy.deepcopy(kwargs)),
+                                     self.secret)
+                self._depth += 1
+                try:
+                    result = _func(*args, **kwargs)
+                finally:
+                    self._depth -= 1
+                if outer:
+                    _numbers(result, self.allowed)
+                return result
+            namespace[name] = watched
+
+    # -- the tests' side
+    def _comparison(self, func):
+        def watched(actual, expected, *args, **kwargs):
+            _numbers(expected, self.secret)
+            return func(actual, expected, *args, **kwargs)
+        return watched
+
+    def _scene(self, func):
+        def watched(*args, **kwargs):
+            _numbers(args, self.secret)
+            _numbers({k: v for k, v in kwargs.items() if k != "shape"}, self.secret)
+            return func(*args, **kwargs)
+        return watched
+
+    @pytest.hookimpl(hookwrapper=True)
+    def pytest_runtest_call(self, item):
+        import cvlib.data
+        from cvlib.data._registry import generators
+        module, saved = item.module, []
+        scenes = {id(f) for f in generators().values()}
+        for name in ("close", "equal"):
+            if callable(getattr(module, name, None)):
+                saved.append((module, name, getattr(module, name)))
+        for name, value in vars(module).items():
+            if callable(value) and id(value) in scenes:
+                saved.append((module, name, value))
+        saved.append((cvlib.data, "load", cvlib.data.load))
+        for owner, name, value in saved:
+            wrap = self._comparison if name in ("close", "equal") else self._scene
+            setattr(owner, name, wrap(value))
+        try:
+            yield
+        finally:
+            for owner, name, value in saved:
+                setattr(owner, name, value)
+
+    def pytest_runtest_logreport(self, report):
+        if report.failed:
+            hits = leaks(report.longreprtext, self.secret, self.allowed)
+            if hits:
+                self.found.setdefault(report.nodeid.split("::")[-1], []).append(
+                    (hits, report.longreprtext[:600]))
+
+
+FOOTER = ("\n\n# --- appended by tools/wrong_answers.py: record what the tests pass and get back\n"
+          "import sys as _sys\n_sys.modules['cvlib_wrong_answers_watch'].instrument(globals())\n")
+
+
+def leak_check(variants) -> dict[str, dict]:
+    """{variant id: {test: [(printed secrets, message)]}} for each variant, hidden tests run
+    in this process with :class:`Watch`."""
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for v in variants:
+            folder = Path(tmp) / v.folder_name
+            folder.mkdir()
+            (folder / f"ch{v.chapter}.py").write_text(source(v) + FOOTER, encoding="utf-8")
+            watch = Watch(v.chapter)
+            sys.modules["cvlib_wrong_answers_watch"] = watch
+            try:
+                hidden_in_process(folder, v.exercise, plugins=[watch])
+            finally:
+                del sys.modules["cvlib_wrong_answers_watch"]
+            out[v.id] = watch.found
+    return out
 
 
 # ------------------------------------------------------------------------------------------
@@ -327,10 +511,22 @@ def main(argv=None) -> int:
                     help="run the hidden tests in this process instead of the grader")
     ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "WRONG_ANSWERS.md"))
     ap.add_argument("--json", default=None, help="also write the outcomes as JSON here")
+    ap.add_argument("--leaks", action="store_true", help="only look for expected values and "
+                    "scene parameters in the hidden tests' messages (in-process); JSON to --json")
     a = ap.parse_args(argv)
     chapters = {f"{int(c):02d}" for c in a.chapters.split(",") if c}
     ids = {i for i in a.ids.split(",") if i} or None
     variants = load(chapters, ids)
+    if a.leaks:
+        found = leak_check([v for v in variants if not v.correct])
+        if a.json:
+            Path(a.json).write_text(json.dumps(found, indent=1))
+        for vid, tests in found.items():
+            for test, hits in tests.items():
+                for numbers, message in hits:
+                    print(f"{vid} {test}: {', '.join(numbers)}\n    {message[:300]}")
+        print(f"{sum(bool(t) for t in found.values())} of {len(found)} variants leak")
+        return 0
     t0 = time.perf_counter()
     outcomes = run(variants, a.jobs, a.in_process)
     secs = time.perf_counter() - t0

@@ -197,14 +197,19 @@ def describe(got, expected, rtol=1e-6, atol=0.0, scale=None) -> str:
         err = np.abs(got_a - exp)
         tol = atol + rtol * np.abs(exp)
         wrong = err > tol
-        rel = float(np.max(err / np.maximum(np.abs(exp), 1e-300)))
+        # relative to the answer's own scale: an element expected to be 0 has no relative error
+        mag = float(np.max(np.abs(exp)))
+        rel = float(err.max()) / mag if mag > 0 else float("inf")
+        relative = (f" and {_magnitude(rel)} relative to the largest expected magnitude"
+                    if mag > 0 else "")
         if exp.size > 1:
             parts.append(f"{np.count_nonzero(wrong)} of {exp.size} values "
                          f"({np.mean(wrong):.0%}) are off; the largest error is "
-                         f"{_magnitude(float(err.max()))} in absolute terms and "
-                         f"{_magnitude(rel)} relative to the expected value")
+                         f"{_magnitude(float(err.max()))} in absolute terms{relative}")
+        elif mag > 0:
+            parts.append(f"its relative error is {_magnitude(rel)}")
         else:
-            parts.append(f"it is off by {_magnitude(rel)} relative to the expected value")
+            parts.append(f"its error is {_magnitude(float(err.max()))}")
         if exp.size > 1 and np.ptp(got_a) == 0 and np.ptp(exp) > 0:
             parts.append("it is the same everywhere, where the answer varies")
     parts += [_SENTENCES[n] for n in names]

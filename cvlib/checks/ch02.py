@@ -299,3 +299,131 @@ def _nyquist_split(ch02):
     got = ch02.reconstruct_periodic(np.array([1.0, -1.0] * (n // 2)), n * up)
     assert_close(got, np.cos(np.pi * np.arange(n * up) / up), "6 alternating samples onto 24 "
                  "points", rtol=1e-9, scale=1.0)
+
+
+# --- properties the first checks left open (found with a corpus of class-style wrong answers) --
+
+
+@public_check("2.1", hint="At the useful range the disparity (2.9) has fallen to the smallest "
+                          "resolvable one, 1/lp_per_mm millimetres: solve (2.9) for -z there.")
+def _useful_range_is_where_disparity_is_one_line_pair(ch02):
+    """at the useful range, Eq. (2.9)'s disparity is one line pair"""
+    f, d, lp = 0.03, 0.04, 40.0
+    reach = float(np.asarray(ch02.useful_range(f, d, lp)))
+    assert_close(2 * d * f / (f + reach), 1e-3 / lp, "the disparity (2.9) at -z = "
+                 "useful_range(0.03, 0.04, 40), in metres", rtol=1e-6)
+
+
+def _hex_centre_distance(ch02, a, b):
+    xy_a = np.asarray(ch02.hex_to_xy(np.asarray(a)[..., 0], np.asarray(a)[..., 1]), dtype=float)
+    xy_b = np.asarray(ch02.hex_to_xy(np.asarray(b)[..., 0], np.asarray(b)[..., 1]), dtype=float)
+    return np.hypot(*(xy_a - xy_b).T)
+
+
+@public_check("2.3", hint="Neighbouring centres are 1 apart, and hex_distance of any two cells "
+                          "is the Euclidean distance of the centres hex_to_xy gives them.")
+def _hex_distance_is_between_the_centres(ch02):
+    """hex_to_xy puts neighbours 1 apart and hex_distance measures the centres' distance"""
+    nb = np.asarray(ch02.hex_neighbors(2, -1))
+    here = np.tile([2, -1], (6, 1))
+    assert_close(_hex_centre_distance(ch02, here, nb), np.ones(6), "the distance between the "
+                 "centres (from hex_to_xy) of cell (2, -1) and its six neighbours", rtol=1e-9)
+    a = np.array([[0, 0], [1, 2], [-3, 1], [4, -4], [2, 5]])
+    b = np.array([[3, 1], [-2, 0], [2, 2], [0, 3], [-1, -1]])
+    assert_close(ch02.hex_distance(a, b), _hex_centre_distance(ch02, a, b), "hex_distance of "
+                 "five pairs of cells against the distance of their centres", rtol=1e-9)
+
+
+@public_check("2.4", hint="Ideal reconstruction passes through every sample; and your verdict "
+                          "must agree with what your reconstructed_cosine returns.")
+def _reconstructed_cosine_is_consistent(ch02):
+    """reconstructed_cosine passes through the samples and agrees with the True/False answer"""
+    u0, off = 3.0, 0.04
+    at_samples = off + np.arange(-2, 3) / u0
+    got = np.asarray(ch02.reconstructed_cosine(at_samples, u0, off), dtype=float)
+    assert_close(got, np.cos(2 * np.pi * u0 * at_samples), "reconstructed_cosine at the "
+                 "sample points x_offset + n / u0 (u0 = 3, x_offset = 0.04)", rtol=1e-9,
+                 scale=1.0)
+    between = off + (np.arange(5) + 0.37) / u0
+    same = np.allclose(ch02.reconstructed_cosine(between, u0, off),
+                       np.cos(2 * np.pi * u0 * between))
+    verdict = ch02.is_reconstruction_original_2_4()
+    assert bool(verdict) == same, ("is_reconstruction_original_2_4() says "
+                                   f"{bool(verdict)}, but your reconstructed_cosine "
+                                   f"{'equals' if same else 'differs from'} the cosine "
+                                   "between the samples")
+
+
+def _in_hexagon(u, v, rho):
+    """Strictly inside the hexagon of circumradius rho with vertices at 0, 60, ... degrees."""
+    s3 = np.sqrt(3.0)
+    margin = 1e-6 * rho
+    return (np.abs(v) < s3 / 2 * rho - margin) & (np.abs(s3 * u + v) < s3 * rho - margin) & \
+        (np.abs(s3 * u - v) < s3 * rho - margin)
+
+
+def _replicas_overlap(shifts, rho):
+    """Whether the hexagon and any of its replicas moved by `shifts` (k, 2) overlap."""
+    g = np.linspace(-rho, rho, 81)
+    u, v = np.meshgrid(g, g)
+    inside = _in_hexagon(u, v, rho)
+    pu, pv = u[inside], v[inside]
+    return any(np.any(_in_hexagon(pu + su, pv + sv, rho)) for su, sv in shifts)
+
+
+@public_check("2.5", hint="Draw the hexagon and its replicas: along u it spans 2 rho (vertex "
+                          "to vertex), along v sqrt(3) rho (edge to edge). Replicas may touch "
+                          "but not overlap.")
+def _replicas_do_not_overlap(ch02):
+    """the replicas of the hexagon on your lattices do not overlap, and the vectors are pi/3
+    apart"""
+    rho = 1.3
+    us, vs = (float(x) for x in np.asarray(ch02.rect_min_rates(rho), dtype=float))
+    assert not _replicas_overlap([(us, 0), (0, vs), (us, vs), (us, -vs)], rho), \
+        "with rect_min_rates(1.3) the replicas of the hexagon overlap (aliasing)"
+    t = np.asarray(ch02.hex_lattice(rho), dtype=float)
+    cos = float(t[0] @ t[1]) / float(np.linalg.norm(t[0]) * np.linalg.norm(t[1]))
+    assert np.isclose(abs(cos), 0.5, atol=1e-9), "the two vectors of hex_lattice are not pi/3 " \
+        "(or 2 pi/3) apart"
+    shifts = [t[0], t[1], t[0] + t[1], t[0] - t[1]]
+    assert not _replicas_overlap(shifts, rho), "on hex_lattice(1.3) the replicas overlap"
+
+
+@public_check("2.6", hint="Each camera measures the ray's angle from its own axis, which is "
+                          "turned by theta: undo that turn before intersecting the two rays.")
+def _converged_depth_of_a_projected_point(ch02):
+    """converged_depth recovers the depth of points projected into two converged cameras"""
+    f, d, theta = 0.04, 0.1, 0.08
+    X, Z = np.array([0.3, -0.2, 0.05]), np.array([-2.0, -3.5, -1.2])
+    # the ray to (X, Z) from the viewpoint (+-d, f), measured from each turned camera's axis
+    x1 = f * np.tan(np.arctan((X - d) / (f - Z)) + theta)
+    x2 = f * np.tan(np.arctan((X + d) / (f - Z)) - theta)
+    assert_close(ch02.converged_depth(x1, x2, f, d, theta), Z, "converged_depth of three "
+                 "points projected into cameras turned by 0.08 rad", rtol=1e-9)
+
+
+@public_check("2.8", hint="np.sinc(x) is sin(pi x) / (pi x): the pi is already inside. The "
+                          "shift theorem turns the pair of shifts into a cosine.")
+def _two_rect_ft_against_a_numerical_transform(ch02):
+    """two_rect_ft agrees with a numerical Fourier integral of the two pulses"""
+    a, b, c = 0.4, 1.5, 1.1
+    x = np.linspace(-c - a, c + a, 200_001)
+    pulses = b * ((np.abs(x + c) < a) | (np.abs(x - c) < a))
+    xi = np.array([0.15, 0.4, 0.9, 1.7])
+    numeric = np.trapezoid(pulses * np.cos(2 * np.pi * xi[:, None] * x), x, axis=1)
+    assert_close(ch02.two_rect_ft(xi, a, b, c), numeric, "two_rect_ft at four frequencies "
+                 "(a = 0.4, b = 1.5, c = 1.1) against a numerical integral", rtol=0, atol=1e-3)
+
+
+@public_check("2.9", hint="|F(u)|^2 = (pi / a) exp(-2 pi^2 u^2 / a); the fraction above the "
+                          "Nyquist frequency counts both tails, u > 1/(2 delta) and u < -1/(2 delta).")
+def _energy_against_a_numerical_integral(ch02):
+    """energy_above_nyquist agrees with a numerical integral of |F|^2"""
+    for a, delta in ((0.8, 1.2), (2.5, 0.9)):
+        u = np.linspace(-40.0, 40.0, 400_001)
+        power = np.pi / a * np.exp(-2 * np.pi ** 2 * u ** 2 / a)
+        share = np.trapezoid(np.where(np.abs(u) > 1 / (2 * delta), power, 0.0), u) \
+            / np.trapezoid(power, u)
+        assert_close(float(ch02.energy_above_nyquist(a, delta)), share,
+                     f"energy_above_nyquist({a}, {delta}) against a numerical integral",
+                     rtol=1e-3)

@@ -88,10 +88,12 @@ def _triangle(x):
 def test_ex2_7_integration_limits(impl):
     """rect_conv_limits gives the overlap interval, and an empty one outside."""
     x = np.linspace(0.01, 1.99, 45)
-    lo, hi = impl.ch02.rect_conv_limits(x)
-    close(lo, np.maximum(0, x - 1), "rect_conv_limits(x) for 0 < x < 2: the lower limit lo",
-          rtol=1e-12, atol=1e-12)
-    close(hi, np.minimum(1, x), "rect_conv_limits(x) for 0 < x < 2: the upper limit hi",
+    case = "rect_conv_limits(x) for 0 < x < 2"
+    lo, hi = pair(impl.ch02.rect_conv_limits(x), case)
+    # both limits at once, as rows of one array: a pair in the wrong order is diagnosed
+    close(np.stack([array(lo, f"{case}: the lower limit lo", shape=x.shape),
+                    array(hi, f"{case}: the upper limit hi", shape=x.shape)]),
+          np.stack([np.maximum(0, x - 1), np.minimum(1, x)]), f"{case}: (lo, hi)",
           rtol=1e-12, atol=1e-12)
     out = np.array([-1.5, -0.2, 2.3, 4.0])
     lo, hi = impl.ch02.rect_conv_limits(out)
@@ -125,10 +127,8 @@ def test_ex2_7_numeric_convolution_matches_the_closed_form(impl):
             fail(f"{case}: x must be 1-D and increasing")
         if x[0] > 0.01 or x[-1] < 1.99:
             fail(f"{case}: x must cover 0 < x < 2")
-        err = np.max(np.abs(h - _triangle(x)))
-        if not err <= 2 * dx:
-            fail(f"{case}: h differs from the exact convolution by {err:.3g}, more than "
-                        f"2 dx")
+        close(h, _triangle(x), f"{case}: h against the exact convolution at your x (a "
+              "Riemann sum is within 2 dx of it)", rtol=0, atol=2 * dx)
         close(np.trapezoid(h, x), 1.0, f"{case}: the area under h (the product of the two "
               "Rects' areas)", rtol=3 * dx)
 
