@@ -271,3 +271,158 @@ def check_zh_kernel_corner(ch03):
     assert_close([k[6, 6, 6], k[6, 3, 3], k[0, 3, 3], k[3, 3, 3]],
                  [1 / np.sqrt(3), 1.0, -1.0, 0.0], "zh_kernel(7) at a corner, on the x axis "
                  "and at the centre", rtol=1e-9, scale=1.0)
+
+
+# --- properties the first checks left open (found with a corpus of class-style wrong answers) --
+
+
+@public_check("3.1", hint="an edge within half a pixel of the centre leaves the left column "
+                          "dark and the right one bright: Delta_x = 4h; beyond, one column is "
+                          "partly covered")
+def check_step_response_values(ch03):
+    """sobel_step_response at a few offsets, from the pixels' covered fractions"""
+    d = np.array([0.0, 0.3, 0.75, 1.2, -0.9])
+    # right column x = +1 covers clip(1.5 - d, 0, 1) of h, left column x = -1 clip(-0.5 - d)
+    exact = 4 * 2.0 * (np.clip(1.5 - d, 0, 1) - np.clip(-0.5 - d, 0, 1))
+    assert_close(ch03.sobel_step_response(d, 2.0), exact, "sobel_step_response at five "
+                 "offsets, h = 2", rtol=1e-9, scale=1.0)
+    num = np.asarray(ch03.sobel_step_response_numeric(d, 2.0, 32), float)
+    assert_close(num, exact, "sobel_step_response_numeric at the same offsets, h = 2, "
+                 "32 samples per pixel", rtol=0, atol=8 * 2.0 / 32)
+
+
+@public_check("3.2", hint="a = sum g1 f, b = sum g2 f, c = sum g3 f: the projections on the "
+                          "three basis functions, pointing toward increasing f")
+def check_normal_values(ch03):
+    """zh_normal of a random 5 x 5 x 5 volume is its projection on x/r, y/r and z/r"""
+    f = np.random.default_rng(21).random((5, 5, 5))
+    x, y, z = np.meshgrid(*[np.arange(-2.0, 3.0)] * 3, indexing="ij")
+    r = np.sqrt(x ** 2 + y ** 2 + z ** 2)
+    r[2, 2, 2] = 1.0
+    exact = [np.sum(x / r * f), np.sum(y / r * f), np.sum(z / r * f)]
+    assert_close(ch03.zh_normal(f), exact, "zh_normal of a random 5 x 5 x 5 volume",
+                 rtol=1e-9, scale=1.0)
+
+
+@public_check("3.3", hint="direction theta from a pixel points to (drow, dcol) = (sin theta, "
+                          "cos theta), rounded: row first, and +row is down")
+def check_end_neighbours_central(ch03):
+    """the central neighbour ahead points along theta, the one behind against it"""
+    thetas = np.arange(8) * np.pi / 4 + 0.1
+    want = np.column_stack([np.rint(np.sin(thetas)), np.rint(np.cos(thetas))])
+    ahead = np.array([np.asarray(ch03.end_neighbours(t)[0])[0] for t in thetas])
+    behind = np.array([np.asarray(ch03.end_neighbours(t)[1])[0] for t in thetas])
+    assert_close(ahead, want, "the central neighbour ahead, for eight directions theta",
+                 rtol=0, atol=1e-9)
+    assert_close(behind, -want, "the central neighbour behind, for eight directions theta",
+                 rtol=0, atol=1e-9)
+
+
+@public_check("3.3", hint="repeat the update exactly n_iter times: with n_iter = 0 nothing is "
+                          "updated")
+def check_relaxation_iterations(ch03):
+    """with n_iter = 0 the confidences are the normalised magnitudes"""
+    rng = np.random.default_rng(22)
+    mag, theta = rng.random((6, 7)), rng.uniform(-np.pi, np.pi, (6, 7))
+    assert_close(ch03.relax_gradient_edges(mag, theta, 0.2, 0.1, 0), mag / mag.max(),
+                 "relax_gradient_edges with n_iter = 0", rtol=1e-12, scale=1.0)
+
+
+@public_check("3.4", hint="the least-squares m = albedo * s: the albedo is its length, not the "
+                          "brightest pixel (which is albedo * cos of its angle)")
+def check_albedo_value(ch03):
+    """noise-free data give the albedo back"""
+    n = _hemisphere(400, 23)
+    s = np.array([0.5, -0.2, -0.84])
+    s /= np.linalg.norm(s)
+    _, albedo = ch03.estimate_light(n, 0.55 * np.maximum(n @ s, 0))
+    assert_close(float(albedo), 0.55, "the albedo of noise-free data made with albedo 0.55",
+                 rtol=1e-6)
+
+
+@public_check("3.4", hint="a surface facing away from the source gets no light: R = albedo * "
+                          "max(n . s, 0), never negative")
+def check_calibrated_map_is_not_negative(ch03):
+    """the calibrated reflectance map is 0, not negative, where the surface faces away"""
+    n = _hemisphere(400, 24)
+    s = np.array([0.6, 0.0, -0.8])
+    R = np.asarray(ch03.calibrated_reflectance_map(n, 0.8 * np.maximum(n @ s, 0),
+                                                   np.array([10.0, -10.0]), np.zeros(2)), float)
+    assert R.min() >= 0, "R is negative for a surface turned away from the source"
+
+
+@public_check("3.5", hint="fine pixel r sits at coarse coordinate (r + 0.5) / 2 - 0.5; "
+                          "interpolate there and double")
+def check_upsample_ramp(ch03):
+    """flow_upsample of a ramp and of a constant flow, inside the image"""
+    u = np.tile(np.arange(6.0), (5, 1))                    # u = column index
+    u2, v2 = ch03.flow_upsample(u, np.full((5, 6), 0.5), (10, 12))
+    cols = np.arange(12.0)
+    exact = np.tile(2 * ((cols + 0.5) / 2 - 0.5), (10, 1))
+    inner = (slice(1, -1), slice(1, -1))
+    assert_close(np.asarray(u2, float)[inner], exact[inner], "flow_upsample of u = column "
+                 "index, away from the border", rtol=1e-9, scale=1.0)
+    assert_close(np.asarray(v2, float), np.ones((10, 12)), "flow_upsample of v = 0.5 "
+                 "everywhere", rtol=1e-9)
+
+
+@public_check("3.5", hint="u is along the columns (x), v along the rows (y); warp the second "
+                          "frame toward the first by the flow so far: f1(row + v, col + u)")
+def check_pyramid_recovers_a_shift(ch03):
+    """horn_schunck_pyramid finds the direction of a small shift of a smooth texture"""
+    from scipy import ndimage as ndi
+    f0 = ndi.gaussian_filter(np.random.default_rng(25).random((40, 40)), 2.0)
+    f0 = (f0 - f0.min()) / np.ptp(f0)
+    f1 = ndi.shift(f0, (-0.6, 0.9), order=3, mode="nearest")  # moves 0.9 right, 0.6 up
+    u, v = ch03.horn_schunck_pyramid(f0, f1, levels=2, lam=0.1, n_iter=60)
+    inner = (slice(8, -8), slice(8, -8))
+    mu, mv = float(np.mean(np.asarray(u)[inner])), float(np.mean(np.asarray(v)[inner]))
+    assert 0.5 < mu < 1.3 and -1.0 < mv < -0.2, ("a texture moved 0.9 px right (+col) and "
+                                                 "0.6 px up (-row) gives a mean flow "
+                                                 f"u = {mu:.2f}, v = {mv:.2f}")
+
+
+def _sfs_field(seed):
+    rng = np.random.default_rng(seed)
+    p, q = rng.uniform(-0.3, 0.3, (9, 10)), rng.uniform(-0.3, 0.3, (9, 10))
+    return p, q, rng.uniform(0.7, 1.0, (9, 10))
+
+
+@public_check("3.7", hint="data = sum of (I - R)^2 over [2:-2, 2:-2]; gradient smoothness = "
+                          "lam times the sum of the squared differences of p and q along both "
+                          "axes")
+def check_energy_value(ch03):
+    """sfs_total_energy of a random field, from its definition"""
+    p, q, I = _sfs_field(26)
+    R = ch03.lambert_map(p, q, 0.3, 0.2)[0]
+    data = np.sum((I - R)[2:-2, 2:-2] ** 2)
+    smooth = sum(np.sum(np.diff(a, axis=ax) ** 2) for a in (p, q) for ax in (0, 1))
+    assert_close(float(ch03.sfs_total_energy(p, q, I, 0.6, 0.3, 0.2)), data + 0.6 * smooth,
+                 "sfs_total_energy of a random 9 x 10 field, lam = 0.6", rtol=1e-9)
+
+
+@public_check("3.7", hint="the derivative of your energy: compare with (E(p + h) - E(p - h)) "
+                          "/ 2h; the update sets it to 0, p = p - grad / (8 lam) (gradient "
+                          "smoothness) or p - grad / (40 lam) (Laplacian)")
+def check_gradient_and_update_agree(ch03):
+    """sfs_energy_grad is the derivative of sfs_total_energy, and the update zeroes it"""
+    p, q, I = _sfs_field(27)
+    lam, h = 0.6, 1e-6
+    for smooth, k in (("gradient", 8.0), ("laplacian", 40.0)):
+        gp, gq = (np.asarray(g, float) for g in ch03.sfs_energy_grad(p, q, I, lam, 0.3, 0.2,
+                                                                     smooth=smooth))
+        numeric = []
+        for r, c in ((3, 4), (5, 6), (4, 2)):
+            up, down = p.copy(), p.copy()
+            up[r, c] += h
+            down[r, c] -= h
+            e_up = float(ch03.sfs_total_energy(up, q, I, lam, 0.3, 0.2, smooth=smooth))
+            e_down = float(ch03.sfs_total_energy(down, q, I, lam, 0.3, 0.2, smooth=smooth))
+            numeric.append((e_up - e_down) / (2 * h))
+        assert_close([gp[3, 4], gp[5, 6], gp[4, 2]], numeric, f"{smooth}: dE/dp at three "
+                     "pixels against a difference quotient of your energy", rtol=1e-5)
+        pn, qn = ch03.sfs_total_update(p, q, I, lam, 0.3, 0.2, smooth=smooth)
+        inner = (slice(2, -2), slice(2, -2))
+        assert_close(np.asarray(pn, float)[inner], (p - gp / (k * lam))[inner],
+                     f"{smooth}: the update of p against p - grad / ({k:g} lam)", rtol=1e-9,
+                     scale=1.0)
