@@ -141,3 +141,149 @@ def check_votes_ignore_strength(ch04):
     E[10, 12], E[20, 5] = 3.0, 0.5
     assert_close(ch04.circle_votes(E, 4), ch04.circle_votes(E != 0, 4),
                  "votes of two edge pixels of strengths 3 and 0.5", rtol=0, atol=1e-9)
+
+
+# --- properties the first checks left open (found with a corpus of class-style wrong answers) --
+
+
+def _arc_costs(f, eps):
+    """The crack lattice's arc costs of the docstring: vertical and horizontal cracks."""
+    H, W = f.shape
+    vert = np.zeros((H, W + 1))
+    vert[:, 1:W] = np.abs(np.diff(f, axis=1))
+    horiz = np.zeros((H + 1, W))
+    horiz[1:H, :] = np.abs(np.diff(f, axis=0))
+    M = max(vert.max(), horiz.max())
+    return M - vert + eps, M - horiz + eps
+
+
+def _lattice_graph(f, eps):
+    from scipy.sparse import lil_matrix
+    H, W = f.shape
+    cv, ch = _arc_costs(f, eps)
+    n = (H + 1) * (W + 1)
+    g = lil_matrix((n, n))
+    idx = lambda i, j: i * (W + 1) + j
+    for i in range(H + 1):
+        for j in range(W + 1):
+            if i < H:
+                g[idx(i, j), idx(i + 1, j)] = g[idx(i + 1, j), idx(i, j)] = cv[i, j]
+            if j < W:
+                g[idx(i, j), idx(i, j + 1)] = g[idx(i, j + 1), idx(i, j)] = ch[i, j]
+    return g.tocsr(), idx
+
+
+@public_check("4.1", hint="the cost is the sum of M - magnitude + eps over the path's cracks, "
+                          "and the path is the cheapest one: strong edges are cheap")
+def check_crack_path_cost_and_optimality(ch04):
+    """the returned cost is the sum of the path's arc costs, and no path is cheaper"""
+    from scipy.sparse.csgraph import dijkstra
+    f = np.random.default_rng(45).integers(0, 9, (5, 6)).astype(float)
+    eps = 0.01
+    verts, cost = ch04.crack_edge_search(f, (0, 1), (5, 4), eps=eps)
+    verts = np.asarray(verts, int)
+    assert verts.ndim == 2 and verts.shape[1] == 2 and tuple(verts[0]) == (0, 1) and \
+        tuple(verts[-1]) == (5, 4), "the path must run from start (0, 1) to goal (5, 4), " \
+                                    "as (i, j) rows"
+    cv, ch = _arc_costs(f, eps)
+    total = 0.0
+    for (i, j), (k, m) in zip(verts[:-1], verts[1:]):
+        total += cv[min(i, k), j] if j == m else ch[i, min(j, m)]
+    assert_close(float(cost), total, "the cost returned against the sum of the arc costs of "
+                 "the path returned", rtol=1e-9)
+    g, idx = _lattice_graph(f, eps)
+    best = dijkstra(g, indices=idx(0, 1))[idx(5, 4)]
+    assert_close(total, best, "the path's cost against the cheapest path's (Dijkstra)",
+                 rtol=1e-9)
+
+
+@public_check("4.3", hint="the work: K starting values of x1, each a chain of N - 1 stages of "
+                          "K x K evaluations")
+def check_cycle_against_brute_force(ch04):
+    """dp_cycle finds the maximum that trying every assignment finds"""
+    import itertools
+    rng = np.random.default_rng(46)
+    tables = [rng.normal(size=(3, 3)) for _ in range(5)]
+    best = max(sum(tables[n][x[n], x[(n + 1) % 5]] for n in range(5))
+               for x in itertools.product(range(3), repeat=5))
+    value, x = ch04.dp_cycle(tables)
+    assert_close(float(value), best, "dp_cycle's maximum of five random 3 x 3 tables, against "
+                 "all 243 assignments", rtol=1e-9)
+
+
+@public_check("4.4", hint="rho = col cos(theta) + row sin(theta), rounded half away from zero, "
+                          "shifted by D = ceil(hypot(H, W)) so that index D is rho = 0")
+def check_projection_values(ch04):
+    """line_projection of a few edge pixels, bin by bin"""
+    E = np.zeros((9, 11), bool)
+    pix = [(1, 2), (4, 7), (8, 10), (6, 0), (3, 3)]
+    for r, c in pix:
+        E[r, c] = True
+    theta = 2.2
+    D = int(np.ceil(np.hypot(9, 11)))
+    rho = np.array([c * np.cos(theta) + r * np.sin(theta) for r, c in pix])
+    want = np.bincount((np.sign(rho) * np.floor(np.abs(rho) + 0.5)).astype(int) + D,
+                       minlength=2 * D + 1)
+    assert_close(np.asarray(ch04.line_projection(E, theta), float), want, "line_projection of "
+                 "five edge pixels at theta = 2.2 rad", rtol=0, atol=1e-9)
+
+
+def _ellipse_points(row0, col0, a, b, theta, n):
+    """Points (row, col) of an ellipse (first axis at theta from +col toward +row) and the
+    angles of the gradient there, pointing inward (a bright ellipse on a dark ground)."""
+    t = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    u, w = a * np.cos(t), b * np.sin(t)                   # along the first and second axis
+    c, s = np.cos(theta), np.sin(theta)
+    cols, rows = col0 + c * u - s * w, row0 + s * u + c * w
+    gu, gw = -np.cos(t) / a, -np.sin(t) / b              # toward the centre (brighter inside)
+    g_col, g_row = c * gu - s * gw, s * gu + c * gw
+    return np.column_stack([rows, cols]), np.arctan2(g_row, g_col)
+
+
+@public_check("4.5", hint="report the ellipse canonically: a >= b (swap the axes and turn theta "
+                          "by pi/2 if needed), theta in [0, pi) and in radians")
+def check_detects_an_exact_ellipse(ch04):
+    """hough_ellipse_rotated finds an exact ellipse drawn with its first axis the shorter"""
+    pts, phi = _ellipse_points(30.0, 34.0, 9.0, 16.0, 0.4, 48)
+    got = ch04.hough_ellipse_rotated(pts, phi, np.array([0.0, 0.4, 0.8]), (64, 70),
+                                     (8, 18), (8, 18), max_pairs=2000, seed=1)
+    got = np.asarray(got, float)
+    assert got.shape == (5,), f"expected (row0, col0, a, b, theta), got shape {got.shape}"
+    assert_close(got[:4], [30.0, 34.0, 16.0, 9.0], "(row0, col0, a, b) of an ellipse with "
+                 "semi-axes 9 along theta = 0.4 and 16 across", rtol=0, atol=1.01)
+    assert_close(got[4], 0.4 + np.pi / 2, "its theta, canonical", rtol=0, atol=1e-6)
+
+
+@public_check("4.6", hint="phi is the inward normal's angle from +col toward +row: its "
+                          "direction (sin phi, cos phi) as (row, col) points from the side to "
+                          "the centre")
+def check_rtable_bins_match_normals(ch04):
+    """every stored displacement reaches the centre along its bin's gradient direction"""
+    side, n_bins = 12, 36
+    rt = ch04.hexagon_rtable(side, n_bins=n_bins)
+    bins = np.asarray(rt["bins"])
+    d = np.asarray(rt["displacements"], float)
+    phi = (bins + 0.5) * 2 * np.pi / n_bins - np.pi          # the centre of each bin
+    along = d[:, 0] * np.sin(phi) + d[:, 1] * np.cos(phi)
+    inradius = side * np.sqrt(3) / 2
+    assert np.all(along > inradius * np.cos(np.pi / n_bins) - 0.5), \
+        "some displacements do not point along their bin's gradient direction (the inward " \
+        "normal of their side)"
+
+
+@public_check("4.6", hint="keep the `num` strongest peaks at least 10 px apart, as [row, col, "
+                          "rotation]")
+def check_detects_two_hexagons(ch04):
+    """detect_hexagons finds two drawn hexagons, as (row, col) and apart"""
+    from skimage.draw import polygon
+    img = np.zeros((90, 100))
+    ang = np.arange(6) * np.pi / 3
+    for r0, c0 in ((28, 30), (60, 68)):
+        rr, cc = polygon(r0 + 12 * np.sin(ang), c0 + 12 * np.cos(ang), img.shape)
+        img[rr, cc] = 1.0
+    got = np.asarray(ch04.detect_hexagons(img, 12, np.array([0.0, 0.3]), num=2), float)
+    assert got.shape == (2, 3), f"expected two rows [row, col, rotation], got {got.shape}"
+    found = sorted(map(tuple, np.rint(got[:, :2]).astype(int)))
+    ok = all(np.hypot(fr - r, fc - c) <= 2 for (fr, fc), (r, c) in
+             zip(found, [(28, 30), (60, 68)]))
+    assert ok, f"the two hexagons drawn at (28, 30) and (60, 68) were found at {found}"
