@@ -80,6 +80,14 @@ def test_transposed_shape_is_recognised():
     assert kinds(wide.T, wide) == ["transposed"]
 
 
+def test_a_stack_of_transposed_images_is_recognised():
+    stack = RNG.uniform(0, 1, (3, 6, 6))               # e.g. one accumulator per parameter
+    assert kinds(np.swapaxes(stack, 1, 2), stack) == ["transposed"]
+    wide = RNG.uniform(0, 1, (2, 4, 7))
+    assert kinds(np.swapaxes(wide, 1, 2), wide) == ["transposed"]
+    assert kinds(stack[::-1], stack) == []             # the images in another order: no
+
+
 def test_describe_gives_sizes_not_values():
     exp = np.array([0.123456, 7.654321, 3.5])
     msg = describe(exp * 2, exp)

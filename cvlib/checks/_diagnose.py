@@ -39,9 +39,21 @@ def _close_fn(rtol, atol, scale):
     return close
 
 
+def _swap_last(a):
+    return np.swapaxes(a, -1, -2)
+
+
 def _transposed(got, exp, close):
-    return exp.ndim == 2 and exp.shape[0] == exp.shape[1] and exp.shape[0] > 1 and \
-        not close(exp, exp.T) and close(got, exp.T)
+    """Rows and columns exchanged (of every image of a stack, for more than 2 axes)."""
+    return exp.ndim >= 2 and exp.shape[-1] == exp.shape[-2] and exp.shape[-1] > 1 and \
+        not close(exp, _swap_last(exp)) and close(got, _swap_last(exp))
+
+
+def transposed_shape(got_shape, exp_shape) -> bool:
+    """Whether an array of `got_shape` has the last two axes of `exp_shape` exchanged."""
+    got_shape, exp_shape = tuple(got_shape), tuple(exp_shape)
+    return len(exp_shape) >= 2 and got_shape != exp_shape and \
+        got_shape == exp_shape[:-2] + exp_shape[-2:][::-1]
 
 
 def _xy_swapped(got, exp, close):
@@ -162,8 +174,8 @@ def kinds(got, expected, rtol=1e-6, atol=0.0, scale=None):
     got = np.asarray(got, dtype=float)
     exp = np.asarray(expected, dtype=float)
     if got.shape != exp.shape:
-        if got.ndim == 2 and got.shape == exp.shape[::-1] and \
-                np.allclose(got, exp.T, rtol=rtol, atol=atol):
+        if transposed_shape(got.shape, exp.shape) and \
+                np.allclose(got, _swap_last(exp), rtol=rtol, atol=atol):
             return ["transposed"]
         return []
     if not (np.all(np.isfinite(got)) and np.all(np.isfinite(exp))):
@@ -225,7 +237,7 @@ def assert_close(got, expected, what: str, rtol=1e-6, atol=0.0, scale=None):
     g = np.asarray(got, dtype=float)
     e = np.asarray(expected, dtype=float)
     if g.shape != e.shape:
-        hint = " (it looks transposed)" if g.shape == e.shape[::-1] else ""
+        hint = " (it looks transposed)" if transposed_shape(g.shape, e.shape) else ""
         raise AssertionError(f"{what}: expected shape {e.shape}, got {g.shape}{hint}")
     if not np.all(np.isfinite(g)):
         raise AssertionError(f"{what}: the result contains NaN or infinity")

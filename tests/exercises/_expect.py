@@ -15,7 +15,7 @@ import functools
 import numpy as np
 import pytest
 
-from cvlib.checks._diagnose import describe, kinds  # noqa: F401 - shared with cvlib.check
+from cvlib.checks._diagnose import describe, kinds, transposed_shape  # noqa: F401 - shared
 
 
 def fail(msg: str):
@@ -89,7 +89,7 @@ def array(value, case: str, shape=None, dtype_kind="biuf", why: str = "") -> np.
         _fail(f"{case}: expected {article} {need} array{f' ({why})' if why else ''}, got dtype "
               f"{arr.dtype}")
     if shape is not None and arr.shape != tuple(shape):
-        hint = " (it looks transposed)" if arr.shape == tuple(shape)[::-1] else ""
+        hint = " (it looks transposed)" if transposed_shape(arr.shape, shape) else ""
         _fail(f"{case}: expected an array of shape {tuple(shape)}, got shape {arr.shape}{hint}")
     return arr
 
