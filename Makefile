@@ -23,7 +23,7 @@ NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-current
           -p tests.nbval_numeric
 NOTEBOOKS = book $(wildcard solutions/*.ipynb)
 
-.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-perturbed test-browser hub test-hub site doctor coverage exercises notebooks bench mutation clean
+.PHONY: help venv lab lab-edit reset-book test test-lib test-book test-perturbed test-browser hub test-hub site doctor coverage exercises notebooks bench mutation wrong-answers clean
 
 help:
 	@echo "make lab    open the book in JupyterLab (creates .venv on first use)"
@@ -33,6 +33,7 @@ help:
 	@echo "make notebooks NB='book/ch01_*.ipynb'   re-execute notebooks, storing outputs"
 	@echo "make exercises   regenerate exercises/ from solutions/"
 	@echo "make mutation    mutation testing of the hidden tests: tests/exercises/MUTATION.md"
+	@echo "make wrong-answers   class-style answers graded: tests/exercises/WRONG_ANSWERS.md"
 	@echo "make site   the static HTML edition in site/_build/html (from stored outputs)"
 	@echo "make test-browser   the book in JupyterLab and the site, in headless Chromium"
 	@echo "make test-perturbed   nbval under other threads/SIMD/BLAS kernels, notebooks reversed"
@@ -131,6 +132,12 @@ bench: venv
 # seeded): writes tests/exercises/MUTATION.md. About 20 min on 2 cores.
 mutation: venv
 	$(TEST_ENV) $(BIN)/python tools/mutate.py --cap 30 --jobs 2
+
+# The corpus of class-style wrong answers and right answers written differently
+# (tools/wrong_answers/chNN.toml), graded by the sandboxed grader and self-checked: writes
+# tests/exercises/WRONG_ANSWERS.md. A few variants per chapter are in make test.
+wrong-answers: venv
+	$(TEST_ENV) $(BIN)/python tools/wrong_answers.py --jobs 2
 
 clean:
 	rm -rf $(CACHE) .pytest_cache .hypothesis build *.egg-info

@@ -297,8 +297,8 @@ def check_normal_values(ch03):
     """zh_normal of a random 5 x 5 x 5 volume is its projection on x/r, y/r and z/r"""
     f = np.random.default_rng(21).random((5, 5, 5))
     x, y, z = np.meshgrid(*[np.arange(-2.0, 3.0)] * 3, indexing="ij")
-    r = np.sqrt(x ** 2 + y ** 2 + z ** 2)
-    r[2, 2, 2] = 1.0
+    r = np.linalg.norm(np.stack([x, y, z]), axis=0)
+    r[2, 2, 2] = 1.0                                # x = y = z = 0 there: g = 0 whatever r
     exact = [np.sum(x / r * f), np.sum(y / r * f), np.sum(z / r * f)]
     assert_close(ch03.zh_normal(f), exact, "zh_normal of a random 5 x 5 x 5 volume",
                  rtol=1e-9, scale=1.0)
@@ -395,7 +395,7 @@ def check_energy_value(ch03):
     """sfs_total_energy of a random field, from its definition"""
     p, q, I = _sfs_field(26)
     R = ch03.lambert_map(p, q, 0.3, 0.2)[0]
-    data = np.sum((I - R)[2:-2, 2:-2] ** 2)
+    data = np.sum(((I - R) ** 2)[2:-2, 2:-2])
     smooth = sum(np.sum(np.diff(a, axis=ax) ** 2) for a in (p, q) for ax in (0, 1))
     assert_close(float(ch03.sfs_total_energy(p, q, I, 0.6, 0.3, 0.2)), data + 0.6 * smooth,
                  "sfs_total_energy of a random 9 x 10 field, lam = 0.6", rtol=1e-9)

@@ -146,30 +146,30 @@ def check_votes_ignore_strength(ch04):
 # --- properties the first checks left open (found with a corpus of class-style wrong answers) --
 
 
-def _arc_costs(f, eps):
-    """The crack lattice's arc costs of the docstring: vertical and horizontal cracks."""
+def _crack_cost(f, a, b, eps):
+    """The cost of the crack between lattice vertices a and b, from the docstring's rule."""
     H, W = f.shape
-    vert = np.zeros((H, W + 1))
-    vert[:, 1:W] = np.abs(np.diff(f, axis=1))
-    horiz = np.zeros((H + 1, W))
-    horiz[1:H, :] = np.abs(np.diff(f, axis=0))
-    M = max(vert.max(), horiz.max())
-    return M - vert + eps, M - horiz + eps
+    (i, j), (k, m) = sorted([tuple(a), tuple(b)])
+    if j == m:                        # down the lattice: between pixels (i, j - 1) and (i, j)
+        mag = abs(f[i, j - 1] - f[i, j]) if 0 < j < W else 0.0
+    else:                             # across: between pixels (i - 1, j) and (i, j)
+        mag = abs(f[i - 1, j] - f[i, j]) if 0 < i < H else 0.0
+    largest = max(np.abs(np.diff(f, axis=ax)).max() for ax in (0, 1))
+    return largest - mag + eps
 
 
 def _lattice_graph(f, eps):
     from scipy.sparse import lil_matrix
     H, W = f.shape
-    cv, ch = _arc_costs(f, eps)
     n = (H + 1) * (W + 1)
     g = lil_matrix((n, n))
     idx = lambda i, j: i * (W + 1) + j
     for i in range(H + 1):
         for j in range(W + 1):
-            if i < H:
-                g[idx(i, j), idx(i + 1, j)] = g[idx(i + 1, j), idx(i, j)] = cv[i, j]
-            if j < W:
-                g[idx(i, j), idx(i, j + 1)] = g[idx(i, j + 1), idx(i, j)] = ch[i, j]
+            for k, m in ((i + 1, j), (i, j + 1)):
+                if k <= H and m <= W:
+                    g[idx(i, j), idx(k, m)] = g[idx(k, m), idx(i, j)] = \
+                        _crack_cost(f, (i, j), (k, m), eps)
     return g.tocsr(), idx
 
 
@@ -185,10 +185,7 @@ def check_crack_path_cost_and_optimality(ch04):
     assert verts.ndim == 2 and verts.shape[1] == 2 and tuple(verts[0]) == (0, 1) and \
         tuple(verts[-1]) == (5, 4), "the path must run from start (0, 1) to goal (5, 4), " \
                                     "as (i, j) rows"
-    cv, ch = _arc_costs(f, eps)
-    total = 0.0
-    for (i, j), (k, m) in zip(verts[:-1], verts[1:]):
-        total += cv[min(i, k), j] if j == m else ch[i, min(j, m)]
+    total = sum(_crack_cost(f, a, b, eps) for a, b in zip(verts[:-1], verts[1:]))
     assert_close(float(cost), total, "the cost returned against the sum of the arc costs of "
                  "the path returned", rtol=1e-9)
     g, idx = _lattice_graph(f, eps)
@@ -233,10 +230,10 @@ def _ellipse_points(row0, col0, a, b, theta, n):
     angles of the gradient there, pointing inward (a bright ellipse on a dark ground)."""
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     u, w = a * np.cos(t), b * np.sin(t)                   # along the first and second axis
-    c, s = np.cos(theta), np.sin(theta)
-    cols, rows = col0 + c * u - s * w, row0 + s * u + c * w
+    cos_t, sin_t = np.cos(theta), np.sin(theta)
+    cols, rows = col0 + cos_t * u - sin_t * w, row0 + sin_t * u + cos_t * w
     gu, gw = -np.cos(t) / a, -np.sin(t) / b              # toward the centre (brighter inside)
-    g_col, g_row = c * gu - s * gw, s * gu + c * gw
+    g_col, g_row = cos_t * gu - sin_t * gw, sin_t * gu + cos_t * gw
     return np.column_stack([rows, cols]), np.arctan2(g_row, g_col)
 
 

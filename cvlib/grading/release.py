@@ -40,9 +40,9 @@ TREES = ("book", "exercises", "tests", "cvlib")
 EXCLUDED = ("tests/exercises/", "tests/grading/", "tests/test_exercise_machinery.py",
             "tests/test_bench.py", "tests/browser/", "cvlib/grading/", "tests/hub/",
             "tests/test_deploy.py", "deploy/", "tests/test_lazy_answers.py",
-            "tests/test_expect_diagnose.py")
+            "tests/test_expect_diagnose.py", "tests/test_wrong_answers.py")
 DROPPED_TARGETS = ("exercises", "bench", "notebooks", "test-browser", "site", "hub", "test-hub", "mutation",
-                   "lab-edit")
+                   "wrong-answers", "lab-edit")
 MIN_LINE = 20
 
 
