@@ -102,3 +102,100 @@ def check_volume_adjacency_two_blocks(ch05):
     adj = {tuple(map(int, k)): int(v) for k, v in ch05.volume_adjacency(vol).items()}
     assert adj == {(1, 2): 9}, "the two blocks share a 3 x 3 wall of voxel faces"
     assert dict(ch05.merge_volumes(adj, 1, 2)) == {}, "after merging nothing is adjacent"
+
+
+# --- properties the first checks left open (found with a corpus of class-style wrong answers) --
+
+
+@public_check("5.1", hint="when x_L and x_U are both 1 with different colours, x_C takes x_L's "
+                          "colour and the pair (colour(x_L), colour(x_U)) is recorded")
+def check_first_pass_records_a_u_shape(ch05):
+    """a U-shaped blob: the first pass meets two colours and records them as equivalent"""
+    mask = np.array([[1, 0, 1], [1, 1, 1]])
+    prov, eq = ch05.blob_first_pass(mask)
+    assert np.asarray(prov).tolist() == [[1, 0, 2], [1, 1, 1]], \
+        "the colours after the scan of a U-shaped blob are not those of the stated rule"
+    assert [tuple(map(int, p)) for p in eq] == [(1, 2)], \
+        "the pair (colour(x_L), colour(x_U)) met at the U's bottom right is not recorded"
+
+
+@public_check("5.1", hint="after resolving, the blobs are numbered 1..K without gaps")
+def check_labels_are_consecutive(ch05):
+    """blob_labels of a U, a bar and a dot: three blobs labelled 1, 2, 3"""
+    mask = np.array([[1, 0, 1, 0, 1], [1, 1, 1, 0, 0], [0, 0, 0, 0, 1], [1, 1, 1, 0, 1]])
+    lab = np.asarray(ch05.blob_labels(mask))
+    assert sorted(set(lab[mask > 0].tolist())) == [1, 2, 3, 4], \
+        "four blobs must get the labels 1, 2, 3 and 4"
+    assert len(set(lab[:2, :3][mask[:2, :3] > 0].tolist())) == 1, "the U is one blob"
+
+
+@public_check("5.2", hint="P(R_i U R_j) = P_i + P_j minus the common cracks, which each "
+                          "perimeter counted once")
+def check_merged_perimeter_against_the_union(ch05):
+    """merged_perimeter agrees with crack_statistics of the merged partition"""
+    lab = np.array([[1, 1, 2, 2], [1, 3, 3, 2], [1, 1, 3, 2]])
+    f = np.zeros(lab.shape)
+    stats = ch05.crack_statistics(lab, f, 0.5)
+    P = {int(k): int(v) for k, v in stats["perimeters"].items()}
+    common = {tuple(map(int, k)): int(v) for k, v in stats["common"].items()}
+    merged = ch05.crack_statistics(np.where(lab == 3, 1, lab), f, 0.5)["perimeters"]
+    union = {int(k): int(v) for k, v in merged.items()}[1]
+    got = ch05.merged_perimeter(P[1], P[3], common[(1, 3)])
+    assert int(got) == union, (f"merged_perimeter(P_1, P_3, I_13) = {got}, but crack_statistics "
+                               f"of the merged partition gives the union a perimeter of {union}")
+
+
+@public_check("5.3", hint="a peak's bin is the centre of its plateau; smooth first, then keep "
+                          "only maxima whose prominence is at least min_prominence of the top")
+def check_modes_of_a_rippled_bump(ch05):
+    """a bump centred on a bin peaks there, and ripples on it are not peaks"""
+    x = np.arange(120)
+    bump = np.exp(-0.5 * ((x - 60) / 9.0) ** 2) * 1000
+    peaks, _ = ch05.histogram_modes(bump)
+    assert [int(p) for p in peaks] == [60], "a bump centred on bin 60 must peak at bin 60"
+    rippled = bump * (1 + 0.04 * np.cos(2 * np.pi * x / 7)) \
+        + 20 * np.random.default_rng(51).random(120)
+    peaks, valleys = ch05.histogram_modes(rippled)
+    assert len(peaks) == 1 and len(valleys) == 0, \
+        f"a noisy, rippled single bump gives {len(peaks)} peaks instead of one"
+
+
+@public_check("5.4", hint="4-adjacency: left-right and up-down neighbours; j disappears from "
+                          "every list; touched counts only the lists of j's other neighbours")
+def check_neighbour_lists_of_a_grid(ch05):
+    """neighbour_lists and merge_regions on a 2 x 3 grid of regions"""
+    lab = np.array([[1, 2, 3], [4, 5, 6]])
+    lists = {int(k): sorted(map(int, v)) for k, v in ch05.neighbour_lists(lab).items()}
+    assert lists == {1: [2, 4], 2: [1, 3, 5], 3: [2, 6], 4: [1, 5], 5: [2, 4, 6], 6: [3, 5]}, \
+        "the 4-neighbours of a 2 x 3 grid of regions are not all listed"
+    new, touched = ch05.merge_regions(lists, 1, 2)
+    new = {int(k): sorted(map(int, v)) for k, v in new.items()}
+    assert all(2 not in v for v in new.values()), "a list still names the merged region j"
+    assert int(touched) == 2, ("merging 2 into 1 changes the lists of 3 and 5 only (besides 1's "
+                               f"and 2's), but touched = {touched}")
+
+
+@public_check("5.5", hint="at each interior vertex count the cracks (of four) between "
+                          "different labels; exactly 3 or exactly 4")
+def check_junctions_of_small_partitions(ch05):
+    """junction_degrees of a T-junction and of a four-region corner"""
+    for lab, want in ((np.array([[1, 2], [3, 3]]), {3: 1}),
+                      (np.array([[1, 2], [3, 4]]), {4: 1})):
+        got = {int(k): int(v) for k, v in ch05.junction_degrees(lab).items() if v}
+        assert got == want, f"junction_degrees({lab.tolist()}) gives {got}"
+
+
+@public_check("5.7", hint="merging adds the counts of the faces i and j both share with a "
+                          "third volume")
+def check_merge_volumes_against_the_merged_partition(ch05):
+    """merge_volumes agrees with volume_adjacency of the merged partition"""
+    vol = np.full((4, 4, 4), 3)
+    vol[:2, :, :2], vol[:2, :, 2:] = 1, 2
+    adj = {tuple(map(int, k)): int(v) for k, v in ch05.volume_adjacency(vol).items()}
+    merged = {tuple(map(int, k)): int(v) for k, v in ch05.merge_volumes(adj, 1, 2).items()}
+    want = {tuple(map(int, k)): int(v)
+            for k, v in ch05.volume_adjacency(np.where(vol == 2, 1, vol)).items()}
+    assert merged == want, ("merge_volumes(adjacency, 1, 2) differs from volume_adjacency of "
+                            "the partition with 2 relabelled 1")
+    assert adj == {(1, 2): 8, (1, 3): 8, (2, 3): 8}, \
+        "two blocks beside a slab: the face counts of volume_adjacency are not right"
