@@ -127,3 +127,106 @@ def check_region_grower_labels(ch06):
     assert lab.shape == (64, 64), f"labels must have the image's shape, got {lab.shape}"
     assert lab.min() >= 1, "labels start at 1"
     assert len(np.unique(lab)) == 1, "a constant image is a single region"
+
+
+# --- properties the first checks left open (found with a corpus of class-style wrong answers) --
+
+
+@public_check("6.1", hint="divide the between-window differences by the within-window standard "
+                          "deviation (not the variance): then a feature's units cancel")
+def check_discrepancy_is_unit_free(ch06):
+    """the discrepancy does not change with a feature's units, and min_count is the fewest"""
+    rng = np.random.default_rng(12)
+    sets = [np.column_stack([rng.normal(30 + k, 4, 20 + 5 * k), rng.normal(1.5, 0.2, 20 + 5 * k)])
+            for k in range(4)]
+    areas = [s[:, 0] for s in sets]
+    _, d1 = ch06.resolution_is_appropriate(sets, areas)
+    _, d2 = ch06.resolution_is_appropriate([s * [1.0, 1000.0] for s in sets], areas)
+    _, d3 = ch06.resolution_is_appropriate([s * [0.01, 1.0] for s in sets], areas)
+    for d in (d2, d3):
+        assert np.isclose(float(d["max_window_discrepancy"]),
+                          float(d1["max_window_discrepancy"]), rtol=1e-9), \
+            "changing a feature's units (x 1000 or x 0.01) changed max_window_discrepancy"
+    assert int(d1["min_count"]) == 20, "min_count must be the fewest texels of any window"
+
+
+@public_check("6.2", hint="a parallel step fills the blanks next to filled cells: from a corner "
+                          "of an H x W board, each step reaches one more anti-diagonal")
+def check_parallel_steps_grow_with_distance(ch06):
+    """from a corner the number of steps grows by one per row or column added"""
+    n = [int(ch06.checkerboard_parallel(h, w, 0, 0, 1)[1]) for h, w in ((2, 2), (2, 3), (3, 3))]
+    assert n[1] == n[0] + 1 and n[2] == n[1] + 1, \
+        f"steps for 2 x 2, 2 x 3 and 3 x 3 boards from a corner: {n}"
+
+
+@public_check("6.3", hint="every rule must have a single non-terminal on the left; a raster "
+                          "scan puts the cell below `width` symbols later")
+def check_context_free_needs_every_rule(ch06):
+    """one context-sensitive rule makes a grammar context sensitive; rows are width apart"""
+    assert not ch06.is_context_free([(["A"], ["a"]), (["a", "A"], ["a", "a"])]), \
+        "a grammar with one rule that has context on its left is not context free"
+    assert int(ch06.raster_string_distance(7, (2, 3), (3, 3))) == 7, \
+        "the cell below another is `width` symbols later in the string"
+
+
+@public_check("6.4", hint="(row, col) centres; vote with the vectors from the edge pixels to the "
+                          "centre, only under each pixel's own gradient direction")
+def check_ght_asymmetric_texel(ch06):
+    """an L-shaped texel is found where it is, and its mirror image is not found"""
+    t = np.zeros((9, 9))
+    t[2:7, 2:4] = 1.0
+    t[5:7, 2:7] = 1.0                                   # an L
+    f = np.zeros((48, 48))
+    f[10:19, 26:35] = t                                 # centred at (14, 30)
+    f[28:37, 8:17] = t[:, ::-1]                         # its mirror image at (32, 12)
+    found = np.asarray(ch06.detect_texels_ght(f, t, threshold=0.8), float).reshape(-1, 2)
+    assert len(found) and np.min(np.hypot(*(found - [14, 30]).T)) <= 1.5, \
+        f"the L drawn centred at (row 14, col 30) is not found (found {np.round(found, 1).tolist()})"
+    assert not np.any(np.hypot(*(found - [32, 12]).T) <= 1.5), \
+        "the L's mirror image is detected as a copy of the L"
+
+
+@public_check("6.5", hint="the local variance is the local mean of f^2 minus the square of the "
+                          "local mean")
+def check_scale_map_ignores_brightness(ch06):
+    """adding a constant brightness does not change the local scale"""
+    from scipy import ndimage as ndi
+    tex = ndi.gaussian_filter(np.random.default_rng(4).normal(size=(64, 64)), 2.0)
+    a = np.asarray(ch06.local_scale_map(tex, window=15), float)
+    b = np.asarray(ch06.local_scale_map(tex + 5.0, window=15), float)
+    assert np.allclose(a[10:-10, 10:-10], b[10:-10, 10:-10], rtol=1e-6), \
+        "adding 5 to every grey level changed the local scale"
+
+
+@public_check("6.6", hint="the power is |DFT|^2; the DC term alone holds (sum of the mask)^2 / "
+                          "(n^2 sum of its squares) of it (Parseval)")
+def check_power_and_separable_response(ch06):
+    """the DC ring holds the DC power (Parseval), and separable_response is |2-D DFT|"""
+    from ._diagnose import assert_close
+    mask = np.outer([1, 4, 6, 4, 1], [1, 2, 0, -2, -1]) + np.outer([0, 1, 2, 1, 0], [1] * 5)
+    n = 32
+    rings, _ = ch06.mask_spectral_distribution(mask, n, radii=np.array([0.0, 0.5, n]))
+    assert_close(np.asarray(rings, float)[0], mask.sum() ** 2 / (n * n * np.sum(mask ** 2.0)),
+                 "the share of the power in a ring holding only DC", rtol=1e-9)
+    a, b = np.array([1.0, 4, 6, 4, 1]), np.array([-1.0, 2, 0, -2, 1])
+    assert_close(ch06.separable_response(a, b, 16),
+                 np.abs(np.fft.fft2(np.outer(a, b), (16, 16))),
+                 "separable_response(a, b) against |2-D DFT| of outer(a, b)", rtol=1e-9,
+                 scale=1.0)
+
+
+@public_check("6.8", hint="z-score the features over the blocks, grow, then merge regions "
+                          "smaller than min_size into their most similar neighbour")
+def check_grower_splits_two_textures(ch06):
+    """two textures side by side give two regions, split near the middle"""
+    from scipy import ndimage as ndi
+    rng = np.random.default_rng(13)
+    fine = ndi.gaussian_filter(rng.normal(size=(64, 64)), 0.7)
+    coarse = ndi.gaussian_filter(rng.normal(size=(64, 64)), 3.0)
+    f = np.hstack([fine / fine.std(), coarse / coarse.std()])[:, 32:96]
+    lab = np.asarray(ch06.texture_region_grow(f, block=8, tau=2.0, min_size=512))
+    assert len(np.unique(lab)) == 2, f"two textures give {len(np.unique(lab))} regions"
+    left, right = lab[:, :24], lab[:, 40:]
+    assert np.mean(left == np.bincount(left.ravel()).argmax()) > 0.9 and \
+        np.mean(right == np.bincount(right.ravel()).argmax()) > 0.9, \
+        "the regions do not follow the two halves"
