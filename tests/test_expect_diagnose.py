@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cvlib.checks._diagnose import describe, kinds
+from cvlib.checks._diagnose import assert_close, describe, kinds
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "exercises"))
 import _expect  # noqa: E402
@@ -153,3 +153,10 @@ def test_any_sequence_is_a_pair():
 def test_wrong_dtype_says_which_and_why():
     msg = _message(_expect.array, np.ones(3), "labels", dtype_kind="iu", why="integer labels")
     assert "expected an integer array (integer labels), got dtype float64" in msg
+
+
+def test_the_self_checks_accept_float32_where_its_precision_suffices():
+    exp = np.linspace(0.5, 4.0, 9)
+    assert_close(exp.astype(np.float32), exp, "a float32 answer", rtol=1e-12)
+    with pytest.raises(AssertionError, match="constant factor"):
+        assert_close((2 * exp).astype(np.float32), exp, "a float32 answer twice too big")

@@ -234,8 +234,12 @@ def assert_close(got, expected, what: str, rtol=1e-6, atol=0.0, scale=None):
     The check's own expected values are public (its inputs are not the hidden tests'), but the
     message still reports only the size and kind of the error, as the hidden tests do.
     """
+    single = np.asarray(got).dtype in (np.float32, np.float16)
     g = np.asarray(got, dtype=float)
     e = np.asarray(expected, dtype=float)
+    if single:  # the acceptance policy: float32 at 1e-5 of the quantity's scale
+        rtol = max(rtol, 1e-5)
+        scale = max(scale or 0.0, float(np.max(np.abs(e))) if e.size else 0.0)
     if g.shape != e.shape:
         hint = " (it looks transposed)" if transposed_shape(g.shape, e.shape) else ""
         raise AssertionError(f"{what}: expected shape {e.shape}, got {g.shape}{hint}")

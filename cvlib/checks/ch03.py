@@ -178,7 +178,7 @@ def check_pyramid_shape_and_zero_motion(ch03):
 def check_fresnel_limits(ch03):
     """F equals F0 at normal incidence, 1 at grazing incidence, and lies in between"""
     F = np.asarray(ch03.fresnel_weight(np.array([1.0, 0.5, 0.0]), F0=0.1), float)
-    assert abs(F[0] - 0.1) < 1e-12 and abs(F[2] - 1) < 1e-12, "wrong values at the ends"
+    assert abs(F[0] - 0.1) < 1e-6 and abs(F[2] - 1) < 1e-6, "wrong values at the ends"
     assert 0.1 < F[1] < 1, "F must lie between F0 and 1"
 
 

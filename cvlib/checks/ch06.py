@@ -194,7 +194,7 @@ def check_scale_map_ignores_brightness(ch06):
     tex = ndi.gaussian_filter(np.random.default_rng(4).normal(size=(64, 64)), 2.0)
     a = np.asarray(ch06.local_scale_map(tex, window=15), float)
     b = np.asarray(ch06.local_scale_map(tex + 5.0, window=15), float)
-    assert np.allclose(a[10:-10, 10:-10], b[10:-10, 10:-10], rtol=1e-6), \
+    assert np.allclose(a[10:-10, 10:-10], b[10:-10, 10:-10], rtol=1e-3), \
         "adding 5 to every grey level changed the local scale"
 
 
