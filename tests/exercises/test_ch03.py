@@ -161,8 +161,10 @@ def _offsets(result, case):
 @pytest.mark.points(1)
 def test_ex3_3_end_neighbours_horizontal(impl):
     ahead, behind = _offsets(impl.ch03.end_neighbours(0.0), "end_neighbours(0)")
-    if tuple(ahead[0]) != (0, 1) or tuple(behind[0]) != (0, -1):
-        fail("end_neighbours(0): the central neighbours ahead/behind are wrong")
+    # compared as (drow, dcol) vectors, so that (dcol, drow) or ahead for behind is diagnosed
+    close(ahead[0], [0, 1], "end_neighbours(0): the central neighbour ahead", rtol=0, atol=1e-9)
+    close(behind[0], [0, -1], "end_neighbours(0): the central neighbour behind", rtol=0,
+          atol=1e-9)
     if {tuple(p) for p in ahead} != {(0, 1), (-1, 1), (1, 1)} or \
             {tuple(p) for p in behind} != {(0, -1), (-1, -1), (1, -1)}:
         fail("end_neighbours(0): the three neighbours at an end are wrong")

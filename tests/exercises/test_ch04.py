@@ -64,6 +64,9 @@ def test_ex4_1_crack_search_follows_a_step(impl, seed):
     f = _step(seed)
     case = f"vertical step with noise (seed {seed}), vertex (0, 10) to (20, 10)"
     verts, cost = _crack_result(impl, f, case)
+    straight = np.column_stack([np.arange(21), np.full(21, 10)])   # down the step's crack column
+    if verts.shape == straight.shape:      # the whole path at once: (j, i) for (i, j) is named
+        close(verts, straight, f"{case}: the path's vertices (i, j)", rtol=0, atol=0.5)
     if tuple(verts[0]) != (0, 10) or tuple(verts[-1]) != (20, 10):
         _fail(f"{case}: the path must start at (0, 10) and end at (20, 10)")
     if not np.all(np.abs(np.diff(verts, axis=0)).sum(axis=1) == 1):
@@ -132,9 +135,14 @@ K_GRID = np.round(np.arange(0.005, 0.0401, 0.0025), 4)
 def test_ex4_2_parabola_analytic_points(impl, k, r0, c0, half):
     x = c0 + np.linspace(-half, half, 200)
     y = r0 + k * (x - c0) ** 2
-    A = array(impl.ch04.hough_parabola(np.column_stack([y, x]), 2 * k * (x - c0), K_GRID,
-                                       (128, 128)), "200 exact points of a parabola",
-              shape=(len(K_GRID), 128, 128))
+    pts, slopes = np.column_stack([y, x]), 2 * k * (x - c0)
+    A = array(impl.ch04.hough_parabola(pts.copy(), slopes.copy(), K_GRID, (128, 128)),
+              "200 exact points of a parabola", shape=(len(K_GRID), 128, 128))
+    # the true k's plane (its votes are exact integers: no rounding ties), as an image, so that
+    # (col, row) for (row, col) is named
+    true_k = int(np.argmin(np.abs(K_GRID - k)))
+    close(A[true_k], _votes(pts, slopes, K_GRID[true_k:true_k + 1], (128, 128))[0],
+          "200 exact points of a parabola: the votes for its own k", rtol=0, atol=1e-9)
     m, r, c = np.unravel_index(np.argmax(A), A.shape)
     if (float(K_GRID[m]), int(r), int(c)) != (k, r0, c0):
         _fail("200 exact points of a parabola: the accumulator's maximum is not at the "
@@ -142,6 +150,17 @@ def test_ex4_2_parabola_analytic_points(impl, k, r0, c0, half):
     close(A.max(), 200, "exact parabola: votes at the maximum")
     # each point votes once per k: the accumulator holds one vote per point (inside) per k
     close(A.sum(axis=(1, 2)).max(), 200, "exact parabola: the most votes cast for one k")
+
+
+def _votes(pts, slopes, ks, shape):
+    """The parabola accumulator counted vote by vote (rounding halves up, as floor(v + 0.5))."""
+    ref = np.zeros((len(ks),) + tuple(shape))
+    for m, k in enumerate(ks):
+        for (y, x), t in zip(pts, slopes):
+            r, c = int(np.floor(y - t * t / (4 * k) + 0.5)), int(np.floor(x - t / (2 * k) + 0.5))
+            if 0 <= r < shape[0] and 0 <= c < shape[1]:
+                ref[m, r, c] += 1
+    return ref
 
 
 @pytest.mark.points(2)
@@ -157,13 +176,7 @@ def test_ex4_2_accumulator_at_ordinary_inputs(impl):
     slopes = np.r_[slopes, np.sqrt(0.6 * 4 * 0.08) * 0.999, 2 * 0.08 * 0.55 * 1.001]
     A = array(impl.ch04.hough_parabola(pts.copy(), slopes.copy(), ks.copy(), (40, 50)),
               "votes of 62 random points", shape=(4, 40, 50))
-    ref = np.zeros((4, 40, 50))
-    for m, k in enumerate(ks):
-        for (y, x), t in zip(pts, slopes):
-            r, c = int(np.floor(y - t * t / (4 * k) + 0.5)), int(np.floor(x - t / (2 * k) + 0.5))
-            if 0 <= r < 40 and 0 <= c < 50:
-                ref[m, r, c] += 1
-    close(A, ref, "the accumulator of 62 random points with random slopes, four k (some "
+    close(A, _votes(pts, slopes, ks, (40, 50)), "the accumulator of 62 random points with random slopes, four k (some "
           "negative), on a 40 x 50 image", rtol=0, atol=1e-9)
 
 
