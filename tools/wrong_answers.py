@@ -502,6 +502,21 @@ def run(variants, jobs=2, in_process=False, timeout=60) -> list[Outcome]:
     return outcomes
 
 
+def rebuild(paths, out) -> int:
+    """Write the table from saved outcomes (``--json`` files), in the corpus's order."""
+    saved = {}
+    for path in paths:
+        saved.update({row["id"]: row for row in json.loads(Path(path).read_text())})
+    outcomes = [Outcome(v, saved[v.id]["score"], saved[v.id]["max_score"],
+                        saved[v.id]["hidden_messages"], saved[v.id]["flagged"],
+                        saved[v.id]["check_text"]) for v in load() if v.id in saved]
+    Path(out).write_text(table(outcomes, "through the grader (`cvlib grade --batch`, sandboxed)",
+                               0.0).replace("Run time 0 s.", "Rebuilt from saved runs."),
+                         encoding="utf-8")
+    print(json.dumps(summary(outcomes)))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--chapters", default="2,3,4,5,6")
@@ -513,7 +528,12 @@ def main(argv=None) -> int:
     ap.add_argument("--json", default=None, help="also write the outcomes as JSON here")
     ap.add_argument("--leaks", action="store_true", help="only look for expected values and "
                     "scene parameters in the hidden tests' messages (in-process); JSON to --json")
+    ap.add_argument("--from-json", nargs="+", default=None, metavar="JSON",
+                    help="rebuild the table from outcomes saved with --json (later files win "
+                         "for a variant in several)")
     a = ap.parse_args(argv)
+    if a.from_json:
+        return rebuild(a.from_json, a.out)
     chapters = {f"{int(c):02d}" for c in a.chapters.split(",") if c}
     ids = {i for i in a.ids.split(",") if i} or None
     variants = load(chapters, ids)

@@ -497,10 +497,11 @@ def test_ex3_6_exact_values_at_ordinary_geometries(impl):
               f"fresnel_weight at 345 random incidence angles, F0={F0}", rtol=1e-9, scale=1.0)
         C = np.where(ci > 0, np.maximum(2 * ci * ce - cg, 0), 0)
         L = F * C ** n + (1 - F) * np.maximum(ci, 0)
+        # rtol 1e-6 of scale 1: a step computed in float32 inside (F(i), say) is right, and a
+        # wrong formula is off by far more
         close(impl.ch03.grazing_reflectance(ci.copy(), ce.copy(), cg.copy(), F0=F0, n=n), L,
               f"grazing_reflectance at 345 random geometries (some back-lit), F0={F0}, n={n}",
-              rtol=1e-9,
-              scale=1.0)
+              rtol=1e-6, scale=1.0)
 
 
 @pytest.mark.points(2)
