@@ -58,13 +58,8 @@ def _run(tmp_path, *args):
 
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
-    rows = _run(tmp_path_factory.mktemp("wrong"))
+    rows = _run(tmp_path_factory.mktemp("wrong"), "--leaks")
     return {r["id"]: r for r in rows}
-
-
-@pytest.fixture(scope="module")
-def leaks(tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("leaks"), "--leaks")
 
 
 def test_the_subset_is_in_the_corpus(outcomes):
@@ -90,9 +85,9 @@ def test_self_checks_flag_most_of_the_subset(outcomes):
 
 
 @pytest.mark.parametrize("chapter", sorted(SUBSET))
-def test_no_message_reveals_an_expected_value(leaks, chapter):
-    found = {vid: tests for vid, tests in leaks.items()
-             if tests and vid.split(".")[0] == str(int(chapter))}
+def test_no_message_reveals_an_expected_value(outcomes, chapter):
+    found = {vid: row["leaks"] for vid, row in outcomes.items()
+             if row["leaks"] and vid.split(".")[0] == str(int(chapter))}
     assert not found, json.dumps(found, indent=1)[:3000]
 
 

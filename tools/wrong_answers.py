@@ -74,6 +74,7 @@ class Outcome:
     hidden_messages: list = field(default_factory=list)
     flagged: bool | None = None
     check_text: str = ""
+    leaks: dict = field(default_factory=dict)
 
     @property
     def full(self) -> bool:
@@ -376,23 +377,19 @@ FOOTER = ("\n\n# --- appended by tools/wrong_answers.py: record what the tests p
           "import sys as _sys\n_sys.modules['cvlib_wrong_answers_watch'].instrument(globals())\n")
 
 
-def leak_check(variants) -> dict[str, dict]:
-    """{variant id: {test: [(printed secrets, message)]}} for each variant, hidden tests run
-    in this process with :class:`Watch`."""
-    out = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for v in variants:
-            folder = Path(tmp) / v.folder_name
-            folder.mkdir()
-            (folder / f"ch{v.chapter}.py").write_text(source(v) + FOOTER, encoding="utf-8")
-            watch = Watch(v.chapter)
-            sys.modules["cvlib_wrong_answers_watch"] = watch
-            try:
-                hidden_in_process(folder, v.exercise, plugins=[watch])
-            finally:
-                del sys.modules["cvlib_wrong_answers_watch"]
-            out[v.id] = watch.found
-    return out
+def watched_run(v: Variant, folder: Path) -> tuple:
+    """(score, max, [messages], {test: [(printed secrets, message)]}): the hidden tests of `v`
+    run in this process with :class:`Watch` (the variant written with :data:`FOOTER` into
+    `folder`)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"ch{v.chapter}.py").write_text(source(v) + FOOTER, encoding="utf-8")
+    watch = Watch(v.chapter)
+    sys.modules["cvlib_wrong_answers_watch"] = watch
+    try:
+        score, full, messages = hidden_in_process(folder, v.exercise, plugins=[watch])
+    finally:
+        del sys.modules["cvlib_wrong_answers_watch"]
+    return score, full, messages, watch.found
 
 
 # ------------------------------------------------------------------------------------------
@@ -484,7 +481,9 @@ def table(outcomes, how: str, secs: float) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(variants, jobs=2, in_process=False, timeout=60) -> list[Outcome]:
+def run(variants, jobs=2, in_process=False, timeout=60, watch=False) -> list[Outcome]:
+    """The outcome of every variant; with `watch` (in-process only), also the secrets its
+    hidden tests' messages print."""
     outcomes = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -493,12 +492,15 @@ def run(variants, jobs=2, in_process=False, timeout=60) -> list[Outcome]:
         for v in variants:
             folder = work / "local" / v.folder_name
             write_submissions([v], work / "local")
-            if in_process:
+            found = {}
+            if in_process and watch:
+                sc, mx, msgs, found = watched_run(v, work / "watched" / v.folder_name)
+            elif in_process:
                 sc, mx, msgs = hidden_in_process(folder, v.exercise)
             else:
                 sc, mx, msgs = graded[v.id]
             flagged, text = self_check(folder / f"ch{v.chapter}.py", v.exercise, timeout)
-            outcomes.append(Outcome(v, sc, mx, msgs, flagged, text))
+            outcomes.append(Outcome(v, sc, mx, msgs, flagged, text, found))
     return outcomes
 
 
@@ -526,8 +528,8 @@ def main(argv=None) -> int:
                     help="run the hidden tests in this process instead of the grader")
     ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "WRONG_ANSWERS.md"))
     ap.add_argument("--json", default=None, help="also write the outcomes as JSON here")
-    ap.add_argument("--leaks", action="store_true", help="only look for expected values and "
-                    "scene parameters in the hidden tests' messages (in-process); JSON to --json")
+    ap.add_argument("--leaks", action="store_true", help="with --in-process: also look for "
+                    "expected values and scene parameters in the hidden tests' messages")
     ap.add_argument("--from-json", nargs="+", default=None, metavar="JSON",
                     help="rebuild the table from outcomes saved with --json (later files win "
                          "for a variant in several)")
@@ -537,18 +539,10 @@ def main(argv=None) -> int:
     chapters = {f"{int(c):02d}" for c in a.chapters.split(",") if c}
     ids = {i for i in a.ids.split(",") if i} or None
     variants = load(chapters, ids)
-    if a.leaks:
-        found = leak_check([v for v in variants if not v.correct])
-        if a.json:
-            Path(a.json).write_text(json.dumps(found, indent=1))
-        for vid, tests in found.items():
-            for test, hits in tests.items():
-                for numbers, message in hits:
-                    print(f"{vid} {test}: {', '.join(numbers)}\n    {message[:300]}")
-        print(f"{sum(bool(t) for t in found.values())} of {len(found)} variants leak")
-        return 0
     t0 = time.perf_counter()
-    outcomes = run(variants, a.jobs, a.in_process)
+    if a.leaks and not a.in_process:
+        ap.error("--leaks needs --in-process (the messages are watched in this process)")
+    outcomes = run(variants, a.jobs, a.in_process, watch=a.leaks)
     secs = time.perf_counter() - t0
     how = "in-process (`--in-process`)" if a.in_process else \
         "through the grader (`cvlib grade --batch`, sandboxed)"
@@ -558,8 +552,15 @@ def main(argv=None) -> int:
             "id": o.variant.id, "exercise": o.variant.exercise, "correct": o.variant.correct,
             "diagnosis": o.variant.diagnosis, "score": o.score, "max_score": o.max_score,
             "flagged": o.flagged, "hidden_named": o.hidden_named, "check_named": o.check_named,
-            "hidden_messages": o.hidden_messages, "check_text": o.check_text}
-            for o in outcomes], indent=1))
+            "hidden_messages": o.hidden_messages, "check_text": o.check_text,
+            "leaks": o.leaks} for o in outcomes], indent=1))
+    for o in outcomes:
+        for test, hits in o.leaks.items():
+            for numbers, message in hits:
+                print(f"{o.variant.id} {test} prints {', '.join(numbers)}: {message[:300]}")
+    if a.leaks:
+        print(f"{sum(bool(o.leaks) for o in outcomes)} of {len(outcomes)} variants' messages "
+              "print an expected value or a scene parameter")
     print(json.dumps(summary(outcomes)))
     return 0
 

@@ -13,6 +13,7 @@ from skimage.transform import hough_circle
 import cvlib
 
 from _expect import array, close, equal, number, reference, is_seq, fail, _fail
+from cvlib.checks._diagnose import _SENTENCES
 
 
 def _fail(msg):
@@ -369,7 +370,9 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
     if abs(a - a0) > 1.5 or abs(b - b0) > 1.5:
         _fail(f"{case}: the semi-axes (canonical a >= b) are more than 1.5 px off")
     if not 0 <= theta < np.pi:
-        _fail(f"{case}: theta must be canonical, in [0, pi)")
+        in_degrees = abs((theta - deg + 90) % 180 - 90) <= 1.5 * step
+        _fail(f"{case}: theta must be canonical, in [0, pi)" +
+              (f"; {_SENTENCES['degrees where radians are expected']}" if in_degrees else ""))
     err = abs((np.degrees(theta) - deg + 90) % 180 - 90)
     if err > 1.5 * step:
         _fail(f"{case}: the orientation is more than 1.5 orientation steps off (mod 180)")
