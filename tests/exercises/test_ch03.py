@@ -479,7 +479,9 @@ def test_ex3_6_fresnel_weight_grows_toward_grazing(impl):
               shape=(91,))
     close(F[0], 0.04, "F at normal incidence", rtol=1e-9)
     close(F[-1], 1.0, "F at grazing incidence", atol=1e-9)
-    if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[10:]) > 0)):
+    # strictly from 20 degrees on: below, (1 - cos i)^5 < 1e-6 and its steps are under
+    # float32's resolution at F0 (a float32 answer is right)
+    if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[20:]) > 0)):
         fail("F(i) for i = 0..90 degrees: not increasing")
 
 
