@@ -39,9 +39,21 @@ def _close_fn(rtol, atol, scale):
     return close
 
 
+def _swap_last(a):
+    return np.swapaxes(a, -1, -2)
+
+
 def _transposed(got, exp, close):
-    return exp.ndim == 2 and exp.shape[0] == exp.shape[1] and exp.shape[0] > 1 and \
-        not close(exp, exp.T) and close(got, exp.T)
+    """Rows and columns exchanged (of every image of a stack, for more than 2 axes)."""
+    return exp.ndim >= 2 and exp.shape[-1] == exp.shape[-2] and exp.shape[-1] > 1 and \
+        not close(exp, _swap_last(exp)) and close(got, _swap_last(exp))
+
+
+def transposed_shape(got_shape, exp_shape) -> bool:
+    """Whether an array of `got_shape` has the last two axes of `exp_shape` exchanged."""
+    got_shape, exp_shape = tuple(got_shape), tuple(exp_shape)
+    return len(exp_shape) >= 2 and got_shape != exp_shape and \
+        got_shape == exp_shape[:-2] + exp_shape[-2:][::-1]
 
 
 def _xy_swapped(got, exp, close):
@@ -162,8 +174,8 @@ def kinds(got, expected, rtol=1e-6, atol=0.0, scale=None):
     got = np.asarray(got, dtype=float)
     exp = np.asarray(expected, dtype=float)
     if got.shape != exp.shape:
-        if got.ndim == 2 and got.shape == exp.shape[::-1] and \
-                np.allclose(got, exp.T, rtol=rtol, atol=atol):
+        if transposed_shape(got.shape, exp.shape) and \
+                np.allclose(got, _swap_last(exp), rtol=rtol, atol=atol):
             return ["transposed"]
         return []
     if not (np.all(np.isfinite(got)) and np.all(np.isfinite(exp))):
@@ -197,14 +209,19 @@ def describe(got, expected, rtol=1e-6, atol=0.0, scale=None) -> str:
         err = np.abs(got_a - exp)
         tol = atol + rtol * np.abs(exp)
         wrong = err > tol
-        rel = float(np.max(err / np.maximum(np.abs(exp), 1e-300)))
+        # relative to the answer's own scale: an element expected to be 0 has no relative error
+        mag = float(np.max(np.abs(exp)))
+        rel = float(err.max()) / mag if mag > 0 else float("inf")
+        relative = (f" and {_magnitude(rel)} relative to the largest expected magnitude"
+                    if mag > 0 else "")
         if exp.size > 1:
             parts.append(f"{np.count_nonzero(wrong)} of {exp.size} values "
                          f"({np.mean(wrong):.0%}) are off; the largest error is "
-                         f"{_magnitude(float(err.max()))} in absolute terms and "
-                         f"{_magnitude(rel)} relative to the expected value")
+                         f"{_magnitude(float(err.max()))} in absolute terms{relative}")
+        elif mag > 0:
+            parts.append(f"its relative error is {_magnitude(rel)}")
         else:
-            parts.append(f"it is off by {_magnitude(rel)} relative to the expected value")
+            parts.append(f"its error is {_magnitude(float(err.max()))}")
         if exp.size > 1 and np.ptp(got_a) == 0 and np.ptp(exp) > 0:
             parts.append("it is the same everywhere, where the answer varies")
     parts += [_SENTENCES[n] for n in names]
@@ -217,10 +234,14 @@ def assert_close(got, expected, what: str, rtol=1e-6, atol=0.0, scale=None):
     The check's own expected values are public (its inputs are not the hidden tests'), but the
     message still reports only the size and kind of the error, as the hidden tests do.
     """
+    single = np.asarray(got).dtype in (np.float32, np.float16)
     g = np.asarray(got, dtype=float)
     e = np.asarray(expected, dtype=float)
+    if single:  # the acceptance policy: float32 at 1e-5 of the quantity's scale
+        rtol = max(rtol, 1e-5)
+        scale = max(scale or 0.0, float(np.max(np.abs(e))) if e.size else 0.0)
     if g.shape != e.shape:
-        hint = " (it looks transposed)" if g.shape == e.shape[::-1] else ""
+        hint = " (it looks transposed)" if transposed_shape(g.shape, e.shape) else ""
         raise AssertionError(f"{what}: expected shape {e.shape}, got {g.shape}{hint}")
     if not np.all(np.isfinite(g)):
         raise AssertionError(f"{what}: the result contains NaN or infinity")

@@ -161,8 +161,10 @@ def _offsets(result, case):
 @pytest.mark.points(1)
 def test_ex3_3_end_neighbours_horizontal(impl):
     ahead, behind = _offsets(impl.ch03.end_neighbours(0.0), "end_neighbours(0)")
-    if tuple(ahead[0]) != (0, 1) or tuple(behind[0]) != (0, -1):
-        fail("end_neighbours(0): the central neighbours ahead/behind are wrong")
+    # compared as (drow, dcol) vectors, so that (dcol, drow) or ahead for behind is diagnosed
+    close(ahead[0], [0, 1], "end_neighbours(0): the central neighbour ahead", rtol=0, atol=1e-9)
+    close(behind[0], [0, -1], "end_neighbours(0): the central neighbour behind", rtol=0,
+          atol=1e-9)
     if {tuple(p) for p in ahead} != {(0, 1), (-1, 1), (1, 1)} or \
             {tuple(p) for p in behind} != {(0, -1), (-1, -1), (1, -1)}:
         fail("end_neighbours(0): the three neighbours at an end are wrong")
@@ -477,7 +479,9 @@ def test_ex3_6_fresnel_weight_grows_toward_grazing(impl):
               shape=(91,))
     close(F[0], 0.04, "F at normal incidence", rtol=1e-9)
     close(F[-1], 1.0, "F at grazing incidence", atol=1e-9)
-    if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[10:]) > 0)):
+    # strictly from 20 degrees on: below, (1 - cos i)^5 < 1e-6 and its steps are under
+    # float32's resolution at F0 (a float32 answer is right)
+    if not (np.all(np.diff(F) >= 0) and np.all(np.diff(F[20:]) > 0)):
         fail("F(i) for i = 0..90 degrees: not increasing")
 
 
@@ -495,10 +499,11 @@ def test_ex3_6_exact_values_at_ordinary_geometries(impl):
               f"fresnel_weight at 345 random incidence angles, F0={F0}", rtol=1e-9, scale=1.0)
         C = np.where(ci > 0, np.maximum(2 * ci * ce - cg, 0), 0)
         L = F * C ** n + (1 - F) * np.maximum(ci, 0)
+        # rtol 1e-6 of scale 1: a step computed in float32 inside (F(i), say) is right, and a
+        # wrong formula is off by far more
         close(impl.ch03.grazing_reflectance(ci.copy(), ce.copy(), cg.copy(), F0=F0, n=n), L,
               f"grazing_reflectance at 345 random geometries (some back-lit), F0={F0}, n={n}",
-              rtol=1e-9,
-              scale=1.0)
+              rtol=1e-6, scale=1.0)
 
 
 @pytest.mark.points(2)
