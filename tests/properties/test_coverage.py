@@ -20,10 +20,8 @@ from _sweep import NOT_ALGORITHMS, image_functions
 SUPPORT = {"_validate", "geometry", "book", "cli", "doctor", "exercises", "notebooks",
            "classroom"}
 # Not yet covered by a property test (library tests compare them with references).
-UNCOVERED = {"cvlib.fourier.tables", "cvlib.grammars.array", "cvlib.grammars.hexagon",
-             "cvlib.grammars.reptile", "cvlib.grammars.shape", "cvlib.ranging.raycast",
-             "cvlib.ranging.stripes", "cvlib.semantic.trees", "cvlib.stereo.cooperative",
-             "cvlib.texture.tessellations"}
+UNCOVERED = {"cvlib.fourier.tables", "cvlib.ranging.raycast",
+             "cvlib.ranging.stripes", "cvlib.semantic.trees", "cvlib.stereo.cooperative"}
 HERE = Path(__file__).parent
 
 
