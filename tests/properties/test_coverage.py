@@ -19,9 +19,8 @@ from _sweep import NOT_ALGORITHMS, image_functions
 
 SUPPORT = {"_validate", "geometry", "book", "cli", "doctor", "exercises", "notebooks",
            "classroom"}
-# Not yet covered by a property test (library tests compare them with references).
-UNCOVERED = {"cvlib.fourier.tables", "cvlib.ranging.raycast",
-             "cvlib.ranging.stripes", "cvlib.semantic.trees", "cvlib.stereo.cooperative"}
+# Not yet covered by a property test (empty: every module has one; keep it so for new ones).
+UNCOVERED: set = set()
 HERE = Path(__file__).parent
 
 
