@@ -68,12 +68,13 @@ def test_regular_polygon_has_equal_sides_and_angles(n, edge, phase, cx, cy):
 
 
 @given(st.floats(0.3, 3), st.floats(-np.pi, np.pi), st.floats(-10, 10), st.floats(-10, 10),
-       st.booleans(), st.integers(0, 10))
-def test_a_shape_grammar_commutes_with_a_similarity_of_its_start(s, angle, tx, ty, mirror,
-                                                                 steps):
+       st.integers(0, 10))
+def test_a_shape_grammar_commutes_with_a_similarity_of_its_start(s, angle, tx, ty, steps):
+    # A proper similarity (no mirror): a mirrored start matches the rules without the mirror
+    # too (the hexagon is symmetric) and queues its new markers in another order, so a
+    # derivation stopped part-way differs - the same steps, taken in a different order.
     g = hexagon.hexagon_grammar()
-    R = s * np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
-    A = R @ np.diag([1.0, -1.0]) if mirror else R
+    A = s * np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
     t = np.array([tx, ty])
     moved = shape.ShapeGrammar(("hexagon",), ("•",), g.rules,
                                [e.transformed(A, t) for e in g.start], tol=1e-6 * s)
