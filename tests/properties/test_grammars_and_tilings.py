@@ -95,8 +95,10 @@ def test_hexagon_grammar_fills_the_connected_lattice_cells_of_the_region(edge, a
     # Brute force: hexagons (a vertex at angle 0) on their lattice, inside the region,
     # connected to the first one across shared sides (breadth-first search).
     r_in = edge * np.sqrt(3) / 2
-    step = 2 * r_in * np.array([[np.cos(t), np.sin(t)] for t in np.radians(30 + 60 * np.arange(6))])
-    corner = edge * np.array([[np.cos(t), np.sin(t)] for t in np.radians(60 * np.arange(6))])
+    side_dirs = np.radians(30 + 60 * np.arange(6))
+    corner_dirs = np.radians(60 * np.arange(6))
+    step = 2 * r_in * np.column_stack([np.cos(side_dirs), np.sin(side_dirs)])
+    corner = edge * np.column_stack([np.cos(corner_dirs), np.sin(corner_dirs)])
     lo, hi = np.array(region[:2]), np.array(region[2:])
     tol = 1e-6 * edge
     found, queue = [np.zeros(2)], [np.zeros(2)]
