@@ -95,6 +95,9 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
      "equivalent: an extra, unused colour changes no class number"),
     ("5.2", "crack_statistics", "int(s < T1)", "LtE",
      "equivalent: a difference exactly equal to T1 has probability 0 with random grey levels"),
+    ("5.3", "histogram_modes", "np.convolve(", "swap the first two arguments",
+     "equivalent: convolution is commutative, and np.convolve's 'valid' mode gives the same "
+     "samples with either array first"),
     ("5.4", "neighbour_lists", "zip(a[diff]", "swap", "equivalent: adjacency is symmetric"),
     ("5.4", "merge_regions", "touched", "", "tolerated: the count may include a list read "
      "once more; the test bounds it from below (the lists that must change) and above"),

@@ -340,15 +340,71 @@ def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
             equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
             ref_v = [int(a + np.argmin(h[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
             equal(valleys.tolist(), ref_v, case + ": the valleys")
-    h = _bumpy(9)
-    s = ndi.gaussian_filter1d(h, 2.5, mode="nearest", truncate=4.0)
-    ref = find_peaks(s, prominence=0.05 * s.max())[0]
-    peaks, valleys = _modes(impl, h.copy(), "a random histogram smoothed with sigma 2.5",
-                            smooth_sigma=2.5, min_prominence=0.05)
-    equal(len(peaks), len(ref), "a random histogram smoothed with sigma 2.5: number of peaks")
-    if np.any(np.abs(peaks - ref) > 1):
-        fail("a random histogram smoothed with sigma 2.5: a peak is more than one bin "
-                    "from the smoothed histogram's")
+    # smoothed: scipy's Gaussian (truncated at 4 sigma, the ends extended) then its prominence;
+    # these scenes give the same peaks for a truncation of 3 to 5 sigma and any border rule,
+    # and other peaks when sigma is off by a factor sqrt(2)
+    for seed, sigma in ((9, 2.5), (8, 4.0), (13, 4.0), (18, 4.0)):
+        h = _bumpy(seed)
+        s = ndi.gaussian_filter1d(h, sigma, mode="nearest", truncate=4.0)
+        ref = find_peaks(s, prominence=0.05 * s.max())[0]
+        case = f"a random histogram smoothed with sigma {sigma}"
+        peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=sigma, min_prominence=0.05)
+        equal(len(peaks), len(ref), case + ": number of peaks")
+        if np.any(np.abs(peaks - ref) > 1):
+            fail(case + ": a peak is more than one bin from the smoothed histogram's")
+        ref_v = np.array([a + np.argmin(s[a:b + 1]) for a, b in zip(ref[:-1], ref[1:])], int)
+        equal(len(valleys), len(ref_v), case + ": number of valleys")
+        if np.any(np.abs(valleys - ref_v) > 1):
+            fail(case + ": a valley is more than one bin from the smoothed histogram's minimum")
+
+
+def _counts(seed):
+    """Integer bin counts (so with plateaus) of a few normals and an exponential falling from
+    bin 0, the values clipped into the range: modes at the ends as well as inside."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(30, 60))
+    parts = [rng.normal(rng.uniform(0, n), rng.uniform(1, 5), int(rng.integers(30, 200)))
+             for _ in range(int(rng.integers(2, 5)))]
+    parts.append(rng.exponential(rng.uniform(2, 6), int(rng.integers(0, 150))))
+    return np.histogram(np.clip(np.concatenate(parts), 0, n - 0.5), n, (0, n))[0]
+
+
+def _plateaus(h, prom, ends):
+    """The peaks of `h` by scipy's prominence (at least prom * max), as (first, last) bin of
+    each peak's plateau. ends: the first and last bins may be peaks, beyond them the histogram
+    continues at its minimum (a padding of the minimum)."""
+    from scipy.signal import find_peaks
+    shift = 1 if ends else 0
+    x = np.pad(h, shift, constant_values=h.min())
+    _, p = find_peaks(x, prominence=prom * h.max(), plateau_size=1)
+    return list(zip((p["left_edges"] - shift).tolist(), (p["right_edges"] - shift).tolist()))
+
+
+@pytest.mark.points(2)
+def test_ex5_3_counts_with_plateaus_and_modes_at_the_ends(impl):
+    """Random integer histograms without smoothing: flat peaks (any bin of the plateau is
+    accepted), modes in the first and last bins, min_prominence 0 (every local maximum) and
+    above. Where the higher ground lies beyond an end, two readings of the prominence are
+    accepted: the side gives no base (the minimum beyond the end), or its base is the lowest bin
+    up to the end (scipy's); a mode in an end bin has no base on the outer side in both."""
+    for seed in range(12):
+        h = _counts(seed).astype(float)
+        for prom in (0.0, 0.05, 0.2):
+            case = (f"random bin counts of {len(h)} bins (seed {seed}), no smoothing, "
+                    f"min_prominence={prom}")
+            peaks, valleys = _modes(impl, h.astype(int), case, smooth_sigma=0,
+                                    min_prominence=prom)
+            floor_reading = _plateaus(h, prom, True)
+            at_ends = [(a, b) for a, b in floor_reading if a == 0 or b == len(h) - 1]
+            scipy_reading = sorted(set(_plateaus(h, prom, False)) | set(at_ends))
+            if not any(len(peaks) == len(ref) and all(a <= p <= b for p, (a, b) in
+                                                     zip(peaks.tolist(), ref))
+                       for ref in (floor_reading, scipy_reading)):
+                fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
+            equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
+            for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
+                if not (p <= v <= q and h[v] == h[p:q + 1].min()):
+                    fail(case + ": a valley is not a lowest bin between its two peaks")
 
 
 # --- Exercise 5.4 ---------------------------------------------------------------------------
