@@ -104,6 +104,14 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("5.5", "junction_degrees", "if np.any(cracks == k)", "",
      "equivalent: a key with count 0 may be left out or kept (the docstring allows both)"),
     ("5.6", "cell_complex_3d", "zip(a[1:][diff]", "swap", "equivalent: adjacency is symmetric"),
+    ("5.6", "cell_complex_3d", "start = [0, 0, 0]", "constant 0",
+     "equivalent: all three entries of start are set before it is used"),
+    *[("5.6", "cell_complex_3d", "points = {vtx", m,
+       "equivalent: at a lattice vertex with two junction edges or fewer the edges never have two "
+       "different volume sets (all 4140 labellings of the 8 voxels around a vertex checked), so "
+       "'two sets or more' already implies 'more than two edges' and a stricter count of sets "
+       "changes no junction point")
+      for m in ("GtE -> Gt", "constant 2 +1 in `len({edges[e]", "constant 2 x2 in `len({edges[e]")],
     ("6.2", "checkerboard_parallel", "B = -1", "", "equivalent: any blank marker other than 0 "
      "and 1 works"),
     ("6.3", "is_context_free", "", "negate the returned value",
@@ -321,6 +329,7 @@ def mutants(text: str):
             before = _names_assigned_before(nodes, line)
             for j, (desc, _) in enumerate(_sites(node, before)):
                 plan.append((k, j, owner, line, desc))
+        plan = _disambiguate(plan, nodes)
         for k, j, owner, line, desc in plan:
             tree = ast.parse(f_src)
             nodes = _walk_with_parents(tree)
@@ -341,6 +350,24 @@ def mutants(text: str):
                 continue
             out.append((owner[3], name, line + offset, desc, lines[line + offset - 1].strip(),
                         src))
+    return out
+
+
+def _disambiguate(plan, nodes):
+    """Where one line has the same mutation twice (two constants 2, two comparisons >=), add the
+    expression that holds each one, so that a justification can name the one it means."""
+    seen = {}
+    for _k, _j, _owner, line, desc in plan:
+        seen[(line, desc)] = seen.get((line, desc), 0) + 1
+    out = []
+    for k, j, owner, line, desc in plan:
+        if seen[(line, desc)] > 1:
+            node, parent = nodes[k][0], nodes[k][1]
+            holder = parent if isinstance(node, ast.Constant) and isinstance(parent, ast.expr) \
+                else node
+            text = ast.unparse(holder)
+            desc = f"{desc} in `{text if len(text) <= 60 else text[:57] + '...'}`"
+        out.append((k, j, owner, line, desc))
     return out
 
 

@@ -517,6 +517,79 @@ def test_ex5_6_cell_complex_of_octants_and_columns(impl):
         equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
 
 
+def _voronoi3d(seed, shape, k):
+    """A random partition: the nearest of k random sites under a random diagonal metric."""
+    rng = np.random.default_rng(seed)
+    sites = rng.uniform(0, 1, (k, 3)) * shape
+    weights = rng.uniform(0.5, 2.0, 3)
+    centres = np.indices(shape).reshape(3, -1).T + 0.5
+    d2 = ((centres[:, None] - sites[None]) ** 2 * weights).sum(axis=-1)
+    return d2.argmin(axis=1).reshape(shape) + 1
+
+
+@reference
+def _cells_brute_force(seed, shape, k):
+    """The partition and its cells, by brute force: faces from scikit-image's region adjacency
+    graph; every interior lattice edge visited one by one, with the labels of its four voxels;
+    curves as the connected pieces (networkx) of the junction edges joined at vertices that
+    are not junction points."""
+    lab = _voronoi3d(seed, shape, k)
+    faces = sum(1 for a, b in skimage.graph.RAG(lab, connectivity=1).edges if a != b)
+    junction = {}                                  # (vertex, vertex) -> the volumes around it
+    for axis in range(3):
+        o1, o2 = [a for a in range(3) if a != axis]
+        for t in range(shape[axis]):
+            for u in range(1, shape[o1]):
+                for w in range(1, shape[o2]):
+                    around = set()
+                    for du in (-1, 0):
+                        for dw in (-1, 0):
+                            voxel = [0, 0, 0]
+                            voxel[axis], voxel[o1], voxel[o2] = t, u + du, w + dw
+                            around.add(int(lab[tuple(voxel)]))
+                    if len(around) >= 3:
+                        start = [0, 0, 0]
+                        start[axis], start[o1], start[o2] = t, u, w
+                        end = list(start)
+                        end[axis] += 1
+                        junction[(tuple(start), tuple(end))] = frozenset(around)
+    incident = {}
+    for e in junction:
+        for vertex in e:
+            incident.setdefault(vertex, []).append(e)
+    points = {v for v, es in incident.items()
+              if len(es) > 2 or len({junction[e] for e in es}) > 1}
+    pieces = nx.Graph()
+    pieces.add_nodes_from(junction)
+    for v, es in incident.items():
+        if v not in points and len(es) == 2:
+            pieces.add_edge(*es)
+    cells = {"volumes": len(np.unique(lab)), "faces": faces,
+             "curves": nx.number_connected_components(pieces), "points": len(points)}
+    return lab, cells
+
+
+@pytest.mark.points(2)
+def test_ex5_6_cell_complex_at_ordinary_inputs(impl):
+    """Boxes of unequal sizes (a closed form) and random partitions (brute force), whose
+    junctions include curves that turn, branch and change their volumes."""
+    a, b, c = 3, 2, 4
+    boxes = np.arange(a * b * c).reshape(a, b, c)
+    boxes = np.repeat(np.repeat(np.repeat(boxes, [4, 2, 3], 0), [3, 5], 1), [2, 3, 2, 4], 2)
+    curves = a * (b - 1) * (c - 1) + (a - 1) * b * (c - 1) + (a - 1) * (b - 1) * c
+    ref = {"volumes": a * b * c, "faces": (a - 1) * b * c + a * (b - 1) * c + a * b * (c - 1),
+           "curves": curves, "points": (a - 1) * (b - 1) * (c - 1)}
+    cases = [(boxes, ref, "3 x 2 x 4 boxes of unequal sizes")]
+    for seed, shape, k in ((0, (6, 7, 8), 6), (2, (7, 6, 9), 7), (5, (8, 8, 6), 8)):
+        lab, cells = _cells_brute_force(seed, shape, k)
+        cases.append((lab, cells, f"a random partition of a {shape} volume into {k} regions"))
+    for vol, ref, name in cases:
+        got = impl.ch05.cell_complex_3d(vol.copy())
+        if not isinstance(got, dict):
+            fail(f"cell_complex_3d({name}) must return a dict")
+        equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
+
+
 @pytest.mark.points(1)
 def test_ex5_6_needs_new_structure(impl):
     equal(bool(impl.ch05.needs_new_structure()), True, "needs_new_structure()")
