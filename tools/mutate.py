@@ -98,6 +98,20 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("5.3", "histogram_modes", "np.convolve(", "swap the first two arguments",
      "equivalent: convolution is commutative, and np.convolve's 'valid' mode gives the same "
      "samples with either array first"),
+    ("5.3", "histogram_modes", "radius = int(np.ceil(4 * smooth_sigma))", "",
+     "tolerated: where the Gaussian is truncated is left open (the tests' smoothed scenes give "
+     "the same peaks and valleys for any truncation from 3 to 8 sigma)"),
+    ("5.3", "histogram_modes", "kernel /= kernel.sum()", "",
+     "equivalent: an unnormalised kernel scales the smoothed histogram by a constant; peaks, "
+     "prominence relative to the maximum and valleys do not depend on that scale"),
+    ("5.3", "histogram_modes", "if s[i] > left and s[i] > right", "Gt -> GtE",
+     "equivalent: the plateau walk leaves neighbours that differ from the plateau, and the "
+     "minimum beyond an end is never above a bin, so equality never occurs"),
+    ("5.3", "histogram_modes", "if np.ptp(s) == 0", "constant 0 -1",
+     "equivalent: without the early return a constant histogram still has no peak (no bin is "
+     "above its neighbours)"),
+    ("5.3", "histogram_modes", "np.argmin(s[p:q + 1])", "constant 1 -1",
+     "equivalent: the last bin of the range is a peak, never the lowest bin between two peaks"),
     ("5.4", "neighbour_lists", "zip(a[diff]", "swap", "equivalent: adjacency is symmetric"),
     ("5.4", "merge_regions", "touched", "", "tolerated: the count may include a list read "
      "once more; the test bounds it from below (the lists that must change) and above"),

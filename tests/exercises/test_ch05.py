@@ -341,21 +341,18 @@ def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
             ref_v = [int(a + np.argmin(h[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
             equal(valleys.tolist(), ref_v, case + ": the valleys")
     # smoothed: scipy's Gaussian (truncated at 4 sigma, the ends extended) then its prominence;
-    # these scenes give the same peaks for a truncation of 3 to 5 sigma and any border rule,
-    # and other peaks when sigma is off by a factor sqrt(2)
-    for seed, sigma in ((9, 2.5), (8, 4.0), (13, 4.0), (18, 4.0)):
+    # these scenes give the same peaks and valleys for a truncation of 3 to 8 sigma and any
+    # border rule, and others when sigma is off by a factor sqrt(2), when the kernel is off
+    # centre by half a bin, or (sigma 1) without smoothing
+    for seed, sigma in ((9, 2.5), (8, 4.0), (13, 4.0), (18, 4.0), (2, 1.0)):
         h = _bumpy(seed)
         s = ndi.gaussian_filter1d(h, sigma, mode="nearest", truncate=4.0)
         ref = find_peaks(s, prominence=0.05 * s.max())[0]
         case = f"a random histogram smoothed with sigma {sigma}"
         peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=sigma, min_prominence=0.05)
-        equal(len(peaks), len(ref), case + ": number of peaks")
-        if np.any(np.abs(peaks - ref) > 1):
-            fail(case + ": a peak is more than one bin from the smoothed histogram's")
-        ref_v = np.array([a + np.argmin(s[a:b + 1]) for a, b in zip(ref[:-1], ref[1:])], int)
-        equal(len(valleys), len(ref_v), case + ": number of valleys")
-        if np.any(np.abs(valleys - ref_v) > 1):
-            fail(case + ": a valley is more than one bin from the smoothed histogram's minimum")
+        equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
+        ref_v = [int(a + np.argmin(s[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
+        equal(valleys.tolist(), ref_v, case + ": the valleys")
 
 
 def _counts(seed):
@@ -387,24 +384,33 @@ def test_ex5_3_counts_with_plateaus_and_modes_at_the_ends(impl):
     above. Where the higher ground lies beyond an end, two readings of the prominence are
     accepted: the side gives no base (the minimum beyond the end), or its base is the lowest bin
     up to the end (scipy's); a mode in an end bin has no base on the outer side in both."""
-    for seed in range(12):
-        h = _counts(seed).astype(float)
-        for prom in (0.0, 0.05, 0.2):
-            case = (f"random bin counts of {len(h)} bins (seed {seed}), no smoothing, "
-                    f"min_prominence={prom}")
-            peaks, valleys = _modes(impl, h.astype(int), case, smooth_sigma=0,
-                                    min_prominence=prom)
-            floor_reading = _plateaus(h, prom, True)
-            at_ends = [(a, b) for a, b in floor_reading if a == 0 or b == len(h) - 1]
-            scipy_reading = sorted(set(_plateaus(h, prom, False)) | set(at_ends))
-            if not any(len(peaks) == len(ref) and all(a <= p <= b for p, (a, b) in
-                                                     zip(peaks.tolist(), ref))
-                       for ref in (floor_reading, scipy_reading)):
-                fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
-            equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
-            for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
-                if not (p <= v <= q and h[v] == h[p:q + 1].min()):
-                    fail(case + ": a valley is not a lowest bin between its two peaks")
+    cases = [(_counts(seed), prom, f"random bin counts of {len(_counts(seed))} bins (seed "
+              f"{seed})") for seed in range(12) for prom in (0.0, 0.05, 0.2)]
+    # made by hand: the two readings differ at two peaks, one beyond each end; a flat mode in
+    # the last bins; counts of 0 and 1 only
+    cases += [(np.array([5, 9, 1, 0, 2, 14, 3, 1, 10, 7, 6, 6]), 0.5, "a histogram of 12 bins"),
+              (np.array([0, 2, 5, 3, 1, 4, 8, 8]), 0.1, "a histogram of 8 bins"),
+              (np.r_[np.zeros(20, int), 1, np.zeros(10, int), 1, 1, np.zeros(15, int)], 0.02,
+               "a histogram of 48 bins")]
+    for counts, prom, name in cases:
+        h = counts.astype(float)
+        case = f"{name}, no smoothing, min_prominence={prom}"
+        peaks, valleys = _modes(impl, counts.copy(), case, smooth_sigma=0, min_prominence=prom)
+        floor_reading = _plateaus(h, prom, True)
+        at_ends = [(a, b) for a, b in floor_reading if a == 0 or b == len(h) - 1]
+        scipy_reading = sorted(set(_plateaus(h, prom, False)) | set(at_ends))
+        if not (_on_plateaus(peaks, floor_reading) or _on_plateaus(peaks, scipy_reading)):
+            fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
+        equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
+        for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
+            if not (p <= v <= q and h[v] == h[p:q + 1].min()):
+                fail(case + ": a valley is not a lowest bin between its two peaks")
+
+
+def _on_plateaus(peaks, plateaus):
+    """One peak on each plateau (first, last), in order."""
+    return len(peaks) == len(plateaus) and all(
+        a <= p <= b for p, (a, b) in zip(peaks.tolist(), plateaus))
 
 
 # --- Exercise 5.4 ---------------------------------------------------------------------------

@@ -130,6 +130,55 @@ def test_ex6_1_diagnostics_at_ordinary_inputs(impl):
         equal(ok3, True, f"{case} with the third feature drifting, tol=1e9")
 
 
+@pytest.mark.points(2)
+def test_ex6_1_rules_at_their_limits(impl):
+    """"At least" and "at most" taken at their word, a statistic that holds for windows of two
+    texels, for two windows and for a feature that never varies, and that sees a window off in
+    either direction."""
+    sets, areas = _windows(4, n=10)
+    ok, diag = _verdict_of(impl, sets, areas, "windows of exactly 10 texels")
+    equal(ok, True, "windows of exactly min_texels = 10 texels each from one distribution")
+    ok, _ = _verdict_of(impl, sets, areas, "min_texels=11", min_texels=11)
+    equal(ok, False, "the same windows of 10 texels with min_texels=11")
+    d = number(diag["max_window_discrepancy"], "max_window_discrepancy")
+    if not d > 0:
+        fail("max_window_discrepancy of windows drawn at random must be above 0")
+    ok, _ = _verdict_of(impl, sets, areas, "tol equal to the statistic", tol=d)
+    equal(ok, True, "windows whose max_window_discrepancy equals tol (at most tol is accepted)")
+    ok, _ = _verdict_of(impl, sets, areas, "tol just below the statistic", tol=d * (1 - 1e-6))
+    equal(ok, False, "windows whose max_window_discrepancy is just above tol")
+    # texel areas whose mean is exactly min_area (sums of quarters are exact in binary)
+    rng = np.random.default_rng(611)
+    offsets = [rng.integers(-8, 9, 15) / 4 for _ in range(4)]
+    exact = [np.concatenate([4.0 + o, 4.0 - o]) for o in offsets]
+    sets = [np.column_stack([a, rng.normal(2.0, 0.3, 30)]) for a in exact]
+    ok, diag = _verdict_of(impl, sets, exact, "a mean texel area of exactly min_area")
+    close(diag["mean_area"], 4.0, "mean_area of texels whose mean area is 4", rtol=1e-12)
+    equal(ok, True, "texels whose mean area is exactly min_area = 4")
+    ok, _ = _verdict_of(impl, sets, exact, "min_area=4.25", min_area=4.25)
+    equal(ok, False, "the same texels with min_area=4.25")
+    # identical windows: 0, however few texels and windows there are
+    pair_of_texels = np.array([[30.0, 1.5], [38.0, 2.1]])
+    for n_windows in (2, 3, 5):
+        for texels in (pair_of_texels, np.vstack([pair_of_texels, [[33.0, 1.8]]])):
+            same = [texels.copy() for _ in range(n_windows)]
+            _, d0 = _verdict_of(impl, same, [s[:, 0] for s in same], "identical windows")
+            close(d0["max_window_discrepancy"], 0.0, f"max_window_discrepancy of {n_windows} "
+                  f"identical windows of {len(texels)} texels", rtol=0, atol=1e-9)
+    # a feature that is the same for every texel (all texels discs: elongation 1)
+    sets, areas = _windows(5)
+    discs = [np.column_stack([s[:, 0], np.ones(len(s))]) for s in sets]
+    ok, _ = _verdict_of(impl, discs, areas, "a constant second feature")
+    equal(ok, True, "windows from one distribution whose second feature is the same for every "
+          "texel (all discs, elongation 1)")
+    # one window off, below or above the others
+    for sign, word in ((-1, "smaller"), (1, "larger")):
+        sets, areas = _windows(6)
+        sets[3] = sets[3] + [sign * 25.0, 0.0]
+        ok, _ = _verdict_of(impl, sets, [s[:, 0] for s in sets], f"one window {word}")
+        equal(ok, False, f"one window among six whose texels are 5 deviations {word}")
+
+
 # --- Exercise 6.2 ---
 
 @pytest.mark.points(3)
@@ -468,16 +517,19 @@ def _rectify_reference(f, normal, focal, out_shape, zoom):
     skimage; returns the image and where the source point lies safely inside `f`."""
     from skimage.transform import ProjectiveTransform, warp
     n = np.asarray(normal, float) / np.linalg.norm(normal)
-    if np.hypot(n[0], n[1]) == 0:                          # fronto-parallel: x and y
+    z = np.array([0.0, 0.0, 1.0])
+    across = np.cross(z, n)
+    if np.linalg.norm(across) < 1e-12:                     # fronto-parallel: x and y
         e1, e2 = np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
     else:
-        t = np.arctan2(n[1], n[0])
-        e1 = np.array([-np.sin(t), np.cos(t), 0.0])
-        e2 = np.cross(n, e1)
-    h, w = out_shape
-    s = 1.0 / (focal * zoom)
-    M = np.column_stack([s * e1, -s * e2,
-                         np.array([0, 0, 1.0]) - s * (w - 1) / 2 * e1 + s * (h - 1) / 2 * e2])
+        # the docstring's axes without the tilt angle: (-sin t, cos t, 0) is z x n / |z x n|,
+        # and n x e1 = (z - n_z n) / |z - n_z n| (the double cross product expanded)
+        e1 = across / np.linalg.norm(across)
+        e2 = (z - n[2] * n) / np.linalg.norm(z - n[2] * n)
+    step = 1.0 / (focal * zoom)
+    rows_out, cols_out = out_shape
+    centre = z - step * (cols_out - 1) / 2 * e1 + step * (rows_out - 1) / 2 * e2
+    M = np.column_stack([step * e1, -step * e2, centre])
     H_in, W_in = f.shape
     A = np.array([[focal, 0, (W_in - 1) / 2], [0, -focal, (H_in - 1) / 2], [0, 0, 1.0]])
     T = ProjectiveTransform(matrix=A @ M)
