@@ -475,6 +475,22 @@ def test_ex5_4_fifteen_merges(impl):
 
 # --- Exercise 5.5 ---------------------------------------------------------------------------
 
+def _vertex_degrees(lab):
+    """Boundary cracks at every interior lattice vertex, crack by crack: each crack between two
+    different labels adds one at both of its end vertices."""
+    rows, cols = lab.shape
+    deg = np.zeros((rows + 1, cols + 1), int)
+    for r in range(rows):
+        for c in range(cols):
+            if c + 1 < cols and lab[r, c] != lab[r, c + 1]:    # a vertical crack
+                deg[r, c + 1] += 1
+                deg[r + 1, c + 1] += 1
+            if r + 1 < rows and lab[r, c] != lab[r + 1, c]:    # a horizontal crack
+                deg[r + 1, c] += 1
+                deg[r + 1, c + 1] += 1
+    return deg[1:-1, 1:-1]
+
+
 @pytest.mark.points(2)
 def test_ex5_5_junction_degrees(impl):
     quad = np.kron(np.array([[1, 2], [3, 4]]), np.ones((4, 4), int))
@@ -488,9 +504,7 @@ def test_ex5_5_junction_degrees(impl):
         sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
         lab = cvlib.data.voronoi_labels(shape=(96, 96), seeds=sites)
         got = _dict(impl.ch05.junction_degrees(lab.copy()), "Voronoi")
-        # the four cracks at every interior vertex, counted directly
-        a, b, c, d = lab[:-1, :-1], lab[:-1, 1:], lab[1:, :-1], lab[1:, 1:]
-        deg = (a != b).astype(int) + (c != d) + (a != c) + (b != d)
+        deg = _vertex_degrees(lab)
         equal({k: v for k, v in got.items() if v},
               {k: int(np.sum(deg == k)) for k in (3, 4) if np.any(deg == k)},
               f"junction_degrees of a digital Voronoi partition of 30 random sites (seed {seed})")
@@ -601,30 +615,36 @@ def test_ex5_6_needs_new_structure(impl):
     equal(bool(impl.ch05.needs_new_structure()), True, "needs_new_structure()")
 
 
-def _faces(vol):
+def _block_faces(blocks, side):
+    """{(i, j): voxel faces} of a volume of side^3 blocks labelled `blocks`, block by block:
+    two face-adjacent blocks of different labels share side^2 voxel faces."""
     out = {}
-    for axis in range(3):
-        a, b = np.moveaxis(vol, axis, 0)[1:], np.moveaxis(vol, axis, 0)[:-1]
-        m = a != b
-        for x, y in zip(a[m].tolist(), b[m].tolist()):
-            out[(min(x, y), max(x, y))] = out.get((min(x, y), max(x, y)), 0) + 1
+    for idx in np.ndindex(blocks.shape):
+        for axis in range(3):
+            nxt = list(idx)
+            nxt[axis] += 1
+            if nxt[axis] < blocks.shape[axis] and blocks[idx] != blocks[tuple(nxt)]:
+                a, b = sorted((int(blocks[idx]), int(blocks[tuple(nxt)])))
+                out[(a, b)] = out.get((a, b), 0) + side ** 2
     return out
 
 
 @reference
 def _volume_merges():
     """27 blocks and 6 random merges: (volume, its faces, and per merge (i, j, adjacent pairs
-    from the merged volume's RAG, face counts))."""
+    from the merged volume's RAG, face counts from the blocks))."""
     rng = np.random.default_rng(0)
-    vol = np.kron(rng.permutation(27).reshape(3, 3, 3) + 1, np.ones((8, 8, 8), int))
-    start, faces, steps = vol, _faces(vol), []
+    blocks = rng.permutation(27).reshape(3, 3, 3) + 1
+    start = np.kron(blocks, np.ones((8, 8, 8), int))
+    faces, steps = _block_faces(blocks, 8), []
     for _ in range(6):
-        pairs = sorted(_faces(vol))
+        pairs = sorted(_block_faces(blocks, 8))
         i, j = pairs[rng.integers(len(pairs))]
-        vol = np.where(vol == j, i, vol)
+        blocks = np.where(blocks == j, i, blocks)
+        vol = np.kron(blocks, np.ones((8, 8, 8), int))
         ref_rag = skimage.graph.RAG(vol, connectivity=1)
         steps.append((i, j, frozenset((min(int(a), int(b)), max(int(a), int(b)))
-                                      for a, b in ref_rag.edges), _faces(vol)))
+                                      for a, b in ref_rag.edges), _block_faces(blocks, 8)))
     return start, faces, tuple(steps)
 
 

@@ -257,8 +257,10 @@ def test_ex6_3_raster_strings_separate_vertical_neighbours(impl):
         width = int(rng.integers(3, 40))
         a = (int(rng.integers(0, 9)), int(rng.integers(0, width)))
         b = (int(rng.integers(0, 9)), int(rng.integers(0, width)))
+        # the array written out row by row, every cell a symbol of its own
+        raster = [(r, c) for r in range(9) for c in range(width)]
         equal(int(impl.ch06.raster_string_distance(width, a, b)),
-              abs((a[0] - b[0]) * width + a[1] - b[1]),
+              abs(raster.index(a) - raster.index(b)),
               f"the string distance of two cells of an array {width} wide")
 
 
