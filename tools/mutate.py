@@ -76,6 +76,14 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("3.5", "horn_schunck_pyramid", "order=1", "", "tolerated: nearest-neighbour warping "
      "changes the mean flow by far less than the 10% the test allows"),
     ("3.6", "fresnel_weight", "np.clip(", "constant 1.0 +1", "equivalent: cos i <= 1"),
+    ("3.6", "grazing_reflectance", "np.maximum(ci, 0.0)", "constant 0.0 -1",
+     "equivalent: where cos i <= 0 the Fresnel weight is 1, so the diffuse term's weight 1 - F "
+     "is 0 (up to rounding) and its clamp changes nothing"),
+    ("4.1", "crack_edge_search", "if i > 0:", "Gt -> GtE",
+     "equivalent: the extra vertices above row 0 are outside the lattice, and a path through them "
+     "always costs more than the top-border path below them (the same horizontal steps at "
+     "M + eps, without two vertical ones): the least cost is unchanged, and the tests accept any "
+     "least-cost path"),
     ("4.3", "dp_cycle", "range(tabs[0].shape[0])", "", "equivalent: the tables are K x K"),
     *[("4.5", "hough_ellipse_rotated", t, "", _ROBUST) for t in (
         "len(i) > max_pairs", "far = np.hypot(", "ok = ((row0 >= 0)", "& (((a >= a_range[0])",
@@ -126,6 +134,10 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
        "'two sets or more' already implies 'more than two edges' and a stricter count of sets "
        "changes no junction point")
       for m in ("GtE -> Gt", "constant 2 +1 in `len({edges[e]", "constant 2 x2 in `len({edges[e]")],
+    ("6.1", "resolution_is_appropriate", "s.var(axis=0, ddof=1)", "constant 1 -1",
+     "tolerated: the statistic is the student's design, and the population deviation (ddof 0) "
+     "serves as well as the sample one: it scales the statistic by a factor near 1 that the "
+     "default tolerance (also the student's choice) absorbs"),
     ("6.2", "checkerboard_parallel", "B = -1", "", "equivalent: any blank marker other than 0 "
      "and 1 works"),
     ("6.3", "is_context_free", "", "negate the returned value",
@@ -142,6 +154,10 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("6.5", "local_scale_map", "- mean ** 2, 0.0)", "",
      "tolerated: the clamp only removes rounding below 0 in flat windows"),
     ("6.7", "rectify_plane", "cval=0.0", "x2", "equivalent: 0 x 2 = 0"),
+    ("6.7", "rectify_plane", "if np.hypot(n[0], n[1]) < 1e-12", "constant 1e-12 x2",
+     "tolerated: a normal within 2e-12 of the optical axis is fronto-parallel far beyond any "
+     "input's precision; its tilt, and with it the docstring's e1, is undefined there, and "
+     "either choice of axes is right"),
     *[("6.8", "texture_region_grow", t, "", "tolerated: the merge order of equal small regions, "
      "the bounds of the grid walk and the labels of the last partial blocks move labels only "
      "at block boundaries, inside the segmentation tolerance (adapted Rand error)") for t in (
@@ -626,7 +642,36 @@ def lazy_main(chapters, jobs, out_json=None):
     return table
 
 
-def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True):
+_ROW = re.compile(r"^\| (\d+\.\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| [^|]+ \| "
+                  r"(-|\d+%) \|$")
+_SURVIVOR = re.compile(r"^- \*\*(\d+\.\d+)\*\* `([^`]+)` line (\d+), (.*?): `(.*)` — (.*)$")
+
+
+def read_table(path):
+    """The rows of a table written by write_table, in the form mutation_main builds them
+    (the self-check counts recovered from the percentages: at most a few dozen mutants a row,
+    so a whole percent identifies the count)."""
+    rows = {}
+    for line in Path(path).read_text().splitlines():
+        m = _ROW.match(line)
+        if m:
+            ex, enum, run, killed, _surv, eq, chk = m.groups()
+            run = int(run)
+            checked = 0 if chk == "-" else run
+            caught = 0 if chk == "-" else round(int(chk[:-1]) * run / 100)
+            rows[ex] = {"enumerated": int(enum), "run": run, "killed": int(killed),
+                        "equivalent": int(eq), "caught": caught, "checked": checked,
+                        "survivors": [], "secs": 0.0}
+            continue
+        m = _SURVIVOR.match(line)
+        if m and m.group(1) in rows:
+            ex, func, lineno, desc, orig, why = m.groups()
+            rows[ex]["survivors"].append((func, int(lineno), desc, orig, "",
+                                          None if why == "NOT KILLED" else why))
+    return rows
+
+
+def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True, update=False):
     work, meta = [], []
     for ch in chapters:
         text = (ROOT / "solutions" / f"ch{ch}.py").read_text()
@@ -668,11 +713,29 @@ def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True):
         if why:
             row["equivalent"] += 1
         row["survivors"].append((m[1], m[2], m[3], m[4], after, why))
-    write_table(rows, out, cap, seed, time.perf_counter() - t0)
+    secs = time.perf_counter() - t0
+    note = ""
+    if update and Path(out).exists():
+        kept = {ex: r for ex, r in read_table(out).items() if ex not in rows}
+        for ex, r in kept.items():       # justifications added since that run apply too
+            for k, (func, line, desc, orig, after, why) in enumerate(r["survivors"]):
+                why_now = justification(ex, func, orig, desc)
+                if why is None and why_now:
+                    r["survivors"][k] = (func, line, desc, orig, after, why_now)
+                    r["equivalent"] += 1
+        note = (f" (this run: {', '.join(sorted(rows, key=_order))}; the other rows are from "
+                "an earlier run of the same hidden tests)")
+        rows = {**kept, **rows}
+    write_table(rows, out, cap, seed, secs, note)
     return rows
 
 
-def write_table(rows, out, cap, seed, secs):
+def _order(ex):
+    return tuple(map(int, ex.split(".")))
+
+
+
+def write_table(rows, out, cap, seed, secs, note=""):
     order = sorted(rows, key=lambda e: tuple(map(int, e.split("."))))
     lines = ["# Mutation testing of the hidden tests", "",
              "Generated by `make mutation` (`tools/mutate.py`): one fault per mutant inside a "
@@ -681,7 +744,7 @@ def write_table(rows, out, cap, seed, secs):
              "(run - justified), *justified* = surviving mutants shown equivalent or within the exercise's "
              "tolerance (`EQUIVALENT` in `tools/mutate.py`); *self-check* = share of the mutants "
              "that `cvlib.check` flags.",
-             f"Run time {secs:.0f} s.", "",
+             f"Run time {secs:.0f} s{note}.", "",
              "| exercise | enumerated | run | killed | surviving | justified | score | self-check |",
              "|---|---|---|---|---|---|---|---|"]
     chap = {}
@@ -719,6 +782,8 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "MUTATION.md"))
     ap.add_argument("--no-checks", action="store_true", help="do not run the self-checks")
+    ap.add_argument("--update", action="store_true", help="run only --exercises and replace "
+                    "their rows in the existing --out table (the others are kept)")
     ap.add_argument("--lazy", action="store_true", help="score the lazy answers instead")
     ap.add_argument("--json", default=None, help="with --lazy: write the table as JSON here")
     ap.add_argument("--tests", default=None, help="the hidden tests' folder (default "
@@ -732,7 +797,7 @@ def main(argv=None):
         lazy_main(chapters, a.jobs, a.json)
         return 0
     exercises = {e for e in a.exercises.split(",") if e}
-    mutation_main(chapters, exercises, a.cap, a.seed, a.jobs, a.out, not a.no_checks)
+    mutation_main(chapters, exercises, a.cap, a.seed, a.jobs, a.out, not a.no_checks, a.update)
     return 0
 
 
