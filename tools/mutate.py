@@ -126,6 +126,15 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("5.5", "junction_degrees", "if np.any(cracks == k)", "",
      "equivalent: a key with count 0 may be left out or kept (the docstring allows both)"),
     ("5.6", "cell_complex_3d", "zip(a[1:][diff]", "swap", "equivalent: adjacency is symmetric"),
+    ("5.6", "cell_complex_3d", "P, R, C = lab.shape", "delete the statement",
+     "equivalent: P, R and C are not used"),
+    ("5.6", "cell_complex_3d", "others = [ax for ax in range(3)", "constant 3",
+     "equivalent: only the first two other axes are used, and a longer range adds axes after "
+     "them"),
+    ("5.6", "cell_complex_3d", "stack.extend(", "And -> Or",
+     "equivalent: at a vertex that is not a junction point every junction edge has the same "
+     "volumes, so the test of the sets is always true there, and edges already seen are skipped "
+     "when they come off the stack"),
     ("5.6", "cell_complex_3d", "start = [0, 0, 0]", "constant 0",
      "equivalent: all three entries of start are set before it is used"),
     *[("5.6", "cell_complex_3d", "points = {vtx", m,
@@ -134,6 +143,13 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
        "'two sets or more' already implies 'more than two edges' and a stricter count of sets "
        "changes no junction point")
       for m in ("GtE -> Gt", "constant 2 +1 in `len({edges[e]", "constant 2 x2 in `len({edges[e]")],
+    ("6.1", "resolution_is_appropriate", "if len(usable) >= 2", "constant 2 -1",
+     "equivalent: one usable window means a single window (the exercise compares several) or "
+     "others of one texel, for which the statistic is undefined"),
+    ("6.1", "resolution_is_appropriate", "usable = [s for s in sets if len(s) >= 2]",
+     "constant 2 -1", "tolerated: a window of one texel has no within-window deviation, so the "
+     "statistic is undefined with it (left out here; a NaN is as defensible), and such a window "
+     "fails min_texels anyway unless min_texels <= 1"),
     ("6.1", "resolution_is_appropriate", "s.var(axis=0, ddof=1)", "constant 1 -1",
      "tolerated: the statistic is the student's design, and the population deviation (ddof 0) "
      "serves as well as the sample one: it scales the statistic by a factor near 1 that the "

@@ -165,6 +165,11 @@ def test_ex6_1_rules_at_their_limits(impl):
             _, d0 = _verdict_of(impl, same, [s[:, 0] for s in same], "identical windows")
             close(d0["max_window_discrepancy"], 0.0, f"max_window_discrepancy of {n_windows} "
                   f"identical windows of {len(texels)} texels", rtol=0, atol=1e-9)
+            moved = [texels + [3.0 * k, 0.0] for k in range(n_windows)]
+            _, d1 = _verdict_of(impl, moved, [s[:, 0] for s in moved], "windows that differ")
+            if not number(d1["max_window_discrepancy"], "max_window_discrepancy") > 1e-6:
+                fail(f"max_window_discrepancy of {n_windows} windows of {len(texels)} texels "
+                     "whose areas differ from window to window must be above 0")
     # a feature that is the same for every texel (all texels discs: elongation 1)
     sets, areas = _windows(5)
     discs = [np.column_stack([s[:, 0], np.ones(len(s))]) for s in sets]
