@@ -739,8 +739,8 @@ def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True, update
                 if why is None and why_now:
                     r["survivors"][k] = (func, line, desc, orig, after, why_now)
                     r["equivalent"] += 1
-        note = (f" (this run: {', '.join(sorted(rows, key=_order))}; the other rows are from "
-                "an earlier run of the same hidden tests)")
+        note = (f" (this run: {', '.join(sorted(rows, key=_order))}; the other rows are kept "
+                "from an earlier run)")
         rows = {**kept, **rows}
     write_table(rows, out, cap, seed, secs, note)
     return rows

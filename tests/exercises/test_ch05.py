@@ -599,10 +599,10 @@ def test_ex5_6_cell_complex_at_ordinary_inputs(impl):
     curves = a * (b - 1) * (c - 1) + (a - 1) * b * (c - 1) + (a - 1) * (b - 1) * c
     ref = {"volumes": a * b * c, "faces": (a - 1) * b * c + a * (b - 1) * c + a * b * (c - 1),
            "curves": curves, "points": (a - 1) * (b - 1) * (c - 1)}
-    cases = [(boxes, ref, "3 x 2 x 4 boxes of unequal sizes")]
+    cases = [(boxes, ref, "a volume cut into boxes of unequal sizes")]
     for seed, shape, k in ((0, (6, 7, 8), 6), (2, (7, 6, 9), 7), (5, (8, 8, 6), 8)):
         lab, cells = _cells_brute_force(seed, shape, k)
-        cases.append((lab, cells, f"a random partition of a {shape} volume into {k} regions"))
+        cases.append((lab, cells, "a random partition of a {} x {} x {} volume".format(*shape)))
     for vol, ref, name in cases:
         got = impl.ch05.cell_complex_3d(vol.copy())
         if not isinstance(got, dict):
