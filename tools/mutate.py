@@ -76,6 +76,14 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("3.5", "horn_schunck_pyramid", "order=1", "", "tolerated: nearest-neighbour warping "
      "changes the mean flow by far less than the 10% the test allows"),
     ("3.6", "fresnel_weight", "np.clip(", "constant 1.0 +1", "equivalent: cos i <= 1"),
+    ("3.6", "grazing_reflectance", "np.maximum(ci, 0.0)", "constant 0.0 -1",
+     "equivalent: where cos i <= 0 the Fresnel weight is 1, so the diffuse term's weight 1 - F "
+     "is 0 (up to rounding) and its clamp changes nothing"),
+    ("4.1", "crack_edge_search", "if i > 0:", "Gt -> GtE",
+     "equivalent: the extra vertices above row 0 are outside the lattice, and a path through them "
+     "always costs more than the top-border path below them (the same horizontal steps at "
+     "M + eps, without two vertical ones): the least cost is unchanged, and the tests accept any "
+     "least-cost path"),
     ("4.3", "dp_cycle", "range(tabs[0].shape[0])", "", "equivalent: the tables are K x K"),
     *[("4.5", "hough_ellipse_rotated", t, "", _ROBUST) for t in (
         "len(i) > max_pairs", "far = np.hypot(", "ok = ((row0 >= 0)", "& (((a >= a_range[0])",
@@ -95,12 +103,57 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
      "equivalent: an extra, unused colour changes no class number"),
     ("5.2", "crack_statistics", "int(s < T1)", "LtE",
      "equivalent: a difference exactly equal to T1 has probability 0 with random grey levels"),
+    ("5.3", "histogram_modes", "np.convolve(", "swap the first two arguments",
+     "equivalent: convolution is commutative, and np.convolve's 'valid' mode gives the same "
+     "samples with either array first"),
+    ("5.3", "histogram_modes", "radius = int(np.ceil(4 * smooth_sigma))", "",
+     "tolerated: where the Gaussian is truncated is left open (the tests' smoothed scenes give "
+     "the same peaks and valleys for any truncation from 3 to 8 sigma)"),
+    ("5.3", "histogram_modes", "kernel /= kernel.sum()", "",
+     "equivalent: an unnormalised kernel scales the smoothed histogram by a constant; peaks, "
+     "prominence relative to the maximum and valleys do not depend on that scale"),
+    ("5.3", "histogram_modes", "if s[i] > left and s[i] > right", "Gt -> GtE",
+     "equivalent: the plateau walk leaves neighbours that differ from the plateau, and the "
+     "minimum beyond an end is never above a bin, so equality never occurs"),
+    ("5.3", "histogram_modes", "if np.ptp(s) == 0", "constant 0 -1",
+     "equivalent: without the early return a constant histogram still has no peak (no bin is "
+     "above its neighbours)"),
+    ("5.3", "histogram_modes", "np.argmin(s[p:q + 1])", "constant 1 -1",
+     "equivalent: the last bin of the range is a peak, never the lowest bin between two peaks"),
     ("5.4", "neighbour_lists", "zip(a[diff]", "swap", "equivalent: adjacency is symmetric"),
     ("5.4", "merge_regions", "touched", "", "tolerated: the count may include a list read "
      "once more; the test bounds it from below (the lists that must change) and above"),
     ("5.5", "junction_degrees", "if np.any(cracks == k)", "",
      "equivalent: a key with count 0 may be left out or kept (the docstring allows both)"),
     ("5.6", "cell_complex_3d", "zip(a[1:][diff]", "swap", "equivalent: adjacency is symmetric"),
+    ("5.6", "cell_complex_3d", "P, R, C = lab.shape", "delete the statement",
+     "equivalent: P, R and C are not used"),
+    ("5.6", "cell_complex_3d", "others = [ax for ax in range(3)", "constant 3",
+     "equivalent: only the first two other axes are used, and a longer range adds axes after "
+     "them"),
+    ("5.6", "cell_complex_3d", "stack.extend(", "And -> Or",
+     "equivalent: at a vertex that is not a junction point every junction edge has the same "
+     "volumes, so the test of the sets is always true there, and edges already seen are skipped "
+     "when they come off the stack"),
+    ("5.6", "cell_complex_3d", "start = [0, 0, 0]", "constant 0",
+     "equivalent: all three entries of start are set before it is used"),
+    *[("5.6", "cell_complex_3d", "points = {vtx", m,
+       "equivalent: at a lattice vertex with two junction edges or fewer the edges never have two "
+       "different volume sets (all 4140 labellings of the 8 voxels around a vertex checked), so "
+       "'two sets or more' already implies 'more than two edges' and a stricter count of sets "
+       "changes no junction point")
+      for m in ("GtE -> Gt", "constant 2 +1 in `len({edges[e]", "constant 2 x2 in `len({edges[e]")],
+    ("6.1", "resolution_is_appropriate", "if len(usable) >= 2", "constant 2 -1",
+     "equivalent: one usable window means a single window (the exercise compares several) or "
+     "others of one texel, for which the statistic is undefined"),
+    ("6.1", "resolution_is_appropriate", "usable = [s for s in sets if len(s) >= 2]",
+     "constant 2 -1", "tolerated: a window of one texel has no within-window deviation, so the "
+     "statistic is undefined with it (left out here; a NaN is as defensible), and such a window "
+     "fails min_texels anyway unless min_texels <= 1"),
+    ("6.1", "resolution_is_appropriate", "s.var(axis=0, ddof=1)", "constant 1 -1",
+     "tolerated: the statistic is the student's design, and the population deviation (ddof 0) "
+     "serves as well as the sample one: it scales the statistic by a factor near 1 that the "
+     "default tolerance (also the student's choice) absorbs"),
     ("6.2", "checkerboard_parallel", "B = -1", "", "equivalent: any blank marker other than 0 "
      "and 1 works"),
     ("6.3", "is_context_free", "", "negate the returned value",
@@ -117,6 +170,10 @@ EQUIVALENT: list[tuple[str, str, str, str, str]] = [
     ("6.5", "local_scale_map", "- mean ** 2, 0.0)", "",
      "tolerated: the clamp only removes rounding below 0 in flat windows"),
     ("6.7", "rectify_plane", "cval=0.0", "x2", "equivalent: 0 x 2 = 0"),
+    ("6.7", "rectify_plane", "if np.hypot(n[0], n[1]) < 1e-12", "constant 1e-12 x2",
+     "tolerated: a normal within 2e-12 of the optical axis is fronto-parallel far beyond any "
+     "input's precision; its tilt, and with it the docstring's e1, is undefined there, and "
+     "either choice of axes is right"),
     *[("6.8", "texture_region_grow", t, "", "tolerated: the merge order of equal small regions, "
      "the bounds of the grid walk and the labels of the last partial blocks move labels only "
      "at block boundaries, inside the segmentation tolerance (adapted Rand error)") for t in (
@@ -318,6 +375,7 @@ def mutants(text: str):
             before = _names_assigned_before(nodes, line)
             for j, (desc, _) in enumerate(_sites(node, before)):
                 plan.append((k, j, owner, line, desc))
+        plan = _disambiguate(plan, nodes)
         for k, j, owner, line, desc in plan:
             tree = ast.parse(f_src)
             nodes = _walk_with_parents(tree)
@@ -338,6 +396,24 @@ def mutants(text: str):
                 continue
             out.append((owner[3], name, line + offset, desc, lines[line + offset - 1].strip(),
                         src))
+    return out
+
+
+def _disambiguate(plan, nodes):
+    """Where one line has the same mutation twice (two constants 2, two comparisons >=), add the
+    expression that holds each one, so that a justification can name the one it means."""
+    seen = {}
+    for _k, _j, _owner, line, desc in plan:
+        seen[(line, desc)] = seen.get((line, desc), 0) + 1
+    out = []
+    for k, j, owner, line, desc in plan:
+        if seen[(line, desc)] > 1:
+            node, parent = nodes[k][0], nodes[k][1]
+            holder = parent if isinstance(node, ast.Constant) and isinstance(parent, ast.expr) \
+                else node
+            text = ast.unparse(holder)
+            desc = f"{desc} in `{text if len(text) <= 60 else text[:57] + '...'}`"
+        out.append((k, j, owner, line, desc))
     return out
 
 
@@ -582,7 +658,36 @@ def lazy_main(chapters, jobs, out_json=None):
     return table
 
 
-def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True):
+_ROW = re.compile(r"^\| (\d+\.\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| [^|]+ \| "
+                  r"(-|\d+%) \|$")
+_SURVIVOR = re.compile(r"^- \*\*(\d+\.\d+)\*\* `([^`]+)` line (\d+), (.*?): `(.*)` — (.*)$")
+
+
+def read_table(path):
+    """The rows of a table written by write_table, in the form mutation_main builds them
+    (the self-check counts recovered from the percentages: at most a few dozen mutants a row,
+    so a whole percent identifies the count)."""
+    rows = {}
+    for line in Path(path).read_text().splitlines():
+        m = _ROW.match(line)
+        if m:
+            ex, enum, run, killed, _surv, eq, chk = m.groups()
+            run = int(run)
+            checked = 0 if chk == "-" else run
+            caught = 0 if chk == "-" else round(int(chk[:-1]) * run / 100)
+            rows[ex] = {"enumerated": int(enum), "run": run, "killed": int(killed),
+                        "equivalent": int(eq), "caught": caught, "checked": checked,
+                        "survivors": [], "secs": 0.0}
+            continue
+        m = _SURVIVOR.match(line)
+        if m and m.group(1) in rows:
+            ex, func, lineno, desc, orig, why = m.groups()
+            rows[ex]["survivors"].append((func, int(lineno), desc, orig, "",
+                                          None if why == "NOT KILLED" else why))
+    return rows
+
+
+def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True, update=False):
     work, meta = [], []
     for ch in chapters:
         text = (ROOT / "solutions" / f"ch{ch}.py").read_text()
@@ -624,11 +729,29 @@ def mutation_main(chapters, exercises, cap, seed, jobs, out, checks=True):
         if why:
             row["equivalent"] += 1
         row["survivors"].append((m[1], m[2], m[3], m[4], after, why))
-    write_table(rows, out, cap, seed, time.perf_counter() - t0)
+    secs = time.perf_counter() - t0
+    note = ""
+    if update and Path(out).exists():
+        kept = {ex: r for ex, r in read_table(out).items() if ex not in rows}
+        for ex, r in kept.items():       # justifications added since that run apply too
+            for k, (func, line, desc, orig, after, why) in enumerate(r["survivors"]):
+                why_now = justification(ex, func, orig, desc)
+                if why is None and why_now:
+                    r["survivors"][k] = (func, line, desc, orig, after, why_now)
+                    r["equivalent"] += 1
+        note = (f" (this run: {', '.join(sorted(rows, key=_order))}; the other rows are kept "
+                "from an earlier run)")
+        rows = {**kept, **rows}
+    write_table(rows, out, cap, seed, secs, note)
     return rows
 
 
-def write_table(rows, out, cap, seed, secs):
+def _order(ex):
+    return tuple(map(int, ex.split(".")))
+
+
+
+def write_table(rows, out, cap, seed, secs, note=""):
     order = sorted(rows, key=lambda e: tuple(map(int, e.split("."))))
     lines = ["# Mutation testing of the hidden tests", "",
              "Generated by `make mutation` (`tools/mutate.py`): one fault per mutant inside a "
@@ -637,7 +760,7 @@ def write_table(rows, out, cap, seed, secs):
              "(run - justified), *justified* = surviving mutants shown equivalent or within the exercise's "
              "tolerance (`EQUIVALENT` in `tools/mutate.py`); *self-check* = share of the mutants "
              "that `cvlib.check` flags.",
-             f"Run time {secs:.0f} s.", "",
+             f"Run time {secs:.0f} s{note}.", "",
              "| exercise | enumerated | run | killed | surviving | justified | score | self-check |",
              "|---|---|---|---|---|---|---|---|"]
     chap = {}
@@ -675,6 +798,8 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "MUTATION.md"))
     ap.add_argument("--no-checks", action="store_true", help="do not run the self-checks")
+    ap.add_argument("--update", action="store_true", help="run only --exercises and replace "
+                    "their rows in the existing --out table (the others are kept)")
     ap.add_argument("--lazy", action="store_true", help="score the lazy answers instead")
     ap.add_argument("--json", default=None, help="with --lazy: write the table as JSON here")
     ap.add_argument("--tests", default=None, help="the hidden tests' folder (default "
@@ -688,7 +813,7 @@ def main(argv=None):
         lazy_main(chapters, a.jobs, a.json)
         return 0
     exercises = {e for e in a.exercises.split(",") if e}
-    mutation_main(chapters, exercises, a.cap, a.seed, a.jobs, a.out, not a.no_checks)
+    mutation_main(chapters, exercises, a.cap, a.seed, a.jobs, a.out, not a.no_checks, a.update)
     return 0
 
 

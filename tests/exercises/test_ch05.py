@@ -340,15 +340,77 @@ def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
             equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
             ref_v = [int(a + np.argmin(h[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
             equal(valleys.tolist(), ref_v, case + ": the valleys")
-    h = _bumpy(9)
-    s = ndi.gaussian_filter1d(h, 2.5, mode="nearest", truncate=4.0)
-    ref = find_peaks(s, prominence=0.05 * s.max())[0]
-    peaks, valleys = _modes(impl, h.copy(), "a random histogram smoothed with sigma 2.5",
-                            smooth_sigma=2.5, min_prominence=0.05)
-    equal(len(peaks), len(ref), "a random histogram smoothed with sigma 2.5: number of peaks")
-    if np.any(np.abs(peaks - ref) > 1):
-        fail("a random histogram smoothed with sigma 2.5: a peak is more than one bin "
-                    "from the smoothed histogram's")
+    # smoothed: scipy's Gaussian (truncated at 4 sigma, the ends extended) then its prominence;
+    # these scenes give the same peaks and valleys for a truncation of 3 to 8 sigma and any
+    # border rule, and others when sigma is off by a factor sqrt(2), when the kernel is off
+    # centre by half a bin, or (sigma 1) without smoothing
+    for seed, sigma in ((9, 2.5), (8, 4.0), (13, 4.0), (18, 4.0), (2, 1.0)):
+        h = _bumpy(seed)
+        s = ndi.gaussian_filter1d(h, sigma, mode="nearest", truncate=4.0)
+        ref = find_peaks(s, prominence=0.05 * s.max())[0]
+        case = f"a random histogram smoothed with sigma {sigma}"
+        peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=sigma, min_prominence=0.05)
+        equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
+        ref_v = [int(a + np.argmin(s[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
+        equal(valleys.tolist(), ref_v, case + ": the valleys")
+
+
+def _counts(seed):
+    """Integer bin counts (so with plateaus) of a few normals and an exponential falling from
+    bin 0, the values clipped into the range: modes at the ends as well as inside."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(30, 60))
+    parts = [rng.normal(rng.uniform(0, n), rng.uniform(1, 5), int(rng.integers(30, 200)))
+             for _ in range(int(rng.integers(2, 5)))]
+    parts.append(rng.exponential(rng.uniform(2, 6), int(rng.integers(0, 150))))
+    return np.histogram(np.clip(np.concatenate(parts), 0, n - 0.5), n, (0, n))[0]
+
+
+def _plateaus(h, prom, ends):
+    """The peaks of `h` by scipy's prominence (at least prom * max), as (first, last) bin of
+    each peak's plateau. ends: the first and last bins may be peaks, beyond them the histogram
+    continues at its minimum (a padding of the minimum)."""
+    from scipy.signal import find_peaks
+    shift = 1 if ends else 0
+    x = np.pad(h, shift, constant_values=h.min())
+    _, p = find_peaks(x, prominence=prom * h.max(), plateau_size=1)
+    return list(zip((p["left_edges"] - shift).tolist(), (p["right_edges"] - shift).tolist()))
+
+
+@pytest.mark.points(2)
+def test_ex5_3_counts_with_plateaus_and_modes_at_the_ends(impl):
+    """Random integer histograms without smoothing: flat peaks (any bin of the plateau is
+    accepted), modes in the first and last bins, min_prominence 0 (every local maximum) and
+    above. Where the higher ground lies beyond an end, two readings of the prominence are
+    accepted: the side gives no base (the minimum beyond the end), or its base is the lowest bin
+    up to the end (scipy's); a mode in an end bin has no base on the outer side in both."""
+    cases = [(_counts(seed), prom, f"random bin counts of {len(_counts(seed))} bins (seed "
+              f"{seed})") for seed in range(12) for prom in (0.0, 0.05, 0.2)]
+    # made by hand: the two readings differ at two peaks, one beyond each end; a flat mode in
+    # the last bins; counts of 0 and 1 only
+    cases += [(np.array([5, 9, 1, 0, 2, 14, 3, 1, 10, 7, 6, 6]), 0.5, "a histogram of 12 bins"),
+              (np.array([0, 2, 5, 3, 1, 4, 8, 8]), 0.1, "a histogram of 8 bins"),
+              (np.r_[np.zeros(20, int), 1, np.zeros(10, int), 1, 1, np.zeros(15, int)], 0.02,
+               "a histogram of 48 bins")]
+    for counts, prom, name in cases:
+        h = counts.astype(float)
+        case = f"{name}, no smoothing, min_prominence={prom}"
+        peaks, valleys = _modes(impl, counts.copy(), case, smooth_sigma=0, min_prominence=prom)
+        floor_reading = _plateaus(h, prom, True)
+        at_ends = [(a, b) for a, b in floor_reading if a == 0 or b == len(h) - 1]
+        scipy_reading = sorted(set(_plateaus(h, prom, False)) | set(at_ends))
+        if not (_on_plateaus(peaks, floor_reading) or _on_plateaus(peaks, scipy_reading)):
+            fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
+        equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
+        for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
+            if not (p <= v <= q and h[v] == h[p:q + 1].min()):
+                fail(case + ": a valley is not a lowest bin between its two peaks")
+
+
+def _on_plateaus(peaks, plateaus):
+    """One peak on each plateau (first, last), in order."""
+    return len(peaks) == len(plateaus) and all(
+        a <= p <= b for p, (a, b) in zip(peaks.tolist(), plateaus))
 
 
 # --- Exercise 5.4 ---------------------------------------------------------------------------
@@ -413,6 +475,22 @@ def test_ex5_4_fifteen_merges(impl):
 
 # --- Exercise 5.5 ---------------------------------------------------------------------------
 
+def _vertex_degrees(lab):
+    """Boundary cracks at every interior lattice vertex, crack by crack: each crack between two
+    different labels adds one at both of its end vertices."""
+    rows, cols = lab.shape
+    deg = np.zeros((rows + 1, cols + 1), int)
+    for r in range(rows):
+        for c in range(cols):
+            if c + 1 < cols and lab[r, c] != lab[r, c + 1]:    # a vertical crack
+                deg[r, c + 1] += 1
+                deg[r + 1, c + 1] += 1
+            if r + 1 < rows and lab[r, c] != lab[r + 1, c]:    # a horizontal crack
+                deg[r + 1, c] += 1
+                deg[r + 1, c + 1] += 1
+    return deg[1:-1, 1:-1]
+
+
 @pytest.mark.points(2)
 def test_ex5_5_junction_degrees(impl):
     quad = np.kron(np.array([[1, 2], [3, 4]]), np.ones((4, 4), int))
@@ -426,9 +504,7 @@ def test_ex5_5_junction_degrees(impl):
         sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
         lab = cvlib.data.voronoi_labels(shape=(96, 96), seeds=sites)
         got = _dict(impl.ch05.junction_degrees(lab.copy()), "Voronoi")
-        # the four cracks at every interior vertex, counted directly
-        a, b, c, d = lab[:-1, :-1], lab[:-1, 1:], lab[1:, :-1], lab[1:, 1:]
-        deg = (a != b).astype(int) + (c != d) + (a != c) + (b != d)
+        deg = _vertex_degrees(lab)
         equal({k: v for k, v in got.items() if v},
               {k: int(np.sum(deg == k)) for k in (3, 4) if np.any(deg == k)},
               f"junction_degrees of a digital Voronoi partition of 30 random sites (seed {seed})")
@@ -461,35 +537,114 @@ def test_ex5_6_cell_complex_of_octants_and_columns(impl):
         equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
 
 
+def _voronoi3d(seed, shape, k):
+    """A random partition: the nearest of k random sites under a random diagonal metric."""
+    rng = np.random.default_rng(seed)
+    sites = rng.uniform(0, 1, (k, 3)) * shape
+    weights = rng.uniform(0.5, 2.0, 3)
+    centres = np.indices(shape).reshape(3, -1).T + 0.5
+    d2 = ((centres[:, None] - sites[None]) ** 2 * weights).sum(axis=-1)
+    return d2.argmin(axis=1).reshape(shape) + 1
+
+
+@reference
+def _cells_brute_force(seed, shape, k):
+    """The partition and its cells, by brute force: faces from scikit-image's region adjacency
+    graph; every interior lattice edge visited one by one, with the labels of its four voxels;
+    curves as the connected pieces (networkx) of the junction edges joined at vertices that
+    are not junction points."""
+    lab = _voronoi3d(seed, shape, k)
+    faces = sum(1 for a, b in skimage.graph.RAG(lab, connectivity=1).edges if a != b)
+    junction = {}                                  # (vertex, vertex) -> the volumes around it
+    for axis in range(3):
+        o1, o2 = [a for a in range(3) if a != axis]
+        for t in range(shape[axis]):
+            for u in range(1, shape[o1]):
+                for w in range(1, shape[o2]):
+                    around = set()
+                    for du in (-1, 0):
+                        for dw in (-1, 0):
+                            voxel = [0, 0, 0]
+                            voxel[axis], voxel[o1], voxel[o2] = t, u + du, w + dw
+                            around.add(int(lab[tuple(voxel)]))
+                    if len(around) >= 3:
+                        start = [0, 0, 0]
+                        start[axis], start[o1], start[o2] = t, u, w
+                        end = list(start)
+                        end[axis] += 1
+                        junction[(tuple(start), tuple(end))] = frozenset(around)
+    incident = {}
+    for e in junction:
+        for vertex in e:
+            incident.setdefault(vertex, []).append(e)
+    points = {v for v, es in incident.items()
+              if len(es) > 2 or len({junction[e] for e in es}) > 1}
+    pieces = nx.Graph()
+    pieces.add_nodes_from(junction)
+    for v, es in incident.items():
+        if v not in points and len(es) == 2:
+            pieces.add_edge(*es)
+    cells = {"volumes": len(np.unique(lab)), "faces": faces,
+             "curves": nx.number_connected_components(pieces), "points": len(points)}
+    return lab, cells
+
+
+@pytest.mark.points(2)
+def test_ex5_6_cell_complex_at_ordinary_inputs(impl):
+    """Boxes of unequal sizes (a closed form) and random partitions (brute force), whose
+    junctions include curves that turn, branch and change their volumes."""
+    a, b, c = 3, 2, 4
+    boxes = np.arange(a * b * c).reshape(a, b, c)
+    boxes = np.repeat(np.repeat(np.repeat(boxes, [4, 2, 3], 0), [3, 5], 1), [2, 3, 2, 4], 2)
+    curves = a * (b - 1) * (c - 1) + (a - 1) * b * (c - 1) + (a - 1) * (b - 1) * c
+    ref = {"volumes": a * b * c, "faces": (a - 1) * b * c + a * (b - 1) * c + a * b * (c - 1),
+           "curves": curves, "points": (a - 1) * (b - 1) * (c - 1)}
+    cases = [(boxes, ref, "a volume cut into boxes of unequal sizes")]
+    for seed, shape, k in ((0, (6, 7, 8), 6), (2, (7, 6, 9), 7), (5, (8, 8, 6), 8)):
+        lab, cells = _cells_brute_force(seed, shape, k)
+        cases.append((lab, cells, "a random partition of a {} x {} x {} volume".format(*shape)))
+    for vol, ref, name in cases:
+        got = impl.ch05.cell_complex_3d(vol.copy())
+        if not isinstance(got, dict):
+            fail(f"cell_complex_3d({name}) must return a dict")
+        equal({k: int(got.get(k, -1)) for k in ref}, ref, f"cell_complex_3d({name})")
+
+
 @pytest.mark.points(1)
 def test_ex5_6_needs_new_structure(impl):
     equal(bool(impl.ch05.needs_new_structure()), True, "needs_new_structure()")
 
 
-def _faces(vol):
+def _block_faces(blocks, side):
+    """{(i, j): voxel faces} of a volume of side^3 blocks labelled `blocks`, block by block:
+    two face-adjacent blocks of different labels share side^2 voxel faces."""
     out = {}
-    for axis in range(3):
-        a, b = np.moveaxis(vol, axis, 0)[1:], np.moveaxis(vol, axis, 0)[:-1]
-        m = a != b
-        for x, y in zip(a[m].tolist(), b[m].tolist()):
-            out[(min(x, y), max(x, y))] = out.get((min(x, y), max(x, y)), 0) + 1
+    for idx in np.ndindex(blocks.shape):
+        for axis in range(3):
+            nxt = list(idx)
+            nxt[axis] += 1
+            if nxt[axis] < blocks.shape[axis] and blocks[idx] != blocks[tuple(nxt)]:
+                a, b = sorted((int(blocks[idx]), int(blocks[tuple(nxt)])))
+                out[(a, b)] = out.get((a, b), 0) + side ** 2
     return out
 
 
 @reference
 def _volume_merges():
     """27 blocks and 6 random merges: (volume, its faces, and per merge (i, j, adjacent pairs
-    from the merged volume's RAG, face counts))."""
+    from the merged volume's RAG, face counts from the blocks))."""
     rng = np.random.default_rng(0)
-    vol = np.kron(rng.permutation(27).reshape(3, 3, 3) + 1, np.ones((8, 8, 8), int))
-    start, faces, steps = vol, _faces(vol), []
+    blocks = rng.permutation(27).reshape(3, 3, 3) + 1
+    start = np.kron(blocks, np.ones((8, 8, 8), int))
+    faces, steps = _block_faces(blocks, 8), []
     for _ in range(6):
-        pairs = sorted(_faces(vol))
+        pairs = sorted(_block_faces(blocks, 8))
         i, j = pairs[rng.integers(len(pairs))]
-        vol = np.where(vol == j, i, vol)
+        blocks = np.where(blocks == j, i, blocks)
+        vol = np.kron(blocks, np.ones((8, 8, 8), int))
         ref_rag = skimage.graph.RAG(vol, connectivity=1)
         steps.append((i, j, frozenset((min(int(a), int(b)), max(int(a), int(b)))
-                                      for a, b in ref_rag.edges), _faces(vol)))
+                                      for a, b in ref_rag.edges), _block_faces(blocks, 8)))
     return start, faces, tuple(steps)
 
 
