@@ -32,6 +32,20 @@ def test_lambertian_surface_reflects_albedo_times_incident_flux():
     assert np.isclose(rad.brdf(L, E), albedo / np.pi)
 
 
+def test_cosine_emitter_is_radiance_times_cos_theta_and_integrates_to_pi_radiance():
+    L = 0.37
+    f = rad.cosine_emitter(L)
+    t = np.random.default_rng(5).uniform(0, np.pi / 2, (3, 4))
+    p = np.random.default_rng(6).uniform(0, 2 * np.pi, (3, 4))
+    assert np.allclose(f(t, p), L * np.cos(t), rtol=0, atol=1e-15)
+    ref, _ = integrate.dblquad(lambda th, ph: L * np.cos(th) * np.sin(th),
+                               0, 2 * np.pi, 0, np.pi / 2)
+    assert np.isclose(ref, np.pi * L, rtol=1e-10)
+    assert np.isclose(rad.hemisphere_integral(f), ref, rtol=1e-4)
+    with pytest.raises(TypeError, match="`radiance`"):
+        rad.cosine_emitter("bright")
+
+
 def test_definitions_compose():
     flux, area, omega, theta = 3.0, 0.5, 0.1, 0.4
     L = rad.radiance(flux, area, theta, omega)

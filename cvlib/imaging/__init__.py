@@ -13,7 +13,8 @@ from .projection import (depth_from_disparity, depth_sensitivity, disparity, fix
                          perspective, perspective_matrix, project, stereo_project,
                          stereo_project_converged, to_camera_depth, triangulate_converged,
                          triangulate_parallel, vanishing_point)
-from .radiometry import (brdf, cos4_falloff, flatfield_correct, hemisphere_integral,
+from .radiometry import (brdf, cos4_falloff, cosine_emitter, flatfield_correct,
+                         hemisphere_integral,
                          image_irradiance, irradiance, lambertian_brdf, lens_irradiance,
                          off_axis_angle, radiance, radiant_intensity, render_through_lens,
                          solid_angle)
@@ -28,7 +29,8 @@ __all__ = ['perspective', 'project', 'perspective_matrix', 'vanishing_point', 't
            'stereo_project', 'disparity', 'depth_from_disparity', 'triangulate_parallel',
            'depth_sensitivity', 'stereo_project_converged', 'triangulate_converged',
            'fixation_depth', 'solid_angle', 'radiant_intensity', 'irradiance', 'radiance', 'brdf',
-           'lambertian_brdf', 'hemisphere_integral', 'image_irradiance', 'lens_irradiance',
+           'lambertian_brdf', 'cosine_emitter', 'hemisphere_integral', 'image_irradiance',
+           'lens_irradiance',
            'off_axis_angle', 'cos4_falloff', 'render_through_lens', 'flatfield_correct',
            'lambert', 'specular_cosine', 'matte_specular', 'lommel_seeliger', 'angles',
            'angles_from_pq', 'plane_gradient', 'normal_from_pq', 'pq_from_normal',

@@ -14,7 +14,7 @@ import numpy as np
 from .. import _validate as v
 
 __all__ = ["solid_angle", "radiant_intensity", "irradiance", "radiance", "brdf",
-           "lambertian_brdf", "hemisphere_integral", "image_irradiance", "lens_irradiance",
+           "lambertian_brdf", "cosine_emitter", "hemisphere_integral", "image_irradiance", "lens_irradiance",
            "off_axis_angle", "cos4_falloff", "render_through_lens", "flatfield_correct"]
 
 
@@ -133,11 +133,35 @@ def lambertian_brdf(albedo):
     return a / np.pi
 
 
+def cosine_emitter(radiance: float = 1.0):
+    """The function (theta, phi) -> radiance * cos(theta): flux per unit area and solid angle
+    leaving a surface of constant radiance toward (theta, phi), theta from the normal.
+
+    Its :func:`hemisphere_integral` is the exitance, pi * radiance (2.13, 2.14); with
+    ``radiance = lambertian_brdf(albedo)`` it is the albedo.
+
+    Ballard & Brown §2.2.3, Eqs. (2.13), (2.14) (matte surfaces).
+
+    Examples
+    --------
+    >>> f = cosine_emitter(2.0)
+    >>> np.round(f(np.array([0.0, np.pi / 3]), 0.0), 12).tolist()
+    [2.0, 1.0]
+    """
+    radiance = v.number(radiance, "radiance")
+
+    def emitted(theta, phi):
+        theta = np.asarray(theta, dtype=float)
+        return radiance * np.cos(theta) * np.ones_like(np.asarray(phi, dtype=float))
+
+    return emitted
+
+
 def hemisphere_integral(fn, n_theta: int = 256, n_phi: int = 512) -> float:
     """Integral of fn(theta, phi) d omega over the hemisphere (d omega = sin theta dtheta dphi).
 
     Midpoint rule in (theta, phi), theta in [0, pi/2] from the normal.
-    ``fn = lambda t, p: np.cos(t)`` gives pi: the exitance of a unit-radiance surface.
+    ``fn = cosine_emitter(1.0)`` gives pi: the exitance of a unit-radiance surface.
 
     Ballard & Brown §2.2.3, Eqs. (2.11), (2.13), (2.14).
 
