@@ -186,7 +186,8 @@ def _rates_scale_with_rho(ch02):
     assert np.allclose(r3, 3 * r1), "the rates should scale with the size of the hexagon"
 
 
-@public_check("2.5", hint="Hexagons tile the plane: the replicas can touch edge to edge.")
+@public_check("2.5", hint="Sketch the spectrum and its replicas: how closely can they be packed "
+              "without overlapping, and what area does each sample then stand for?")
 def _lattice_shape_and_ratio(ch02):
     """hex_lattice has two vectors and density_ratio is below 1"""
     t = np.asarray(ch02.hex_lattice(1.0), dtype=float)

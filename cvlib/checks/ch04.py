@@ -41,7 +41,8 @@ def check_parabola_shape_and_shift(ch04):
     assert (b[0] - a[0], b[1] - a[1]) == (7, 3), "shifting the points must shift the vertex"
 
 
-@public_check("4.3", hint="fix x1; the rest is the chain of Eqs. 4.11-4.13")
+@public_check("4.3", hint="your assignment scored by the cycle's own terms must give the value "
+                          "you return, wherever the cycle starts")
 def check_cycle_consistency(ch04):
     """dp_cycle's value is the value of its assignment, and rotating the cycle changes nothing"""
     rng = np.random.default_rng(43)
@@ -194,8 +195,8 @@ def check_crack_path_cost_and_optimality(ch04):
                  rtol=1e-9)
 
 
-@public_check("4.3", hint="the work: K starting values of x1, each a chain of N - 1 stages of "
-                          "K x K evaluations")
+@public_check("4.3", hint="compare with trying every assignment on a small cycle: the closing "
+                          "term between the last variable and the first counts too")
 def check_cycle_against_brute_force(ch04):
     """dp_cycle finds the maximum that trying every assignment finds"""
     import itertools
