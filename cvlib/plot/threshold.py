@@ -101,15 +101,20 @@ def feature_histograms(rgb, entry=None, *, features=None, nbins=64):
 
 
 def splits(rgb, log, *, n=4):
-    """Fig. 5.3 (c): the first `n` splits, each as its region with the in-range pixels lit."""
+    """Fig. 5.3 (c): the first `n` splits, each as its region with the in-range pixels lit.
+
+    In-range pixels are shown at full brightness, the rest of the split region at a third of it
+    (so that a bright out-of-range area, such as the sky of the first split, still reads as
+    dimmed) and everything outside the region at a tenth.
+    """
     img = v.as_image(rgb, "rgb", ndim=3, channels=3)
     if not isinstance(log, list) or not log:
         raise ValueError(f"`log` must be a non-empty list of splits, got {v.describe(log)}")
     n = min(v.integer(n, "n", min=1), len(log))
     fig, axes = subplots(1, n, size=(PANEL * n, PANEL), squeeze=False)
     for k, (ax, e) in enumerate(zip(axes.ravel(), log)):
-        shown = img * 0.25
-        shown[e["region"]] = img[e["region"]] * 0.6
+        shown = img * 0.1
+        shown[e["region"]] = img[e["region"]] / 3
         shown[e["inside"]] = img[e["inside"]]
         image(np.clip(shown, 0, 1), ax)
         ax.set_title(f"split {k + 1}: {e['feature']} in [{e['thresholds'][0]:.3g}, "
