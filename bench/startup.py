@@ -37,18 +37,8 @@ FRONT_TARGET = 10.0
 STEP_TARGET = 0.3
 WORK = ROOT / "test-output" / "bench-startup"          # git-ignored
 
-# The same headless flags and caches as the browser tests.
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                 "--no-first-run", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync"]
-CACHE = ROOT / ".cache"
-CACHE_ENV = {"MPLCONFIGDIR": CACHE / "matplotlib", "IPYTHONDIR": CACHE / "ipython",
-             "JUPYTER_CONFIG_DIR": CACHE / "jupyter" / "config",
-             "JUPYTER_DATA_DIR": CACHE / "jupyter" / "data",
-             "JUPYTER_RUNTIME_DIR": CACHE / "jupyter" / "runtime",
-             "JUPYTER_PLATFORM_DIRS": "1", "PYTHONDONTWRITEBYTECODE": "1",
-             "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
+# The same headless flags and caches as the browser tests (one definition, theirs).
+from tests.browser.browser_env import CACHE_ENV, CHROMIUM, CHROMIUM_ARGS  # noqa: E402
 
 EXPLORER_CELLS = [
     "import numpy as np\nimport cvlib\nimport cvlib.explore\n"
