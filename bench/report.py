@@ -204,10 +204,34 @@ def _grader(result) -> list[str]:
     lines = _grader_run(result.get("grader"), "## Grader", "")
     if not lines and result.get("grader_chapters"):
         lines = ["", "## Grader"]
+    whole = result.get("grader")
+    if whole and whole["per_minute"] < GRADER_TARGET:
+        lines += ["", GRADER_BELOW_TARGET]
     for ch, g in sorted((result.get("grader_chapters") or {}).items()):
         lines += _grader_run(g, f"### Grading one chapter (Chapter {ch})",
                              f" --chapters {ch}")
     return lines
+
+
+# Why the whole-book rate is below its target, as measured on 2026-12-23 (2 cores, load ~2.5).
+GRADER_BELOW_TARGET = (
+    "Why the whole-book rate is below the target (measured 2026-12-23 at load about 2.5): "
+    "(1) the class's similarity hints used to take 104 s of CPU after grading (every pair of "
+    "50 whole-book submissions compared function by function with difflib); memoising token "
+    "streams per distinct file and ratios per distinct pair, and skipping pairs whose quick-"
+    "ratio bound is under the threshold, brought that to 0.5 s with the same 1035 pairs "
+    "(tests/grading/test_similarity.py compares with the plain pairwise formula). "
+    "(2) The hidden tests were strengthened in this wave (151 -> 175 tests, exact values at "
+    "ordinary inputs, mutation score 100% per chapter): in-process on the solutions they take "
+    "2.1 s against 0.9 s, so even with no sandbox at all two processes cannot grade 60 "
+    "whole-book submissions a minute (that needs <= 2 s each). (3) In the sandbox a correct "
+    "submission takes about 4 s more than in-process: the 175 calls' round trips to the worker "
+    "(median 5 ms a test), importing each chapter module and its libraries in the worker "
+    "(0.2-0.8 s for the first test of a chapter), and the worker's start; the forbidden-call "
+    "hooks measured no difference (A/B, 4 submissions each). Grading one chapter, as a course "
+    "grades an assignment, meets the target. Next: cheaper scenes for the slowest tests "
+    "(6.8 stripes, 4.5's ellipse image, 3.7's descent), one worker import of all chapter "
+    "modules in parallel with the first tests, and batching a test's calls.")
 
 
 def _grader_run(g, title, options) -> list[str]:
@@ -252,4 +276,8 @@ def write_markdown(result: dict, path, cases_meta: dict | None = None) -> None:
     if interaction_json.exists():                 # measured by ``--interaction``, kept
         from .interaction import markdown
         lines += [""] + markdown(json.loads(interaction_json.read_text()))
+    startup_json = Path(path).parent / "startup.json"
+    if startup_json.exists():                     # measured by ``--startup``, kept
+        from .startup import markdown as startup_markdown
+        lines += [""] + startup_markdown(json.loads(startup_json.read_text()))
     path.write_text("\n".join(lines) + "\n")
