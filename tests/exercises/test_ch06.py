@@ -271,7 +271,8 @@ def test_ex6_3_raster_strings_separate_vertical_neighbours(impl):
 
 # --- Exercise 6.4 ---
 
-def _texel_scene(seed, contrast):
+def _texel_scene(seed, contrast, inverted=False):
+    """Nine texels on a jittered grid; with `inverted`, every other one is dark (negated)."""
     rng = np.random.default_rng(seed)
     f = rng.normal(0, 0.05, (100, 100))
     rows, cols = np.mgrid[0:9, 0:5]
@@ -280,17 +281,19 @@ def _texel_scene(seed, contrast):
     for i in range(3):
         for j in range(3):
             r, c = 18 + 30 * i + rng.integers(-3, 4), 18 + 30 * j + rng.integers(-3, 4)
-            f[r - 4:r + 5, c - 2:c + 3] += contrast * template
-            centres.append((r, c))
+            sign = -1 if inverted and (i + j) % 2 else 1
+            f[r - 4:r + 5, c - 2:c + 3] += sign * contrast * template
+            if sign > 0:
+                centres.append((r, c))
     return f, contrast * template, np.array(centres, float)
 
 
 @reference
-def _checked_texel_scene(seed, contrast):
-    """The scene, once its texels are confirmed by an independent reference."""
+def _checked_texel_scene(seed, contrast, inverted=False):
+    """The scene, once its (bright) texels are confirmed by an independent reference."""
     from skimage.feature import match_template, peak_local_max
-    f, template, centres = _texel_scene(seed, contrast)
-    # independent reference: normalised cross-correlation peaks agree with the truth
+    f, template, centres = _texel_scene(seed, contrast, inverted)
+    # independent reference: normalised cross-correlation peaks agree with the (bright) truth
     ncc = match_template(f, template, pad_input=True)
     ref = peak_local_max(ncc, min_distance=4, threshold_rel=0.5, exclude_border=False)
     assert np.max(np.min(np.linalg.norm(ref[:, None] - centres[None], axis=2), axis=0)) <= 2
@@ -311,6 +314,28 @@ def test_ex6_4_ght_finds_every_texel(impl, contrast):
                   "texels were not found within 1.5 px")
         if np.sum(d.min(axis=1) > 1.5) > 1:
             _fail(f"seed {seed}, contrast {contrast}: more than one false detection")
+
+
+@pytest.mark.points(2)
+def test_ex6_4_gradient_direction_rejects_dark_copies(impl):
+    # A dark copy of the texel has the same edge pixels but opposite gradient directions: a
+    # GHT that looks its votes up by direction gives it no peak; one that ignores the
+    # direction detects it too. Truth: the scene's bright texels (confirmed by NCC).
+    for seed, contrast in ((0, 1.0), (3, 0.3)):
+        f, template, centres = _checked_texel_scene(seed, contrast, True)
+        got = np.asarray(impl.ch06.detect_texels_ght(f.copy(), template.copy()), float)
+        if got.ndim != 2 or got.shape[1] != 2:
+            _fail(f"detect_texels_ght must return a (k, 2) array, got shape {got.shape}")
+        d = np.linalg.norm(got[:, None] - centres[None], axis=2) if len(got) else \
+            np.full((1, len(centres)), np.inf)
+        if np.any(d.min(axis=0) > 1.5):
+            _fail(f"seed {seed}, contrast {contrast}, bright and dark (inverted) copies of the "
+                  f"texel: {int(np.sum(d.min(axis=0) > 1.5))} bright texels were not found "
+                  "within 1.5 px")
+        if np.sum(d.min(axis=1) > 1.5) > 1:
+            _fail(f"seed {seed}, contrast {contrast}, bright and dark (inverted) copies of the "
+                  "texel: more than one false detection - a dark copy has the opposite "
+                  "gradient directions, so votes looked up by direction should not find it")
 
 
 # --- Exercise 6.5 ---
@@ -665,6 +690,31 @@ def test_ex6_8_four_natural_textures(impl):
         if adapted_rand_error(truth, lab)[0] > 0.30:
             _fail(f"crop offset {off}: the segmentation of brick | grass over gravel | paper "
                   "is too far from the truth (adapted Rand error above 0.30)")
+
+
+@reference
+def _small_patch_scene():
+    """Horizontal stripes with a small square patch of vertical ones: growing fragments the
+    blocks around the patch (their Laws energies mix both textures) into small regions."""
+    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
+    inside = np.zeros((256, 256), bool)
+    inside[40:64, 64:88] = True
+    return np.where(inside, b, a)
+
+
+@pytest.mark.points(1)
+def test_ex6_8_small_regions_are_merged(impl):
+    # Step (4) as a property: after merging, no region is smaller than min_size pixels (the
+    # image is a whole number of blocks, so a region's size is exact), at two min_size values.
+    for min_size in (1024, 512):
+        lab = array(impl.ch06.texture_region_grow(_small_patch_scene().copy(), min_size=min_size),
+                    "labels", shape=(256, 256), dtype_kind="iu", why="integer region labels")
+        _, counts = np.unique(lab, return_counts=True)
+        if len(counts) > 1 and counts.min() < min_size:
+            _fail(f"min_size={min_size}, stripes with a small patch of another orientation: "
+                  f"{int(np.sum(counts < min_size))} regions are smaller than min_size pixels "
+                  "(step 4 merges them into their most similar neighbour)")
 
 
 @pytest.mark.points(1)
