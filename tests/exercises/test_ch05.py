@@ -327,6 +327,13 @@ def _bumpy(seed, n=120):
     return (h + rng.uniform(0, 30, n)) * ramp
 
 
+def _same_bins(got, ref, case):
+    """The same bins, in order: the count first, then the bins as an array (exactly: bin
+    indices), so that a message can say the bins are off by a constant."""
+    equal(len(got), len(ref), case + " (how many)")
+    close(np.asarray(got, float), np.asarray(ref, float), case, rtol=0.0, atol=0.0)
+
+
 @pytest.mark.points(2)
 def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
     """Random bumpy histograms, against scipy's prominence (the same definition)."""
@@ -337,9 +344,9 @@ def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
             case = f"a random histogram of 120 bins, no smoothing, min_prominence={prom}"
             peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=0, min_prominence=prom)
             ref = find_peaks(h, prominence=prom * h.max())[0]
-            equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
+            _same_bins(peaks, ref, case + ": the peaks")
             ref_v = [int(a + np.argmin(h[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
-            equal(valleys.tolist(), ref_v, case + ": the valleys")
+            _same_bins(valleys, ref_v, case + ": the valleys")
     # smoothed: scipy's Gaussian (truncated at 4 sigma, the ends extended) then its prominence;
     # these scenes give the same peaks and valleys for a truncation of 3 to 8 sigma and any
     # border rule, and others when sigma is off by a factor sqrt(2), when the kernel is off
@@ -350,9 +357,9 @@ def test_ex5_3_peaks_and_valleys_at_ordinary_inputs(impl):
         ref = find_peaks(s, prominence=0.05 * s.max())[0]
         case = f"a random histogram smoothed with sigma {sigma}"
         peaks, valleys = _modes(impl, h.copy(), case, smooth_sigma=sigma, min_prominence=0.05)
-        equal(peaks.tolist(), ref.tolist(), case + ": the peaks")
+        _same_bins(peaks, ref, case + ": the peaks")
         ref_v = [int(a + np.argmin(s[a:b + 1])) for a, b in zip(ref[:-1], ref[1:])]
-        equal(valleys.tolist(), ref_v, case + ": the valleys")
+        _same_bins(valleys, ref_v, case + ": the valleys")
 
 
 def _counts(seed):

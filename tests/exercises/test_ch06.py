@@ -4,6 +4,7 @@ import pytest
 from _expect import _fail, array, boolean, close, equal, fail, number, reference, is_seq
 from scipy import ndimage as ndi
 from scipy import stats
+from scipy.optimize import linear_sum_assignment
 
 import cvlib
 
@@ -309,6 +310,14 @@ def test_ex6_4_ght_finds_every_texel(impl, contrast):
         if got.ndim != 2 or got.shape[1] != 2:
             _fail(f"detect_texels_ght must return a (k, 2) array, got shape {got.shape}")
         d = np.linalg.norm(got[:, None] - centres[None], axis=2)
+        if len(got) == len(centres):
+            # pair each detection with a texel (nearest in either coordinate order) and compare
+            # as arrays, so that a message can say the coordinates are swapped; 1.5 px per
+            # coordinate is weaker than the 1.5 px distance checked below
+            swapped = np.linalg.norm(got[:, None, ::-1] - centres[None], axis=2)
+            gi, tj = linear_sum_assignment(np.minimum(d, swapped))
+            close(got[gi], centres[tj], f"seed {seed}, contrast {contrast}: the texel centres "
+                  "(row, col)", rtol=0.0, atol=1.5)
         if np.any(d.min(axis=0) > 1.5):
             _fail(f"seed {seed}, contrast {contrast}: {int(np.sum(d.min(axis=0) > 1.5))} of 9 "
                   "texels were not found within 1.5 px")
@@ -721,4 +730,6 @@ def test_ex6_8_small_regions_are_merged(impl):
 def test_ex6_8_constant_image_is_one_region(impl):
     lab = array(impl.ch06.texture_region_grow(np.full((96, 96), 0.4)), "labels", shape=(96, 96),
                 dtype_kind="iu", why="integer region labels")
-    equal(sorted(np.unique(lab).tolist()), [1], "labels of a constant image")
+    # as an array, so that labels counted from 0 are named "off by a constant"
+    close(lab, np.ones((96, 96)), "labels of a constant image (one region, labelled 1)",
+          rtol=0.0, atol=0.0)
