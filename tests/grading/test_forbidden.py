@@ -1,4 +1,5 @@
 """Exercise-level forbidden calls: wrappers of the functions that answer an exercise fail it."""
+import importlib
 import re
 import shutil
 import types
@@ -96,7 +97,7 @@ def test_other_exercises_still_use_the_same_functions(wrapped):
 
 def test_the_solutions_pass_with_every_forbidden_call_in_place(tmp_path):
     # (generous limits: this is about the forbidden calls, not speed on a loaded machine)
-    r = grading.grade(ROOT / "solutions", tmp_path / "out", chapters=[4, 5, 6],
+    r = grading.grade(ROOT / "solutions", tmp_path / "out", chapters=[2, 3, 4, 5, 6],
                       limits=Limits(time=60.0, budget=1800.0))
     failed = [(t.exercise, t.title, t.message) for t in r.tests if not t.passed]
     assert failed == [] and r.score == r.max_score
@@ -112,6 +113,34 @@ def test_cvlib_check_forbids_too_and_then_restores():
     assert cvlib.regions.junction_degrees(lab) == cvlib.regions.rag.junction_degrees(lab)
     assert cvlib.regions.junction_degrees.__name__ == "junction_degrees"
     assert cvlib.regions.junction_degrees.__module__ == "cvlib.regions.rag"
+
+
+@pytest.mark.parametrize("exercise, function, call, reason", [
+    ("2.2", "opponent", "cvlib.color.spaces.rgb2opponent",
+     "Exercise 2.2 asks you to compute the opponent-process components yourself"),
+    ("2.3", "hex_distance", "cvlib.sampling.grids.hex_distance",
+     "Exercise 2.3 asks you to compute the hexagonal cell centres and distances yourself"),
+    ("3.3", "relax_gradient_edges", "cvlib.edges.relaxation.relax",
+     "Exercise 3.3 asks you to write the edge relaxation yourself"),
+    ("4.3", "dp_cycle", "cvlib.dynprog.serial.eliminate",
+     "Exercise 4.3 asks you to write the dynamic programming around the cycle yourself"),
+    ("2.6", "fixation_depth", "cvlib.imaging.projection.fixation_depth",
+     "Exercise 2.6 asks you to derive the convergent-stereo depths yourself"),
+    ("6.6", "mask_spectral_distribution", "cvlib.texture.spectral.fourier_ring_features",
+     "Exercise 6.6 asks you to compute the ring and sector distributions yourself")])
+def test_a_one_line_wrapper_of_a_new_entry_fails_its_check(exercise, function, call, reason):
+    # the solution, with one function replaced by a one-line wrapper of a declared call
+    module, _, attr = call.rpartition(".")
+    name = f"ch0{exercise[0]}"
+    student = types.ModuleType(name)
+    exec(compile((ROOT / "solutions" / f"{name}.py").read_text(), name, "exec"), student.__dict__)
+    assert cvlib.check(exercise, module=student)  # the solution itself passes
+    student.__dict__[function] = (
+        lambda *a, **k: getattr(importlib.import_module(module), attr)(*a, **k))
+    report = cvlib.check(exercise, module=student)
+    assert not report
+    assert f"{reason} ({call} may not be called here)" in repr(report)
+    assert getattr(importlib.import_module(module), attr).__module__ == module  # restored
 
 
 def test_a_module_imported_later_is_covered_and_nothing_is_imported_for_it():
