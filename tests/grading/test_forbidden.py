@@ -58,7 +58,10 @@ def test_cvlib_functions_are_declared_for_the_exercises_that_label_them():
                    "cvlib.texture.gradient.texture_gradient_from_texels",
                    "cvlib.regions.rag.junction_degrees", "cvlib.regions.cracks.crack_perimeters",
                    "cvlib.filtering.histograms.histogram_modes",
-                   "cvlib.hough.circles.circle_template"):
+                   "cvlib.hough.circles.circle_template", "cvlib.sampling.grids.hex_distance",
+                   "cvlib.imaging.projection.fixation_depth",
+                   "cvlib.edges.volume.zucker_hummel_kernels", "cvlib.shading.shape_from_shading",
+                   "cvlib.regions.rag.region_adjacency_graph"):
         assert dotted in declared
         doc = _forbid._resolve(dotted).__doc__
         # the texel horizon is §6.5's method, not labelled with the exercise that asks for it
