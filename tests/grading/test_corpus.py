@@ -176,10 +176,14 @@ def test_submissions_are_never_modified(graded):
 
 def test_output_holds_exactly_the_results(graded):
     found = {str(p.relative_to(graded["out"])) for p in graded["out"].rglob("*") if p.is_file()}
+    # one markdown and one CSV per written part of Chapter 2 (its ANSWER_2_M text fields)
+    solution = Path(__file__).resolve().parents[2] / "solutions" / "ch02.py"
+    parts = sorted(set(re.findall(r"^ANSWER_2_(\d+)\b", solution.read_text(), re.M)))
+    assert parts, "Chapter 2 has written parts (2.4 at least)"
+    written = {f"written/ex-2.{m}.{ext}" for m in parts for ext in ("md", "csv")}
     wanted = {"gradebook.csv", "gradebook_canvas.csv", "intake.csv", "summary.md",
-              "summary.csv", "similarity.csv", "written/ex-2.4.md",
-              "written/ex-2.4.csv"} | {f"{c}/{f}" for c in EXPECTED
-                                  for f in ("results.json", "feedback.md")}
+              "summary.csv", "similarity.csv"} | written | {
+                  f"{c}/{f}" for c in EXPECTED for f in ("results.json", "feedback.md")}
     assert found == wanted
 
 
