@@ -196,9 +196,32 @@ def _steps(page, explorer, handle, repeats: int) -> list[float]:
     return times
 
 
-def run(path: Path, runs: int = 3, repeats: int = 7, log=print) -> dict:
-    """Measure `runs` front-page starts and `repeats` explorer steps; write `path` (JSON)."""
+def _fresh_clone(log=print) -> float | None:
+    """Seconds of ``make venv`` in a fresh clone of this repository's HEAD (what a new reader
+    waits for before ``make lab`` can start); None if git or make is missing or it fails."""
+    where = Path(tempfile.mkdtemp(prefix="cvlib-bench-clone-"))
+    try:
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(where / "clone")], check=True,
+                       capture_output=True, timeout=300)
+        start = time.monotonic()
+        subprocess.run(["make", "venv"], cwd=where / "clone", check=True, capture_output=True,
+                       timeout=1800)
+        seconds = time.monotonic() - start
+        log(f"  fresh clone: make venv {seconds:.1f} s")
+        return seconds
+    except (OSError, subprocess.SubprocessError) as exc:
+        log(f"  fresh clone: not measured ({exc})")
+        return None
+    finally:
+        shutil.rmtree(where, ignore_errors=True)
+
+
+def run(path: Path, runs: int = 3, repeats: int = 7, log=print, fresh_clone=True) -> dict:
+    """Measure `runs` front-page starts and `repeats` explorer steps, and (`fresh_clone`) the
+    venv set-up of a fresh clone; write `path` (JSON)."""
     from playwright.sync_api import sync_playwright
+
+    fresh = _fresh_clone(log) if fresh_clone else None
 
     shutil.rmtree(WORK, ignore_errors=True)
     WORK.mkdir(parents=True)
@@ -226,7 +249,8 @@ def run(path: Path, runs: int = 3, repeats: int = 7, log=print) -> dict:
         shutil.rmtree(settings, ignore_errors=True)
         shutil.rmtree(workspaces, ignore_errors=True)
     result = dict(date=time.strftime("%Y-%m-%d %H:%M %Z"), load_average=os.getloadavg()[0],
-                  front_page=starts, front_page_all_extensions=every, explorer_step=steps)
+                  front_page=starts, front_page_all_extensions=every, explorer_step=steps,
+                  fresh_clone_venv_s=fresh)
     path.write_text(json.dumps(result, indent=1) + "\n")
     return result
 
@@ -254,6 +278,11 @@ def markdown(result: dict) -> list[str]:
         lines.append(f"| {label} | {med([s[key] for s in starts]):.1f} | "
                      + ", ".join(f"{s[key]:.1f}" for s in starts) + " | "
                      + (f"{med([s[key] for s in every]):.1f}" if every else "—") + " |")
+    if result.get("fresh_clone_venv_s") is not None:
+        lines += ["", f"Before all this, from a fresh clone: `make venv` took "
+                      f"**{result['fresh_clone_venv_s']:.1f} s** (one run, pip from the registry "
+                      f"or its local mirror), so a new reader waits about that plus the front "
+                      f"page's time above."]
     lines += ["", f"Explorer step in Chromium through the real widget (the Hough line explorer; "
               f"one keyboard step of its first slider until the new figure has loaded in the "
               f"page; median of {len(step)}): **{med(step):.3f} s** (target {STEP_TARGET:g} s); "
