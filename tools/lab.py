@@ -22,6 +22,9 @@ the front-end plugins nobody reading the book uses (jupytext's, the language-ser
 the debugger, the extension manager) are left out (``bench/startup.py`` measures the
 difference). ``--all-extensions`` (``make lab-edit`` passes it) loads everything installed.
 """
+import asyncio
+import contextlib
+import contextvars
 import json
 import os
 import re
@@ -71,12 +74,48 @@ def working_copy(rel: str, real: Path, copies: Path) -> Path:
     return copy
 
 
+_HELD = contextvars.ContextVar("held", default=frozenset())
+
+
+@contextlib.asynccontextmanager
+async def _one_at_a_time(locks: dict, path: str):
+    """Serialise the file manager's reads and saves of one file.
+
+    Jupyter's save rewrites a file in place, and Lab checks the file's hash before each save
+    of a notebook: a read that meets another save half-way hashes a partial file, and the next
+    save then shows "File Changed" although nothing but Lab wrote it (two saves at once: an
+    autosave and File > Save). A save's own closing read (it returns the new model) is let
+    through, as the save already holds the file."""
+    key = path.strip("/")
+    if key in _HELD.get():
+        yield
+        return
+    lock = locks.setdefault(key, asyncio.Lock())
+    async with lock:
+        token = _HELD.set(_HELD.get() | {key})
+        try:
+            yield
+        finally:
+            _HELD.reset(token)
+
+
 def _contents_manager():
     """JupyterLab's file manager, with the book's notebooks read from and saved to their
     working copies (see the module's docstring)."""
     from jupyter_server.services.contents.largefilemanager import AsyncLargeFileManager
 
     class ReaderContentsManager(AsyncLargeFileManager):
+        def _locks(self) -> dict:  # one lock per file, per file manager
+            return vars(self).setdefault("_file_locks", {})
+
+        async def get(self, path, *args, **kwargs):
+            async with _one_at_a_time(self._locks(), path):
+                return await super().get(path, *args, **kwargs)
+
+        async def save(self, model, path=""):
+            async with _one_at_a_time(self._locks(), path):
+                return await super().save(model, path)
+
         def _get_os_path(self, path):
             real = super()._get_os_path(path)
             rel = path.strip("/")

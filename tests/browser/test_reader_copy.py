@@ -47,3 +47,35 @@ def test_only_the_book_and_exercise_notebooks_get_copies():
     for path in ("exercises/ch02.py", "solutions/ch02.ipynb", "book/sub/x.ipynb",
                  "tests/browser/fixtures/harness.ipynb"):
         assert not lab.COPIED.match(path), path
+
+
+def test_a_read_never_meets_a_save_half_way(tmp_path, monkeypatch):
+    """Lab hashes the file before each save of a notebook; a hash taken while another save
+    is rewriting the file (an autosave and File > Save at once) made Lab show "File Changed".
+    Every hash read while saves run must be the hash of the whole saved file."""
+    import asyncio
+    import hashlib
+
+    import nbformat
+    (tmp_path / "book").mkdir()
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1\n" * 40000)])
+    nbformat.write(notebook, tmp_path / "book" / "x.ipynb")
+    monkeypatch.setenv("CVLIB_READER_COPY", str(tmp_path / "copies"))
+    manager = lab._contents_manager()(root_dir=str(tmp_path))
+
+    async def saves_and_reads():
+        model = await manager.get("book/x.ipynb")
+        body = {"type": "notebook", "format": "json", "content": model["content"]}
+        seen = []
+        for _ in range(10):
+            answers = await asyncio.gather(
+                *[manager.save(body, "book/x.ipynb") for _ in range(3)],
+                *[manager.get("book/x.ipynb", content=False, require_hash=True)
+                  for _ in range(6)])
+            seen += [a["hash"] for a in answers[3:]]
+        return seen
+
+    seen = asyncio.run(saves_and_reads())
+    whole = hashlib.sha256((tmp_path / "copies" / "book" / "x.ipynb").read_bytes()).hexdigest()
+    partial = sum(h != whole for h in seen)
+    assert partial == 0, f"{partial} of {len(seen)} reads hashed a file half-way through a save"
