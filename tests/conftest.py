@@ -26,6 +26,31 @@ def pytest_addoption(parser):
 # doctests, since `make test` collects with --doctest-modules).
 collect_ignore_glob = ["grading/corpus/*"]
 
+# Suites that start a browser, a JupyterLab or a JupyterHub run only when pytest is pointed at
+# their folder (`make test-browser`, `make test-hub`), never as part of `pytest tests`.
+_ON_REQUEST = ("browser", "hub")
+
+
+def _asked_for(folder, config) -> bool:
+    """Was pytest pointed at `folder` or at something inside it?"""
+    from pathlib import Path
+    for arg in config.args:
+        path = Path(arg.split("::")[0]).resolve()
+        if path == folder or folder in path.parents:
+            return True
+    return False
+
+
+def pytest_ignore_collect(collection_path, config):
+    from pathlib import Path
+    here = Path(__file__).resolve().parent
+    path = Path(collection_path).resolve()
+    for name in _ON_REQUEST:
+        folder = here / name
+        if (path == folder or folder in path.parents) and not _asked_for(folder, config):
+            return True
+    return None
+
 
 def pytest_collection_modifyitems(config, items):
     """In the student bundle (no solutions/), exercise registry entries cannot fully resolve.

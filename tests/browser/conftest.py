@@ -30,20 +30,6 @@ from .browser_env import CACHE_ENV, HERE, LAB_COPY, OUTPUT, ROOT, TIMINGS, chrom
 LAB_START_TIMEOUT = 120  # seconds; a loaded 2-core machine needs ~10-30 s
 
 
-def _asked_for(config) -> bool:
-    """Was pytest pointed at this folder (or a file in it)?"""
-    for arg in config.args:
-        path = Path(arg.split("::")[0]).resolve()
-        if path == HERE or HERE in path.parents:
-            return True
-    return False
-
-
-def pytest_ignore_collect(collection_path, config):
-    if HERE in Path(collection_path).resolve().parents and not _asked_for(config):
-        return True
-    return None
-
 
 @pytest.fixture(scope="session", autouse=True)
 def _fresh_output():

@@ -75,7 +75,12 @@ def test_a_read_never_meets_a_save_half_way(tmp_path, monkeypatch):
             seen += [a["hash"] for a in answers[3:]]
         return seen
 
-    seen = asyncio.run(saves_and_reads())
+    # In a thread of its own: Playwright's session-wide event loop runs in this one.
+    seen = []
+    worker = threading.Thread(target=lambda: seen.extend(asyncio.run(saves_and_reads())))
+    worker.start()
+    worker.join()
+    assert seen, "the saves and reads did not run"
     whole = hashlib.sha256((tmp_path / "copies" / "book" / "x.ipynb").read_bytes()).hexdigest()
     partial = sum(h != whole for h in seen)
     assert partial == 0, f"{partial} of {len(seen)} reads hashed a file half-way through a save"

@@ -47,19 +47,6 @@ PYTHON = ROOT / ".venv" / "bin" / "python"
 MEASURED: dict = {}
 
 
-def _asked_for(config) -> bool:
-    for arg in config.args:
-        path = Path(arg.split("::")[0]).resolve()
-        if path == HERE or HERE in path.parents:
-            return True
-    return False
-
-
-def pytest_ignore_collect(collection_path, config):
-    if HERE in Path(collection_path).resolve().parents and not _asked_for(config):
-        return True
-    return None
-
 
 def cvlib(*args, check=True, timeout=900, **kw) -> subprocess.CompletedProcess:
     env = dict(os.environ)
