@@ -89,17 +89,22 @@ def _refresh(state):
     targets = state["targets"]
     if not targets:
         return
-    for mod_name, module in list(sys.modules.items()):
-        if mod_name.split(".")[0] not in state["tops"] and not _CHAPTER.fullmatch(mod_name):
-            continue
-        namespace = getattr(module, "__dict__", None)
-        if not isinstance(namespace, dict):
-            continue
+    for namespace in _namespaces(state):
         for name, value in list(namespace.items()):
             hit = targets.get(id(value))
             if hit is not None and value is hit[0]:
                 namespace[name] = hit[1]
                 state["saved"].append((namespace, name, value))
+
+
+def _namespaces(state):
+    """The namespaces searched: the modules of the packages named, and the chapter modules."""
+    for mod_name, module in list(sys.modules.items()):
+        if mod_name.split(".")[0] not in state["tops"] and not _CHAPTER.fullmatch(mod_name):
+            continue
+        namespace = getattr(module, "__dict__", None)
+        if isinstance(namespace, dict):
+            yield namespace
 
 
 def install(spec):
@@ -135,6 +140,14 @@ def restore(state):
     for namespace, name, value in reversed(state["saved"]):
         namespace[name] = value
     state["saved"] = []
+    # A module first imported while the functions were replaced bound a replacement itself
+    # (``from .lines import hough_lines`` ran during the check): give it the real one too.
+    real = {id(raiser): (raiser, obj) for obj, raiser in state["targets"].values()}
+    for namespace in _namespaces(state):
+        for name, value in list(namespace.items()):
+            hit = real.get(id(value))
+            if hit is not None and value is hit[0]:
+                namespace[name] = hit[1]
 
 
 @functools.lru_cache(maxsize=1)

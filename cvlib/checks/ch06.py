@@ -230,3 +230,20 @@ def check_grower_splits_two_textures(ch06):
     assert np.mean(left == np.bincount(left.ravel()).argmax()) > 0.9 and \
         np.mean(right == np.bincount(right.ravel()).argmax()) > 0.9, \
         "the regions do not follow the two halves"
+
+
+@public_check("6.8", hint="after growing, merge every region smaller than min_size pixels into "
+                          "its most similar neighbour, until none is left (or one region)")
+def check_grower_leaves_no_region_below_min_size(ch06):
+    """with min_size = 512, no region has fewer than 512 pixels"""
+    from scipy import ndimage as ndi
+    y, x = np.mgrid[:64, :64]
+    f = np.sin(2 * np.pi * (x + y) / 8.0)              # diagonal stripes, period 8
+    noise = ndi.gaussian_filter(np.random.default_rng(21).normal(size=(16, 16)), 0.7)
+    f[24:40, 24:40] = noise / noise.std()              # a 16 x 16 patch of fine noise
+    lab = np.asarray(ch06.texture_region_grow(f, block=8, tau=2.0, min_size=512))
+    sizes = np.bincount(lab.ravel())[1:]
+    sizes = sizes[sizes > 0]
+    assert len(sizes) == 1 or sizes.min() >= 512, \
+        f"regions of {sorted(sizes.tolist())} pixels with min_size=512: the small ones " \
+        "were not merged"

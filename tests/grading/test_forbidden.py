@@ -118,6 +118,42 @@ def test_cvlib_check_forbids_too_and_then_restores():
     assert cvlib.regions.junction_degrees.__module__ == "cvlib.regions.rag"
 
 
+LEFTOVERS = """
+import importlib.util, sys
+import numpy as np
+import cvlib
+from cvlib.checks import _forbid
+for exercise in sorted(_forbid.registry()):
+    name = f"ch{int(exercise.split('.')[0]):02d}"
+    spec = importlib.util.spec_from_file_location(name, sys.argv[1] + f"/{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    cvlib.check(exercise, module=module)
+left = sorted(f"{m}.{k}" for m, mod in list(sys.modules.items())
+              for k, v in list(getattr(mod, "__dict__", {}).items())
+              if type(v).__name__ == "function" and v.__module__ == _forbid.__name__
+              and v.__code__.co_name == "forbidden")
+print("LEFT", left)
+image = np.zeros((32, 32))
+image[16, :] = 1.0
+from skimage.transform import hough_line
+votes = cvlib.hough.hough_lines(image)[0]
+print("VOTES", int(np.max(votes)), int(np.max(hough_line(image)[0])))
+"""
+
+
+def test_no_forbidden_function_outlives_its_check():
+    # A fresh interpreter: a module first imported during a check (``from .lines import
+    # hough_lines`` while that is replaced) must not keep the replacement afterwards.
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-c", LEFTOVERS, str(ROOT / "solutions")],
+                       capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "LEFT []" in r.stdout, r.stdout
+    assert "VOTES 32 32" in r.stdout, r.stdout  # the book's Hough transform works afterwards
+
+
 @pytest.mark.parametrize("exercise, function, call, reason", [
     ("2.2", "opponent", "cvlib.color.spaces.rgb2opponent",
      "Exercise 2.2 asks you to compute the opponent-process components yourself"),
