@@ -69,6 +69,15 @@ def radon(img, theta_deg=np.arange(180.0), circle: bool = True) -> np.ndarray:
     over t: the book's g(x') = integral f dy' with x' = R_theta x. theta = 0 gives the column
     sums, theta = 90 the row sums from the bottom row up.
 
+    One resampled (rotated) image serves two angles: the sample of ray s, position t at
+    theta + 90 degrees is the sample of ray -t, position s at theta, so summing the rotated
+    image along its rows gives g_theta and along its columns (read from the other end) gives
+    g_theta+90. For the usual 180 angles 1 degree apart that halves the interpolations; an
+    angle whose partner theta + 90 is not in `theta_deg` gets a rotation of its own. The image
+    is padded by one zero pixel, so that a sample near the border falls off to zero (ndimage's
+    'constant' mode returns 0 for any point outside the array, a step that would make the two
+    routes differ by round-off on an image that is non-zero on its border).
+
     Ballard & Brown §2.3.3, Fig. 2.28.
 
     Examples
@@ -77,21 +86,39 @@ def radon(img, theta_deg=np.arange(180.0), circle: bool = True) -> np.ndarray:
     >>> radon(img, [0.0, 90.0])[:, 0].tolist(), radon(img, [90.0])[:, 0].tolist()
     ([0.0, 0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0, 0.0])
     """
-    f = _square(img, circle)
-    th = _theta(theta_deg)
-    n = f.shape[0]
+    f = np.pad(_square(img, circle), 1)
+    deg = v.as_float_array(np.atleast_1d(theta_deg), "theta_deg", ndim=1)
+    n = f.shape[0] - 2
     c = n // 2
-    out = np.empty((n, th.size))
-    for k, a in enumerate(th):
-        # The sample of ray s = i - c at t = j - c: (x, y) = s (cos, sin) + t (-sin, cos), at
-        # (row, col) = (c - y, c + x), an affine map of (i, j) that ndimage applies itself.
-        cos_a, sin_a = np.cos(a), np.sin(a)
-        rot = np.array([[-sin_a, -cos_a], [cos_a, -sin_a]])
-        offset = np.array([c, c]) - rot @ np.array([c, c])
-        vals = ndimage.affine_transform(f, rot, offset, output_shape=(n, n), order=1,
-                                        mode="constant", cval=0.0)
-        out[:, k] = vals.sum(axis=1)
+    out = np.empty((n, deg.size))
+    waiting = {}                                # angle -> the columns still to compute
+    for k, d in enumerate(deg):
+        waiting.setdefault(d, []).append(k)
+    for k, d in enumerate(deg):
+        if k not in waiting[d]:
+            continue                            # done as the partner of d - 90
+        waiting[d].remove(k)
+        partner = waiting.get(d + 90.0)
+        # ray s = i - c, sample t = j - c; rows 0..2c when the partner needs ray s = c too
+        vals = _rotated(f, np.deg2rad(d), 2 * c + 1 if partner else n)
+        out[:, k] = vals[:n].sum(axis=1)
+        if partner:
+            # theta + 90: ray s, sample t is ray -t, sample s of theta (row c - t, column c + s)
+            out[:, partner.pop(0)] = vals[2 * c + 1 - n:].sum(axis=0)
     return out
+
+
+def _rotated(f, a, rows):
+    """The zero-padded image `f` sampled bilinearly at ray s = i - c, position t = j - c of
+    angle `a` (radians), for i < `rows`: (x, y) = s (cos, sin) + t (-sin, cos), at (row, col) =
+    (c - y, c + x) + 1 (the padding), an affine map of (i, j) that ndimage applies itself."""
+    n = f.shape[1] - 2
+    c = n // 2
+    cos_a, sin_a = np.cos(a), np.sin(a)
+    rot = np.array([[-sin_a, -cos_a], [cos_a, -sin_a]])
+    offset = np.array([c, c]) - rot @ np.array([c, c]) + 1
+    return ndimage.affine_transform(f, rot, offset, output_shape=(rows, n), order=1,
+                                    mode="constant", cval=0.0)
 
 
 def _sino(sino, theta_deg):

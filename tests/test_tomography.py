@@ -33,6 +33,17 @@ def test_radon_equals_skimage(phantom):
                        transform.radon(square, [10.0, 75.0], circle=False), atol=1e-9)
 
 
+def test_radon_equals_skimage_on_an_image_non_zero_up_to_its_circle():
+    # pixels on the inscribed circle touch the border (odd side: skimage's rays are the same);
+    # bilinear samples there fall off to zero as skimage's do, in both rotations of a pair
+    n = 65
+    rr, cc = np.mgrid[:n, :n] - n // 2
+    img = np.random.default_rng(4).random((n, n)) * (rr ** 2 + cc ** 2 <= (n // 2) ** 2)
+    theta = np.concatenate([TH, [12.5, 200.0]])         # 180 in pairs, two without a partner
+    ours = tm.radon(img, theta)
+    assert np.abs(ours - transform.radon(img, theta)).max() < 1e-12 * ours.max()
+
+
 def test_radon_orientation_and_mass(phantom):
     g = tm.radon(phantom, [0.0, 90.0])
     assert np.allclose(g[:, 0], phantom.sum(0)) and np.allclose(g[:, 1], np.roll(phantom.sum(1)[::-1], 1))

@@ -6,10 +6,12 @@ shifted pair, triangulate_parallel), flow (horn_schunck and normal_flow on a sti
 shading (stereographic round trip, photometric_stereo on a Lambertian rendering), ranging
 (time of flight and phase round trips), boundary_search (fit_circle, resample_curve),
 pyramids (build), semantic (update_neighbor, confidence), guided_search (ellipse_of_region
-against scikit-image's regionprops), tomography (radon conserves the mass of each view).
+against scikit-image's regionprops), tomography (radon conserves the mass of each view, and its paired rotations give what one
+bilinear sampling per angle gives).
 """
 import numpy as np
 from hypothesis import given, strategies as st
+from scipy import ndimage
 from skimage import measure
 
 from cvlib import (boundary_search, flow, guided_search, imaging, pyramids, ranging, semantic,
@@ -151,3 +153,29 @@ def test_radon_conserves_each_view_s_mass(n, seed):
     img = np.random.default_rng(seed).random((n, n)) * (np.hypot(rr - c, cc - c) < c - 1.5)
     sino = tomography.radon(img, [0.0, 30.0, 90.0, 135.0])
     assert np.allclose(sino.sum(axis=0), img.sum(), rtol=0.05)   # bilinear rays
+
+
+def _radon_per_angle(img, theta_deg):
+    """One bilinear sampling of the rays per angle, with explicit coordinates and zero outside
+    the image (map_coordinates' 'grid-constant'): the route radon's paired rotations replace."""
+    n = img.shape[0]
+    c = n // 2
+    s, t = np.mgrid[0:n, 0:n] - c                     # ray s, position t along it
+    out = np.empty((n, len(theta_deg)))
+    for k, a in enumerate(np.deg2rad(theta_deg)):
+        x = s * np.cos(a) - t * np.sin(a)
+        y = s * np.sin(a) + t * np.cos(a)
+        out[:, k] = ndimage.map_coordinates(img, [c - y, c + x], order=1, mode="grid-constant",
+                                            cval=0.0).sum(axis=1)
+    return out
+
+
+@given(st.integers(9, 24), st.integers(0, 999),
+       st.lists(st.sampled_from([0.0, 1.0, 17.0, 45.0, 90.0, 91.0, 107.0, 135.0, 179.0, 200.5,
+                                 -90.0, 290.5, 33.3]), min_size=1, max_size=8))
+def test_radon_paired_rotations_equal_one_sampling_per_angle(n, seed, theta):
+    # odd and even sides; angle sets with and without their theta + 90 partner, repeats
+    rr, cc = np.mgrid[:n, :n] - n // 2
+    img = np.random.default_rng(seed).random((n, n)) * (rr ** 2 + cc ** 2 <= (n // 2) ** 2)
+    expected = _radon_per_angle(img, theta)
+    assert np.abs(tomography.radon(img, theta) - expected).max() <= 1e-12 * expected.max()
