@@ -28,6 +28,29 @@ def test_normal_accumulator_equals_skimage_exactly():
         assert np.allclose(theta, theta2) and np.allclose(rho, rho2)
 
 
+def test_accumulator_equals_skimage_where_rho_is_a_tie_or_a_near_tie():
+    # every pixel an edge: row 0 and column 0 make rho an exact half at theta = -30 degrees
+    # (y sin = -y / 2) and a near-half at +-60 (x * 0.4999999999999999), where rounding
+    # half-up, or rounding after adding the bin offset, picks the other bin
+    for shape in ((64, 64), (37, 90)):
+        img = np.ones(shape, dtype=bool)
+        assert np.array_equal(hough.hough_lines(img)[0], hough_line(img)[0])
+    theta = np.deg2rad(np.arange(-90.0, 90.0, 15.0))
+    assert np.array_equal(hough.hough_lines(img, theta=theta)[0], hough_line(img, theta=theta)[0])
+
+
+def test_points_outside_the_shape_drop_their_out_of_range_votes():
+    pts = np.array([[0.0, 0.0], [3.0, 4.0], [300.0, -250.0], [-90.0, 40.0]])
+    theta = np.linspace(-np.pi / 2, np.pi / 2, 36, endpoint=False)
+    H, _, rho = hough.hough_lines(points=pts, theta=theta, shape=(10, 10))
+    r = pts[:, 1, None] * np.cos(theta) + pts[:, 0, None] * np.sin(theta)
+    nearest = np.argmin(np.abs(r[..., None] - rho), axis=-1)          # brute force
+    inside = np.abs(r) <= rho[-1] + 0.5
+    expected = np.stack([np.bincount(nearest[inside[:, j], j], minlength=len(rho))
+                         for j in range(len(theta))], axis=1)
+    assert np.array_equal(H, expected) and 0 < H.sum() < 4 * len(theta)
+
+
 def test_custom_theta_and_points_input_agree_with_skimage():
     rng = np.random.default_rng(1)
     img = _random_line_image(rng)
