@@ -56,6 +56,49 @@ def test_unrotated_accumulator_is_a_sum_of_per_orientation_correlations(pond_tab
     assert np.allclose(A, ref)
 
 
+def _one_vote_at_a_time(s, phi, table, thr, scales, rotations, tol_bins, weights=None):
+    """Algorithm 4.3 as printed: every edge point, rotation, scale and table entry in turn."""
+    M, N = s.shape
+    n = table.n_bins
+    A = np.zeros((len(scales), len(rotations), M, N))
+    for r, c in zip(*np.nonzero(s > thr)):
+        for j, theta in enumerate(rotations):
+            k0 = int(np.floor((phi[r, c] - theta + np.pi) / (2 * np.pi) * n)) % n
+            ks = {(k0 + t) % n for t in range(-tol_bins, tol_bins + 1)}
+            for k in ks:
+                for dr, dc in table.entries[k]:
+                    # d rotated by theta in the (x = col, y = row) plane
+                    rr = np.sin(theta) * dc + np.cos(theta) * dr
+                    rc = np.cos(theta) * dc - np.sin(theta) * dr
+                    for i, S in enumerate(scales):
+                        tr, tc = r + S * rr, c + S * rc
+                        vr = int(np.sign(tr) * np.floor(abs(tr) + 0.5))   # halves away from 0
+                        vc = int(np.sign(tc) * np.floor(abs(tc) + 0.5))
+                        if 0 <= vr < M and 0 <= vc < N:
+                            A[i, j, vr, vc] += 1.0 if weights is None else weights[r, c]
+    return A
+
+
+@pytest.mark.parametrize("tol_bins, n_bins", [(0, 16), (1, 16), (3, 6)])
+def test_accumulator_equals_voting_one_entry_at_a_time(tol_bins, n_bins):
+    # rotations, scales, neighbouring bins (all of them, each once, when 2 tol + 1 > n_bins)
+    model = pond_scene((24, 24), (12, 12), scale=0.15, sigma=1)
+    table = hough.build_rtable(model["image"], n_bins=n_bins)
+    scene = pond_scene((30, 36), (14, 19), scale=0.15, rotation=0.5, sigma=1)
+    s, phi = cvlib.edges.gradient(scene["image"])
+    thr = 0.4 * s.max()
+    scales, rotations = (0.8, 1.25), (0.0, -0.7)
+    A = hough.generalized_hough(s, phi, table, mag_thresh=thr, scales=scales,
+                                rotations=rotations, tol_bins=tol_bins)
+    expected = _one_vote_at_a_time(s, phi, table, thr, scales, rotations, tol_bins)
+    assert A.sum() > 0 and np.array_equal(A, expected)
+    w = np.random.default_rng(1).random(s.shape)
+    Aw = hough.generalized_hough(s, phi, table, mag_thresh=thr, scales=scales,
+                                 rotations=rotations, tol_bins=tol_bins, weights=w)
+    expected = _one_vote_at_a_time(s, phi, table, thr, scales, rotations, tol_bins, w)
+    assert np.allclose(Aw, expected, rtol=1e-12, atol=1e-12)
+
+
 def test_pond_rotated_and_scaled_is_found_at_the_true_pose(pond_table):
     _, table = pond_table
     scene = pond_scene((200, 260), (100, 130), scale=1.2, rotation=np.deg2rad(20), sigma=1)

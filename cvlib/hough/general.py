@@ -164,6 +164,13 @@ def _rotate(d, theta):
     return np.column_stack([s * d[:, 1] + c * d[:, 0], c * d[:, 1] - s * d[:, 0]])
 
 
+def _ranges(starts, lengths):
+    """``starts[i], starts[i] + 1, ..., starts[i] + lengths[i] - 1`` for every i, concatenated
+    (the indices of the table entries each edge point votes with)."""
+    ends = np.cumsum(lengths)
+    return np.repeat(starts - ends + lengths, lengths) + np.arange(ends[-1] if len(ends) else 0)
+
+
 def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotations=(0.0,),
                       tol_bins=0, weights=None):
     """Algorithm 4.3: the generalised Hough accumulator ``A[scale, rotation, row, col]``.
@@ -203,9 +210,11 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     r(phi), correct only for theta = 0. Step 2.2a's "x + r phi cos..." in the scan means
     ``x + r(phi) cos[alpha(phi)]``.
 
-    The votes of all the table's bins are collected and counted with one ``np.bincount`` per
-    rotation (one per bin cost a pass over the whole accumulator each). With `weights` the
-    sums are the same up to rounding (they are added in another order).
+    Step 2 runs for all the edge points and table entries at once: the table's rows are
+    concatenated once, every edge point is paired with the entries of its bin (and of the
+    `tol_bins` neighbours), and the votes of one rotation are counted with one
+    ``np.bincount`` (a loop over the table's rows made ~50 small numpy calls per row). With
+    `weights` the sums are the same up to rounding (they are added in another order).
 
     Examples
     --------
@@ -234,32 +243,31 @@ def generalized_hough(s, phi, rtable, *, mag_thresh=0.0, scales=(1.0,), rotation
     A = np.zeros((len(scales), len(rotations), M, N))
     pts, w = edge_points(s > mag_thresh, weights=weights)
     rows, cols = pts.astype(int).T
+    # The table's rows concatenated once: entry e of bin k is table_d[first[k] + e].
+    counts = rtable.counts()
+    first = np.cumsum(counts) - counts
+    table_d = np.concatenate([np.reshape(e, (-1, 2)) for e in rtable.entries])
+    # the bins an edge point reads: its own and tol_bins on each side (each bin once)
+    spread = np.arange(-tol_bins, tol_bins + 1) if 2 * tol_bins + 1 < n else np.arange(n)
     for j, theta in enumerate(rotations):
-        # Step 2: the table is read at phi - theta.
-        bins = orientation_bin(phi[rows, cols] - theta, n)
-        cells, cell_w = [], []            # the votes (cells of A[:, j]) of every bin and scale
-        for k in range(n):
-            if len(rtable.entries[k]) == 0:
-                continue
-            near = np.zeros(len(pts), dtype=bool)
-            for t in range(-tol_bins, tol_bins + 1):
-                near |= bins == (k + t) % n
-            if not near.any():
-                continue
-            d = _rotate(rtable.entries[k], theta)
-            for i, S in enumerate(scales):
-                target = pts[near, None, :] + S * d[None, :, :]
-                vr = round_half_away(target[..., 0]).ravel()
-                vc = round_half_away(target[..., 1]).ravel()
-                ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
-                cells.append((i * M + vr[ok]) * N + vc[ok])
-                if weights is not None:
-                    cell_w.append(np.repeat(w[near], len(d))[ok])
+        # Step 2: the table is read at phi - theta; every edge point is paired with every
+        # entry of the bins it reads.
+        read = ((orientation_bin(phi[rows, cols] - theta, n)[:, None] + spread) % n).ravel()
+        point = np.repeat(np.repeat(np.arange(len(pts)), len(spread)), counts[read])
+        entry = _ranges(first[read], counts[read])
+        d = _rotate(table_d, theta)[entry]
+        cells, cell_w = [], []                    # the votes (cells of A[:, j]) of every scale
+        for i, S in enumerate(scales):
+            target = pts[point] + S * d
+            vr, vc = round_half_away(target[:, 0]), round_half_away(target[:, 1])
+            ok = (vr >= 0) & (vr < M) & (vc >= 0) & (vc < N)
+            cells.append(((i * M + vr) * N + vc)[ok])
+            if weights is not None:
+                cell_w.append(w[point][ok])
         # all the votes for this rotation counted at once (unit votes: a plain count)
-        if cells:
-            A[:, j] = np.bincount(np.concatenate(cells),
-                                  weights=np.concatenate(cell_w) if weights is not None else None,
-                                  minlength=len(scales) * M * N).reshape(len(scales), M, N)
+        A[:, j] = np.bincount(np.concatenate(cells),
+                              weights=np.concatenate(cell_w) if weights is not None else None,
+                              minlength=len(scales) * M * N).reshape(len(scales), M, N)
     return A
 
 
