@@ -142,6 +142,8 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
     The loop runs over theta, one column of H at a time, all points at once: each step's
     arrays (one value per point) stay in cache and the count of one column is a small
     histogram, which measured 3-4x faster than forming the (points x angles) array of rho.
+    Where every rho is >= 0 (pixel coordinates and 0 <= theta <= pi/2) the half-step of the
+    rounding is the constant +1/2.
     The offset to bin indices is added after rounding, never folded into rho (adding it
     first rounds rho to a coarser grid and moves near-halves, e.g. x * 0.4999999999999999 at
     theta = 60 degrees, into the next bin).
@@ -176,7 +178,9 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
         D = int(np.ceil(np.hypot(shape[0], shape[1]) / rho_step))
         rho, i0, ref = rho_step * np.linspace(-D, D, 2 * D + 1), D, 0.0
     H = np.empty((len(rho), len(theta)), dtype=np.uint64 if weights is None else float)
-    y, x = pts[:, 0], pts[:, 1]
+    y, x = np.ascontiguousarray(pts.T)                # contiguous: 1.2x faster products
+    # with x, y >= 0 (pixels) and cos, sin >= 0 every rho is >= 0: its half-step is +1/2
+    first_quadrant = ref == 0.0 and x.min(initial=0.0) >= 0 and y.min(initial=0.0) >= 0
     # |rho| <= hypot(x, y): when no bin index can leave the grid, no vote needs a range test
     reach = (np.hypot(x, y).max(initial=0.0) + abs(ref)) / rho_step + 1
     inside = reach <= min(i0, len(rho) - 1 - i0)
@@ -190,7 +194,10 @@ def hough_lines(edges=None, *, points=None, theta=None, weights=None, shape=None
             r -= ref
             r /= rho_step
         # Step 2: the nearest bin, halves away from zero: trunc(r + copysign(1/2, r)).
-        r += np.copysign(0.5, r, out=half)
+        if first_quadrant and cos_t >= 0 and sin_t >= 0:
+            r += 0.5
+        else:
+            r += np.copysign(0.5, r, out=half)
         idx[:] = r                                           # truncates toward zero
         idx += i0
         # Step 3: vote.
