@@ -154,20 +154,30 @@ CASES = [
     Case("hough.hough_lines", "skimage.transform.hough_line", _line_edges, _hough_lines,
          _sk_hough_line, _accumulators, "max abs diff of the accumulators", tolerance=0.0,
          note="Canny edges of the camera image; 180 angles, 1 px rho bins",
-         plan="skimage's hough_line is a compiled loop; cvlib computes the (points x angles) "
-              "rho array and bincounts it. It made about 20 full passes over that array (0.22-0.27 s, "
-              "17x); now unit votes are an unweighted bincount, the range mask is built only "
-              "when a min/max test finds a vote outside, half-away rounding takes three "
-              "passes, and the points go in blocks of 4000 whose temporaries stay in cache: "
-              "0.08 s at 512², 5.8-6.1x, the same accumulator. The rest is numpy's passes "
-              "(outer products, rounding, flat index) against one compiled loop. Not changed "
-              "since; re-timed at load 13-20 it measured 3.9x (the ratio moves with the load, so "
-              "the table keeps the quiet-machine run).", **ch4),
+         plan="skimage's hough_line is a compiled loop over points and angles. cvlib loops "
+              "over the angles in numpy: per angle, rho of every edge point (two products and "
+              "a sum, in place), rounding halves away from zero (copysign, add, a truncating "
+              "cast) and one bincount into that angle's column. It made (points x angles) "
+              "blocks of 4000 points, ~12 passes over arrays that leave the cache and every "
+              "block's count scattered over the whole accumulator (0.08 s, 5.8-6.4x); per angle "
+              "the arrays (one value per point) stay in cache and each count is a histogram of "
+              "2D + 1 bins. A/B at 512², three alternating runs each at load 6-7: 5.0-6.7x "
+              "before, 1.4-1.7x after (CPU ratio 5.9-6.5 -> 1.7-1.8), the same accumulator "
+              "(exactly skimage's, also at the ties and near-ties of a full image). Rejected, "
+              "measured: adding the bin offset to rho before rounding (1.3x, but 8 bins of a "
+              "full 300² image differ from skimage: the offset rounds near-halves such as "
+              "x * 0.4999999999999999 into the next bin); float32 rho (3900 bins differ at "
+              "512²); one matmul of [x, y, 1] with a (3 x angles) table per block of angles "
+              "(no faster than the plain loop); a numba kernel (1.1-1.2x of skimage, but "
+              "importing numba and loading the kernel from its cache took 0.8-2 s per process, "
+              "1.7-2.2 s with compiling as in a fresh clone: dozens of calls at 512² to pay "
+              "back).", **ch4),
     Case("hough.hough_lines (vs OpenCV)", "cv2.HoughLines (strongest line)", _line_edges,
          _cvlib_best_line, _cv2_best_line, point_distance,
          "distance between the strongest lines (px, degrees)", tolerance=1.5,
-         note="OpenCV also extracts the peaks", plan="As for hough_lines (22x before, 8.3-8.6x "
-         "now).", **ch4),
+         note="OpenCV also extracts the peaks", plan="As for hough_lines (22x at first, 8.3-8.6x "
+         "with blocks of points; per angle, in the same A/B: 7.4-10.2x before, 1.8-1.9x after).",
+         **ch4),
     Case("hough.hough_circle", "skimage.transform.hough_circle", _coin_edges, _hough_circle,
          _sk_hough_circle, max_abs, "max abs diff of the accumulators", tolerance=1e-9,
          note="Canny edges of the coins image, 7 radii",
@@ -197,9 +207,18 @@ CASES = [
          _cvlib_ghough, _cv2_ghough, point_distance, "distance between the peaks (px)",
          tolerance=2.0, error=_ghough_error, error_metric="distance to the true reference (px)",
          smoke_size=128, note="a 64 x 64 model (box and disk) in a noisy image",
-         plan="It made one full-image bincount per R-table bin (64 of them): 0.016 s, 16-17x. "
-              "Now the votes of all the bins are collected and counted once per rotation: "
-              "0.012 s, 12x, the same accumulator. What is left is the loop over the "
-              "R-table rows (Algorithm 4.3's own loop, ~50 small numpy calls per row) "
-              "against OpenCV's compiled voting.", **ch4),
+         plan="It made one full-image bincount per R-table bin (64 of them): 0.016 s, 16-17x; "
+              "then the votes of all the bins were counted once per rotation: 0.012 s, 12x. Now "
+              "the R-table's rows are concatenated once and every edge point is paired with the "
+              "entries of the bins it reads, one vectorised pass per rotation and scale (no "
+              "loop over the rows), the same accumulator (a test against Algorithm 4.3 voting "
+              "one entry at a time): the voting went from 7.9 to 2.7 ms at 512² (CPU 3.4 -> "
+              "2.5 ms, one process, load 6). The voting is no longer what costs: of the case's "
+              "26 ms of CPU, 22 ms are the Sobel gradient of the whole image "
+              "(cvlib.edges.gradient: two 3 x 3 correlations, hypot and arctan2 in float64), "
+              "against OpenCV's whole detection (uint8 Canny of the image and the template, "
+              "and its voting) at 1.7 ms, which the voting alone is within 1.6x of: the gap "
+              "is that of edges.sobel (vs OpenCV). A/B of the case "
+              "at 512², three alternating runs each at load 6: 21-35x before, 10-13x after "
+              "(CPU ratio 13-17 -> 9-11).", **ch4),
 ]

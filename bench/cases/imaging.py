@@ -130,11 +130,15 @@ CASES = [
          note="180 angles; both sample the rotated image bilinearly",
          plan="Both sample the image bilinearly along the rays and agree to 2e-14. cvlib built "
               "two n x n coordinate arrays per angle for ndimage.map_coordinates (1.3 s at "
-              "512², 2.5x); it now hands the rotation matrix to ndimage.affine_transform: "
-              "1.2-1.25 s, 2.3x. The rest is ndimage's general spline interpolation "
-              "(~6.5 ms per 512² sampling) against skimage's compiled bilinear warp; the "
-              "'grid-constant' mode is slower still. Not changed since; re-timed at load 13-20 "
-              "it measured 1.3x and 3.4x in two runs, so the table keeps the quiet-machine run.",
+              "512², 2.5x), then handed the rotation matrix to ndimage.affine_transform "
+              "(1.2-1.25 s, 2.3x: ndimage's general spline code, ~6.5 ms per 512² sampling, "
+              "against skimage's compiled bilinear warp). Now one rotation serves two angles: "
+              "the rotated image summed along its rows is the projection at theta, along its "
+              "columns the one at theta + 90 degrees, so 180 angles 1 degree apart need 90 "
+              "interpolations (an angle without its partner gets its own). A/B at 512², three "
+              "alternating runs each at load 6-8: 1.6-2.6x before, 1.1-1.35x after (cvlib "
+              "4.1-5.1 s -> 1.3-2.1 s), the same projections (a property test against one "
+              "sampling per angle: odd and even sides, angles without a partner, repeats).",
          **ch2),
     Case("tomography.fbp (book kernel)", "skimage.transform.iradon (ramp)", _sinogram, _fbp,
          _iradon, _rms_inside, "RMS difference inside the circle (phantom range 0-1)",
