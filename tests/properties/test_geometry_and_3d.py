@@ -6,8 +6,8 @@ shifted pair, triangulate_parallel), flow (horn_schunck and normal_flow on a sti
 shading (stereographic round trip, photometric_stereo on a Lambertian rendering), ranging
 (time of flight and phase round trips), boundary_search (fit_circle, resample_curve),
 pyramids (build), semantic (update_neighbor, confidence), guided_search (ellipse_of_region
-against scikit-image's regionprops), tomography (radon conserves the mass of each view, and its paired rotations give what one
-bilinear sampling per angle gives).
+against scikit-image's regionprops), tomography (radon conserves the mass of each view, and
+its paired rotations give what one bilinear sampling per angle gives).
 """
 import numpy as np
 from hypothesis import given, strategies as st
