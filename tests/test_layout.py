@@ -15,7 +15,7 @@ CVLIB = Path(__file__).resolve().parents[1] / "cvlib"
 # Support modules and chapter topics that are one module each; everything else is a package.
 TOP_LEVEL_MODULES = {"__init__", "__main__", "_validate", "book", "cli", "doctor", "exercises",
                      "notebooks", "geometry", "contours", "flow", "shading", "pyramids",
-                     "tomography", "representation", "guided_search"}
+                     "representation", "guided_search"}
 # Layers above the algorithms: an algorithm module imports none of them.
 UPPER = ("cvlib.plot", "cvlib.explore", "cvlib.checks", "cvlib.grading", "cvlib.cli",
          "cvlib.book", "cvlib.exercises", "cvlib.notebooks", "cvlib.doctor",

@@ -3,7 +3,8 @@
 Each edge point votes for every parameter vector consistent with it; peaks of the accumulator
 are the curves (Ballard & Brown §4.3). The package is split by shape:
 
-* :mod:`cvlib.hough.lines` - lines, slope-intercept (Algorithm 4.1) and normal form;
+* :mod:`cvlib.hough.lines` - lines in normal form, their peaks and segments;
+* :mod:`cvlib.hough.slope_intercept` - lines in slope-intercept form (Algorithm 4.1);
 * :mod:`cvlib.hough.circles` - circles with and without the gradient, multi-radius detection;
 * :mod:`cvlib.hough.ellipses` - axis-aligned ellipses (Algorithm 4.2) and the two-point method;
 * :mod:`cvlib.hough.general` - the generalised Hough transform with an R-table (Algorithm 4.3);
@@ -22,9 +23,10 @@ from .ellipses import (ellipse_center_book_form, ellipse_center_from_gradient,
                        ellipse_from_two_points, ellipse_from_two_points_lsq, ellipses_from_pairs,
                        hough_ellipse_aligned, hough_ellipse_pairs)
 from .general import RTable, build_rtable, generalized_hough, orientation_bin, place_model
-from .lines import (clip_line, edge_points, hough_line_mc, hough_lines, line_mc_peaks,
-                    line_peaks, line_segments, theta_book_to_std)
+from .lines import (clip_line, edge_points, hough_lines, line_peaks, line_segments,
+                    theta_book_to_std)
 from .peaks import accumulator_peaks
+from .slope_intercept import hough_line_mc, line_mc_peaks
 
 __all__ = [
     # lines

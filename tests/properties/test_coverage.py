@@ -65,7 +65,7 @@ MODULES = sorted(algorithm_modules())
 
 def test_the_module_list_is_the_library():
     names = {m for m, _ in MODULES}
-    assert {"cvlib.hough.circles", "cvlib.tomography", "cvlib.texture.cooccurrence"} <= names
+    assert {"cvlib.hough.circles", "cvlib.tomography.projection", "cvlib.texture.cooccurrence"} <= names
     assert UNCOVERED <= names
     assert len(names) > 80
 

@@ -7,7 +7,8 @@ shading (stereographic round trip, photometric_stereo on a Lambertian rendering)
 (time of flight and phase round trips), boundary_search (fit_circle, resample_curve),
 pyramids (build), semantic (update_neighbor, confidence), guided_search (ellipse_of_region
 against scikit-image's regionprops), tomography (radon conserves the mass of each view, and
-its paired rotations give what one bilinear sampling per angle gives).
+its paired rotations give what one bilinear sampling per angle gives; the book's filter is
+min(|w|, w_m) and its kernel the closed-form Ram-Lak taps).
 """
 import numpy as np
 from hypothesis import given, strategies as st
@@ -153,6 +154,18 @@ def test_radon_conserves_each_view_s_mass(n, seed):
     img = np.random.default_rng(seed).random((n, n)) * (np.hypot(rr - c, cc - c) < c - 1.5)
     sino = tomography.radon(img, [0.0, 30.0, 90.0, 135.0])
     assert np.allclose(sino.sum(axis=0), img.sum(), rtol=0.05)   # bilinear rays
+
+
+@given(st.floats(-10, 10, allow_nan=False), st.floats(0.05, 5), st.integers(1, 12),
+       st.floats(0.2, 3))
+def test_the_book_filter_and_kernel_against_their_closed_forms(w, w_m, n, tau):
+    # H(w) = w_m - w_m Lambda(w / w_m) is the ramp |w| clipped at w_m (Fig. 2.30)
+    assert np.isclose(tomography.book_filter([w], w_m)[0], min(abs(w), w_m), atol=1e-12)
+    # taps at spacing tau: 1/(4 tau^2) at 0, 0 at even k, -1/(pi k tau)^2 at odd k (Ram-Lak)
+    k = np.arange(-n, n + 1)
+    odd = -1.0 / (np.pi * np.where(k == 0, 1, k) * tau) ** 2
+    taps = np.where(k == 0, 1 / (4 * tau ** 2), np.where(k % 2 == 0, 0.0, odd))
+    assert np.allclose(tomography.book_filter_kernel(n, tau), taps, rtol=1e-9, atol=1e-15)
 
 
 def _radon_per_angle(img, theta_deg):

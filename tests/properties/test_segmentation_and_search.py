@@ -5,7 +5,7 @@ and quadtree as partitions, common_boundaries against a brute-force count), grap
 (least_max_cost_path against networkx, astar on a grid against networkx's Dijkstra), dynprog
 (dp_columns and serial_dp against brute force), threshold (otsu against scikit-image, apply),
 texture (sgld against skimage's graycomatrix), contours (moore_trace against
-skimage's find_boundaries), hough (hough_lines' vote count).
+skimage's find_boundaries), hough (hough_lines' vote count, the slope-intercept cell of points on one line).
 """
 import itertools
 
@@ -182,6 +182,23 @@ def test_moore_trace_visits_the_boundary_of_the_first_blob(f):
 def test_hough_lines_casts_one_vote_per_point_and_angle(f):
     H, theta, rho = hough.hough_lines(f)[:3]
     assert np.allclose(H.sum(axis=0), f.sum())
+
+
+@given(st.integers(-4, 4), st.integers(-10, 10), st.sets(st.integers(0, 20), min_size=1,
+                                                         max_size=12))
+def test_points_on_one_line_meet_in_its_slope_intercept_cell(m0, c0, xs):
+    """Points on y = m0/2 x + c0 (x, y in pixels) put all their votes in the cell (c0, m0/2)
+    (Algorithm 4.1), and each point casts one vote per slope that lands on the grid."""
+    m_values = np.arange(-2.0, 2.01, 0.5)
+    c_values = np.arange(-60.0, 61.0)
+    pts = np.array([(m0 / 2 * x + c0, x) for x in sorted(xs)])      # (row y, col x)
+    A = hough.hough_line_mc(points=pts, m_values=m_values, c_values=c_values)
+    j, i = int(np.flatnonzero(m_values == m0 / 2)[0]), int(np.flatnonzero(c_values == c0)[0])
+    assert A[i, j] == len(pts)
+    # c = y - m x is a multiple of 0.5 here; halves round away from zero, so c lands on the
+    # grid -60..60 exactly when |y - m x| <= 60
+    inside = [(np.abs(y - m_values * x) <= 60).sum() for y, x in pts]
+    assert A.sum() == sum(inside)
 
 
 @given(st.integers(1, 9), st.integers(1, 9), st.integers(0, 2), st.integers(0, 999))
