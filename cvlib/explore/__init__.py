@@ -232,7 +232,8 @@ def interact(plot, **controls):
         if state["default"] is None:         # the stored figure: full resolution, as inline
             state["default"] = _png_bytes(fig, tight=fig.get_layout_engine() is None)
         crop = layout.freeze(fig)
-        shown = Image(data=_png_bytes(fig, crop=crop, dpi=LIVE_DPI, fast=True), format="png")
+        shown = Image(data=_png_bytes(fig, tight=False, crop=crop, dpi=LIVE_DPI, fast=True),
+                      format="png")
         if not in_place:
             plt.close(fig)
         if key is not None:

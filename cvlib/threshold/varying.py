@@ -6,6 +6,7 @@ from scipy import ndimage as ndi
 
 from .. import _validate as v
 from .mixture import gaussian_mixture_threshold
+from .tiles import tile_thresholds
 from .valleys import otsu, valley
 
 __all__ = ["chow_kaneko", "highpass_threshold"]
@@ -84,20 +85,46 @@ def chow_kaneko(f, *, block=(32, 32), overlap: float = 0.5, interp: str = "bilin
     v.choice(interp, "interp", ("bilinear", "block"))
     v.choice(fill, "fill", ("idw", "nearest"))
     k_fill = v.integer(k_fill, "k_fill", min=1)
+    if set(test_kw) - _BATCHED:                  # a fixed split or range: one fit at a time
+        fits = lambda tiles: _fits_one_by_one(tiles, block, nbins, test_kw)
+    else:
+        fits = lambda tiles: tile_thresholds(tiles, nbins, **test_kw)
+    return _chow_kaneko(f, block, overlap, interp, fill, k_fill, fits)
+
+
+_BATCHED = {"sep", "min_weight", "valley_ratio", "n_iter", "tol"}
+
+
+def _fits_one_by_one(tiles, block, nbins, test_kw):
+    T, ok = np.zeros(len(tiles)), np.zeros(len(tiles), bool)
+    for k, tile in enumerate(tiles):
+        try:
+            T[k], _, ok[k] = gaussian_mixture_threshold(tile.reshape(block), nbins, **test_kw)
+        except ValueError:
+            ok[k] = False
+    return T, ok
+
+
+def _chow_kaneko(f, block, overlap, interp, fill, k_fill, fits, known=None):
+    """Steps 1-4 of :func:`chow_kaneko` on checked arguments; ``fits(tiles)`` gives the
+    thresholds and bimodality of a (K, P) stack of non-constant subimages, and `known`
+    (a dict, optional) keeps them per subimage ``(r0, c0, block)`` across calls."""
     strides = [max(1, int(round(b * (1 - overlap)))) for b in block]
     rows = _tile_starts(f.shape[0], block[0], strides[0])       # Step 1
     cols = _tile_starts(f.shape[1], block[1], strides[1])
-    T = np.zeros((len(rows), len(cols)))
-    ok = np.zeros(T.shape, bool)
-    for a, r0 in enumerate(rows):                               # Step 2
-        for b, c0 in enumerate(cols):
-            tile = f[r0:r0 + block[0], c0:c0 + block[1]]
-            if np.ptp(tile) == 0:
-                continue
-            try:
-                T[a, b], _, ok[a, b] = gaussian_mixture_threshold(tile, nbins, **test_kw)
-            except ValueError:
-                ok[a, b] = False
+    known = {} if known is None else known
+    starts = [(r0, c0, *block) for r0 in rows for c0 in cols]
+    new = [s for s in starts if s not in known]
+    if new:                                                     # Step 2
+        tiles = np.stack([f[r0:r0 + block[0], c0:c0 + block[1]].ravel()
+                          for r0, c0, *_ in new])
+        fit = np.ptp(tiles, axis=1) > 0                         # a constant one: no fit
+        T_new, ok_new = np.zeros(len(new)), np.zeros(len(new), bool)
+        if fit.any():
+            T_new[fit], ok_new[fit] = fits(tiles[fit])
+        known.update(zip(new, zip(T_new.tolist(), ok_new.tolist())))
+    T = np.array([known[s][0] for s in starts]).reshape(len(rows), len(cols))
+    ok = np.array([known[s][1] for s in starts], bool).reshape(T.shape)
     if not ok.any():
         raise ValueError("no subimage of `f` has a bimodal histogram; try a larger `block`")
     centers = np.stack(np.meshgrid(rows + (block[0] - 1) / 2, cols + (block[1] - 1) / 2,
@@ -109,10 +136,10 @@ def chow_kaneko(f, *, block=(32, 32), overlap: float = 0.5, interp: str = "bilin
         w = 1 / np.maximum(d[near], 1e-9) ** 2
         T[a, b] = float(np.sum(w * T[ok][near]) / w.sum())
     rr, cc = np.mgrid[0:f.shape[0], 0:f.shape[1]]               # Step 4
-    if interp == "block":
-        ia = np.abs(rr[..., None] - centers[:, 0, 0]).argmin(-1)
-        ib = np.abs(cc[..., None] - centers[0, :, 1]).argmin(-1)
-        T_map = T[ia, ib]
+    if interp == "block":                   # the nearest centre's row, and its column
+        ia = np.abs(np.arange(f.shape[0])[:, None] - centers[:, 0, 0]).argmin(-1)
+        ib = np.abs(np.arange(f.shape[1])[:, None] - centers[0, :, 1]).argmin(-1)
+        T_map = T[ia[:, None], ib[None, :]]
     else:
         from scipy.interpolate import RegularGridInterpolator
         gr, gc = centers[:, 0, 0], centers[0, :, 1]
