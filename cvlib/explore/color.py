@@ -26,7 +26,7 @@ def transforms(img=None):
     from ..plot.color import channels
     rgb = _image(img)
 
-    def show(space):
+    def show(space, fig=None):
         if space == "IHS":
             t = cs.rgb2ihs(rgb, undefined_hue=0.0)
             names = ["intensity R+G+B", "hue (rad)", "saturation"]
@@ -36,9 +36,15 @@ def transforms(img=None):
         else:
             t = cs.rgb2yiq(rgb)
             names = ["Y", "I", "Q"]
-        return channels([t[..., k] for k in range(3)], names,
-                        cmaps=["hsv" if n.startswith("hue") else "RdBu_r" if k < 2 and space != "IHS"
-                               else "gray" for k, n in enumerate(names)])
+        planes = [t[..., k] for k in range(3)]
+        cmaps = ["hsv" if n.startswith("hue") else "RdBu_r" if k < 2 and space != "IHS"
+                 else "gray" for k, n in enumerate(names)]
+        if fig is None:
+            return channels(planes, names, cmaps=cmaps)
+        show_images(fig, planes, names)        # the colour bars follow their images
+        for ax, cm in zip([ax for ax in fig.axes if ax.images], cmaps):
+            ax.images[0].set_cmap(cm)
+        return fig
     return interact(show, space=w.Dropdown(options=["IHS", "opponent (book)", "opponent (rg)",
                                                     "YIQ"], value="IHS", description="basis"))
 

@@ -56,12 +56,23 @@ def array_grammar_steps():
     grammars = {"checkerboard": checkerboard_grammar(),
                 "herringbone level 1": herringbone_level1_grammar()}
 
-    def plot(grammar, mode, steps, seed_row, seed_col):
+    colors = {"0": "#222222", "1": "#f4f4f4", "b": "#ffffff", "S": "#f2c14e", "a": "#8fb8de"}
+
+    def plot(grammar, mode, steps, seed_row, seed_col, fig=None):
         arr = np.full((8, 8), "b")
         arr[seed_row, seed_col] = "S"
         out, n = grammars[grammar].run(arr, mode=mode, max_steps=steps)
         done = "done" if not grammars[grammar].occurrences(out) else "running"
-        return symbol_grid(out, title=f"{grammar}, {mode}: {n} step(s), {done}")
+        title = f"{grammar}, {mode}: {n} step(s), {done}"
+        if fig is None:
+            return symbol_grid(out, title=title, colors=colors)
+        ax = fig.axes[0]                  # one cell and one label per symbol, in raster order
+        for cell, label, s in zip(ax.patches, ax.texts, out.ravel()):
+            cell.set_facecolor(colors.get(str(s), "#dddddd"))
+            label.set_text("#" if s == "b" else str(s))
+            label.set_color("white" if str(s) == "0" else "black")
+        ax.set_title(title, fontsize=10)
+        return fig
 
     return interact(plot, grammar=w.Dropdown(options=list(grammars), description="grammar"),
                     mode=w.Dropdown(options=["parallel", "sequential"], description="mode"),

@@ -1,6 +1,8 @@
 """Explorers for the Hough transforms of §4.3: accumulator resolution, thresholds, radii."""
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 
@@ -78,13 +80,27 @@ def circle_radii(img):
     s, phi = ed.gradient(img)                     # once, with the vote threshold
     mag_thresh = np.percentile(s, 90)
 
-    def plot(radii, dphi_deg, frac):
+    @functools.lru_cache(maxsize=8)          # the fraction moves, the accumulator stays
+    def votes(r0, r1, dphi_deg):
+        return hough.hough_circle_gradient(s, phi, np.arange(r0, r1 + 1), mag_thresh=mag_thresh,
+                                           dphi=np.deg2rad(dphi_deg))
+
+    def plot(radii, dphi_deg, frac, fig=None):
+        A = votes(radii[0], radii[1], dphi_deg)
         radii = np.arange(radii[0], radii[1] + 1)
-        A = hough.hough_circle_gradient(s, phi, radii, mag_thresh=mag_thresh,
-                                        dphi=np.deg2rad(dphi_deg))
         found = hough.detect_circles(A, radii, frac=frac)
-        return hplot.circles_overlay(img, found, title=f"{len(found)} circles, radii "
-                                     f"{radii[0]}-{radii[-1]}")
+        title = f"{len(found)} circles, radii {radii[0]}-{radii[-1]}"
+        if fig is None:
+            return hplot.circles_overlay(img, found, title=title)
+        from matplotlib.patches import Circle
+        ax = fig.axes[0]                  # the image stays; the circles are drawn anew
+        for patch in list(ax.patches):
+            patch.remove()
+        for c in np.asarray(found, float).reshape(-1, np.shape(found)[-1] if len(found) else 3):
+            ax.add_artist(Circle((c[1], c[0]), c[2], fill=False, color="tab:orange",
+                                 linewidth=1.5))
+        ax.set_title(title)
+        return fig
 
     return interact(
         plot,

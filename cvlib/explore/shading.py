@@ -11,17 +11,30 @@ from . import interact
 
 
 def light_source():
-    """Sliders for the source gradient (ps, qs), the model and the specular parameters."""
+    """Sliders for the source gradient (ps, qs), the model and the specular parameters.
+
+    Once a control moves, R(p, q) is contoured from 201 x 201 samples instead of the stored
+    figure's 401 x 401 (the same contours at the live view's resolution, in a third of the
+    time)."""
     import ipywidgets as w
 
-    def plot(ps, qs, model, s, n):
-        fig, axes = subplots(1, 2, size=(8.8, 4.2))
-        shading_plots.reflectance_map(ps, qs, model=model, extent=2.5, ax=axes[0], s=s, n=n)
+    def plot(ps, qs, model, s, n, fig=None):
         sphere = lambert_sphere((96, 96), radius=44, source=(ps, qs))
         img = rf.render(sphere.normals, rf.source_direction(ps, qs),
                         mask=sphere.mask, model=model, **({"s": s, "n": n}
                                                           if model == "matte_specular" else {}))
-        image(img, axes[1], title="a sphere under this source", vmin=0, vmax=1)
+        if fig is None:
+            fig, axes = subplots(1, 2, size=(8.8, 4.2))
+            image(img, axes[1], title="a sphere under this source", vmin=0, vmax=1)
+        else:                             # keep the axes; redraw the contours into the left
+            axes = fig.axes[:2]
+            for group in ("collections", "lines", "texts"):   # a contour takes its labels
+                for artist in list(getattr(axes[0], group)):
+                    artist.remove()
+            axes[0].get_legend().remove()
+            axes[1].images[0].set_data(img)
+        shading_plots.reflectance_map(ps, qs, model=model, extent=2.5, ax=axes[0], s=s, n=n,
+                                      samples=401 if fig is None else 201)
         return fig
 
     return interact(

@@ -48,9 +48,19 @@ def candidates(A, dist, threshold, wrap_axis=None):
     labels, n = ndi.label(candidate, structure=structure)
     if n == 0:
         return np.zeros((0, A.ndim), dtype=int), np.zeros(0)
-    centres = np.rint(np.array(ndi.center_of_mass(candidate, labels, range(1, n + 1)))
-                      ).astype(int).reshape(n, A.ndim)
-    values = np.asarray(ndi.maximum(A, labels, range(1, n + 1)), dtype=float).reshape(n)
+    # Centroids by label counts (``ndi.center_of_mass`` of `candidate` sorts every cell of
+    # `A` per call: 5x slower on a 300 x 400 accumulator); a plateau's cells are all equal,
+    # so its value is that of any of them (its first, in raster order).
+    flat = labels.ravel()
+    inside = np.flatnonzero(flat)
+    lab = flat[inside]
+    count = np.bincount(lab, minlength=n + 1)[1:].astype(float)
+    cells = np.unravel_index(inside, A.shape)
+    centres = np.rint(np.stack([np.bincount(lab, weights=ax.astype(float), minlength=n + 1)[1:]
+                                / count for ax in cells], axis=1)).astype(int).reshape(n, A.ndim)
+    first = np.full(n + 1, len(inside))
+    np.minimum.at(first, lab, np.arange(len(inside)))
+    values = A.ravel()[inside[first[1:]]].astype(float)
     order = np.lexsort((np.ravel_multi_index(tuple(centres.T), A.shape), -values))
     return centres[order], values[order]
 

@@ -46,14 +46,15 @@ def reflectance_angles(incidence_deg: float = 35.0, emittance_deg: float = 25.0,
 
 
 def reflectance_map(ps: float = 0.0, qs: float = 0.0, model: str = "lambert", extent: float = 3.0,
-                    levels=None, ax=None, **model_kwargs):
+                    levels=None, ax=None, samples: int = 401, **model_kwargs):
     """Figs. 3.28, 3.29 and 3.30: contours of constant radiance R(p, q) in gradient space.
 
     The p axis points right and q down (as x and y in the image). The terminator
     ``1 + ps p + qs q = 0`` is drawn bold and the self-shadowed side hatched; the source
-    gradient and (for specular models) the mirror gradient are marked.
+    gradient and (for specular models) the mirror gradient are marked. R is sampled on a
+    `samples` x `samples` grid of gradient space.
     """
-    P, Q = rf.gradient_grid(extent, 401)
+    P, Q = rf.gradient_grid(extent, v.integer(samples, "samples", min=3))
     R = rf.reflectance_map(P, Q, ps, qs, model=model, **model_kwargs)
     levels = np.round(np.arange(0.1, 1.0, 0.1), 2) if levels is None else levels
     fig, ax = _target(ax, size=(4.4, 4.2))
