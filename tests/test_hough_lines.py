@@ -204,3 +204,34 @@ def test_accumulator_peaks_nd_and_wrap():
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_peak_candidates_equal_scipys_plateau_centroids_and_maxima():
+    """cvlib.hough.peaks.candidates takes plateau centroids from label counts; against
+    ndi.center_of_mass and ndi.maximum on random integer accumulators (many plateaus)."""
+    from scipy import ndimage as ndi
+    from cvlib.hough import peaks as P
+    rng = np.random.default_rng(0)
+    plateaus = 0
+    for _ in range(150):
+        shape = tuple(int(n) for n in rng.integers(5, 30, size=rng.integers(2, 4)))
+        A = np.round(rng.random(shape) * rng.integers(2, 6))
+        dist = tuple(int(d) for d in rng.integers(0, 3, size=len(shape)))
+        centres, values = P.candidates(A, dist, 0.5)
+        local = A
+        for axis, d in enumerate(dist):
+            local = ndi.maximum_filter1d(local, 2 * d + 1, axis=axis, mode="constant", cval=0.0)
+        cand = (A == local) & (A > 0.5)
+        structure = np.zeros((3,) * A.ndim, bool)
+        structure[tuple(slice(None) if d >= 1 else slice(1, 2) for d in dist)] = True
+        labels, n = ndi.label(cand, structure=structure)
+        if n == 0:
+            assert len(values) == 0
+            continue
+        ref = np.rint(np.array(ndi.center_of_mass(cand, labels, range(1, n + 1)))
+                      ).astype(int).reshape(n, A.ndim)
+        ref_v = np.asarray(ndi.maximum(A, labels, range(1, n + 1)), float).reshape(n)
+        order = np.lexsort((np.ravel_multi_index(tuple(ref.T), A.shape), -ref_v))
+        assert np.array_equal(centres, ref[order]) and np.array_equal(values, ref_v[order])
+        plateaus += int(np.bincount(labels.ravel())[1:].max() > 1)
+    assert plateaus > 10                                     # plateaus of several cells occur

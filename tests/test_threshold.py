@@ -160,6 +160,43 @@ def test_chow_kaneko_block_mode_is_piecewise_constant():
     assert np.mean((scene["image"] > T_near) != scene["mask"]) < 0.02
 
 
+@pytest.mark.parametrize("block, overlap, image", [(32, 0.75, "page"), (16, 0.5, "page"),
+                                                    (24, 0.25, "ramp"), (8, 0.0, "noise")])
+def test_chow_kaneko_batched_fits_equal_one_fit_per_subimage(block, overlap, image):
+    """The stacked fits (cvlib.threshold.tiles) against gaussian_mixture_threshold called on
+    each subimage, as chow_kaneko did before: the same thresholds and decisions."""
+    from cvlib.threshold.varying import _tile_starts
+    f = {"page": lambda: 255.0 - cvlib.data.page(),
+         "ramp": lambda: cvlib.data.ramp_disks(seed=1)["image"],
+         "noise": lambda: np.random.default_rng(3).integers(0, 4, (40, 56)).astype(float)}[image]()
+    T_map, mask, info = T.chow_kaneko(f, block=(block, block), overlap=overlap)
+    stride = max(1, int(round(block * (1 - overlap))))
+    rows, cols = (_tile_starts(n, block, stride) for n in f.shape)
+    plain_T, plain_ok = np.zeros((len(rows), len(cols))), np.zeros((len(rows), len(cols)), bool)
+    for a, r0 in enumerate(rows):
+        for b, c0 in enumerate(cols):
+            tile = f[r0:r0 + block, c0:c0 + block]
+            if np.ptp(tile) == 0:
+                continue
+            try:
+                plain_T[a, b], _, plain_ok[a, b] = T.gaussian_mixture_threshold(tile, 64)
+            except ValueError:
+                pass
+    assert np.array_equal(info["bimodal"], plain_ok)
+    assert plain_ok.any() and (image != "page" or not plain_ok.all())   # the page: both kinds
+    np.testing.assert_allclose(info["thresholds"][plain_ok], plain_T[plain_ok], rtol=1e-12)
+
+
+def test_chow_kaneko_one_fit_at_a_time_when_the_split_is_fixed():
+    scene = cvlib.data.ramp_disks(seed=0)
+    fixed = T.chow_kaneko(scene["image"], split=float(np.median(scene["image"])))[2]
+    plain = T.gaussian_mixture_threshold(scene["image"][:32, :32], 64,
+                                         split=float(np.median(scene["image"])))
+    assert fixed["bimodal"][0, 0] == plain[2]
+    if plain[2]:
+        assert fixed["thresholds"][0, 0] == pytest.approx(plain[0], rel=1e-12)
+
+
 def test_highpass_threshold_on_the_ramp_and_on_a_flat_background():
     scene = cvlib.data.ramp_disks(seed=0)
     for method in ("valley", "otsu"):
