@@ -270,12 +270,8 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
     v.boolean(return_leaves, "return_leaves")
     # Step 1: the quadtree's leaves (split, then merge of homogeneous siblings).
     leaves = quadtree(f, T=T, H=H, start_level=start_level, min_size=min_size, mask=mask)
-    out = _merge_neighbours(np.asarray(f, dtype=np.float64), leaves, _predicate(T, H), mask)
-    return (out, leaves) if return_leaves else out
-
-
-def _merge_neighbours(f, leaves, H, mask=None):
-    """Step 2 of :func:`split_and_merge` from step 1's `leaves`: the final labels."""
+    f = np.asarray(f, dtype=np.float64)
+    H = _predicate(T, H)
     # Step 2: merge adjacent regions, closest means first, while the union is homogeneous.
     labels = leaf_labels(f.shape, leaves)
     if mask is not None:
@@ -295,7 +291,8 @@ def _merge_neighbours(f, leaves, H, mask=None):
     for k, pieces in regions.pixels.items():
         for idx in pieces:
             out[idx] = k
-    return relabel_raster(out.reshape(f.shape))
+    out = relabel_raster(out.reshape(f.shape))
+    return (out, leaves) if return_leaves else out
 
 
 # --- §5.4.1: the state-space view --------------------------------------------------------------
