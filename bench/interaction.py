@@ -205,25 +205,31 @@ def run(path: Path, repeats: int = 3, only=None, baseline: bool = False, log=pri
 NOTES = [
     "How a step is drawn now (`cvlib.explore.interact`): the live view at 72 dpi (the stored "
     "default figure, for the book and the site, at the figure's 100 dpi); the layout computed "
-    "once per figure structure and kept (a laid-out figure is otherwise drawn twice per "
-    "`savefig`: constrained layout was 40% of a Hough step); one draw per step; zlib level 1 "
-    "for the live PNG; explorers whose `plot` takes `fig` update their artists in place "
-    "(`set_data`, `set_segments`, `set_title`: Hough lines and every explorer drawn with "
-    "`cvlib.explore.show_images`); and every combination of control values already shown is "
-    "cached (48 PNGs per explorer), so a revisit costs nothing.",
+    "once per figure structure and kept, and a laid-out figure drawn once per step without a "
+    "tight crop (the stored figure has none; the crop cost a second, measuring draw: half of "
+    "every constrained-layout step until 2026-12-23); zlib level 1 for the live PNG; "
+    "explorers whose `plot` takes `fig` update their artists in place (`set_data`, "
+    "`set_offsets`, `set_segments`, `set_text`, `set_facecolor`; 17 of the 32 explorers, "
+    "tests/test_explore_in_place.py checks that a step in place shows what a fresh figure "
+    "shows); and every combination of control values already shown is cached (48 PNGs per "
+    "explorer), so a revisit costs nothing.",
     "Reading the columns: \"as before\" is measured in the same process, alternating with "
     "\"step\", on the same explorer and values: the ratio is an A/B that the machine's load "
-    "(7 other engineers' jobs on 2 cores, load average 15-25 during this run) affects "
-    "equally; the absolute seconds are several times what a quiet machine gives (the previous "
-    "run, at load 6, had the Hough line step at 0.66 s drawn as before).",
-    "Algorithm-bound, not drawing: `split_merge.homogeneity` with the pairs predicate (Eq. 5.7 "
-    "must visit the union's pixels for every tested pair; seconds per step even at 64²; T "
-    "updates on release), `threshold.chow_kaneko` (its per-block mixture fits) and "
-    "`texture_gradient.vanishing_point_hough` (the second-stage accumulator). The std "
-    "predicate of split-and-merge now tests unions from the regions' moments (count, sum, sum "
-    "of squares): the same partition as `H_std`'s pixel test (tests/test_explore_interact.py), "
-    "5.7x faster at 64². Precomputing these over their controls' ranges at build time would "
-    "take minutes (the ranges have 60-120 combinations of seconds each), so it was not done.",
+    "(other engineers' jobs on 2 cores) affects equally; the absolute seconds grow with the "
+    "load average quoted above.",
+    "Algorithm-bound explorers and what was done. `threshold.chow_kaneko`: the two-normal fits "
+    "of all subimages run as one stack (`cvlib.threshold.tiles`: the same thresholds and "
+    "decisions bit for bit as one `gaussian_mixture_threshold` per subimage, "
+    "tests/test_threshold.py; 945 fits 3.6 s -> 0.15 s), every subimage's fit is kept across "
+    "steps, and the default block's finest overlap is fitted at build (it holds the subimages "
+    "of the coarser overlaps): 2.7 s -> well under 0.2 s. `split_merge.homogeneity`: after the "
+    "first figure the live view works on 2 x 2 means of the image (64², the caption says "
+    "so), outlines drawn as one path per stage; Eq. 5.7's pairs predicate still takes seconds "
+    "(T updates on release). `hough.circle_radii`: the accumulator is kept per (radii, dphi) "
+    "and the Hough peak plateaus are found by label counts (`cvlib.hough.peaks.candidates`, "
+    "equal to scipy's centroids, tests/test_hough_lines.py). `shading.light_source`: R(p, q) "
+    "contoured from 201² samples in the live view (401² in the stored figure). What remains "
+    "in most steps is matplotlib drawing text (tick labels, titles, colour bars).",
     "Self-checks are all far under 1 s once cvlib is imported (these timings are warm: the "
     "1.7 s a reader sees for the first `cvlib.check` in a fresh kernel is mostly importing "
     "cvlib and the chapter's dependencies).",
