@@ -45,9 +45,25 @@ def _mount(libc, src, target, fstype, flags, data=None):
         raise OSError(err, f"mount {src} on {target}: {os.strerror(err)}")
 
 
-def build_root(cfg):
-    """Mount the private root (tmpfs plus read-only binds) and chroot into it."""
-    libc, root = _libc(), cfg["root"]
+def _bind(libc, src, target, kind):
+    """A read-only (devices: read-write) bind mount of `src` on `target`, nosuid."""
+    if kind == "dir":
+        os.makedirs(target, exist_ok=True)
+    else:
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        open(target, "a").close()
+    _mount(libc, src, target, None, MS_BIND)
+    kept = 0  # flags the kernel locks on the original mount must be kept on the remount
+    for st, ms in ST_TO_MS.items():
+        if os.statvfs(src).f_flag & st:
+            kept |= ms
+    extra = MS_NOSUID | (0 if kind == "dev" else MS_RDONLY | MS_NODEV)
+    _mount(libc, None, target, None, MS_BIND | MS_REMOUNT | kept | extra)
+
+
+def _mount_binds(libc, cfg):
+    """The private root's tmpfs and its read-only binds (not yet entered)."""
+    root = cfg["root"]
     _mount(libc, None, "/", None, MS_REC | MS_PRIVATE)
     _mount(libc, "tmpfs", root, "tmpfs", MS_NOSUID | MS_NODEV, f"size={cfg['tmpfs']},mode=755")
     for src, dst, kind in cfg["binds"]:
@@ -56,25 +72,24 @@ def build_root(cfg):
             os.makedirs(os.path.dirname(target), exist_ok=True)
             os.symlink(src, target)
             continue
-        if kind == "dir":
-            os.makedirs(target, exist_ok=True)
-        else:
-            os.makedirs(os.path.dirname(target), exist_ok=True)
-            open(target, "a").close()
-        _mount(libc, src, target, None, MS_BIND)
-        kept = 0  # flags the kernel locks on the original mount must be kept on the remount
-        for st, ms in ST_TO_MS.items():
-            if os.statvfs(src).f_flag & st:
-                kept |= ms
-        extra = MS_NOSUID | (0 if kind == "dev" else MS_RDONLY | MS_NODEV)
-        _mount(libc, None, target, None, MS_BIND | MS_REMOUNT | kept | extra)
-    os.makedirs(root + "/proc", exist_ok=True)
-    _mount(libc, "proc", root + "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
+        _bind(libc, src, target, kind)
+
+
+def _scratch(cfg, root=""):
     for d, mode in (("/tmp", 0o1777), ("/work", 0o700)):
         os.makedirs(root + d, exist_ok=True)
         os.chmod(root + d, mode)
         if cfg.get("uid") is not None:
             os.chown(root + d, cfg["uid"], cfg["uid"])
+
+
+def build_root(cfg):
+    """Mount the private root (tmpfs plus read-only binds) and chroot into it."""
+    libc, root = _libc(), cfg["root"]
+    _mount_binds(libc, cfg)
+    os.makedirs(root + "/proc", exist_ok=True)
+    _mount(libc, "proc", root + "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
+    _scratch(cfg, root)
     _pivot(libc, root)
 
 
@@ -297,21 +312,220 @@ def _reap():
             return
 
 
-def init(worker: int):
+def init(worker: int, status_fd=None):
     """Be pid 1 of the namespace: reap every orphan, exit as the worker did.
 
     The worker must not be pid 1 itself: the kernel ignores signals with default actions for
     pid 1, which would make it immune to SIGXCPU (the CPU limit) and to its own os.kill().
-    Signals are reported as exit status 128 + signal number.
+    Signals are reported as exit status 128 + signal number (also written to `status_fd`, for
+    a grader that is not this process's parent: a worker forked by the zygote).
     """
     while True:
         pid, status = os.wait()
         if pid == worker:
-            os._exit(128 + os.WTERMSIG(status) if os.WIFSIGNALED(status)
-                     else os.WEXITSTATUS(status))
+            code = (128 + os.WTERMSIG(status) if os.WIFSIGNALED(status)
+                    else os.WEXITSTATUS(status))
+            if status_fd is not None:
+                try:
+                    os.write(status_fd, str(code).encode())
+                except OSError:
+                    pass
+            os._exit(code)
+
+
+CLONE_NEWNS, CLONE_NEWPID, CLONE_NEWNET = 0x00020000, 0x20000000, 0x40000000
+PR_SET_PDEATHSIG = 1
+_SUB = "/sub"
+
+
+def zygote(cfg, proto_source, forbid_source):
+    """The warm template of a grading process's workers (``--zygote``): fork one per start.
+
+    Built like a worker's private root (read-only binds of the system, Python, the allowed
+    packages, the student copy of cvlib) plus the grading process's staging folder at
+    ``/opt/staging``, then the root is made read-only; it imports the libraries students use
+    (numpy, scipy, scikit-image, cvlib ...: ``cfg["preload"]``) once and never runs student
+    code. On ``spawn`` (with three pipe ends passed over the control socket) a fork enters new
+    mount, pid and network namespaces, binds only its submission's folder at ``/sub``, mounts a
+    fresh tmpfs for /tmp and /work, detaches the staging folder, and forks the namespace's init
+    (resource limits, unprivileged uid), which forks the worker: the worker starts with every
+    library imported (copy-on-write) instead of importing them for each submission. The
+    zygote answers with a pidfd of that init (killing it kills the whole namespace).
+    """
+    import gc
+    import socket
+    libc = _libc()
+    ctl = socket.socket(fileno=cfg["ctl_fd"])
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)  # dies with the grading process
+    root = cfg["root"]
+    _mount_binds(libc, cfg)
+    for d in ("/proc", "/tmp", "/work", _SUB, "/opt/scratch"):
+        os.makedirs(root + d, exist_ok=True)
+    if cfg["mode"] == "userns":  # a visible proc lets the workers' namespaces mount theirs
+        _mount(libc, "proc", root + "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
+    _pivot(libc, root)
+    # what every worker shares is read-only (a worker's own /tmp, /work and /sub are mounts)
+    _mount(libc, None, "/", None, MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV)
+    proto, forbid = prepare(cfg, proto_source, forbid_source, keep_stderr=True)
+    sys.path[:] = [p for p in sys.path if p != _SUB]
+    for name in cfg["preload"]:
+        try:
+            importlib.import_module(name)
+        except Exception:  # noqa: BLE001 - a worker imports it itself, or fails as it would
+            pass
+    sys.path.insert(0, _SUB)
+    gc.collect()
+    gc.freeze()  # (the collector does not touch the template's objects: fewer copied pages)
+    me = os.getpid()
+    ctl.send(json.dumps({"ok": True, "ready": True, "modules": len(sys.modules)}).encode())
+    children = set()
+    while True:
+        for pid in list(children):
+            try:
+                if os.waitpid(pid, os.WNOHANG)[0]:
+                    children.discard(pid)
+            except ChildProcessError:
+                children.discard(pid)
+        try:
+            data, fds, _, _ = socket.recv_fds(ctl, 1 << 16, 3)
+        except OSError:
+            break
+        if not data:
+            break
+        try:
+            req = json.loads(data)
+            sub = req.get("sub", "")
+            if req.get("op") != "spawn" or len(fds) != 3 or not (
+                    sub[:1] == "s" and sub[1:].isdigit()):
+                raise ValueError(f"a request the template does not serve: {data[:200]!r}")
+            here, there = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+            pid = os.fork()
+            if pid == 0:
+                status = 1
+                try:
+                    ctl.close()
+                    here.close()
+                    _spawned(cfg, sub, fds, there, proto, forbid, me)
+                    status = 0
+                except BaseException as exc:  # noqa: BLE001 - tell the grader, then go
+                    try:
+                        there.send(f"{type(exc).__name__}: {exc}".encode()[:4000])
+                    except OSError:
+                        pass
+                finally:
+                    os._exit(status)
+            children.add(pid)
+            there.close()
+            here.settimeout(cfg["startup"])
+            try:
+                text, pidfds, _, _ = socket.recv_fds(here, 4096, 1)
+            except OSError as exc:
+                text, pidfds = str(exc).encode(), []
+            here.close()
+            if pidfds:
+                socket.send_fds(ctl, [b'{"ok": true}'], pidfds)
+                for fd in pidfds:
+                    os.close(fd)
+            else:
+                ctl.send(json.dumps({"ok": False, "message": text.decode("utf-8", "replace")
+                                     or "the worker's set-up ended"}).encode())
+        except (ValueError, OSError) as exc:
+            ctl.send(json.dumps({"ok": False, "message": str(exc)[:2000]}).encode())
+        finally:
+            for fd in fds:
+                os.close(fd)
+    for pid in children:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+    os._exit(0)
+
+
+def _spawned(cfg, sub, fds, back, proto, forbid, zygote_pid):
+    """(A fork of the zygote, still root) namespaces, mounts, then the init and the worker."""
+    import socket
+    libc = _libc()
+    req_r, resp_w, status_w = fds
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != zygote_pid:
+        raise RuntimeError("the template process ended")
+    if libc.unshare(CLONE_NEWNS | CLONE_NEWPID | CLONE_NEWNET) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"unshare: {os.strerror(err)}")
+    _mount(libc, None, "/", None, MS_REC | MS_PRIVATE)
+    _bind(libc, f"/opt/staging/{sub}/sub", _SUB, "dir")
+    if libc.umount2(b"/opt/staging", MNT_DETACH) != 0:  # no other submission, by any path
+        err = ctypes.get_errno()
+        raise OSError(err, f"umount of the staging folder: {os.strerror(err)}")
+    scratch = "/opt/scratch"
+    _mount(libc, "tmpfs", scratch, "tmpfs", MS_NOSUID | MS_NODEV, f"size={cfg['tmpfs']},mode=755")
+    _scratch(cfg, scratch)  # one tmpfs (one size limit) for both
+    for d in ("/tmp", "/work"):
+        _mount(libc, scratch + d, d, None, MS_BIND)
+    if libc.umount2(scratch.encode(), MNT_DETACH) != 0:
+        err = ctypes.get_errno()
+        raise OSError(err, f"umount of the scratch folder: {os.strerror(err)}")
+    init_pid = os.fork()
+    if init_pid == 0:
+        status = 1
+        try:
+            back.close()
+            _spawned_init(cfg, req_r, resp_w, status_w, proto, forbid)
+            status = 0  # (the worker, after its last request)
+        except BaseException as exc:  # noqa: BLE001
+            try:
+                os.write(status_w, f"E{type(exc).__name__}: {exc}".encode()[:4000])
+            except OSError:
+                pass
+        finally:
+            os._exit(status)
+    for fd in fds:
+        os.close(fd)
+    pidfd = os.pidfd_open(init_pid)
+    socket.send_fds(back, [b"ok"], [pidfd])
+    os.close(pidfd)
+    back.close()
+    while True:
+        try:
+            pid, status = os.waitpid(init_pid, 0)
+        except ChildProcessError:
+            return
+        if pid == init_pid:
+            return
+
+
+def _spawned_init(cfg, req_r, resp_w, status_w, proto, forbid):
+    """pid 1 of a spawned worker's namespace: its /proc, limits and uid; then the worker."""
+    libc = _libc()
+    _mount(libc, "proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC)
+    confine(cfg)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)  # (a uid change cleared it)
+    LIMITS.update(cfg["limits"])
+    worker = os.fork()
+    if worker:
+        os.close(req_r)
+        os.close(resp_w)
+        init(worker, status_w)
+    os.close(status_w)
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    devnull = os.open(os.devnull, os.O_RDWR)
+    os.dup2(devnull, 2)
+    os.close(devnull)
+    sys.path_importer_cache.pop(_SUB, None)
+    importlib.invalidate_caches()
+    serve(dict(cfg, req_fd=req_r, resp_fd=resp_w), proto, forbid)
 
 
 def main():
+    if sys.argv[1] == "--zygote":
+        cfg = json.loads(sys.argv[2])
+        with open(cfg["protocol"], encoding="utf-8") as fh:
+            proto_source = fh.read()
+        with open(cfg["forbid"], encoding="utf-8") as fh:
+            forbid_source = fh.read()
+        zygote(cfg, proto_source, forbid_source)
+        return
     cfg = json.loads(sys.argv[1])
     with open(cfg["protocol"], encoding="utf-8") as fh:
         proto_source = fh.read()
@@ -331,13 +545,23 @@ def main():
     # once, so only processes alive at the same time count towards the process limit: short-
     # lived children forked at import cost what the same forks in a call cost
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    proto, forbid = prepare(cfg, proto_source, forbid_source)
+    for name in cfg["preimport"]:
+        importlib.import_module(name)
+    serve(cfg, proto, forbid)
+
+
+def prepare(cfg, proto_source, forbid_source, keep_stderr=False):
+    """The interpreter as student code finds it: environment, sys.path, no stdin, no input(),
+    standard streams on /dev/null; the protocol and forbidden-call modules from their source."""
     os.environ.clear()
     os.environ.update(cfg["env"])
     sys.path[:] = cfg["sys_path"]
     sys.dont_write_bytecode = True
     devnull = os.open(os.devnull, os.O_RDWR)
-    for fd in (0, 1, 2):
+    for fd in (0, 1) if keep_stderr else (0, 1, 2):
         os.dup2(devnull, fd)
+    os.close(devnull)
     sys.stdin = io.StringIO("")
     builtins.input = _no_input
     proto = types.ModuleType("cvlib_grading_protocol")
@@ -345,9 +569,7 @@ def main():
     forbid = types.ModuleType("cvlib_grading_forbid")
     sys.modules[forbid.__name__] = forbid  # (its exception class must be picklable by name)
     exec(compile(forbid_source, "forbid.py", "exec"), forbid.__dict__)
-    for name in cfg["preimport"]:
-        importlib.import_module(name)
-    serve(cfg, proto, forbid)
+    return proto, forbid
 
 
 if __name__ == "__main__":

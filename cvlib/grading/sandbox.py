@@ -24,6 +24,7 @@ import os
 import select
 import shutil
 import signal
+import socket
 import subprocess
 import tempfile
 import time
@@ -83,35 +84,147 @@ def describe_status(returncode: int, limits: Limits) -> str:
             "os.kill() called?)")
 
 
+class Zygote:
+    """A grading process's warm template of workers (``_child.py --zygote``, see there).
+
+    Started once per :class:`Staging` with namespace isolation; it imports numpy, scipy,
+    scikit-image and the student copy of cvlib once, and :meth:`spawn` forks each worker from
+    it into namespaces of the worker's own, so that a worker starts with its libraries
+    imported. It never runs student code, and it never sees a submission's files (a worker's
+    fork binds them).
+    """
+
+    def __init__(self, staging: Staging):
+        self.staging, self.proc, self.sock, self.ready = staging, None, None, False
+        here, there = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        cfg = staging.template_config(there.fileno())
+        self.stderr = tempfile.TemporaryFile()
+        cmd = staging.template_command() + [staging.python, "-I", "-S", "-B", str(CHILD),
+                                            "--zygote", json.dumps(cfg)]
+        try:
+            self.proc = subprocess.Popen(cmd, pass_fds=(there.fileno(),),
+                                         stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                         stderr=self.stderr, start_new_session=True,
+                                         close_fds=True)
+        finally:
+            there.close()
+        self.sock = here
+
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    def _wait_ready(self):
+        self.sock.settimeout(self.staging.limits.startup)
+        try:
+            msg = self.sock.recv(1 << 16)
+        except OSError:
+            msg = b""
+        if not msg:
+            raise RuntimeError(f"the workers' template did not start: {self.stop()}")
+        self.ready = True
+
+    def spawn(self, base: Path, fds) -> int:
+        """Fork a worker for the submission folder `base`; its pidfd (of its namespace's init).
+
+        `fds` are the worker's ends of its request, reply and exit-status pipes."""
+        if not self.ready:
+            self._wait_ready()
+        self.sock.settimeout(self.staging.limits.startup)
+        try:
+            socket.send_fds(self.sock, [json.dumps({"op": "spawn", "sub": base.name}).encode()],
+                            list(fds))
+            data, pidfds, _, _ = socket.recv_fds(self.sock, 1 << 16, 1)
+        except OSError as exc:
+            raise RuntimeError(f"the workers' template failed ({exc}): {self.stop()}") from None
+        if not pidfds:
+            try:
+                why = json.loads(data).get("message", "")
+            except ValueError:
+                why = data[:300].decode("utf-8", "replace") or "the template ended"
+            raise RuntimeError(f"a worker could not be forked from the template: {why}")
+        return pidfds[0]
+
+    def stop(self) -> str:
+        detail = ""
+        if self.sock is not None:
+            self.sock.close()
+            self.sock = None
+        if self.proc is not None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+            self.proc.wait()
+            self.stderr.seek(0)
+            detail = self.stderr.read()[-2000:].decode("utf-8", "replace").strip()
+            self.stderr.close()
+            self.proc = None
+        return detail
+
+
+def _template(staging: Staging) -> Zygote:
+    """The staging's running template (started, or started again, on demand)."""
+    z = staging.template
+    if z is None or not z.alive():
+        if z is not None:
+            z.stop()
+        z = staging.template = Zygote(staging)
+    return z
+
+
+def _pipes(n: int = 2) -> list[tuple[int, int]]:
+    pipes = [os.pipe() for _ in range(n)]
+    for _, w in pipes:  # 1 MB pipes: an image crosses in a few writes, not dozens
+        try:
+            fcntl.fcntl(w, F_SETPIPE_SZ, 1 << 20)
+        except OSError:  # above /proc/sys/fs/pipe-max-size: keep the default
+            pass
+    return pipes
+
+
 @dataclass
 class Worker:
-    """One sandboxed process; :meth:`request` sends a message and waits for the reply."""
+    """One sandboxed process; :meth:`request` sends a message and waits for the reply.
+
+    With namespace isolation it is forked from the staging's :class:`Zygote` (``pidfd``, its
+    namespace's init; its exit status comes on a pipe); otherwise it is a child process
+    (``proc``)."""
     staging: Staging
     base: Path
     proc: subprocess.Popen = None
     fds: tuple = ()
     imported: set = field(default_factory=set)
     forbid_key: str | None = None  # the exercise whose forbidden calls are in place
+    pidfd: int | None = None
+    status_fd: int | None = None
 
     def start(self):
-        req_r, req_w = os.pipe()
-        resp_r, resp_w = os.pipe()
-        for fd in (req_w, resp_w):  # 1 MB pipes: an image crosses in a few writes, not dozens
+        if self.staging.uses_template():
+            (req_r, req_w), (resp_r, resp_w), (st_r, st_w) = _pipes(3)
             try:
-                fcntl.fcntl(fd, F_SETPIPE_SZ, 1 << 20)
-            except OSError:  # above /proc/sys/fs/pipe-max-size: keep the default
-                pass
-        cfg = self.staging.config(self.base, req_r, resp_w)
-        self.stderr = tempfile.TemporaryFile()
-        cmd = self.staging.command() + [self.staging.python, "-I", "-S", "-B", str(CHILD),
-                                        json.dumps(cfg)]
-        try:
-            self.proc = subprocess.Popen(cmd, pass_fds=(req_r, resp_w), stdin=subprocess.DEVNULL,
-                                         stdout=subprocess.DEVNULL, stderr=self.stderr,
-                                         start_new_session=True, close_fds=True)
-        finally:
-            os.close(req_r)
-            os.close(resp_w)
+                self.pidfd = _template(self.staging).spawn(self.base, (req_r, resp_w, st_w))
+            except RuntimeError:
+                for fd in (req_w, resp_r, st_r):
+                    os.close(fd)
+                raise
+            finally:
+                for fd in (req_r, resp_w, st_w):
+                    os.close(fd)
+            self.status_fd = st_r
+        else:
+            (req_r, req_w), (resp_r, resp_w) = _pipes(2)
+            cfg = self.staging.config(self.base, req_r, resp_w)
+            self.stderr = tempfile.TemporaryFile()
+            cmd = self.staging.command() + [self.staging.python, "-I", "-S", "-B", str(CHILD),
+                                            json.dumps(cfg)]
+            try:
+                self.proc = subprocess.Popen(cmd, pass_fds=(req_r, resp_w),
+                                             stdin=subprocess.DEVNULL,
+                                             stdout=subprocess.DEVNULL, stderr=self.stderr,
+                                             start_new_session=True, close_fds=True)
+            finally:
+                os.close(req_r)
+                os.close(resp_w)
         os.set_blocking(req_w, False)
         self.fds = (req_w, resp_r)
         try:
@@ -122,7 +235,23 @@ class Worker:
         self.info = msg
 
     def alive(self) -> bool:
+        if self.pidfd is not None:
+            return not select.select([self.pidfd], [], [], 0)[0]
         return self.proc is not None and self.proc.poll() is None
+
+    def exit_status(self, timeout: float) -> int | None:
+        """The worker's exit status (waiting up to `timeout` s), or None."""
+        if self.status_fd is not None:
+            if not select.select([self.status_fd], [], [], timeout)[0]:
+                return None
+            text = os.read(self.status_fd, 4096)
+            return int(text) if text.isdigit() else None
+        if self.proc is None:
+            return None
+        try:
+            return self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None
 
     def send(self, message: dict, blobs, deadline: float):
         view = memoryview(protocol.pack(message, blobs))
@@ -148,6 +277,19 @@ class Worker:
     def stop(self) -> str:
         """Kill the worker (and, through its pid namespace, everything it started)."""
         detail = ""
+        if self.pidfd is not None:
+            try:
+                signal.pidfd_send_signal(self.pidfd, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            select.select([self.pidfd], [], [], 5.0)  # (it is gone when the pidfd is readable)
+            os.close(self.pidfd)
+            self.pidfd = None
+            if select.select([self.status_fd], [], [], 0)[0]:
+                text = os.read(self.status_fd, 4096).decode("utf-8", "replace")
+                detail = text[1:] if text.startswith("E") else ""
+            os.close(self.status_fd)
+            self.status_fd = None
         if self.proc is not None:
             try:
                 os.killpg(self.proc.pid, signal.SIGKILL)
@@ -220,11 +362,9 @@ class Sandbox:
                          message=self.timeout_message()), {}, []
         except (EOFError, OSError, protocol.ProtocolError) as exc:
             status = None
-            if not isinstance(exc, protocol.ProtocolError) and w.proc is not None:
-                try:  # the worker is normally dead already when its pipe closes
-                    status = w.proc.wait(timeout=2)
-                except subprocess.TimeoutExpired:
-                    pass
+            if not isinstance(exc, protocol.ProtocolError):
+                # the worker is normally dead already when its pipe closes
+                status = w.exit_status(2)
             w.stop()
             if isinstance(exc, protocol.ProtocolError):
                 text = f"sent back data the grader cannot read ({exc})"

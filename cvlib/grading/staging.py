@@ -136,6 +136,28 @@ def _distribution_entries(names) -> dict[str, Path]:
     return {k: p for k, p in entries.items() if p.exists()}
 
 
+#: cvlib packages a worker never needs (figures, widgets, the command line, the hub)
+_NOT_PRELOADED = {"plot", "explore", "classroom", "cli", "notebooks", "doctor", "book",
+                  "registry", "exercises", "checks", "grading", "__main__"}
+
+
+def preload_modules(lib: Path) -> list[str]:
+    """What the workers' template imports: numpy, and every module of the student copy of
+    cvlib in `lib` (with what they import: scipy, scikit-image ...) but its figures, widgets
+    and tools. Nothing here comes from the solutions or the hidden tests."""
+    names = ["numpy"]
+    base = Path(lib) / "cvlib"
+    for path in sorted(base.rglob("*.py")):
+        parts = list(path.relative_to(base).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        if parts and (parts[0] in _NOT_PRELOADED or any(
+                p.startswith("_") and p != "_validate" for p in parts)):
+            continue
+        names.append(".".join(["cvlib"] + parts))
+    return names
+
+
 def copy_student_cvlib(dest: Path) -> Path:
     """Copy the cvlib package to ``dest/cvlib`` as students get it (no grader, no caches)."""
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "grading")
@@ -164,6 +186,7 @@ class Staging:
         self.hidden = [str(Path(h).resolve()) for h in hidden]
         self.uid = 1_000_000 + os.getpid() if mode == "full" else None
         self.counter = 0
+        self.template = None  # the zygote the workers are forked from (sandbox.Zygote)
 
     def new_submission_dir(self, files: dict[str, bytes]) -> Path:
         self.counter += 1
@@ -234,7 +257,33 @@ class Staging:
                     "--fork", "--kill-child"]
         return []
 
+    def uses_template(self) -> bool:
+        """Whether workers are forked from a warm template (the namespace levels)."""
+        return self.mode in ("full", "userns")
+
+    def template_config(self, ctl_fd: int) -> dict:
+        """What the zygote (``_child.py --zygote``) reads: a worker's configuration with the
+        staging folder bound at /opt/staging instead of one submission at /sub."""
+        cfg = self.config(self.dir, -1, -1)
+        cfg["root"] = str(self.dir / "template-root")
+        os.makedirs(cfg["root"], mode=0o755, exist_ok=True)
+        cfg["binds"] = [b for b in cfg["binds"] if b[1] != "/sub"] + [
+            [str(self.dir), "/opt/staging", "dir"]]
+        cfg.update(ctl_fd=ctl_fd, preload=preload_modules(self.dir / "lib"),
+                   startup=self.limits.startup)
+        return cfg
+
+    def template_command(self) -> list[str]:
+        if self.mode == "full":
+            return ["unshare", "--mount", "--net"]
+        # (its own pid namespace, so that it may mount a proc the workers' namespaces can use)
+        return ["unshare", "--user", "--map-root-user", "--mount", "--net", "--pid", "--fork",
+                "--kill-child"]
+
     def cleanup(self):
+        if self.template is not None:
+            self.template.stop()
+            self.template = None
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
