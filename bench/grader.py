@@ -20,6 +20,7 @@ the second of two runs in one process, so that memoised references are warm in b
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import statistics
 import subprocess
@@ -125,17 +126,21 @@ def grader_throughput(n: int = 50, jobs: int = 2, chapter: int | None = None) ->
         what = "every chapter" if chapter is None else f"Chapter {int(chapter)} only"
         print(f"    grading {len(kinds)} submissions ({what}) with --jobs {jobs} ...", flush=True)
         only = [] if chapter is None else ["--chapters", str(int(chapter))]
+        load_before = os.getloadavg()[0]
         start = time.perf_counter()
         proc = subprocess.run([sys.executable, "-m", "cvlib", "grade", "--batch", str(subs),
                                "--out", str(out), "--jobs", str(jobs), "--no-progress"] + only,
                               capture_output=True, text=True, cwd=ROOT)
         seconds = time.perf_counter() - start
+        load_after = os.getloadavg()[0]
         per_kind, isolation, scores, empty_s = {}, set(), {}, None
+        by_name = {}
         for name, kind in kinds.items():
             res = out / name / "results.json"
             if res.exists():
                 data = json.loads(res.read_text())
                 per_kind.setdefault(kind, []).append(float(data.get("execution_time", 0.0)))
+                by_name[name] = float(data.get("execution_time", 0.0))
                 if name == "wrong_empty":
                     empty_s = float(data.get("execution_time", 0.0))
                 isolation.add((data.get("extra_data") or {}).get("isolation"))
@@ -153,6 +158,9 @@ def grader_throughput(n: int = 50, jobs: int = 2, chapter: int | None = None) ->
     details = [f"{kind}: {len(v)} submissions, median grader execution time {exec_median[kind]:.1f} s, "
                f"max {max(v):.1f} s, scores {sorted(set(scores[kind]))}"
                for kind, v in per_kind.items()]
+    slowest = sorted(by_name.items(), key=lambda kv: -kv[1])[:3]
+    if slowest:
+        details.append("slowest: " + ", ".join(f"{n} {t:.1f} s" for n, t in slowest))
     if empty_s is not None:
         details.append(f"an empty submission (no student code runs, no worker starts): "
                        f"{empty_s:.1f} s: the cost of running the hidden tests' own code in the "
@@ -165,5 +173,5 @@ def grader_throughput(n: int = 50, jobs: int = 2, chapter: int | None = None) ->
                 per_submission_s=seconds * jobs / count, mix=mix, exit_code=proc.returncode,
                 isolation=", ".join(sorted(str(i) for i in isolation)),
                 execution_median_s=exec_median, in_process_s=in_process, overhead_s=overhead,
-                empty_submission_s=empty_s,
+                empty_submission_s=empty_s, load_average=[load_before, load_after],
                 details=details, stderr_tail=proc.stderr[-2000:])

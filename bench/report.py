@@ -246,6 +246,9 @@ def _grader_run(g, title, options) -> list[str]:
              f"time per submission (wall clock x jobs / submissions); exit code {g['exit_code']}."]
     if g.get("isolation"):
         lines.append(f"Isolation: {g['isolation']}.")
+    if g.get("load_average"):
+        lines.append("Load average (1 min) before and after: "
+                     + ", ".join(f"{x:.1f}" for x in g["load_average"]) + ".")
     if g.get("overhead_s") is not None:
         lines.append(f"Per-submission overhead: {g['overhead_s']:.1f} s (the grader's execution "
                      f"time for a correct submission, {g['execution_median_s']['correct']:.1f} s, "

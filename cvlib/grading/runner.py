@@ -197,8 +197,10 @@ class GradingPlugin:
     """
 
     def __init__(self, next_job, done, limits: Limits, isolation: str, hidden=(),
-                 manifest=None, exercises=None, started=None):
+                 manifest=None, exercises=None, started=None, calibrate=None):
         self.started = started  # when the first submission's budget began (default: its start)
+        self.calibrate_from = calibrate  # the model solutions' folder (None: no scaled limits)
+        self.reference_seconds: dict[str, float] = {}
         self.exercises = None if exercises is None else set(exercises)
         self.next_job, self.done = next_job, done
         self.limits, self.isolation, self.hidden = limits, isolation, hidden
@@ -237,6 +239,7 @@ class GradingPlugin:
             # (--isolation process) before and after every submission.
             each = self.isolation == "process"
             integrity.verify(self.manifest, "before grading started")
+            self.calibrate(session, staging)
             while (job := self.next_job()) is not None:
                 student, path = job
                 result = self.grade(session, staging, student, Path(path))
@@ -258,7 +261,35 @@ class GradingPlugin:
             staging.cleanup()
         return True
 
-    def grade(self, session, staging: Staging, student: str, path: Path) -> SubmissionResult:
+    def calibrate(self, session, staging: Staging):
+        """Grade the model solutions first: each test's time in their calls (in this process's
+        sandbox, under this machine's load) sets that test's scaled limit (``Limits.scale``).
+        It also computes the hidden tests' memoised references before the first student. Its
+        time is not charged to the first submission's budget."""
+        if not (self.calibrate_from and self.limits.scale > 0):
+            return
+        began, started, self.started = time.monotonic(), self.started, None
+        spent: dict[str, float] = {}
+        try:
+            result = self.grade(session, staging, "(model solution)", Path(self.calibrate_from),
+                                record=spent)
+        except Exception:  # noqa: BLE001 - no scaled limits; the students' grading says why
+            result = SubmissionResult("(model solution)")
+        # (a test the solution fails, tampered or broken, keeps the usual limit)
+        ok = {t.test for t in result.tests if t.passed}
+        self.reference_seconds = {k: v for k, v in spent.items() if k.split("::")[-1] in ok}
+        self.started = None if started is None else started + time.monotonic() - began
+
+    def test_limit(self, item) -> tuple[float, bool]:
+        """A test's limit on student calls, and whether it is the scaled one."""
+        ref = self.reference_seconds.get(item.nodeid)
+        if ref is None:
+            return self.limits.time, False
+        scaled = max(self.limits.floor, self.limits.scale * ref)
+        return (scaled, True) if scaled < self.limits.time else (self.limits.time, False)
+
+    def grade(self, session, staging: Staging, student: str, path: Path,
+              record=None) -> SubmissionResult:
         start, self.started = self.started or time.monotonic(), None
         files, notes = read_submission(path)
         result = SubmissionResult(student, sorted(files), notes, isolation=self.isolation)
@@ -279,6 +310,10 @@ class GradingPlugin:
                 exercise, title = _describe(item)
                 test = TestResult(item.name, exercise, title, _points(item))
                 allowed = budget.allowed(i)
+                limit, scaled = self.test_limit(item)
+                if allowed and limit < allowed:
+                    allowed = limit
+                sandbox.scaled_limit = limit if scaled else None
                 if not allowed:
                     test.message = budget.not_run()
                     result.tests.append(test)
@@ -300,6 +335,8 @@ class GradingPlugin:
                     test.message = student_message(exc, when)
                 test.output = _printed(impl.outputs, self.limits.output)
                 result.tests.append(test)
+                if record is not None:
+                    record[item.nodeid] = impl.spent
         finally:
             session.config.cvlib_grading_impl = None
             for module, failure in sorted(sandbox.import_errors.items()):
@@ -312,11 +349,22 @@ class GradingPlugin:
 
 def pytest_args(test_files) -> list[str]:
     # nbval (notebooks; importing it loads Jupyter, 1.2 s of every grading process's start)
-    # and xdist play no part in grading
+    # and xdist play no part in grading; nor does assertion rewriting (the student never sees
+    # an assert's introspection, student_message; rewriting ~125 modules without a bytecode
+    # cache cost 1-2 s of every grading process's start)
     return [str(f) for f in test_files] + [
+        "--assert=plain",
         "-p", "no:cacheprovider", "-p", "no:terminal", "-p", "no:warnings",
         "-p", "no:nbval", "-p", "no:xdist", "-p", "no:xdist.looponfail",
         "-o", "addopts=", "--rootdir", str(ROOT), "-c", str(ROOT / "pyproject.toml")]
+
+
+def model_solutions(tests_dir=None) -> Path | None:
+    """The solutions folder whose times scale the per-test limits: the repository's, when the
+    hidden tests graded are the repository's (a Gradescope bundle has none)."""
+    if tests_dir is not None and Path(tests_dir).resolve() != HIDDEN.resolve():
+        return None
+    return SOLUTIONS if any(SOLUTIONS.glob("ch[0-9][0-9].py")) else None
 
 
 def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: str = "full",
@@ -330,7 +378,7 @@ def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: s
     """
     next_job = jobs if callable(jobs) else (lambda it=iter(jobs): next(it, None))
     plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden, manifest,
-                           exercises, started)
+                           exercises, started, calibrate=model_solutions(tests_dir))
     code = pytest.main(pytest_args(hidden_test_files(chapters, tests_dir)), plugins=[plugin])
     if plugin.fatal is not None:
         raise plugin.fatal

@@ -327,6 +327,7 @@ class Sandbox:
         self.worker: Worker | None = None
         self.starts = self.seq = 0
         self.test_limit = self.limits.time  # this test's limit (shorter near the budget's end)
+        self.scaled_limit = None  # this test's limit from the model solution's time, if any
         self.import_seconds = 0.0
         self.forbid = None  # the current exercise's forbidden calls (cvlib/checks/_forbid.py)
         self.hard_left = lambda: self.limits.time  # seconds before the submission's budget ends
@@ -398,6 +399,10 @@ class Sandbox:
         return 3 * self.limits.time
 
     def timeout_message(self) -> str:
+        if self.scaled_limit is not None and self.test_limit >= self.scaled_limit - 1e-9:
+            return (f"did not finish within the time limit ({self.test_limit:.3g} s of "
+                    f"wall-clock time for this test: {self.limits.scale:g} times what the model "
+                    f"solution takes in it, at least {self.limits.floor:g} s)")
         if self.test_limit < self.limits.time:
             return (f"did not finish within the time limit ({self.test_limit:.3g} s of wall-clock "
                     f"time for this test, less than the usual {self.limits.time:g} s: the "

@@ -70,3 +70,21 @@ def test_a_function_that_timed_out_twice_is_not_called_again(tmp_path):
                             "in 2 earlier tests (loop0, loop1)"), m
     assert r.tests[4].passed  # the rest of the submission is still graded
     assert r.seconds < 2 * 4.0 + 6.0 < 4 * 4.0  # two time-outs (and the session's start), not four
+
+
+def test_a_limit_scaled_from_the_model_solution_stops_a_loop_early(tmp_path):
+    """With the repository's hidden tests and solutions at hand, a test's limit is `scale`
+    times what the solution takes in its calls (at least `floor`): a function that never
+    returns costs that, not the per-test limit, and the message says which limit applied."""
+    source = (ROOT / "solutions" / "ch02.py").read_text()
+    sub = _submission(tmp_path, source + "\n\ndef useful_range(f, d, lp_per_mm):\n"
+                      "    while True:\n        pass\n", 2)
+    r = grading.grade(sub, tmp_path / "out", chapters=[2],
+                      limits=Limits(time=30.0, floor=1.0, scale=20.0))
+    looped = [t for t in r.tests if "useful_range" in t.title or "useful_range" in t.message]
+    assert len(looped) == 2 and not any(t.passed for t in looped)
+    for t in looped:
+        assert "time limit (1 s of wall-clock time for this test: 20 times what the model " \
+               "solution takes in it, at least 1 s)" in t.message, t.message
+    assert all(t.passed for t in r.tests if t not in looped)
+    assert r.seconds < 30.0  # two scaled time-outs, not one 30 s limit waited out

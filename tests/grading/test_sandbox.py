@@ -152,3 +152,48 @@ def test_unavailable_isolation_is_an_error_and_process_mode_warns():
     if os.geteuid() != 0:
         with pytest.raises(RuntimeError, match="not available"):
             sb.isolation("full")
+
+
+LEAVER = textwrap.dedent('''
+    import os, sys
+
+    def leave():
+        import numpy
+        numpy.left_by_a = True
+        with open("/tmp/left_by_a", "w") as fh:
+            fh.write("a")
+        with open("/work/left_by_a", "w") as fh:
+            fh.write("a")
+        return os.getpid()
+
+    def look():
+        import numpy
+        staging = os.listdir("/opt/staging") if os.path.isdir("/opt/staging") else []
+        return {"numpy": hasattr(numpy, "left_by_a"), "tmp": os.listdir("/tmp"),
+                "work": os.listdir("/work"), "staging": staging,
+                "root_read_only": bool(os.statvfs("/").f_flag & os.ST_RDONLY),
+                "preloaded": [m in sys.modules for m in ("scipy.ndimage", "cvlib.edges")]}
+''')
+
+
+@namespaced
+def test_workers_forked_from_the_template_share_nothing_but_its_libraries(staging):
+    """Each submission's worker is a fresh fork: what an earlier one changed (a library's
+    module, /tmp, /work) is gone; no other submission is reachable; the libraries students use
+    are imported already (the template's), and what the template's workers share is read-only."""
+    a = sb.Sandbox({"ch02.py": LEAVER.encode()}, staging)
+    try:
+        assert a.call("ch02", "leave").ok
+        again = a.call("ch02", "look").value  # the same worker: its own changes are there
+        assert again["numpy"] and again["tmp"] == ["left_by_a"]
+    finally:
+        a.close()
+    b = sb.Sandbox({"ch02.py": LEAVER.encode()}, staging)
+    try:
+        seen = b.call("ch02", "look").value
+    finally:
+        b.close()
+    assert seen["numpy"] is False and seen["tmp"] == [] and seen["work"] == []
+    assert seen["staging"] == []
+    assert seen["root_read_only"] is True
+    assert seen["preloaded"] == [True, True]
