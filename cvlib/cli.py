@@ -182,6 +182,10 @@ def _instructor_commands(sub) -> None:
                         "into the results and the gradebook in --out")
     p.add_argument("--time", type=float, default=None, metavar="SECONDS",
                    help="wall-clock limit on student code per test (default 10)")
+    p.add_argument("--time-scale", type=float, default=None, metavar="FACTOR",
+                   help="where the model solutions are at hand, a test's limit is FACTOR times "
+                        "what the solution takes in it, at least 2 s and at most --time "
+                        "(default 20; 0: --time for every test)")
     p.add_argument("--budget", type=float, default=None, metavar="SECONDS",
                    help="wall-clock limit on a whole submission's grading (default 300, half a "
                         "hosted autograder's usual 10 minutes): results are always written "

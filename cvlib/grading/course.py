@@ -26,6 +26,7 @@ One TOML file (``cvlib grade --config assignment.toml``)::
 
     [limits]                            # optional: as the command-line options
     time = 10
+    time_scale = 20
     budget = 300
     memory = "2G"
 
@@ -61,7 +62,7 @@ from pathlib import Path
 
 _KNOWN = {"assignment": {"name", "chapters", "exercises", "due", "canvas_column"},
           "points": None, "late": {"grace_minutes", "per_day", "max_days"},
-          "limits": {"time", "budget", "memory"}, "similarity": {"threshold"},
+          "limits": {"time", "budget", "memory", "time_scale"}, "similarity": {"threshold"},
           "written": None, "due": None}
 
 

@@ -334,7 +334,8 @@ def main(args) -> int:
         assignment = course.load(args.config) if getattr(args, "config", None) else None
         limits = Limits(time=float(_option(args, "time", assignment, 10.0)),
                         memory=_size(str(_option(args, "memory", assignment, "2G"))),
-                        budget=float(_option(args, "budget", assignment, 300.0)))
+                        budget=float(_option(args, "budget", assignment, 300.0)),
+                        scale=float(_option(args, "time_scale", assignment, 20.0)))
         chapters = ([int(c) for c in args.chapters.split(",")] if args.chapters else None)
         times = course.submission_times(args.times) if getattr(args, "times", None) else {}
         only = args.student or None
