@@ -213,25 +213,31 @@ def _grader(result) -> list[str]:
     return lines
 
 
-# Why the whole-book rate is below its target, as measured on 2026-12-23 (2 cores, load ~2.5).
+# Why the whole-book rate is below its target, as measured on 2026-12-23 (2 cores, shared).
 GRADER_BELOW_TARGET = (
-    "Why the whole-book rate is below the target (measured 2026-12-23 at load about 2.5): "
-    "(1) the class's similarity hints used to take 104 s of CPU after grading (every pair of "
-    "50 whole-book submissions compared function by function with difflib); memoising token "
-    "streams per distinct file and ratios per distinct pair, and skipping pairs whose quick-"
-    "ratio bound is under the threshold, brought that to 0.5 s with the same 1035 pairs "
-    "(tests/grading/test_similarity.py compares with the plain pairwise formula). "
-    "(2) The hidden tests were strengthened in this wave (151 -> 175 tests, exact values at "
-    "ordinary inputs, mutation score 100% per chapter): in-process on the solutions they take "
-    "2.1 s against 0.9 s, so even with no sandbox at all two processes cannot grade 60 "
-    "whole-book submissions a minute (that needs <= 2 s each). (3) In the sandbox a correct "
-    "submission takes about 4 s more than in-process: the 175 calls' round trips to the worker "
-    "(median 5 ms a test), importing each chapter module and its libraries in the worker "
-    "(0.2-0.8 s for the first test of a chapter), and the worker's start; the forbidden-call "
-    "hooks measured no difference (A/B, 4 submissions each). Grading one chapter, as a course "
-    "grades an assignment, meets the target. Next: cheaper scenes for the slowest tests "
-    "(6.8 stripes, 4.5's ellipse image, 3.7's descent), one worker import of all chapter "
-    "modules in parallel with the first tests, and batching a test's calls.")
+    "Why the whole-book rate is below the target (measured 2026-12-23 23:07, load average 2.4-"
+    "3.7 from other work on the 2-core machine; the hidden tests in-process took 2.7 s, 2.1 s "
+    "on a quiet machine): "
+    "(1) This wave removed the sandbox's per-submission imports: workers are forked from a warm "
+    "template per grading process (numpy, scipy, scikit-image and the student cvlib imported "
+    "once; a worker starts in ~40 ms instead of ~0.15 s plus 0.2-0.8 s of imports for each "
+    "chapter's first test), and a test's limit is 20x the model solution's time in it (at least "
+    "2 s) where the solutions are at hand, so the loop and sleep cases wait out 2 x 2 s, not "
+    "2 x 10 s (the old 25 s hostile case was loop_in_call: useful_range timing out twice at "
+    "10 s). A/B on the same class at the same load (4-8): 343 s = 9/min before, 211 s = 14/min "
+    "after; a correct whole-book submission 13.5 s -> 6.2 s median; Chapter 2 alone 136/min "
+    "(81 before). "
+    "(2) What remains is mostly not the sandbox: the hidden tests' own work plus the solutions' "
+    "compute is 2.1-2.7 s a submission in-process, above the 2 s a submission (per job) the "
+    "target allows; a correct submission's 1379 calls cost 0.2-1 ms each in round trips "
+    "(scheduling on a loaded machine), the forbidden-call set-up 36 x 5 ms; each grading "
+    "process pays its pytest session (3-6 s), the template's imports (2.5-3 s) and one "
+    "grading of the solutions (the calibration, which also computes the memoised references "
+    "the first student would otherwise pay). With two grading processes and their workers on "
+    "two shared cores, a submission's wall time doubles with any outside load. "
+    "Next: batch the long call loops of the hidden tests (3.7's descent, 200 calls; 5.2's "
+    "phagocyte bound, 335), cheaper scenes for 4.5's ellipse image and 3.5's pyramid (after "
+    "the mutation and wrong-answer checks), and measure at load < 1.")
 
 
 def _grader_run(g, title, options) -> list[str]:
