@@ -215,29 +215,28 @@ def _grader(result) -> list[str]:
 
 # Why the whole-book rate is below its target, as measured on 2026-12-23 (2 cores, shared).
 GRADER_BELOW_TARGET = (
-    "Why the whole-book rate is below the target (measured 2026-12-23 23:07, load average 2.4-"
-    "3.7 from other work on the 2-core machine; the hidden tests in-process took 2.7 s, 2.1 s "
-    "on a quiet machine): "
-    "(1) This wave removed the sandbox's per-submission imports: workers are forked from a warm "
-    "template per grading process (numpy, scipy, scikit-image and the student cvlib imported "
-    "once; a worker starts in ~40 ms instead of ~0.15 s plus 0.2-0.8 s of imports for each "
-    "chapter's first test), and a test's limit is 20x the model solution's time in it (at least "
-    "2 s) where the solutions are at hand, so the loop and sleep cases wait out 2 x 2 s, not "
+    "Why the whole-book rate is below the target (measured 2026-12-23 23:12, load average 1.7-"
+    "2.0 from other work on the 2-core machine; the hidden tests in-process took 1.9 s): "
+    "(1) This wave removed most of the sandbox's cost: workers are forked from a warm template "
+    "per grading process (numpy, scipy, scikit-image and the student cvlib imported once; a "
+    "worker starts in ~40 ms instead of ~0.15 s plus 0.2-0.8 s of imports for each chapter's "
+    "first test), and a test's limit is 20x the model solution's time in it (at least 2 s) "
+    "where the solutions are at hand, so the loop and sleep cases wait out 2 x 2 s, not "
     "2 x 10 s (the old 25 s hostile case was loop_in_call: useful_range timing out twice at "
-    "10 s). A/B on the same class at the same load (4-8): 343 s = 9/min before, 211 s = 14/min "
-    "after; a correct whole-book submission 13.5 s -> 6.2 s median; Chapter 2 alone 136/min "
+    "10 s; now 7.3 s). Before at low load: 164 s = 18/min, a correct submission 6.2 s median "
+    "(4.1 s over in-process); now 94 s = 32/min, 2.9 s (1.0 s over in-process); A/B on the "
+    "same class at the same load (4-8): 9/min before, 14/min after. Chapter 2 alone: 148/min "
     "(81 before). "
-    "(2) What remains is mostly not the sandbox: the hidden tests' own work plus the solutions' "
-    "compute is 2.1-2.7 s a submission in-process, above the 2 s a submission (per job) the "
-    "target allows; a correct submission's 1379 calls cost 0.2-1 ms each in round trips "
-    "(scheduling on a loaded machine), the forbidden-call set-up 36 x 5 ms; each grading "
-    "process pays its pytest session (3-6 s), the template's imports (2.5-3 s) and one "
+    "(2) What remains: the hidden tests' own work plus the solutions' compute is 1.9-2.1 s a "
+    "submission in-process, about the 2 s a submission (per job) the target allows, before "
+    "any sandbox; a correct submission's 1379 calls cost 0.2-1 ms each in round trips (two "
+    "context switches; more on a loaded machine) and the forbidden-call set-up 36 x 5 ms; each "
+    "grading process pays its pytest session (3-6 s), the template's imports (2.5-3 s) and one "
     "grading of the solutions (the calibration, which also computes the memoised references "
-    "the first student would otherwise pay). With two grading processes and their workers on "
-    "two shared cores, a submission's wall time doubles with any outside load. "
+    "the first student would otherwise pay): about 0.8 s a submission of this class. "
     "Next: batch the long call loops of the hidden tests (3.7's descent, 200 calls; 5.2's "
     "phagocyte bound, 335), cheaper scenes for 4.5's ellipse image and 3.5's pyramid (after "
-    "the mutation and wrong-answer checks), and measure at load < 1.")
+    "the mutation and wrong-answer checks), and share one calibration between the jobs.")
 
 
 def _grader_run(g, title, options) -> list[str]:
