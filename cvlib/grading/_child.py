@@ -1,7 +1,9 @@
 """The sandboxed worker: the only process that ever runs a student's code.
 
-Started by :mod:`cvlib.grading.sandbox` as ``python -I -S -B _child.py CONFIG_JSON``, possibly
-inside ``unshare --mount --net --pid --fork``. It is a plain script (no cvlib import): as root in
+Started by :mod:`cvlib.grading.sandbox` as ``python -I -S -B _child.py CONFIG_JSON`` (isolation
+``process``), or forked from the warm template ``python -I -S -B _child.py --zygote CONFIG_JSON``
+inside ``unshare --mount --net`` (:func:`zygote`, with namespace isolation; each fork makes new
+mount, pid and network namespaces of its own). It is a plain script (no cvlib import): as root in
 its new mount namespace it builds a private root file system from read-only bind mounts (the
 system's /usr, the Python installation, the allowed site packages, a copy of cvlib and of the
 submission) on a small tmpfs, makes it the root with ``pivot_root`` (the old root is detached),

@@ -1,4 +1,5 @@
 """The per-submission time budget: results within it, every test listed, the rest explained."""
+import re
 import shutil
 import time
 from pathlib import Path
@@ -83,8 +84,9 @@ def test_a_limit_scaled_from_the_model_solution_stops_a_loop_early(tmp_path):
                       limits=Limits(time=30.0, floor=1.0, scale=20.0))
     looped = [t for t in r.tests if "useful_range" in t.title or "useful_range" in t.message]
     assert len(looped) == 2 and not any(t.passed for t in looped)
-    for t in looped:
-        assert "time limit (1 s of wall-clock time for this test: 20 times what the model " \
-               "solution takes in it, at least 1 s)" in t.message, t.message
+    for t in looped:  # (the solution's own time in these calls is a few ms: 1 s, unless loaded)
+        m = re.search(r"time limit \(([0-9.]+) s of wall-clock time for this test: 20 times "
+                      r"what the model solution takes in it, at least 1 s\)", t.message)
+        assert m and 1.0 <= float(m.group(1)) < 30.0, t.message
     assert all(t.passed for t in r.tests if t not in looped)
     assert r.seconds < 30.0  # two scaled time-outs, not one 30 s limit waited out
