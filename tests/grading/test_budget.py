@@ -1,4 +1,5 @@
 """The per-submission time budget: results within it, every test listed, the rest explained."""
+import re
 import shutil
 import time
 from pathlib import Path
@@ -70,3 +71,22 @@ def test_a_function_that_timed_out_twice_is_not_called_again(tmp_path):
                             "in 2 earlier tests (loop0, loop1)"), m
     assert r.tests[4].passed  # the rest of the submission is still graded
     assert r.seconds < 2 * 4.0 + 6.0 < 4 * 4.0  # two time-outs (and the session's start), not four
+
+
+def test_a_limit_scaled_from_the_model_solution_stops_a_loop_early(tmp_path):
+    """With the repository's hidden tests and solutions at hand, a test's limit is `scale`
+    times what the solution takes in its calls (at least `floor`): a function that never
+    returns costs that, not the per-test limit, and the message says which limit applied."""
+    source = (ROOT / "solutions" / "ch02.py").read_text()
+    sub = _submission(tmp_path, source + "\n\ndef useful_range(f, d, lp_per_mm):\n"
+                      "    while True:\n        pass\n", 2)
+    r = grading.grade(sub, tmp_path / "out", chapters=[2],
+                      limits=Limits(time=30.0, floor=1.0, scale=20.0))
+    looped = [t for t in r.tests if "useful_range" in t.title or "useful_range" in t.message]
+    assert len(looped) == 2 and not any(t.passed for t in looped)
+    for t in looped:  # (the solution's own time in these calls is a few ms: 1 s, unless loaded)
+        m = re.search(r"time limit \(([0-9.]+) s of wall-clock time for this test: 20 times "
+                      r"what the model solution takes in it, at least 1 s\)", t.message)
+        assert m and 1.0 <= float(m.group(1)) < 30.0, t.message
+    assert all(t.passed for t in r.tests if t not in looped)
+    assert r.seconds < 30.0  # two scaled time-outs, not one 30 s limit waited out
