@@ -36,6 +36,8 @@ def _content(fig):
                                                      for l in ax.lines],
                         offsets=[np.asarray(c.get_offsets(), float) for c in ax.collections
                                  if len(c.get_offsets())],
+                        segments=[np.concatenate(c.get_segments()) for c in ax.collections
+                                  if hasattr(c, "get_segments") and len(c.get_segments())],
                         texts=[t.get_text() for t in ax.texts]))
     return out, fig._suptitle.get_text() if fig._suptitle else ""
 
@@ -45,7 +47,7 @@ def _same(a, b):
     assert supa == supb and len(axa) == len(axb)
     for x, y in zip(axa, axb):
         assert x["title"] == y["title"] and x["texts"] == y["texts"] and x["clims"] == y["clims"]
-        for key in ("images", "lines", "offsets"):
+        for key in ("images", "lines", "offsets", "segments"):
             assert len(x[key]) == len(y[key]), key
             for p, q in zip(x[key], y[key]):
                 np.testing.assert_allclose(p, q, rtol=1e-12, atol=1e-12, equal_nan=True)
@@ -63,6 +65,8 @@ CASES = {
                          [dict(space="YIQ"), dict(space="opponent (rg)")]),
     "grammars.array_grammar_steps": (lambda: explore.grammars.array_grammar_steps(),
                                      [dict(steps=9, seed_row=3), dict(mode="sequential")]),
+    "melting.melting": (lambda: explore.melting.melting(
+        np.round(cvlib.data.camera()[::8, ::8] / 32.0)), [dict(T2=0.3), dict(T1=1.0, T3=0.5)]),
     "hough.circle_radii": (lambda: explore.hough.circle_radii(cvlib.data.coins()[::2, ::2]
                                                               .astype(float)),
                            [dict(frac=0.5), dict(radii=(8, 16))]),

@@ -16,7 +16,7 @@ def melting(f):
 
     from cvlib.explore import interact
     from cvlib.regions.melting import boundary_melting
-    from cvlib.plot.regions import partition
+    from cvlib.plot.regions import crack_lines, partition
     from cvlib.regions import grey_blob_colouring
 
     from cvlib import _validate as v
@@ -24,12 +24,22 @@ def melting(f):
     atoms = int(grey_blob_colouring(f, 0).max())
     spread = float(np.ptp(f)) or 1.0
 
-    def plot(T1, T2, T3):
+    width = float(np.clip(200 / max(f.shape), 0.4, 1.5))   # crack lines, as partition's
+
+    def plot(T1, T2, T3, fig=None):
         labels, history = boundary_melting(f, T1, T2, T3, return_history=True)
         n2 = sum(h["step"] == 2 for h in history)
-        fig = partition(labels, f, title=f"{atoms} atomic regions; step 2 merged {n2}, step 3 "
-                        f"{len(history) - n2}: {labels.max()} regions")
-        fig.set_size_inches(6, 6)
+        title = (f"{atoms} atomic regions; step 2 merged {n2}, step 3 "
+                 f"{len(history) - n2}: {labels.max()} regions")
+        if fig is None:
+            fig = partition(labels, f, title=title, linewidth=width)
+            fig.set_size_inches(6, 6)
+            return fig
+        ax = fig.axes[0]                     # the image stays: only the cracks change
+        for artist in list(ax.collections):
+            artist.remove()
+        crack_lines(ax, labels, linewidth=width)
+        ax.set_title(title)
         return fig
 
     return interact(plot,

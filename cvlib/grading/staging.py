@@ -40,9 +40,11 @@ class Limits:
     time: float = 10.0                 # wall-clock seconds per test, over all its calls
     # where the model solutions are at hand, a test's limit is `scale` times what the solution
     # takes in that test's calls (measured in this grading process), at least `floor` seconds
-    # and at most `time`: an endless loop costs seconds, not the full limit (0: no scaling)
+    # and at most `time`: an endless loop costs seconds, not the full limit (0: no scaling).
+    # The floor is generous: the book's algorithms written as plain Python loops run 10-100x
+    # slower than the vectorised model solution, and a right answer must not time out.
     scale: float = 20.0
-    floor: float = 2.0
+    floor: float = 5.0
     budget: float = 300.0              # wall-clock seconds for a whole submission (all tests)
     memory: int = 2 * 1024 ** 3        # address space of the worker, bytes
     nproc: int = 32                    # processes and threads of the worker's uid
