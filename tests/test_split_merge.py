@@ -92,6 +92,10 @@ def test_split_and_merge_properties(f, T, start):
     labels = SM.split_and_merge(f.astype(float), T=T, start_level=start)
     assert R.is_partition(labels)                       # covers the image, regions connected
     assert_fixed_point(f.astype(float), labels, T)
+    # step 1's leaves handed over (as the explorer does) give the same partition
+    leaves = SM.quadtree(f.astype(float), T=T, start_level=start)
+    given_leaves = SM.split_and_merge(f.astype(float), T=T, start_level=start, leaves=leaves)
+    assert np.array_equal(given_leaves, labels)
 
 
 def test_other_predicates():

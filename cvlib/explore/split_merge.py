@@ -104,7 +104,7 @@ def homogeneity(f):
         H = predicates[predicate](T)
         g, level = (f, start) if fig is None or not halve else (live, max(1, start // 2))
         leaves, split = split_merge.quadtree(g, H=H, start_level=level, return_split=True)
-        labels = split_merge.split_and_merge(g, H=H, start_level=level)
+        labels = split_merge.split_and_merge(g, H=H, start_level=level, leaves=leaves)
         suptitle = f"{predicate}, T = {T:.3g}"
         if fig is None:
             return stages(f, split, leaves, labels, suptitle=suptitle)

@@ -219,7 +219,7 @@ def _connected_pieces(labels, mask, leaves):
 
 
 def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | None = None,
-                    min_size: int = 1, mask=None, return_leaves: bool = False):
+                    min_size: int = 1, mask=None, return_leaves: bool = False, leaves=None):
     """Region growing by split and merge on a quadtree, then merging of adjacent regions.
 
     Ballard & Brown §5.4, Algorithm 5.3 ([Horowitz and Pavlidis 1974]).
@@ -231,6 +231,9 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
         As in :func:`quadtree`.
     return_leaves : bool
         Also return the quadtree leaves after step 1.
+    leaves : list of (row, col, size), optional
+        Step 1's leaves when they are at hand already (:func:`quadtree` of the same `f`, `T` or
+        `H`, `start_level`, `min_size` and `mask`): step 1 is then not computed again.
 
     Returns
     -------
@@ -269,7 +272,10 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
     """
     v.boolean(return_leaves, "return_leaves")
     # Step 1: the quadtree's leaves (split, then merge of homogeneous siblings).
-    leaves = quadtree(f, T=T, H=H, start_level=start_level, min_size=min_size, mask=mask)
+    if leaves is None:
+        leaves = quadtree(f, T=T, H=H, start_level=start_level, min_size=min_size, mask=mask)
+    else:
+        leaves = [tuple(int(x) for x in leaf) for leaf in leaves]
     f = np.asarray(f, dtype=np.float64)
     H = _predicate(T, H)
     # Step 2: merge adjacent regions, closest means first, while the union is homogeneous.
