@@ -274,8 +274,6 @@ def split_and_merge(f, *, T: float | None = None, H=None, start_level: int | Non
     # Step 1: the quadtree's leaves (split, then merge of homogeneous siblings).
     if leaves is None:
         leaves = quadtree(f, T=T, H=H, start_level=start_level, min_size=min_size, mask=mask)
-    else:
-        leaves = [tuple(int(x) for x in leaf) for leaf in leaves]
     f = np.asarray(f, dtype=np.float64)
     H = _predicate(T, H)
     # Step 2: merge adjacent regions, closest means first, while the union is homogeneous.
