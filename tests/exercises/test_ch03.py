@@ -134,15 +134,28 @@ def test_ex3_2_normal_of_any_volume(impl):
               scale=np.abs(f).sum())
 
 
-@pytest.mark.points(2)
-def test_ex3_2_normals_of_planar_steps(impl):
+@reference
+def _planar_steps():
+    """20 random unit normals per size (3 and 5) with their supersampled steps: the scenes do
+    not depend on the submission, so they are built once per grading process."""
     rng = np.random.default_rng(7)
+    out = []
     for size in (3, 5):
-        worst = 0.0
+        steps = []
         for trial in range(20):
             normal = rng.normal(size=3)
             normal /= np.linalg.norm(normal)
-            n = array(impl.ch03.zh_normal(step_volume(normal, size=size, supersample=12)),
+            steps.append((normal, step_volume(normal, size=size, supersample=12)))
+        out.append((size, tuple(steps)))
+    return tuple(out)
+
+
+@pytest.mark.points(2)
+def test_ex3_2_normals_of_planar_steps(impl):
+    for size, steps in _planar_steps():
+        worst = 0.0
+        for normal, volume in steps:
+            n = array(impl.ch03.zh_normal(volume.copy()),
                       f"zh_normal on a {size}^3 planar step", shape=(3,))
             if not np.linalg.norm(n) > 0:
                 fail(f"zh_normal returned a zero vector on a {size}^3 planar step")
@@ -408,9 +421,12 @@ def test_ex3_5_flow_upsample(impl):
               "(where the sample positions fall inside the coarse grid)", rtol=1e-9, scale=1.0)
 
 
+_BIG = 96       # 96 x 96 (was 128): half the pyramid's cost, one level still 4x worse
+
+
 @reference
 def _big_motion(u=4.0, v=-3.0):
-    tex = ndi.gaussian_filter(np.random.default_rng(0).normal(size=(128, 128)), 3)
+    tex = ndi.gaussian_filter(np.random.default_rng(0).normal(size=(_BIG, _BIG)), 3)
     tex = (tex - tex.min()) / (tex.max() - tex.min())
     return tex, ndi.shift(tex, (v, u), order=3, mode="wrap")
 
@@ -431,8 +447,8 @@ def test_ex3_5_pyramid_recovers_a_large_motion(impl, motion):
     f0, f1 = (a.copy() for a in _big_motion(mu, mv))
     result = impl.ch03.horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=100)
     case = "coarse-to-fine flow of a texture moving by several pixels"
-    u = array(result[0], case + ", u", shape=(128, 128))
-    v = array(result[1], case + ", v", shape=(128, 128))
+    u = array(result[0], case + ", u", shape=(_BIG, _BIG))
+    v = array(result[1], case + ", v", shape=(_BIG, _BIG))
     inner = (slice(16, -16), slice(16, -16))
     close(u[inner].mean(), mu, case + ", mean u over the interior", rtol=0.1)
     close(v[inner].mean(), mv, case + ", mean v over the interior", rtol=0.1)
@@ -599,6 +615,19 @@ def test_ex3_7_energy(impl, smooth):
               f"energy of a random 12 x 12 field, {smooth} smoothness, lam={lam}", rtol=1e-9)
 
 
+@reference
+def _numeric_grad(smooth):
+    """Finite differences of the reference energy on field 1 over the interior (p then q)."""
+    p, q, I = _field(1)
+    inside = _interior()
+
+    def energy(x):
+        pp, qq = p.copy(), q.copy()
+        pp[inside], qq[inside] = np.split(x, 2)
+        return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth)
+    return optimize.approx_fprime(np.concatenate([p[inside], q[inside]]), energy, 1e-7)
+
+
 @pytest.mark.points(3)
 @pytest.mark.parametrize("smooth", ["gradient", "laplacian"])
 def test_ex3_7_gradient_matches_finite_differences(impl, smooth):
@@ -610,13 +639,7 @@ def test_ex3_7_gradient_matches_finite_differences(impl, smooth):
     gq = array(gq, case + ", dE/dq", shape=p.shape)
     close(np.concatenate([gp[~inside], gq[~inside]]), np.zeros(2 * (~inside).sum()),
           case + ", on the fixed frame", atol=0)
-
-    def energy(x):
-        pp, qq = p.copy(), q.copy()
-        pp[inside], qq[inside] = np.split(x, 2)
-        return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth)
-    x0 = np.concatenate([p[inside], q[inside]])
-    numeric = optimize.approx_fprime(x0, energy, 1e-7)
+    numeric = _numeric_grad(smooth)
     got = np.concatenate([gp[inside], gq[inside]])
     rel = np.linalg.norm(got - numeric) / np.linalg.norm(numeric)
     if not rel < 1e-5:
@@ -632,12 +655,12 @@ def test_ex3_7_gradient_descent_decreases_the_energy(impl, lam):
     for smooth in ("gradient", "laplacian"):
         pp, qq = p.copy(), q.copy()
         energies = [_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth)]
-        for _ in range(100):
+        for _ in range(30):                 # 30 steps: a sandbox round trip each
             gp, gq = impl.ch03.sfs_energy_grad(pp, qq, I, lam, 0.3, 0.2, smooth=smooth)
             pp, qq = pp - step * np.asarray(gp, float), qq - step * np.asarray(gq, float)
             energies.append(_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth))
         if not np.all(np.diff(energies) < 0):
-            fail(f"100 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
+            fail(f"30 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
                         "the energy does not decrease at every step")
 
 

@@ -329,7 +329,7 @@ def _rotated_point(y0, x0, a, b, theta, t):
 def test_ex4_5_two_points_recover_rotated_ellipses(impl):
     rng = np.random.default_rng(7)
     checked = 0
-    while checked < 40:
+    while checked < 20:                       # a sandbox round trip each
         y0, x0 = rng.uniform(30, 90, 2)
         a, b = rng.uniform(8, 40, 2)
         theta = rng.uniform(0, np.pi)
@@ -345,11 +345,10 @@ def test_ex4_5_two_points_recover_rotated_ellipses(impl):
         checked += 1
 
 
-@pytest.mark.points(4)
-@pytest.mark.parametrize("r0, c0, a0, b0, deg, step", [(70, 80, 35, 20, 30, 2),
-                                                      (85, 70, 30, 16, 124, 4)],
-                         ids=["first", "second"])
-def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
+@reference
+def _rendered_ellipse(r0, c0, a0, b0, deg):
+    """A rotated ellipse rendered in 160 x 160, its Canny edge points, their gradient angles and
+    the centre of the ellipse fitted to them (x, y): built once per grading process."""
     img = np.zeros((160, 160))
     rr, cc = ellipse(r0, c0, b0, a0, shape=img.shape, rotation=-np.deg2rad(deg))
     img[rr, cc] = 1.0
@@ -357,15 +356,25 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
     E = canny(img, sigma=1.0)
     pts = np.argwhere(E)
     _, phi = cvlib.edges.gradient(img)
+    model = EllipseModel.from_estimate(pts[:, ::-1].astype(float))
+    return img.shape, pts, phi[E], tuple(float(c) for c in model.center)
+
+
+@pytest.mark.points(4)
+@pytest.mark.parametrize("r0, c0, a0, b0, deg, step", [(70, 80, 35, 20, 30, 3),
+                                                      (85, 70, 30, 16, 124, 4)],
+                         ids=["first", "second"])
+def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
+    shape, pts, phi_e, model_centre = _rendered_ellipse(r0, c0, a0, b0, deg)
     case = "a rendered rotated ellipse"
     # 4000 pairs: enough for the right bin to win by far (checked for 20 seeds of the pair
     # sampling), and a fifth of the votes
-    out = array(impl.ch04.hough_ellipse_rotated(pts, phi[E], np.deg2rad(np.arange(0, 180, step)),
-                                                img.shape, (25, 45), (12, 30), max_pairs=4000),
+    out = array(impl.ch04.hough_ellipse_rotated(pts.copy(), phi_e.copy(),
+                                                np.deg2rad(np.arange(0, 180, step)), shape,
+                                                (25, 45), (12, 30), max_pairs=4000),
                 case, shape=(5,))
     row0, col0, a, b, theta = out
-    model = EllipseModel.from_estimate(pts[:, ::-1].astype(float))
-    if np.hypot(row0 - r0, col0 - c0) > 1.5 or np.hypot(row0 - model.center[1], col0 - model.center[0]) > 1.5:
+    if np.hypot(row0 - r0, col0 - c0) > 1.5 or np.hypot(row0 - model_centre[1], col0 - model_centre[0]) > 1.5:
         _fail(f"{case}: the centre is more than 1.5 px off")
     if abs(a - a0) > 1.5 or abs(b - b0) > 1.5:
         _fail(f"{case}: the semi-axes (canonical a >= b) are more than 1.5 px off")

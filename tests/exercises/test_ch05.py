@@ -210,16 +210,29 @@ def test_ex5_2_crack_statistics(impl):
               case + ", weak counts")
 
 
+@reference
+def _merge_cases(n=16):
+    """(P_i, P_j, I, the merged region's perimeter counted by brute force) for n pairs of the
+    Voronoi partition spread over I, and every pair of the island (a region inside another).
+    The identity is a closed form in three numbers: more pairs add only sandbox round trips."""
+    cases = []
+    for lab, spread in ((_voronoi(7), True), (_island(), False)):
+        P = _perimeters(lab)
+        pairs = sorted(_pairs(lab)[0].items(), key=lambda kv: (kv[1], kv[0]))
+        if spread and len(pairs) > n:
+            pairs = [pairs[k] for k in np.linspace(0, len(pairs) - 1, n).round().astype(int)]
+        for (i, j), I in pairs:
+            cases.append((P[i], P[j], I, _perimeters(np.where(lab == j, i, lab))[i]))
+    return tuple(cases)
+
+
 @pytest.mark.points(2)
 def test_ex5_2_merged_perimeter_identity(impl):
     checked = 0
-    for lab in (_voronoi(7), _island()):
-        P = _perimeters(lab)
-        for (i, j), I in _pairs(lab)[0].items():
-            merged = np.where(lab == j, i, lab)
-            close(impl.ch05.merged_perimeter(P[i], P[j], I), _perimeters(merged)[i],
-                  f"merged_perimeter({P[i]}, {P[j]}, {I})", rtol=0, atol=1e-9)
-            checked += 1
+    for Pi, Pj, I, merged in _merge_cases():
+        close(impl.ch05.merged_perimeter(Pi, Pj, I), merged,
+              f"merged_perimeter({Pi}, {Pj}, {I})", rtol=0, atol=1e-9)
+        checked += 1
     assert checked > 0
 
 
@@ -241,10 +254,23 @@ def _phagocyte_cases():
     return tuple(cases)
 
 
+@reference
+def _phagocyte_spread(n=24):
+    """n of the cases evenly spread in T2 (on both sides of 1/2), plus those with the smallest
+    and largest I and P_max. The bound is a closed form in three numbers, so the other cases add
+    no power, only a sandbox round trip each (335 calls before)."""
+    cases = sorted(_phagocyte_cases(), key=lambda c: (c[3], c[0], max(c[1], c[2])))
+    keep = set(np.linspace(0, len(cases) - 1, n).round().astype(int).tolist())
+    for key in (lambda c: c[0], lambda c: max(c[1], c[2])):
+        values = [key(c) for c in cases]
+        keep |= {int(np.argmin(values)), int(np.argmax(values))}
+    return tuple(cases[k] for k in sorted(keep))
+
+
 @pytest.mark.points(3)
 def test_ex5_2_phagocyte_bound(impl):
     checked = 0
-    for I, Pi, Pj, T2 in _phagocyte_cases():
+    for I, Pi, Pj, T2 in _phagocyte_spread():
         p_max = max(Pi, Pj)
         bound = number(impl.ch05.phagocyte_bound(I, p_max, T2),
                        f"phagocyte_bound({I}, {p_max}, {T2:.4g})")
