@@ -16,7 +16,12 @@ def _sobel_x_centre(window):
 
 def _area_sampled_reference(d, h):
     """Sobel on an exactly area-sampled vertical step (bright on the right) at offset d."""
-    return np.array([_sobel_x_centre(step_edge((3, 3), 0.0, float(x), h)) for x in np.ravel(d)])
+    return np.array(_area_sampled_values(tuple(float(x) for x in np.ravel(d)), float(h)))
+
+
+@reference
+def _area_sampled_values(offsets, h):
+    return tuple(_sobel_x_centre(step_edge((3, 3), 0.0, x, h)) for x in offsets)
 
 
 def _point_sampled_reference(d, h):
@@ -301,11 +306,13 @@ def _relax_reference(mag, theta, delta, q, n_iter):
     return C
 
 
-@pytest.mark.points(3)
-def test_ex3_3_relaxation_at_ordinary_inputs(impl):
+@reference
+def _relaxation_cases():
+    """(shape, delta, q, n_iter, mag, theta, the reference's C): a few noisy lines in random
+    directions plus clutter; the pixel-by-pixel reference is computed once per grading process."""
     rng = np.random.default_rng(33)
+    out = []
     for shape, delta, q, n_iter in [((9, 12), 0.2, 0.1, 3), ((10, 8), 0.15, 0.05, 2)]:
-        # a few noisy lines in random directions, plus clutter
         mag = 0.3 * rng.random(shape)
         theta = rng.uniform(-np.pi, np.pi, shape)
         r0 = shape[0] // 2
@@ -313,9 +320,17 @@ def test_ex3_3_relaxation_at_ordinary_inputs(impl):
         theta[r0, :] = rng.normal(0, 0.1, shape[1])
         mag[:, 2] = 0.7
         theta[:, 2] = np.pi / 2 + rng.normal(0, 0.1, shape[0])
+        out.append((shape, delta, q, n_iter, mag, theta,
+                    _relax_reference(mag, theta, delta, q, n_iter)))
+    return tuple(out)
+
+
+@pytest.mark.points(3)
+def test_ex3_3_relaxation_at_ordinary_inputs(impl):
+    for shape, delta, q, n_iter, mag, theta, expected in _relaxation_cases():
         C = array(impl.ch03.relax_gradient_edges(mag.copy(), theta.copy(), delta, q, n_iter),
                   f"relax_gradient_edges on a {shape} image", shape=shape)
-        close(C, _relax_reference(mag, theta, delta, q, n_iter),
+        close(C, expected,
               f"relax_gradient_edges on a {shape[0]} x {shape[1]} image of lines and clutter, "
               f"delta={delta}, q={q}, {n_iter} iterations", rtol=1e-9, scale=1.0)
 

@@ -524,6 +524,20 @@ def _vertex_degrees(lab):
     return deg[1:-1, 1:-1]
 
 
+@reference
+def _voronoi_junctions():
+    """(seed, labels, ((3, count), (4, count)) by brute force) for five digital Voronoi partitions
+    of 30 random sites: built once per grading process."""
+    out = []
+    for seed in range(5):
+        sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
+        lab = cvlib.data.voronoi_labels(shape=(96, 96), seeds=sites)
+        deg = _vertex_degrees(lab)
+        out.append((seed, lab, tuple((k, int(np.sum(deg == k))) for k in (3, 4)
+                                     if np.any(deg == k))))
+    return tuple(out)
+
+
 @pytest.mark.points(2)
 def test_ex5_5_junction_degrees(impl):
     quad = np.kron(np.array([[1, 2], [3, 4]]), np.ones((4, 4), int))
@@ -533,13 +547,9 @@ def test_ex5_5_junction_degrees(impl):
         got = {k: v for k, v in _dict(impl.ch05.junction_degrees(lab), name).items() if v}
         equal(got, ref, f"junction_degrees({name})")
     three = total = 0
-    for seed in range(5):
-        sites = np.random.default_rng(seed).random((30, 2)) * (96, 96)
-        lab = cvlib.data.voronoi_labels(shape=(96, 96), seeds=sites)
+    for seed, lab, expected in _voronoi_junctions():
         got = _dict(impl.ch05.junction_degrees(lab.copy()), "Voronoi")
-        deg = _vertex_degrees(lab)
-        equal({k: v for k, v in got.items() if v},
-              {k: int(np.sum(deg == k)) for k in (3, 4) if np.any(deg == k)},
+        equal({k: v for k, v in got.items() if v}, dict(expected),
               f"junction_degrees of a digital Voronoi partition of 30 random sites (seed {seed})")
         three += got.get(3, 0)
         total += got.get(3, 0) + got.get(4, 0)
