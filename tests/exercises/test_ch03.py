@@ -662,21 +662,46 @@ def test_ex3_7_gradient_matches_finite_differences(impl, smooth):
                     "(allowed 1e-5)")
 
 
+_DESCENT_STEPS = 30      # a sandbox round trip each (100 before)
+
+
+def _descent_step(lam):
+    return 0.01 / (1 + 64 * lam)
+
+
+@reference
+def _ref_descent_energies(lam, smooth):
+    """The reference energy along the same descent on field 2 with the reference gradient."""
+    p, q, I = _field(2)
+    energies = [_ref_energy(p, q, I, lam, 0.3, 0.2, smooth)]
+    for _ in range(_DESCENT_STEPS):
+        gp, gq = _ref_grad(p, q, I, lam, 0.3, 0.2, smooth)
+        p, q = p - _descent_step(lam) * gp, q - _descent_step(lam) * gq
+        energies.append(_ref_energy(p, q, I, lam, 0.3, 0.2, smooth))
+    return np.array(energies)
+
+
 @pytest.mark.points(2)
 @pytest.mark.parametrize("lam", [0.1, 1.0])
 def test_ex3_7_gradient_descent_decreases_the_energy(impl, lam):
     p, q, I = _field(2)
-    step = 0.01 / (1 + 64 * lam)
+    step = _descent_step(lam)
     for smooth in ("gradient", "laplacian"):
         pp, qq = p.copy(), q.copy()
         energies = [_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth)]
-        for _ in range(30):                 # 30 steps: a sandbox round trip each
+        for _ in range(_DESCENT_STEPS):
             gp, gq = impl.ch03.sfs_energy_grad(pp, qq, I, lam, 0.3, 0.2, smooth=smooth)
             pp, qq = pp - step * np.asarray(gp, float), qq - step * np.asarray(gq, float)
             energies.append(_ref_energy(pp, qq, I, lam, 0.3, 0.2, smooth))
+        where = f"{_DESCENT_STEPS} gradient-descent steps with your gradient ({smooth}, lam={lam})"
         if not np.all(np.diff(energies) < 0):
-            fail(f"30 gradient-descent steps with your gradient ({smooth}, lam={lam}): "
-                        "the energy does not decrease at every step")
+            fail(f"{where}: the energy does not decrease at every step")
+        # a short descent may go down along a merely downhill direction (a random positive
+        # field does): it must also go down about as far as the true gradient takes it
+        ref = _ref_descent_energies(lam, smooth)
+        if not energies[0] - energies[-1] >= 0.9 * (ref[0] - ref[-1]):
+            fail(f"{where}: the energy decreases by less than 90% of what the true gradient "
+                 "achieves in as many steps")
 
 
 @reference
