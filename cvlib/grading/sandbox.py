@@ -40,6 +40,20 @@ CHILD = HERE / "_child.py"
 EXIT_DISCONNECTED = 70  # as in _child.py
 F_SETPIPE_SZ = getattr(fcntl, "F_SETPIPE_SZ", 1031)
 
+
+def _kill_group(proc, stderr) -> str:
+    """Kill `proc`'s process group and reap it; the tail of what it wrote to `stderr`."""
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    proc.wait()
+    stderr.seek(0)
+    detail = stderr.read()[-2000:].decode("utf-8", "replace").strip()
+    stderr.close()
+    return detail
+
+
 @dataclass
 class Reply:
     """The outcome of one call: a value, or what went wrong (``kind``) and a message."""
@@ -150,14 +164,7 @@ class Zygote:
             self.sock.close()
             self.sock = None
         if self.proc is not None:
-            try:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
-            self.proc.wait()
-            self.stderr.seek(0)
-            detail = self.stderr.read()[-2000:].decode("utf-8", "replace").strip()
-            self.stderr.close()
+            detail = _kill_group(self.proc, self.stderr)
             self.proc = None
         return detail
 
@@ -291,14 +298,7 @@ class Worker:
             os.close(self.status_fd)
             self.status_fd = None
         if self.proc is not None:
-            try:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
-            self.proc.wait()
-            self.stderr.seek(0)
-            detail = self.stderr.read()[-2000:].decode("utf-8", "replace").strip()
-            self.stderr.close()
+            detail = _kill_group(self.proc, self.stderr)
         for fd in self.fds:
             try:
                 os.close(fd)

@@ -630,6 +630,14 @@ def test_ex3_7_energy(impl, smooth):
               f"energy of a random 12 x 12 field, {smooth} smoothness, lam={lam}", rtol=1e-9)
 
 
+def _with_interior(p, q, x):
+    """Copies of p and q whose interiors hold the two halves of x (p's, then q's)."""
+    inside = _interior()
+    pp, qq = p.copy(), q.copy()
+    pp[inside], qq[inside] = np.split(x, 2)
+    return pp, qq
+
+
 @reference
 def _numeric_grad(smooth):
     """Finite differences of the reference energy on field 1 over the interior (p then q)."""
@@ -637,9 +645,7 @@ def _numeric_grad(smooth):
     inside = _interior()
 
     def energy(x):
-        pp, qq = p.copy(), q.copy()
-        pp[inside], qq[inside] = np.split(x, 2)
-        return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth)
+        return _ref_energy(*_with_interior(p, q, x), I, 0.5, 0.3, 0.2, smooth)
     return optimize.approx_fprime(np.concatenate([p[inside], q[inside]]), energy, 1e-7)
 
 
@@ -710,13 +716,8 @@ def _minimiser(smooth):
     p, q, I = _field(3)
     inside = _interior()
 
-    def unpack(x):
-        pp, qq = p.copy(), q.copy()
-        pp[inside], qq[inside] = np.split(x, 2)
-        return pp, qq
-
     def fun(x):
-        pp, qq = unpack(x)
+        pp, qq = _with_interior(p, q, x)
         gp, gq = _ref_grad(pp, qq, I, 0.5, 0.3, 0.2, smooth)
         return _ref_energy(pp, qq, I, 0.5, 0.3, 0.2, smooth), np.concatenate([gp[inside],
                                                                                gq[inside]])
@@ -724,7 +725,7 @@ def _minimiser(smooth):
     res = optimize.minimize(fun, x0, jac=True, method="L-BFGS-B",
                             options={"gtol": 1e-10, "ftol": 1e-15, "maxiter": 20000,
                                      "maxcor": 30})
-    return (I, *unpack(res.x))
+    return (I, *_with_interior(p, q, res.x))
 
 
 @pytest.fixture(scope="module", params=["gradient", "laplacian"])
