@@ -89,18 +89,32 @@ def _refresh(state):
     targets = state["targets"]
     if not targets:
         return
+    for namespace, name, value in _holding(state, targets):
+        namespace[name] = targets[id(value)][1]
+        state["saved"].append((namespace, name, value))
+
+
+def _holding(state, wanted):
+    """``(namespace, name, value)`` for every searched name bound to an object of `wanted`
+    (``{id(obj): (obj, other)}``). Most namespaces hold none: ``map(id, ...)`` finds that at C
+    speed, so only the few that do are walked name by name."""
+    found = []
     for namespace in _namespaces(state):
+        if wanted.keys().isdisjoint(map(id, namespace.values())):
+            continue
         for name, value in list(namespace.items()):
-            hit = targets.get(id(value))
+            hit = wanted.get(id(value))
             if hit is not None and value is hit[0]:
-                namespace[name] = hit[1]
-                state["saved"].append((namespace, name, value))
+                found.append((namespace, name, value))
+    return found
 
 
 def _namespaces(state):
     """The namespaces searched: the modules of the packages named, and the chapter modules."""
+    tops = state["tops"]
     for mod_name, module in list(sys.modules.items()):
-        if mod_name.split(".")[0] not in state["tops"] and not _CHAPTER.fullmatch(mod_name):
+        if mod_name.partition(".")[0] not in tops and not (
+                mod_name[:1] in "cg" and _CHAPTER.fullmatch(mod_name)):
             continue
         namespace = getattr(module, "__dict__", None)
         if isinstance(namespace, dict):
@@ -143,11 +157,8 @@ def restore(state):
     # A module first imported while the functions were replaced bound a replacement itself
     # (``from .lines import hough_lines`` ran during the check): give it the real one too.
     real = {id(raiser): (raiser, obj) for obj, raiser in state["targets"].values()}
-    for namespace in _namespaces(state):
-        for name, value in list(namespace.items()):
-            hit = real.get(id(value))
-            if hit is not None and value is hit[0]:
-                namespace[name] = hit[1]
+    for namespace, name, value in _holding(state, real):
+        namespace[name] = real[id(value)][1]
 
 
 @functools.lru_cache(maxsize=1)

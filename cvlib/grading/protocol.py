@@ -50,6 +50,18 @@ class ProtocolError(ValueError):
 
 
 def _npy(arr: np.ndarray) -> bytes:
+    """.npy bytes of `arr`. A C-ordered array of booleans or numbers gets the header
+    ``np.save`` writes (format 1.0, padded to 64 bytes), written here: ``np.save`` builds it
+    through ``repr`` and checks, the larger part of a small call's cost. Anything else goes
+    through ``np.save(allow_pickle=False)``."""
+    if arr.dtype.kind in "biufc" and arr.dtype.fields is None and arr.flags.c_contiguous:
+        header = (f"{{'descr': '{arr.dtype.str}', 'fortran_order': False, "
+                  f"'shape': {tuple(int(n) for n in arr.shape)!r}, }}")
+        pad = 64 - (10 + len(header) + 1) % 64
+        if len(header) + pad + 1 < 65536:
+            header = (header + " " * (pad % 64) + "\n").encode("latin1")
+            return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header + \
+                arr.tobytes()
     buf = io.BytesIO()
     np.save(buf, arr, allow_pickle=False)
     return buf.getvalue()

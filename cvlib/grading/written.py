@@ -46,6 +46,20 @@ def export(graded: Path, out: Path, *, chapters=None, exercises=None, points=Non
     if not wanted:
         return ""
     students = sorted(p for p in graded.iterdir() if p.is_dir())
+    # each file is parsed once, not once per exercise, and a text handed in by several
+    # students (an untouched stub, a shared file) once for all of them
+    by_text: dict[str, dict | None] = {}
+    by_path: dict[Path, dict | None] = {}
+
+    def answers_of(source: Path):
+        if source not in by_path:
+            text = _read(source)
+            if text not in by_text:
+                found = written_answers(text)
+                by_text[text] = None if not found and text.strip() else found
+            by_path[source] = by_text[text]
+        return by_path[source]
+
     for ex in wanted:
         chapter = f"ch{int(ex.split('.')[0]):02d}.py"
         top = (points or {}).get(ex, DEFAULT_POINTS)
@@ -60,9 +74,8 @@ def export(graded: Path, out: Path, *, chapters=None, exercises=None, points=Non
             if not source.is_file():
                 answer, shown = "", f"_(no {chapter} submitted)_"
             else:
-                text = _read(source)
-                found = written_answers(text)
-                if not found and text.strip():
+                found = answers_of(source)
+                if found is None:
                     answer, shown = "", f"_({chapter} could not be parsed; open it to read the answer)_"
                 else:
                     answer = found.get(ex, "")

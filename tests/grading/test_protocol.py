@@ -83,6 +83,18 @@ def test_the_fast_npy_reader_agrees_with_np_load(arr):
     assert _same(fast, ref) and fast.flags.writeable
 
 
+@settings(max_examples=200, deadline=None)
+@given(hnp.arrays(hnp.scalar_dtypes() | hnp.byte_string_dtypes() | hnp.unicode_string_dtypes(),
+                  hnp.array_shapes(min_dims=0, max_dims=4, min_side=0, max_side=5)),
+       st.booleans())
+def test_the_fast_npy_writer_writes_what_np_save_writes(arr, transpose):
+    import io
+    arr = arr.T if transpose else arr  # (a Fortran-ordered array goes through np.save)
+    buf = io.BytesIO()
+    np.save(buf, arr, allow_pickle=False)
+    assert protocol._npy(arr) == buf.getvalue()
+
+
 def _npy_bytes(header: bytes, body: bytes) -> bytes:
     header = header.ljust(118) + b"\n"
     return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header + body
