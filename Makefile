@@ -59,7 +59,11 @@ $(EDIT): $(STAMP) pyproject.toml
 	  --no-build-isolation -e .
 	touch $@
 
+# Bytecode for cvlib and the hidden tests (this environment never writes it by itself): the
+# grader's processes and its workers' template read it instead of compiling ~200 modules at
+# every start (0.3 s each). Up-to-date files are skipped; a stale one is ignored by Python.
 venv: $(EDIT)
+	@$(BIN)/python -m compileall -q cvlib tests/exercises
 
 # Lab saves the book's notebooks (and the exercise notebooks) into my-notebooks/, never into the
 # files git tracks (tools/lab.py); reset-book forgets those copies. lab-edit saves in place.

@@ -344,8 +344,10 @@ def hough_ellipse_rotated(points, phi, theta_values, shape, a_range, b_range, ma
         keys.append(np.column_stack([np.rint(row0[ok]), np.rint(col0[ok]), np.rint(a[ok]),
                                      np.rint(b[ok]), np.full(ok.sum(), k)]))
     keys = np.vstack(keys).astype(int)
-    uniq, counts = np.unique(keys, axis=0, return_counts=True)
-    row0, col0, a, b, k = uniq[np.argmax(counts)]
+    # one integer per bin (the 5 indices in C order; ties go to the same bin as with rows)
+    flat = np.ravel_multi_index(keys.T, keys.max(axis=0) + 1)
+    uniq, counts = np.unique(flat, return_counts=True)
+    row0, col0, a, b, k = np.unravel_index(uniq[np.argmax(counts)], keys.max(axis=0) + 1)
     theta = float(theta_values[k])
     if a < b:
         a, b, theta = b, a, theta + np.pi / 2

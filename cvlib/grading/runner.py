@@ -351,10 +351,14 @@ def pytest_args(test_files) -> list[str]:
     # nbval (notebooks; importing it loads Jupyter, 1.2 s of every grading process's start)
     # and xdist play no part in grading; nor does assertion rewriting (the student never sees
     # an assert's introspection, student_message; rewriting ~125 modules without a bytecode
-    # cache cost 1-2 s of every grading process's start)
+    # cache cost 1-2 s of every grading process's start); nor do log capture, fd-level output
+    # capture (no student code runs in this process) and the unraisable/thread exception
+    # hooks (with them, pytest's own work per test was 0.38 ms, without 0.26 ms)
     return [str(f) for f in test_files] + [
-        "--assert=plain",
+        "--assert=plain", "--capture=sys",
         "-p", "no:cacheprovider", "-p", "no:terminal", "-p", "no:warnings",
+        "-p", "no:logging", "-p", "no:unraisableexception", "-p", "no:threadexception",
+        "-p", "no:faulthandler",
         "-p", "no:nbval", "-p", "no:xdist", "-p", "no:xdist.looponfail",
         "-o", "addopts=", "--rootdir", str(ROOT), "-c", str(ROOT / "pyproject.toml")]
 

@@ -166,8 +166,12 @@ def preload_modules(lib: Path) -> list[str]:
 
 
 def copy_student_cvlib(dest: Path) -> Path:
-    """Copy the cvlib package to ``dest/cvlib`` as students get it (no grader, no caches)."""
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "grading")
+    """Copy the cvlib package to ``dest/cvlib`` as students get it (no grader).
+
+    Its bytecode caches come along (``make venv`` writes them; modification times are kept,
+    so a stale one is ignored as Python always does): the workers' template then imports
+    cvlib without compiling its ~200 modules (0.4 s of every grading process's start)."""
+    ignore = shutil.ignore_patterns("grading", "grading.*.pyc")
     target = Path(dest) / "cvlib"
     shutil.copytree(CVLIB, target, ignore=ignore)
     return target
