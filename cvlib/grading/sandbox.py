@@ -463,8 +463,7 @@ class Sandbox:
         header, blobs = protocol.encode((tuple(args), dict(kwargs or {})))
         cpu = max(timeout, 0.01)
         failure, reply, rblobs = self._exchange(
-            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu,
-             "forbid": self.forbid},
+            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu},
             blobs, timeout)
         if failure is not None:
             return failure

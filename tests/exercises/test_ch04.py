@@ -23,7 +23,15 @@ def _fail(msg):
 # --- Exercise 4.1 -------------------------------------------------------------------------------------
 
 def _crack_graph(f, eps):
-    """The crack graph of the exercise statement, built independently with networkx."""
+    """The crack graph of the exercise statement, built independently with networkx (once per
+    image and grading process; frozen: no test can change it)."""
+    f = np.ascontiguousarray(f, dtype=float)
+    return _crack_graph_of(f.shape, f.tobytes(), float(eps))
+
+
+@reference
+def _crack_graph_of(shape, data, eps):
+    f = np.frombuffer(data).reshape(shape)
     H, W = f.shape
     mags = {}
     for i in range(H):
@@ -36,7 +44,7 @@ def _crack_graph(f, eps):
     G = nx.Graph()
     for (u, w), m in mags.items():
         G.add_edge(u, w, weight=M - m + eps)
-    return G
+    return nx.freeze(G)
 
 
 def _step(seed, flat_rows=None, level=None):
