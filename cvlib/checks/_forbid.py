@@ -6,10 +6,11 @@ functions that do the asked algorithm), by dotted name, with the sentence a stud
 :func:`install` replaces each by identity: every module attribute that *is* the
 function (so package re-exports and a student's ``from ... import`` are covered; the modules
 searched are those of the packages named and the student's ``chNN``) becomes a
-function raising :class:`ForbiddenCall`; :func:`restore` puts everything back. The grader's
-sandboxed worker does this around each exercise's tests (this file is executed there from its
-source, standard library only), and ``cvlib.check`` around each exercise's checks; the book
-itself always uses the library functions.
+function raising :class:`ForbiddenCall`; :func:`restore` puts everything back. ``cvlib.check``
+does this around each exercise's checks. The grader's sandboxed workers (this file is executed
+there from its source, standard library only) use :func:`guard_all` instead: every exercise's
+functions are guarded once, in the workers' template, and a guard raises only while a call of an
+exercise that forbids it runs. The book itself always uses the library functions.
 
 Examples
 --------
@@ -79,13 +80,44 @@ def _raiser(dotted, reason):
     return forbidden
 
 
+def _guard(obj, state):
+    """`obj` for the grader's worker (:func:`guard_all`): it raises :class:`ForbiddenCall`
+    while an exercise that forbids it is graded (``state["current"]``), else calls `obj`."""
+    forbidding = {}  # {exercise: the dotted name it forbids obj by}
+
+    def guarded(*args, **kwargs):
+        dotted = forbidding.get(state["current"])
+        if dotted is not None:
+            raise ForbiddenCall(f"{state['reasons'][state['current']]} ({dotted} may not be "
+                                "called here)")
+        return obj(*args, **kwargs)
+    functools.update_wrapper(guarded, obj)
+    guarded.forbidding = forbidding
+    return guarded
+
+
+def _replacement(state, dotted, obj):
+    """Record `obj` (named `dotted`) as a target; ``(key, replacement)``."""
+    if state.get("guards") is None:  # install(): one exercise, a function that always raises
+        return id(obj), (obj, _raiser(dotted, state["reason"]))
+    key = state["guards"].get(id(obj), id(obj))  # (already guarded under another name)
+    if key not in state["targets"]:
+        guard = _guard(obj, state)
+        state["guards"][id(guard)] = key
+        state["targets"][key] = (obj, guard)
+    for exercise in state["exercises"][dotted]:
+        state["targets"][key][1].forbidding.setdefault(exercise, dotted)
+    return key, state["targets"][key]
+
+
 def _refresh(state):
     """Resolve the names whose modules are loaded now; replace every reference found."""
     for dotted in sorted(state["pending"]):
         obj = _loaded(dotted)
         if obj is not None and callable(obj):
             state["pending"].discard(dotted)
-            state["targets"][id(obj)] = (obj, _raiser(dotted, state["reason"]))
+            key, target = _replacement(state, dotted, obj)
+            state["targets"][key] = target
     targets = state["targets"]
     if not targets:
         return
@@ -133,6 +165,12 @@ def install(spec):
              "saved": [], "tops": {d.split(".")[0] for d in spec["names"]},
              "real": builtins.__import__}
     _refresh(state)
+    return _hook(state)
+
+
+def _hook(state):
+    """Wrap ``builtins.__import__``: an import that loads modules refreshes `state`."""
+    import builtins
 
     def hooked(*args, **kwargs):
         before = len(sys.modules)  # (a nested import may refresh while a module is half made)
@@ -142,6 +180,30 @@ def install(spec):
         return module
     state["hook"] = builtins.__import__ = hooked
     return state
+
+
+def guard_all(specs):
+    """The grader's worker: guard every function any exercise of `specs` (``{exercise: spec}``,
+    :func:`load`) forbids, once, for the worker's life; returns the state, whose
+    ``"current"`` (an exercise id or None) the worker sets around each call.
+
+    A guarded function is the function (same name, docstring, signature) outside the
+    exercises that forbid it; inside them it raises, as :func:`install` makes it. Done once in
+    the workers' template, before they are forked, instead of an install and a restore per
+    exercise in every worker (which walked every loaded module's namespace twice each time);
+    modules imported later are covered by the same import hook as :func:`install`'s.
+    """
+    import builtins
+    exercises = {}
+    for exercise, spec in sorted(specs.items()):
+        for dotted in spec["names"]:
+            exercises.setdefault(dotted, []).append(exercise)
+    state = {"current": None, "reasons": {e: s["reason"] for e, s in specs.items()},
+             "exercises": exercises, "pending": set(exercises), "targets": {}, "guards": {},
+             "saved": [], "tops": {d.split(".")[0] for d in exercises},
+             "real": builtins.__import__}
+    _refresh(state)
+    return _hook(state)
 
 
 def restore(state):

@@ -9,9 +9,9 @@ system's /usr, the Python installation, the allowed site packages, a copy of cvl
 submission) on a small tmpfs, makes it the root with ``pivot_root`` (the old root is detached),
 sets resource limits, drops to an unprivileged uid (or, in a user namespace, drops every
 capability), forks (an init process stays pid 1), and only then imports numpy and serves
-requests: import a chapter module, call a function with plain-data arguments (with the
-functions the current exercise forbids replaced, ``cvlib/checks/_forbid.py``), reply with plain
-data. Requests arrive on one pipe and replies leave on another, framed as in ``protocol.py``
+requests: import a chapter module, call a function with plain-data arguments (the functions
+any exercise forbids are guarded once, ``cvlib/checks/_forbid.py`` ``guard_all``, and raise
+while the call's exercise forbids them), reply with plain data. Requests arrive on one pipe and replies leave on another, framed as in ``protocol.py``
 (read as text before the new root is entered and executed after, since the repository is not
 visible then).
 """
@@ -219,7 +219,7 @@ def serve(cfg, proto, forbid):
     req, resp, sub = cfg["req_fd"], cfg["resp_fd"], cfg["sub"]
     max_bytes, out_limit = cfg["max_bytes"], cfg["output_limit"]
     modules, me = {}, os.getpid()
-    forbidden = {"exercise": None, "saved": []}  # the exercise whose forbidden calls are in place
+    guards = getattr(forbid, "worker_guards", None)  # (guard_all's state: the call's exercise)
     # In a pid namespace the worker may signal every process in it but init (pid 1): after each
     # request, whatever the student's code forked and left running is killed, so that a fork
     # bomb's survivors or a lingering child cannot eat the CPU of the tests that follow.
@@ -239,12 +239,7 @@ def serve(cfg, proto, forbid):
         reply_blobs = []
         try:
             name = msg.get("module", "")
-            if op == "forbid":  # the grader's own set-up, timed apart from student calls
-                forbid.restore(forbidden["saved"])
-                spec = msg.get("spec")
-                forbidden["saved"] = forbid.install(spec) if spec else []
-                reply = {"ok": True}
-            elif op == "import":
+            if op == "import":
                 if not (name.startswith("ch") and name[2:].isdigit() and len(name) == 4):
                     raise ValueError(f"not a chapter module: {name!r}")
                 modules[name] = importlib.import_module(name)
@@ -262,6 +257,8 @@ def serve(cfg, proto, forbid):
                     reply = {"ok": False, "kind": "notcallable", "type": type(func).__name__}
                 else:
                     args, kwargs = proto.decode(msg["args"], blobs)
+                    if guards is not None:
+                        guards["current"] = msg.get("exercise")
                     value = func(*args, **kwargs)
                     try:
                         header, reply_blobs = proto.encode(value)
@@ -282,6 +279,8 @@ def serve(cfg, proto, forbid):
         finally:
             if os.getpid() != me:  # a process the student forked got back here: it must not
                 os._exit(0)        # answer for the worker
+            if guards is not None:
+                guards["current"] = None
             sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
         if sweep is not None:
             try:
@@ -376,6 +375,8 @@ def zygote(cfg, proto_source, forbid_source):
         except Exception:  # noqa: BLE001 - a worker imports it itself, or fails as it would
             pass
     sys.path.insert(0, _SUB)
+    if cfg.get("forbidden"):  # guarded once here, for every worker forked from the template
+        forbid.worker_guards = forbid.guard_all(cfg["forbidden"])
     gc.collect()
     gc.freeze()  # (the collector does not touch the template's objects: fewer copied pages)
     me = os.getpid()
@@ -550,6 +551,8 @@ def main():
     proto, forbid = prepare(cfg, proto_source, forbid_source)
     for name in cfg["preimport"]:
         importlib.import_module(name)
+    if cfg.get("forbidden"):
+        forbid.worker_guards = forbid.guard_all(cfg["forbidden"])
     serve(cfg, proto, forbid)
 
 

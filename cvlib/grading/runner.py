@@ -19,7 +19,6 @@ from pathlib import Path
 import pytest
 from _pytest.runner import runtestprotocol
 
-from ..checks import _forbid
 from . import integrity
 from .remote import RemoteImpl, StudentError
 from .sandbox import Limits, Sandbox, Staging
@@ -300,7 +299,6 @@ class GradingPlugin:
             items = [it for it in session.items if self.exercises is None
                      or _describe(it)[0] in self.exercises]
             budget = Budget(self.limits, len(items), start)
-            forbidden = _forbid.registry()
             sandbox.hard_left = budget.left
             for i, item in enumerate(items):
                 # The real next item, so that a module's fixtures (the hidden tests' reference
@@ -322,7 +320,7 @@ class GradingPlugin:
                     continue
                 impl.begin_test(allowed)
                 impl.test = title
-                sandbox.forbid = forbidden.get(exercise)
+                sandbox.exercise = exercise
                 if hasattr(item, "_cvlib_exc"):
                     del item._cvlib_exc
                 reports = runtestprotocol(item, log=False, nextitem=nextitem)

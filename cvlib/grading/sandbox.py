@@ -201,7 +201,6 @@ class Worker:
     proc: subprocess.Popen = None
     fds: tuple = ()
     imported: set = field(default_factory=set)
-    forbid_key: str | None = None  # the exercise whose forbidden calls are in place
     pidfd: int | None = None
     status_fd: int | None = None
 
@@ -329,7 +328,7 @@ class Sandbox:
         self.test_limit = self.limits.time  # this test's limit (shorter near the budget's end)
         self.scaled_limit = None  # this test's limit from the model solution's time, if any
         self.import_seconds = 0.0
-        self.forbid = None  # the current exercise's forbidden calls (cvlib/checks/_forbid.py)
+        self.exercise = None  # the current test's exercise: its forbidden calls raise
         self.hard_left = lambda: self.limits.time  # seconds before the submission's budget ends
 
     def _worker(self) -> Worker:
@@ -375,25 +374,6 @@ class Sandbox:
                 text = describe_status(status, self.limits)
             return Reply(False, kind="crashed", message=text,
                          seconds=time.monotonic() - start), {}, []
-
-    def _ensure_forbid(self) -> Reply | None:
-        """Put the current exercise's forbidden calls in place in the worker (after the import,
-        so the student's own names are covered); its time is the grader's, not the student's."""
-        w = self.worker
-        key = (self.forbid or {}).get("exercise")
-        if w is None or w.forbid_key == key:
-            return None
-        began = time.monotonic()
-        failure, reply, _ = self._exchange({"op": "forbid", "spec": self.forbid}, [],
-                                           self.limits.startup)
-        self.import_seconds += time.monotonic() - began
-        if failure is None and reply.get("ok"):
-            w.forbid_key = key
-            return None
-        if failure is None:
-            failure = _reply(reply, [])
-        return Reply(False, kind="start", message=f"the forbidden calls of Exercise {key} could "
-                                                  f"not be set up: {failure.message}")
 
     def import_limit(self) -> float:
         return 3 * self.limits.time
@@ -454,16 +434,14 @@ class Sandbox:
         self.import_seconds = time.monotonic() - began  # not charged to the test's calls
         if failure is not None:
             return failure
-        failure = self._ensure_forbid()
-        if failure is not None:
-            return failure
         timeout = min(timeout, self.hard_left())
         if timeout <= 0:
             return Reply(False, kind="timeout", seconds=0.0, message=self.timeout_message())
         header, blobs = protocol.encode((tuple(args), dict(kwargs or {})))
         cpu = max(timeout, 0.01)
         failure, reply, rblobs = self._exchange(
-            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu},
+            {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu,
+             "exercise": self.exercise},
             blobs, timeout)
         if failure is not None:
             return failure

@@ -177,6 +177,12 @@ def copy_student_cvlib(dest: Path) -> Path:
     return target
 
 
+def _forbidden() -> dict:
+    """Every exercise's forbidden calls (``cvlib/registry/forbidden.toml``), for the workers."""
+    from ..checks import _forbid
+    return _forbid.registry()
+
+
 class Staging:
     """The grader-side files shared by the sandboxes of one grading process."""
 
@@ -245,7 +251,7 @@ class Staging:
         cfg = {
             "mode": self.mode, "req_fd": req_fd, "resp_fd": resp_fd,
             "protocol": str(HERE / "protocol.py"), "root": str(base / "root"),
-            "forbid": str(CVLIB / "checks" / "_forbid.py"),
+            "forbid": str(CVLIB / "checks" / "_forbid.py"), "forbidden": _forbidden(),
             "binds": self.binds(base) if ns else [], "uid": self.uid, "tmpfs": lim.tmpfs,
             "sub": sub + "/", "cwd": work,
             "sys_path": [sub, "/opt/lib" if ns else str(self.dir / "lib")] + site + self.stdlib,

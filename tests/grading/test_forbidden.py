@@ -199,3 +199,38 @@ def test_a_module_imported_later_is_covered_and_nothing_is_imported_for_it():
         _forbid.restore(state)
     assert builtins.__import__ is real
     assert sys.modules[name].rgb_to_hsv(1, 0, 0) == (0.0, 1.0, 1.0)
+
+
+def test_the_workers_guards_raise_only_inside_the_exercises_that_forbid():
+    # (the grader's worker guards every exercise's functions once, cvlib/checks/_forbid.py
+    # guard_all; the call's exercise decides, including for a module imported later)
+    import builtins
+    import inspect
+    import json
+    import sys
+    sys.modules.pop("colorsys", None)
+    real, dumps = builtins.__import__, json.dumps
+    specs = {"9.8": {"exercise": "9.8", "reason": "Exercise 9.8 asks you to write JSON yourself",
+                     "names": ["json.dumps"]},
+             "9.9": {"exercise": "9.9", "reason": "Exercise 9.9 asks you to convert colours "
+                     "yourself", "names": ["colorsys.rgb_to_hsv", "json.dumps"]}}
+    state = _forbid.guard_all(specs)
+    try:
+        assert "colorsys" not in sys.modules  # guarding imported nothing
+        from colorsys import rgb_to_hsv  # noqa: PLC0415 - imported after the guards
+        assert json.dumps([1]) == "[1]" and rgb_to_hsv(1, 0, 0) == (0.0, 1.0, 1.0)
+        assert inspect.signature(json.dumps) == inspect.signature(dumps)
+        state["current"] = "9.8"
+        with pytest.raises(_forbid.ForbiddenCall, match=r"write JSON yourself \(json.dumps"):
+            json.dumps([1])
+        assert rgb_to_hsv(1, 0, 0) == (0.0, 1.0, 1.0)  # 9.8 forbids only json.dumps
+        state["current"] = "9.9"
+        for call in (lambda: json.dumps([1]), lambda: rgb_to_hsv(1, 0, 0)):
+            with pytest.raises(_forbid.ForbiddenCall, match="convert colours yourself"):
+                call()
+        state["current"] = "2.1"
+        assert json.dumps([1]) == "[1]"
+    finally:
+        _forbid.restore(state)
+    assert builtins.__import__ is real and json.dumps is dumps
+    assert sys.modules["colorsys"].rgb_to_hsv is not rgb_to_hsv  # the real one is back
