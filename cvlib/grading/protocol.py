@@ -207,11 +207,23 @@ def read_exact(fd: int, n: int, deadline_read=None) -> bytes:
 
 
 def read_frame(fd: int, max_bytes: int, deadline_read=None) -> tuple[dict, list[bytes]]:
-    """Read one frame; refuse frames larger than `max_bytes` (:class:`ProtocolError`)."""
-    (size,) = struct.unpack(">Q", read_exact(fd, 8, deadline_read))
+    """Read one frame; refuse frames larger than `max_bytes` (:class:`ProtocolError`).
+
+    The first read asks for up to 64 kB: the length and, for most messages, the whole frame
+    in one system call. Each side sends one frame and then waits for the answer, so whatever
+    comes beyond the announced length is refused."""
+    head = (deadline_read or os.read)(fd, 1 << 16)
+    if not head:
+        raise EOFError("the other side closed the connection")
+    if len(head) < 8:
+        head += read_exact(fd, 8 - len(head), deadline_read)
+    (size,) = struct.unpack(">Q", head[:8])
     if size > max_bytes:
         raise ProtocolError(f"a message of {size} bytes, more than the limit of {max_bytes}")
-    body = read_exact(fd, size, deadline_read)
+    if len(head) - 8 > size:
+        raise ProtocolError("more data than the message announced")
+    body = head[8:] if len(head) - 8 == size else \
+        head[8:] + read_exact(fd, size - (len(head) - 8), deadline_read)
     (hlen,) = struct.unpack(">I", body[:4])
     try:
         header = json.loads(body[4:4 + hlen].decode("utf-8"))

@@ -262,13 +262,14 @@ class Worker:
     def send(self, message: dict, blobs, deadline: float):
         view = memoryview(protocol.pack(message, blobs))
         while view:
+            try:  # (a message that fits the pipe is written at once, without waiting)
+                view = view[os.write(self.fds[0], view):]
+                continue
+            except BlockingIOError:
+                pass
             left = deadline - time.monotonic()
             if left <= 0 or not select.select([], [self.fds[0]], [], left)[1]:
                 raise _Timeout()
-            try:
-                view = view[os.write(self.fds[0], view):]
-            except BlockingIOError:
-                continue
 
     def receive(self, timeout: float):
         deadline = time.monotonic() + timeout
@@ -340,10 +341,12 @@ class Sandbox:
             self.worker.start()
         return self.worker
 
-    def _exchange(self, message: dict, blobs, timeout: float) -> tuple[Reply | None, dict, list]:
-        """Send and wait; a Reply on failure (timeout, crash), else (None, reply, blobs)."""
+    def _exchange(self, message: dict, blobs, timeout: float, w: Worker | None = None
+                  ) -> tuple[Reply | None, dict, list]:
+        """Send and wait (to `w`, a worker just found alive, or the current or a new one); a
+        Reply on failure (timeout, crash), else (None, reply, blobs)."""
         try:
-            w = self._worker()
+            w = w or self._worker()
         except RuntimeError as exc:
             return Reply(False, kind="start", message=str(exc)), {}, []
         start = time.monotonic()
@@ -394,10 +397,13 @@ class Sandbox:
     def _ensure_import(self, module: str, timeout: float) -> Reply | None:
         if module in self.import_errors:
             return self.import_errors[module]
-        w = self.worker
-        if w is not None and w.alive() and module in w.imported:
+        try:
+            w = self._worker()
+        except RuntimeError as exc:
+            return Reply(False, kind="start", message=str(exc))
+        if module in w.imported:
             return None
-        failure, reply, _ = self._exchange({"op": "import", "module": module}, [], timeout)
+        failure, reply, _ = self._exchange({"op": "import", "module": module}, [], timeout, w)
         if failure is None and reply.get("ok"):
             self.worker.imported.add(module)
             return None
@@ -442,7 +448,7 @@ class Sandbox:
         failure, reply, rblobs = self._exchange(
             {"op": "call", "module": module, "func": func, "args": header, "cpu": cpu,
              "exercise": self.exercise},
-            blobs, timeout)
+            blobs, timeout, self.worker)  # (alive: _ensure_import just looked)
         if failure is not None:
             return failure
         if reply.get("kind") == "memory":  # the worker's heap may be in a bad state: restart
