@@ -124,7 +124,8 @@ def _serve(conn, settings: dict):
         run(next_job, done, chapters=settings["chapters"], limits=settings["limits"],
             isolation=settings["isolation"], hidden=settings["hidden"],
             tests_dir=settings["tests_dir"], manifest=settings["manifest"],
-            exercises=assignment and assignment.exercises)
+            exercises=assignment and assignment.exercises,
+            finished=lambda: conn.send(("finished", None)))
     except integrity.Tampered as exc:
         conn.send(("tampered", str(exc)))
     except BaseException:  # noqa: BLE001 - the parent decides what to do
@@ -219,6 +220,7 @@ def _grade_taken(taken, out, jobs, chapters, limits, mode, visibility, progress,
                file=sys.stderr, dynamic_ncols=True)
     done: list[SubmissionResult] = []
     slots = [_Slot(ctx, settings) for _ in range(max(1, min(jobs, len(todo))))] if todo else []
+    finishing = []  # grading processes with nothing left but tearing down
     fatal = None
     # a grading process still busy with one submission this long after its budget (the
     # sandbox's own limits failed, or a hidden test hangs) is killed: that submission is
@@ -248,6 +250,9 @@ def _grade_taken(taken, out, jobs, chapters, limits, mode, visibility, progress,
                     done.append(SubmissionResult.from_dict(payload))
                     slot.job = None
                     bar.update(1)
+                elif kind == "finished":  # every file checked: the class files need not wait
+                    slots.remove(slot)
+                    finishing.append(slot)
                 elif kind == "tampered":
                     fatal = f"grading stopped: {payload}"  # trust nothing graded from now on
                     slots.remove(slot)
@@ -276,6 +281,10 @@ def _grade_taken(taken, out, jobs, chapters, limits, mode, visibility, progress,
         everyone = _with_earlier(done, taken, out) if only else done
         if everyone:
             _class_files(everyone, taken, out, assignment, log)
+        for s in finishing:
+            s.proc.join(timeout=10)
+            if s.proc.is_alive():
+                s.proc.kill()
     if fatal is not None:
         raise RuntimeError(fatal)
     return everyone

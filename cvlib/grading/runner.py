@@ -196,7 +196,8 @@ class GradingPlugin:
     """
 
     def __init__(self, next_job, done, limits: Limits, isolation: str, hidden=(),
-                 manifest=None, exercises=None, started=None, calibrate=None):
+                 manifest=None, exercises=None, started=None, calibrate=None, finished=None):
+        self.finished = finished  # called once every submission is graded and checked
         self.started = started  # when the first submission's budget began (default: its start)
         self.calibrate_from = calibrate  # the model solutions' folder (None: no scaled limits)
         self.reference_seconds: dict[str, float] = {}
@@ -254,6 +255,8 @@ class GradingPlugin:
                     raise
                 self.done(result)
             integrity.verify(self.manifest, "during grading")
+            if self.finished is not None:  # (what is left is tearing down)
+                self.finished()
         except integrity.Tampered as exc:
             self.fatal = exc
         finally:
@@ -370,7 +373,8 @@ def model_solutions(tests_dir=None) -> Path | None:
 
 
 def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: str = "full",
-        hidden=(), tests_dir=None, manifest=None, exercises=None, started=None) -> None:
+        hidden=(), tests_dir=None, manifest=None, exercises=None, started=None,
+        finished=None) -> None:
     """Grade every ``(student, path)`` that the iterator/callable `jobs` yields, in this process.
 
     `tests_dir` holds the hidden tests (default ``tests/exercises``); `hidden` lists paths the
@@ -380,7 +384,8 @@ def run(jobs, done, *, chapters=None, limits: Limits | None = None, isolation: s
     """
     next_job = jobs if callable(jobs) else (lambda it=iter(jobs): next(it, None))
     plugin = GradingPlugin(next_job, done, limits or Limits(), isolation, hidden, manifest,
-                           exercises, started, calibrate=model_solutions(tests_dir))
+                           exercises, started, calibrate=model_solutions(tests_dir),
+                           finished=finished)
     code = pytest.main(pytest_args(hidden_test_files(chapters, tests_dir)), plugins=[plugin])
     if plugin.fatal is not None:
         raise plugin.fatal
