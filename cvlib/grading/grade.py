@@ -11,6 +11,7 @@ which is recorded as "not graded" and the batch goes on.
 from __future__ import annotations
 
 import multiprocessing
+import os
 import re
 import shutil
 import sys
@@ -132,6 +133,11 @@ def _serve(conn, settings: dict):
         conn.send(("error", traceback.format_exc()))
     finally:
         conn.close()
+    # Everything is written, sent and cleaned up (the staging folder, the workers' template):
+    # skip the interpreter's teardown of numpy, scipy, scikit-image and pytest (0.4 s).
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 def not_graded(student: str, chapters, reason: str, tests_dir=None,
