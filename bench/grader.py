@@ -100,7 +100,10 @@ def _in_process_seconds(tmp: Path, chapter=None) -> float | None:
     args = ["-q", "-p", "no:cacheprovider", "-p", "no:nbval", str(target)]
     code = (f"import pytest, sys; pytest.main({args!r}); "
             f"sys.exit(pytest.main({args + [f'--junitxml={xml}']!r}))")
-    subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    # (one BLAS thread, as in the grader's processes: cvlib/grading/__init__.py)
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                   env=env)
     try:
         suite = ET.parse(xml).getroot()
         suite = suite if suite.tag == "testsuite" else suite.find("testsuite")

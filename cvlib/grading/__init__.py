@@ -14,3 +14,12 @@ at each isolation level.
 
 This package is the instructor's: ``cvlib release`` leaves it out of the students' copy.
 """
+import os as _os
+
+# One BLAS thread per grading process, as in each worker (staging.py): a batch runs about one
+# grading process per core, and OpenBLAS's threads on the hidden tests' small problems spin
+# against each other (3.7's reference minimiser: 0.83 s with two threads, 0.06 s with one).
+# Set before numpy is imported (``cvlib grade`` imports this package first); a batch's grading
+# processes inherit it.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    _os.environ.setdefault(_var, "1")
