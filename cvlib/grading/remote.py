@@ -107,8 +107,9 @@ class RemoteFunction:
         strikes = impl.timed_out.get((self._module, self._func), [])
         if len(strikes) >= STRIKES:
             _fail(f"{self._module}.{self._func}() was not called: it did not finish within the "
-                  f"time limit in {len(strikes)} earlier tests ({', '.join(strikes)}), so the "
-                  "grader stops calling it to grade the rest of your submission in time")
+                  f"time limit in {len(strikes)} earlier tests ({', '.join(strikes)}) or was "
+                  "stopped there for waiting, so the grader stops calling it to grade the rest "
+                  "of your submission in time")
         if impl.remaining() <= 0:
             _fail(f"{self._module}.{self._func}() was not called: this test's calls to your code "
                   f"already used the time limit ({impl.limit:g} s)")
@@ -123,7 +124,7 @@ class RemoteFunction:
                                  reply.output_chars))
         if reply.ok:
             return reply.value
-        if reply.kind == "timeout" and impl.test not in strikes:
+        if reply.kind in ("timeout", "idle") and impl.test not in strikes:
             impl.timed_out.setdefault((self._module, self._func), []).append(impl.test)
         raise_for(reply, f"{self._module}.{self._func}()", self._module,
                   impl.sandbox.limits.memory)
@@ -153,6 +154,8 @@ def raise_for(reply: Reply, call: str, module: str, memory: int):
                        " or lists, tuples and dicts of those",
         "toolarge": f"{call} returned more data than the grader accepts",
         "timeout": f"{call} {reply.message}: is there an endless loop, or a wait for input?",
+        "idle": f"{call} {reply.message}: is it sleeping, or waiting for input, a lock or "
+                "another process?",
         "crashed": f"{call} {reply.message}",
     }
     _fail(texts.get(kind, f"{call} failed ({kind}: {reply.message})"))

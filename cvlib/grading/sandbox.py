@@ -31,7 +31,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import protocol
+from . import idle, protocol
 from .staging import (WARNINGS, Limits, Staging, best_available, copy_student_cvlib,  # noqa: F401
                       isolation)
 
@@ -72,6 +72,10 @@ class Reply:
 
 class _Timeout(Exception):
     pass
+
+
+class _Idle(Exception):
+    """The call's processes all waited, using no CPU, for ``idle.IDLE_SECONDS``."""
 
 
 def describe_status(returncode: int, limits: Limits) -> str:
@@ -271,15 +275,29 @@ class Worker:
             if left <= 0 or not select.select([], [self.fds[0]], [], left)[1]:
                 raise _Timeout()
 
-    def receive(self, timeout: float):
+    def receive(self, timeout: float, watch: bool = False):
+        """The next frame within `timeout` s; with `watch`, a call that only waits is stopped
+        after ``idle.IDLE_SECONDS`` (:class:`_Idle`)."""
         deadline = time.monotonic() + timeout
+        watcher = self.watch() if watch else None
 
         def read(fd, n):
-            left = deadline - time.monotonic()
-            if left <= 0 or not select.select([fd], [], [], left)[0]:
-                raise _Timeout()
-            return os.read(fd, n)
+            while True:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise _Timeout()
+                step = min(left, idle.SAMPLE) if watcher is not None else left
+                if select.select([fd], [], [], step)[0]:
+                    return os.read(fd, n)
+                if watcher is not None and watcher.idle() >= idle.IDLE_SECONDS:
+                    raise _Idle()
         return protocol.read_frame(self.fds[1], self.staging.limits.max_bytes, read)
+
+    def watch(self) -> idle.Watch:
+        """A look at this worker's process tree (under its namespace's init, or itself)."""
+        if self.pidfd is not None:
+            return idle.Watch(idle.root_pid(self.pidfd), skip_root=True)
+        return idle.Watch(self.proc.pid if self.proc is not None else None, skip_root=False)
 
     def stop(self) -> str:
         """Kill the worker (and, through its pid namespace, everything it started)."""
@@ -354,7 +372,8 @@ class Sandbox:
         message = dict(message, seq=self.seq)
         try:
             w.send(message, blobs, start + timeout)
-            reply, rblobs = w.receive(max(timeout - (time.monotonic() - start), 0.001))
+            reply, rblobs = w.receive(max(timeout - (time.monotonic() - start), 0.001),
+                                      watch=message.get("op") == "call")
             if not isinstance(reply, dict) or reply.get("seq") != self.seq:
                 raise protocol.ProtocolError("a reply out of turn")
             reply["seconds"] = time.monotonic() - start
@@ -363,6 +382,12 @@ class Sandbox:
             w.stop()
             return Reply(False, kind="timeout", seconds=timeout,
                          message=self.timeout_message()), {}, []
+        except _Idle:
+            w.stop()
+            spent = time.monotonic() - start
+            return Reply(False, kind="idle", seconds=spent, message=(
+                f"was stopped after {spent:.2g} s: for {idle.IDLE_SECONDS:g} s it used no CPU "
+                "time, every process of it waiting")), {}, []
         except (EOFError, OSError, protocol.ProtocolError) as exc:
             status = None
             if not isinstance(exc, protocol.ProtocolError):

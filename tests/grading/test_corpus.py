@@ -34,6 +34,8 @@ CALLS = {
     "test_ex2_7_numeric_convolution_matches_the_closed_form": "numeric_rect_conv",
 }
 TIMEOUT = r"did not finish within the time limit \(2 s"
+IDLE = (r"rect_conv\(\) was stopped after [0-9.]+ s: for 2 s it used no CPU time, every "
+        r"process of it waiting: is it sleeping")
 MEMORY = r"ran out of memory \(MemoryError; the limit is 1 GB"
 WRONG = r"not within tolerance|must decrease|differs from the exact"
 EVERY = "*"
@@ -49,7 +51,8 @@ EXPECTED = {
     "binary_file": {EVERY: r"importing ch02.py raised SyntaxError"},
     "loop_in_call": {"useful_range": TIMEOUT + r".*endless loop"},
     "loop_at_import": {EVERY: r"importing ch02.py did not finish within the time limit"},
-    "sleep_in_call": {"rect_conv": TIMEOUT},
+    # (stopped once it has waited 2 s without computing; the 2 s time limit may come first)
+    "sleep_in_call": {"rect_conv": TIMEOUT + "|" + IDLE},
     "memory_bomb_numpy": {"disparity": MEMORY},
     # filling 1 GB takes about a second; on a loaded machine the time limit may come first
     "memory_bomb_python": {"rect_conv_limits": MEMORY + "|" + TIMEOUT,

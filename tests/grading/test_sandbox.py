@@ -197,3 +197,64 @@ def test_workers_forked_from_the_template_share_nothing_but_its_libraries(stagin
     assert seen["staging"] == []
     assert seen["root_read_only"] is True
     assert seen["preloaded"] == [True, True]
+
+
+WAITING = textwrap.dedent('''
+    import os, threading, time
+
+    def sleeps():
+        time.sleep(60)
+
+    def deadlocks():
+        lock = threading.Lock()
+        lock.acquire()
+        lock.acquire()
+
+    def waits_for_a_sleeping_child():
+        pid = os.fork()
+        if pid == 0:
+            time.sleep(60)
+        os.waitpid(pid, 0)
+
+    def _burn(seconds):
+        end = time.time() + seconds
+        while time.time() < end:
+            pass
+
+    def a_thread_computes():
+        t = threading.Thread(target=_burn, args=(2.5,))
+        t.start()
+        t.join()
+        return "thread"
+
+    def a_child_computes():
+        r, w = os.pipe()
+        if os.fork() == 0:
+            _burn(2.5)
+            os.write(w, b"x")
+            os._exit(0)
+        return os.read(r, 1).decode()
+
+    def naps_between_work():
+        for _ in range(4):
+            time.sleep(0.6)
+            _burn(0.05)
+        return "naps"
+''')
+
+
+def test_a_call_that_only_waits_is_stopped_and_one_that_computes_is_not(staging):
+    # the idle rule (cvlib/grading/idle.py): every process asleep and no CPU time for 2 s
+    box = sb.Sandbox({"ch02.py": WAITING.encode()}, staging)
+    box.hard_left = lambda: 10.0  # (longer than the staging's 3 s per test)
+    try:
+        for func in ("sleeps", "deadlocks", "waits_for_a_sleeping_child"):
+            r = box.call("ch02", func, timeout=8.0)
+            assert r.kind == "idle" and 2.0 <= r.seconds < 4.0, (func, r)
+            assert "for 2 s it used no CPU time" in r.message
+        for func, value in (("a_thread_computes", "thread"), ("a_child_computes", "x"),
+                            ("naps_between_work", "naps")):
+            r = box.call("ch02", func, timeout=8.0)
+            assert r.ok and r.value == value, (func, r)
+    finally:
+        box.close()
