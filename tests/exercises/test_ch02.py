@@ -313,29 +313,52 @@ def test_ex2_4_the_graphical_answer(impl):
 # Exercise 2.5 - a hexagonally band-limited spectrum
 # ---------------------------------------------------------------------------------------------
 
-def _hexagon_mask(u, v, rho):
-    """Strictly inside the regular hexagon of circumradius rho with vertices at 0, 60, ... deg."""
-    h = np.sqrt(3) / 2 * rho
-    return (np.abs(v) < h) & (np.sqrt(3) * np.abs(u) + np.abs(v) < np.sqrt(3) * rho)
+def _hexagon(rho, du=0.0, dv=0.0):
+    """The corners (u, v) of that hexagon, shifted by (du, dv), counter-clockwise."""
+    return [(du + rho * np.cos(k * np.pi / 3), dv + rho * np.sin(k * np.pi / 3)) for k in range(6)]
+
+
+def _clip(poly, a, b):
+    """The part of convex polygon `poly` left of the directed line a -> b (Sutherland-Hodgman)."""
+    def side(p):
+        return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+    out = []
+    for p, q in zip(poly, poly[1:] + poly[:1]):
+        sp, sq = side(p), side(q)
+        if sp >= 0:
+            out.append(p)
+        if sp * sq < 0:
+            t = sp / (sp - sq)
+            out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+    return out
+
+
+def _area(poly):
+    return 0.5 * abs(sum(p[0] * q[1] - q[0] * p[1] for p, q in zip(poly, poly[1:] + poly[:1])))
 
 
 @reference
-def _overlap_area(t1, t2, rho, n=1001):
-    """Area where the hexagon meets one of its replicas shifted by small lattice combinations.
+def _overlap_area(t1, t2, rho):
+    """Area where the hexagon meets one of its replicas shifted by small lattice combinations,
+    exactly (each replica clips the hexagon; replicas that only touch it add nothing).
 
     Only shifts shorter than 2 rho can overlap (both hexagons lie strictly inside their
     circumcircles of radius rho), so the others are skipped. `t1`, `t2` are tuples of floats.
     """
-    u, v = np.meshgrid(np.linspace(-1.2 * rho, 1.2 * rho, n), np.linspace(-1.2 * rho, 1.2 * rho, n))
-    cell = (2.4 * rho / (n - 1)) ** 2
-    base = _hexagon_mask(u, v, rho)
+    base = _hexagon(rho)
     area = 0.0
     for a in range(-2, 3):
         for b in range(-2, 3):
             s = a * np.asarray(t1) + b * np.asarray(t2)
             if a == b == 0 or not np.hypot(*s) < 2 * rho:
                 continue
-            area += np.count_nonzero(base & _hexagon_mask(u - s[0], v - s[1], rho)) * cell
+            other = _hexagon(rho, *s)
+            piece = base
+            for p, q in zip(other, other[1:] + other[:1]):
+                piece = _clip(piece, p, q)
+                if not piece:
+                    break
+            area += _area(piece) if len(piece) >= 3 else 0.0
     return area
 
 
