@@ -359,7 +359,8 @@ def _slanted_grass(slant):
     """Grass on a plane slanted by `slant` degrees, where it is valid, and the rows measured."""
     n = cvlib.texture.normal_from_slant_tilt(np.radians(slant), -np.pi / 2)
     img = cvlib.texture.warp_to_plane(_grass().copy(), n, 300.0, (256, 256))
-    valid = ndi.binary_erosion(img > 0, np.ones((33, 33)))
+    # (eroding by the 33 x 33 square, as two 33-long lines: the same mask, 15x faster)
+    valid = ndi.binary_erosion(ndi.binary_erosion(img > 0, np.ones((33, 1))), np.ones((1, 33)))
     return img, valid, tuple(r for r in range(256) if valid[r].mean() > 0.5)
 
 
@@ -390,26 +391,42 @@ def _scale_reference(f, window):
     return np.sqrt(var / g2)
 
 
-@pytest.mark.points(3)
-def test_ex6_5_the_scale_map_at_ordinary_inputs(impl):
+@reference
+def _scale_cases():
+    """Three smooth random textures, their windows and reference scale maps (once per grading
+    process)."""
     rng = np.random.default_rng(65)
+    cases = []
     for shape, sigma, window in [((48, 60), 1.5, 9), ((40, 40), (1.0, 3.0), 7),
                                  ((80, 72), 2.0, 31)]:
         f = ndi.gaussian_filter(rng.normal(size=shape), sigma) + np.linspace(0, 1, shape[1])
+        cases.append((shape, window, f, _scale_reference(f, window)))
+    return tuple(cases)
+
+
+@pytest.mark.points(3)
+def test_ex6_5_the_scale_map_at_ordinary_inputs(impl):
+    for shape, window, f, expected in _scale_cases():
         args = (f.copy(), window) if window != 31 else (f.copy(),)
         m = array(impl.ch06.local_scale_map(*args), f"local_scale_map of a {shape} texture",
                   shape=shape)
         h = window // 2
-        close(m[h:shape[0] - h, h:shape[1] - h], _scale_reference(f, window),
+        close(m[h:shape[0] - h, h:shape[1] - h], expected,
               f"local_scale_map of a smooth random {shape[0]} x {shape[1]} texture with window "
               f"{window}, away from the border", rtol=2e-3)
 
 
+@reference
+def _grass_and_magnified():
+    g = _grass()[:256, :256].copy()
+    return g, ndi.zoom(g, 2, order=1)
+
+
 @pytest.mark.points(1)
 def test_ex6_5_scale_follows_magnification(impl):
-    g = _grass()[:256, :256].copy()
-    m1 = np.asarray(impl.ch06.local_scale_map(g), float)
-    m2 = np.asarray(impl.ch06.local_scale_map(ndi.zoom(g, 2, order=1)), float)
+    g, zoomed = _grass_and_magnified()
+    m1 = np.asarray(impl.ch06.local_scale_map(g.copy()), float)
+    m2 = np.asarray(impl.ch06.local_scale_map(zoomed.copy()), float)
     ratio = np.median(m2[64:448, 64:448]) / np.median(m1[32:224, 32:224])
     if not 1.4 <= ratio <= 2.6:
         _fail("magnifying the texture 2x should roughly double the local scale")
