@@ -192,21 +192,29 @@ def _island():
     return lab
 
 
+@reference
+def _crack_case(seed):
+    """Voronoi partition `seed`, a random image on it, and its perimeters, common boundaries and
+    (non-zero) weak counts by brute force, as sorted (key, value) tuples: once per process."""
+    lab = _voronoi(seed)
+    f = np.random.default_rng(seed).random(lab.shape)
+    common, weak = _pairs(lab, f, 0.5)
+    return (lab, f, tuple(sorted(_perimeters(lab).items())), tuple(sorted(common.items())),
+            tuple(sorted((k, v) for k, v in weak.items() if v)))
+
+
 @pytest.mark.points(3)
 def test_ex5_2_crack_statistics(impl):
     for seed in range(4):
-        lab = _voronoi(seed)
-        f = np.random.default_rng(seed).random(lab.shape)
-        got = impl.ch05.crack_statistics(lab, f, 0.5)
+        lab, f, perimeters, common, weak = _crack_case(seed)
+        got = impl.ch05.crack_statistics(lab.copy(), f.copy(), 0.5)
         if not isinstance(got, dict) or not {"perimeters", "common", "weak"} <= set(got):
             fail("crack_statistics must return a dict with 'perimeters', 'common' and "
                         "'weak'")
-        common, weak = _pairs(lab, f, 0.5)
         case = f"crack_statistics on a Voronoi partition (seed {seed})"
-        equal(_dict(got["perimeters"], case), _perimeters(lab), case + ", perimeters")
-        equal(_dict(got["common"], case), common, case + ", common boundaries")
-        equal({k: v for k, v in _dict(got["weak"], case).items() if v}, {k: v for k, v in
-                                                                        weak.items() if v},
+        equal(_dict(got["perimeters"], case), dict(perimeters), case + ", perimeters")
+        equal(_dict(got["common"], case), dict(common), case + ", common boundaries")
+        equal({k: v for k, v in _dict(got["weak"], case).items() if v}, dict(weak),
               case + ", weak counts")
 
 
@@ -453,11 +461,18 @@ def _rag_sets(lab):
     return {int(n): {int(m) for m in g[n]} for n in g.nodes}
 
 
+@reference
+def _voronoi_neighbours(seed):
+    """Voronoi partition `seed` and its regions' neighbours from scikit-image's RAG (once)."""
+    lab = _voronoi(seed)
+    return lab, tuple(sorted((k, frozenset(v)) for k, v in _rag_sets(lab).items()))
+
+
 @pytest.mark.points(1)
 def test_ex5_4_neighbour_lists(impl):
-    lab = _voronoi(0)
-    got = _dict(impl.ch05.neighbour_lists(lab), "neighbour_lists")
-    equal({k: set(map(int, v)) for k, v in got.items()}, _rag_sets(lab),
+    lab, neighbours = _voronoi_neighbours(0)
+    got = _dict(impl.ch05.neighbour_lists(lab.copy()), "neighbour_lists")
+    equal({k: set(map(int, v)) for k, v in got.items()}, {k: set(v) for k, v in neighbours},
           "neighbour_lists on a Voronoi partition")
 
 
