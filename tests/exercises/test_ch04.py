@@ -361,17 +361,18 @@ def _rendered_ellipse(r0, c0, a0, b0, deg):
 
 
 @pytest.mark.points(4)
-@pytest.mark.parametrize("r0, c0, a0, b0, deg, step", [(70, 80, 35, 20, 30, 3),
-                                                      (85, 70, 30, 16, 124, 4)],
+@pytest.mark.parametrize("r0, c0, a0, b0, deg, start, step", [(70, 80, 35, 20, 30, 0, 6),
+                                                             (85, 70, 30, 16, 124, 4, 8)],
                          ids=["first", "second"])
-def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
+def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, start, step):
     shape, pts, phi_e, model_centre = _rendered_ellipse(r0, c0, a0, b0, deg)
     case = "a rendered rotated ellipse"
-    # 4000 pairs: enough for the right bin to win by far (checked for 20 seeds of the pair
-    # sampling), and a fifth of the votes
+    # the true orientation is one of the trial angles (the second grid does not start at 0), so
+    # the right bin wins by far with 1500 pairs (checked for 20 seeds of the pair sampling, as
+    # with 1000) and is the only one within 0.75 steps
     out = array(impl.ch04.hough_ellipse_rotated(pts.copy(), phi_e.copy(),
-                                                np.deg2rad(np.arange(0, 180, step)), shape,
-                                                (25, 45), (12, 30), max_pairs=4000),
+                                                np.deg2rad(np.arange(start, 180, step)), shape,
+                                                (25, 45), (12, 30), max_pairs=1500),
                 case, shape=(5,))
     row0, col0, a, b, theta = out
     if np.hypot(row0 - r0, col0 - c0) > 1.5 or np.hypot(row0 - model_centre[1], col0 - model_centre[0]) > 1.5:
@@ -383,8 +384,8 @@ def test_ex4_5_rotated_ellipse_in_an_image(impl, r0, c0, a0, b0, deg, step):
         _fail(f"{case}: theta must be canonical, in [0, pi)" +
               (f"; {_SENTENCES['degrees where radians are expected']}" if in_degrees else ""))
     err = abs((np.degrees(theta) - deg + 90) % 180 - 90)
-    if err > 1.5 * step:
-        _fail(f"{case}: the orientation is more than 1.5 orientation steps off (mod 180)")
+    if err > 0.75 * step:
+        _fail(f"{case}: the orientation is not the trial angle nearest the ellipse's (mod 180)")
 
 
 # --- Exercise 4.6 -------------------------------------------------------------------------------------
