@@ -460,7 +460,9 @@ def _single_level_error(u=4.0, v=-3.0):
 def test_ex3_5_pyramid_recovers_a_large_motion(impl, motion):
     mu, mv = motion
     f0, f1 = (a.copy() for a in _big_motion(mu, mv))
-    result = impl.ch03.horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=100)
+    # 40 sweeps per level (was 100): the pyramid's flow is as good, and a flow not doubled at
+    # the finer level no longer converges back to the motion within 10%
+    result = impl.ch03.horn_schunck_pyramid(f0, f1, levels=3, lam=0.1, n_iter=40)
     case = "coarse-to-fine flow of a texture moving by several pixels"
     u = array(result[0], case + ", u", shape=(_BIG, _BIG))
     v = array(result[1], case + ", v", shape=(_BIG, _BIG))
@@ -478,7 +480,8 @@ def test_ex3_5_pyramid_recovers_a_large_motion(impl, motion):
 def test_ex3_5_one_level_is_plain_horn_schunck_on_small_motion(impl):
     frames = cvlib.data.translating_pattern(shape=(48, 56), n_frames=2, velocity=(0.3, 0.2),
                                             kind="texture")    # not square: rows and columns
-    u, v = impl.ch03.horn_schunck_pyramid(frames[0], frames[1], levels=1, lam=0.05, n_iter=400)
+    # 200 sweeps: converged (the same mean flow as 400)
+    u, v = impl.ch03.horn_schunck_pyramid(frames[0], frames[1], levels=1, lam=0.05, n_iter=200)
     inner = (slice(8, -8), slice(8, -8))
     close(np.asarray(u)[inner].mean(), 0.3, "one level, a small motion, mean u", rtol=0.1)
     close(np.asarray(v)[inner].mean(), 0.2, "one level, a small motion, mean v", rtol=0.1)
