@@ -417,6 +417,22 @@ def test_ex5_3_counts_with_plateaus_and_modes_at_the_ends(impl):
     above. Where the higher ground lies beyond an end, two readings of the prominence are
     accepted: the side gives no base (the minimum beyond the end), or its base is the lowest bin
     up to the end (scipy's); a mode in an end bin has no base on the outer side in both."""
+    for counts, prom, name, floor_reading, scipy_reading in _plateau_cases():
+        h = counts.astype(float)
+        case = f"{name}, no smoothing, min_prominence={prom}"
+        peaks, valleys = _modes(impl, counts.copy(), case, smooth_sigma=0, min_prominence=prom)
+        if not (_on_plateaus(peaks, floor_reading) or _on_plateaus(peaks, scipy_reading)):
+            fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
+        equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
+        for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
+            if not (p <= v <= q and h[v] == h[p:q + 1].min()):
+                fail(case + ": a valley is not a lowest bin between its two peaks")
+
+
+@reference
+def _plateau_cases():
+    """(counts, min_prominence, name, the floor reading's plateaus, scipy's) of the test above:
+    built once per grading process."""
     cases = [(_counts(seed), prom, f"random bin counts of {len(_counts(seed))} bins (seed "
               f"{seed})") for seed in range(12) for prom in (0.0, 0.05, 0.2)]
     # made by hand: the two readings differ at two peaks, one beyond each end; a flat mode in
@@ -425,19 +441,14 @@ def test_ex5_3_counts_with_plateaus_and_modes_at_the_ends(impl):
               (np.array([0, 2, 5, 3, 1, 4, 8, 8]), 0.1, "a histogram of 8 bins"),
               (np.r_[np.zeros(20, int), 1, np.zeros(10, int), 1, 1, np.zeros(15, int)], 0.02,
                "a histogram of 48 bins")]
+    out = []
     for counts, prom, name in cases:
         h = counts.astype(float)
-        case = f"{name}, no smoothing, min_prominence={prom}"
-        peaks, valleys = _modes(impl, counts.copy(), case, smooth_sigma=0, min_prominence=prom)
         floor_reading = _plateaus(h, prom, True)
         at_ends = [(a, b) for a, b in floor_reading if a == 0 or b == len(h) - 1]
         scipy_reading = sorted(set(_plateaus(h, prom, False)) | set(at_ends))
-        if not (_on_plateaus(peaks, floor_reading) or _on_plateaus(peaks, scipy_reading)):
-            fail(case + ": the peaks (ascending, one bin of each flat top) are not right")
-        equal(len(valleys), max(len(peaks) - 1, 0), case + ": number of valleys")
-        for p, q, v in zip(peaks[:-1], peaks[1:], valleys):
-            if not (p <= v <= q and h[v] == h[p:q + 1].min()):
-                fail(case + ": a valley is not a lowest bin between its two peaks")
+        out.append((counts, prom, name, tuple(floor_reading), tuple(scipy_reading)))
+    return tuple(out)
 
 
 def _on_plateaus(peaks, plateaus):

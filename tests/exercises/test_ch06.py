@@ -601,20 +601,38 @@ def test_ex6_7_rectify_plane_at_ordinary_inputs(impl):
               f"{tilt} degrees, focal {focal}, zoom {zoom}", rtol=1e-6, scale=1.0)
 
 
+def _blob_areas_and_axis_ratios(binary, margin):
+    """Area and minor/major axis ratio of the 8-connected blobs of `binary` that lie more than
+    `margin` pixels inside it, from the moments of each blob (the values of skimage's
+    regionprops ``area`` and ``axis_minor_length / axis_major_length``, without its per-region
+    Python loop)."""
+    lab, n = ndi.label(binary, structure=np.ones((3, 3)))
+    flat = lab.ravel()
+    area = np.bincount(flat, minlength=n + 1)[1:]
+    inside = np.array([b[0].start > margin and b[1].start > margin
+                       and b[0].stop < binary.shape[0] - margin
+                       and b[1].stop < binary.shape[1] - margin for b in ndi.find_objects(lab)],
+                      bool).reshape(-1)
+    r, c = (x.ravel().astype(float) for x in np.indices(binary.shape))
+    mean = lambda w: np.bincount(flat, weights=w, minlength=n + 1)[1:] / area
+    mr, mc = mean(r), mean(c)
+    vrr, vcc, vrc = mean(r * r) - mr ** 2, mean(c * c) - mc ** 2, mean(r * c) - mr * mc
+    half, dev = (vrr + vcc) / 2, np.hypot((vrr - vcc) / 2, vrc)   # the covariance's eigenvalues
+    ratio = np.sqrt(np.maximum(half - dev, 0) / np.maximum(half + dev, 1e-12))
+    return area[inside], ratio[inside]
+
+
 @pytest.mark.points(2)
 def test_ex6_7_rectified_texels_are_equal_circles(impl):
-    from skimage.measure import label, regionprops
     for slant in (50, 60):
         img, normal, focal = _perspective_texels(slant)
         rect = array(impl.ch06.rectify_plane(img.copy(), normal.copy(), focal, (400, 400), 1.4),
                      f"the rectified image (slant {slant})", shape=(400, 400))
-        whole = [b for b in regionprops(label(rect > 0.5))
-                 if b.area > 30 and 2 < b.bbox[0] and 2 < b.bbox[1] and b.bbox[2] < 398
-                 and b.bbox[3] < 398]
-        if len(whole) < 50:
+        areas, ratio = _blob_areas_and_axis_ratios(rect > 0.5, 2)
+        whole = areas > 30
+        areas, ratio = areas[whole], ratio[whole]
+        if len(areas) < 50:
             _fail(f"slant {slant}: fewer than 50 whole texels in the rectified view")
-        areas = np.array([b.area for b in whole])
-        ratio = np.array([b.axis_minor_length / b.axis_major_length for b in whole])
         if not (areas.std() / areas.mean() < 0.05 and ratio.mean() > 0.95 and ratio.min() > 0.88):
             _fail(f"slant {slant}: the rectified texels are not equal circles (area spread, "
                   "or axis ratio)")
