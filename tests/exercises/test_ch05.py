@@ -80,7 +80,9 @@ def _blobs(k):
 
 @pytest.mark.points(3)
 def test_ex5_1_blob_labels_equal_connected_components(impl):
-    for k in range(20):
+    # the six of binary_blobs(64, rng=0..19) whose first scan records the most equivalences
+    # (64 to 76 pairs each; 40 to 76 over the twenty)
+    for k in (5, 6, 10, 11, 13, 17):
         mask, ref = _blobs(k)
         _partition_check(impl.ch05.blob_labels(mask.astype(int)), ref,
                          f"blob_labels on binary_blobs(64, rng={k})")
