@@ -641,14 +641,14 @@ def test_ex6_7_rectified_texels_are_equal_circles(impl):
 # --- Exercise 6.8 ---
 
 def _stripes():
-    left = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=0.0)
-    right = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=np.pi / 2)
+    left = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    right = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
     return np.hstack([left, right])
 
 
 @pytest.mark.points(1)
 def test_ex6_8_separates_two_stripe_textures(impl):
-    lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(256, 256),
+    lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(128, 256),
                 dtype_kind="iu", why="integer region labels")
     counts = np.bincount(lab.ravel())
     big = np.argsort(counts)[::-1][:2]
@@ -661,7 +661,7 @@ def test_ex6_8_separates_two_stripe_textures(impl):
     if left_label == right_label:
         _fail("the two textures ended up in the same region")
     pred = np.where(lab == left_label, 0, np.where(lab == right_label, 1, -1))
-    truth = (cols >= 128).astype(int)[None, :].repeat(256, axis=0)
+    truth = (cols >= 128).astype(int)[None, :].repeat(128, axis=0)
     if np.mean(pred[:, keep] == truth[:, keep]) < 0.95:
         _fail("fewer than 95% of the pixels away from the boundary are in their texture's region")
 
@@ -669,10 +669,10 @@ def test_ex6_8_separates_two_stripe_textures(impl):
 @reference
 def _stripe_shapes(kind):
     """Vertical stripes inside a disc (off centre) or a top band, horizontal ones around."""
-    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
-    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
-    r, c = np.indices((256, 256))
-    inside = (r - 150) ** 2 + (c - 100) ** 2 < 70 ** 2 if kind == "disc" else r < 96
+    a = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
+    r, c = np.indices((128, 128))
+    inside = (r - 75) ** 2 + (c - 50) ** 2 < 35 ** 2 if kind == "disc" else r < 48
     return np.where(inside, b, a), inside.astype(int) + 1
 
 
@@ -682,7 +682,7 @@ def test_ex6_8_region_of_any_shape(impl, kind):
     from skimage.metrics import adapted_rand_error
     f, truth = _stripe_shapes(kind)
     if kind == "band":       # not a whole number of blocks: the last pixels take a block's label
-        f, truth = f[:250, :251], truth[:250, :251]
+        f, truth = f[:122, :123], truth[:122, :123]
     lab = array(impl.ch06.texture_region_grow(f.copy()), "labels", shape=f.shape,
                 dtype_kind="iu", why="integer region labels")
     err = adapted_rand_error(truth, lab)[0]
@@ -723,9 +723,9 @@ def test_ex6_8_four_natural_textures(impl):
 def _small_patch_scene():
     """Horizontal stripes with a small square patch of vertical ones: growing fragments the
     blocks around the patch (their Laws energies mix both textures) into small regions."""
-    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
-    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
-    inside = np.zeros((256, 256), bool)
+    a = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
+    inside = np.zeros((128, 128), bool)
     inside[40:64, 64:88] = True
     return np.where(inside, b, a)
 
@@ -736,7 +736,7 @@ def test_ex6_8_small_regions_are_merged(impl):
     # image is a whole number of blocks, so a region's size is exact), at two min_size values.
     for min_size in (1024, 512):
         lab = array(impl.ch06.texture_region_grow(_small_patch_scene().copy(), min_size=min_size),
-                    "labels", shape=(256, 256), dtype_kind="iu", why="integer region labels")
+                    "labels", shape=(128, 128), dtype_kind="iu", why="integer region labels")
         _, counts = np.unique(lab, return_counts=True)
         if len(counts) > 1 and counts.min() < min_size:
             _fail(f"min_size={min_size}, stripes with a small patch of another orientation: "
