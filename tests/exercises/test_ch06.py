@@ -304,7 +304,7 @@ def _checked_texel_scene(seed, contrast, inverted=False):
 @pytest.mark.points(4)
 @pytest.mark.parametrize("contrast", [1.0, 0.3])
 def test_ex6_4_ght_finds_every_texel(impl, contrast):
-    for seed in range(4):
+    for seed in (1, 2):        # two of the four jittered grids; the dark-copy test has 0 and 3
         f, template, centres = _checked_texel_scene(seed, contrast)
         got = np.asarray(impl.ch06.detect_texels_ght(f.copy(), template.copy()), float)
         if got.ndim != 2 or got.shape[1] != 2:
