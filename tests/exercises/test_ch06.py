@@ -304,7 +304,7 @@ def _checked_texel_scene(seed, contrast, inverted=False):
 @pytest.mark.points(4)
 @pytest.mark.parametrize("contrast", [1.0, 0.3])
 def test_ex6_4_ght_finds_every_texel(impl, contrast):
-    for seed in range(4):
+    for seed in (1, 2):        # two of the four jittered grids; the dark-copy test has 0 and 3
         f, template, centres = _checked_texel_scene(seed, contrast)
         got = np.asarray(impl.ch06.detect_texels_ght(f.copy(), template.copy()), float)
         if got.ndim != 2 or got.shape[1] != 2:
@@ -618,20 +618,38 @@ def test_ex6_7_rectify_plane_at_ordinary_inputs(impl):
               f"{tilt} degrees, focal {focal}, zoom {zoom}", rtol=1e-6, scale=1.0)
 
 
+def _blob_areas_and_axis_ratios(binary, margin):
+    """Area and minor/major axis ratio of the 8-connected blobs of `binary` that lie more than
+    `margin` pixels inside it, from the moments of each blob (the values of skimage's
+    regionprops ``area`` and ``axis_minor_length / axis_major_length``, without its per-region
+    Python loop)."""
+    lab, n = ndi.label(binary, structure=np.ones((3, 3)))
+    flat = lab.ravel()
+    area = np.bincount(flat, minlength=n + 1)[1:]
+    inside = np.array([b[0].start > margin and b[1].start > margin
+                       and b[0].stop < binary.shape[0] - margin
+                       and b[1].stop < binary.shape[1] - margin for b in ndi.find_objects(lab)],
+                      bool).reshape(-1)
+    r, c = (x.ravel().astype(float) for x in np.indices(binary.shape))
+    mean = lambda w: np.bincount(flat, weights=w, minlength=n + 1)[1:] / area
+    mr, mc = mean(r), mean(c)
+    vrr, vcc, vrc = mean(r * r) - mr ** 2, mean(c * c) - mc ** 2, mean(r * c) - mr * mc
+    half, dev = (vrr + vcc) / 2, np.hypot((vrr - vcc) / 2, vrc)   # the covariance's eigenvalues
+    ratio = np.sqrt(np.maximum(half - dev, 0) / np.maximum(half + dev, 1e-12))
+    return area[inside], ratio[inside]
+
+
 @pytest.mark.points(2)
 def test_ex6_7_rectified_texels_are_equal_circles(impl):
-    from skimage.measure import label, regionprops
     for slant in (50, 60):
         img, normal, focal = _perspective_texels(slant)
         rect = array(impl.ch06.rectify_plane(img.copy(), normal.copy(), focal, (400, 400), 1.4),
                      f"the rectified image (slant {slant})", shape=(400, 400))
-        whole = [b for b in regionprops(label(rect > 0.5))
-                 if b.area > 30 and 2 < b.bbox[0] and 2 < b.bbox[1] and b.bbox[2] < 398
-                 and b.bbox[3] < 398]
-        if len(whole) < 50:
+        areas, ratio = _blob_areas_and_axis_ratios(rect > 0.5, 2)
+        whole = areas > 30
+        areas, ratio = areas[whole], ratio[whole]
+        if len(areas) < 50:
             _fail(f"slant {slant}: fewer than 50 whole texels in the rectified view")
-        areas = np.array([b.area for b in whole])
-        ratio = np.array([b.axis_minor_length / b.axis_major_length for b in whole])
         if not (areas.std() / areas.mean() < 0.05 and ratio.mean() > 0.95 and ratio.min() > 0.88):
             _fail(f"slant {slant}: the rectified texels are not equal circles (area spread, "
                   "or axis ratio)")
@@ -640,14 +658,14 @@ def test_ex6_7_rectified_texels_are_equal_circles(impl):
 # --- Exercise 6.8 ---
 
 def _stripes():
-    left = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=0.0)
-    right = cvlib.data.oriented_stripes(shape=(256, 128), period=8, angle=np.pi / 2)
+    left = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    right = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
     return np.hstack([left, right])
 
 
 @pytest.mark.points(1)
 def test_ex6_8_separates_two_stripe_textures(impl):
-    lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(256, 256),
+    lab = array(impl.ch06.texture_region_grow(_stripes()), "labels", shape=(128, 256),
                 dtype_kind="iu", why="integer region labels")
     counts = np.bincount(lab.ravel())
     big = np.argsort(counts)[::-1][:2]
@@ -660,7 +678,7 @@ def test_ex6_8_separates_two_stripe_textures(impl):
     if left_label == right_label:
         _fail("the two textures ended up in the same region")
     pred = np.where(lab == left_label, 0, np.where(lab == right_label, 1, -1))
-    truth = (cols >= 128).astype(int)[None, :].repeat(256, axis=0)
+    truth = (cols >= 128).astype(int)[None, :].repeat(128, axis=0)
     if np.mean(pred[:, keep] == truth[:, keep]) < 0.95:
         _fail("fewer than 95% of the pixels away from the boundary are in their texture's region")
 
@@ -668,10 +686,10 @@ def test_ex6_8_separates_two_stripe_textures(impl):
 @reference
 def _stripe_shapes(kind):
     """Vertical stripes inside a disc (off centre) or a top band, horizontal ones around."""
-    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
-    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
-    r, c = np.indices((256, 256))
-    inside = (r - 150) ** 2 + (c - 100) ** 2 < 70 ** 2 if kind == "disc" else r < 96
+    a = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
+    r, c = np.indices((128, 128))
+    inside = (r - 75) ** 2 + (c - 50) ** 2 < 35 ** 2 if kind == "disc" else r < 48
     return np.where(inside, b, a), inside.astype(int) + 1
 
 
@@ -681,7 +699,7 @@ def test_ex6_8_region_of_any_shape(impl, kind):
     from skimage.metrics import adapted_rand_error
     f, truth = _stripe_shapes(kind)
     if kind == "band":       # not a whole number of blocks: the last pixels take a block's label
-        f, truth = f[:250, :251], truth[:250, :251]
+        f, truth = f[:122, :123], truth[:122, :123]
     lab = array(impl.ch06.texture_region_grow(f.copy()), "labels", shape=f.shape,
                 dtype_kind="iu", why="integer region labels")
     err = adapted_rand_error(truth, lab)[0]
@@ -722,9 +740,9 @@ def test_ex6_8_four_natural_textures(impl):
 def _small_patch_scene():
     """Horizontal stripes with a small square patch of vertical ones: growing fragments the
     blocks around the patch (their Laws energies mix both textures) into small regions."""
-    a = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=0.0)
-    b = cvlib.data.oriented_stripes(shape=(256, 256), period=8, angle=np.pi / 2)
-    inside = np.zeros((256, 256), bool)
+    a = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=0.0)
+    b = cvlib.data.oriented_stripes(shape=(128, 128), period=8, angle=np.pi / 2)
+    inside = np.zeros((128, 128), bool)
     inside[40:64, 64:88] = True
     return np.where(inside, b, a)
 
@@ -735,7 +753,7 @@ def test_ex6_8_small_regions_are_merged(impl):
     # image is a whole number of blocks, so a region's size is exact), at two min_size values.
     for min_size in (1024, 512):
         lab = array(impl.ch06.texture_region_grow(_small_patch_scene().copy(), min_size=min_size),
-                    "labels", shape=(256, 256), dtype_kind="iu", why="integer region labels")
+                    "labels", shape=(128, 128), dtype_kind="iu", why="integer region labels")
         _, counts = np.unique(lab, return_counts=True)
         if len(counts) > 1 and counts.min() < min_size:
             _fail(f"min_size={min_size}, stripes with a small patch of another orientation: "
