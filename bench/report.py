@@ -205,39 +205,42 @@ def _grader(result) -> list[str]:
     if not lines and result.get("grader_chapters"):
         lines = ["", "## Grader"]
     whole = result.get("grader")
-    if whole and whole["per_minute"] < GRADER_TARGET:
-        lines += ["", GRADER_BELOW_TARGET]
+    if whole:
+        below = (f"Below the target of {GRADER_TARGET:g} a minute. "
+                 if whole["per_minute"] < GRADER_TARGET else "")
+        lines += ["", below + GRADER_NOTE]
     for ch, g in sorted((result.get("grader_chapters") or {}).items()):
         lines += _grader_run(g, f"### Grading one chapter (Chapter {ch})",
                              f" --chapters {ch}")
     return lines
 
 
-# Why the whole-book rate is below its target, as measured on 2026-12-23 (2 cores, shared).
-GRADER_BELOW_TARGET = (
-    "Why the whole-book rate is below the target (measured 2026-12-24 00:08, load average 1.0-"
-    "2.0, nothing else running on the 2-core machine): "
-    "(1) This wave: workers are forked from a warm template per grading process (numpy, scipy, "
-    "scikit-image and the student cvlib imported once; a worker starts in ~40 ms instead of "
-    "~0.15 s plus 0.2-0.8 s of imports for each chapter's first test); a test's limit is 20x "
-    "the model solution's time in it, at least 5 s, at most --time, where the solutions are at "
-    "hand (the old 25 s hostile case was loop_in_call waiting out 2 x 10 s); and the hidden "
-    "tests make 730 calls into a submission instead of 1379 and take 1.36 s in-process instead "
-    "of 1.9-2.1 s (fewer cases where the rest only added round trips, e.g. 5.2's closed-form "
-    "bound on 27 of 335 cases and 3.7's descent on 30 steps with a stricter energy test; scenes "
-    "and references memoised per grading process), with the same mutation kill counts and the "
-    "same wrong answers caught per exercise. Before at low load: 164 s = 18/min, a correct "
-    "submission 6.2 s median; now 72.7 s = 41/min, 2.0 s (0.7 s over in-process). Chapter 2 "
-    "alone: 159/min (81 before). "
-    "(2) What remains: 60/min is 50 s for this class on two jobs, 2 s of job time a submission "
-    "with every fixed cost in it. The hidden tests' own work plus the solutions' compute is "
-    "1.36 s in-process and the sandbox adds 0.7 s (median); each grading process also pays its "
-    "pytest session (3-6 s), the template's imports (2.5-3 s) and one grading of the solutions "
-    "(the calibration of the limits, which also builds the memoised references), about 0.4 s a "
-    "submission of this class; and the two submissions that loop or sleep inside a call wait "
-    "out the 5 s floor twice each (12.6 s and 7.3 s). Next: one template and one calibration "
-    "shared by the jobs, 5.1's 20 calls and 3.2's 40 as one call each, cheaper scenes for "
-    "4.5's second image case and 6.7.")
+# What a whole-book submission costs, and what moved the rate (2 cores, nothing else running).
+GRADER_NOTE = (
+    "What the whole-book rate is made of (measured 2026-12-24 02:39, load average 1.2-1.9, "
+    "nothing else running on the 2-core machine): 47.3 s for this class on two jobs, 63/min "
+    "(a second run: 46.5 s, 65/min); 41/min at the start of the day and 18/min the day before. "
+    "A correct submission takes 1.3 s of grader time (median), of which the hidden tests "
+    "in-process take 1.1 s: the sandbox adds about 0.3 s. "
+    "What moved it: (1) the hidden tests' scenes: the student calls of a whole-book submission "
+    "take 0.60 s instead of 1.23 s (4.5's trial angles on a 6- and 8-degree grid and 1500 pairs; "
+    "6.8 at 128 px; 3.5 with 40 sweeps a level; 5.1 on the six blob images with the most "
+    "equivalences; 6.4 on two grids a contrast), with every mutation kill count and wrong-"
+    "answer score the same or stricter; 4.1's crack graphs, 5.2's and 5.4's Voronoi "
+    "references and 6.5's textures built once per grading process, 2.5's overlap computed "
+    "exactly instead of on a grid, 4.5's model solution counting votes on one integer per bin; "
+    "(2) the grading process: one BLAS thread (3.7's reference minimiser 0.83 s with two, "
+    "0.06 s with one), cvlib's bytecode read instead of compiled (template start 1.50 -> 1.27 s), "
+    "the template booting while pytest collects, pytest's log and fd capture off, no "
+    "interpreter teardown at the end; (3) the worker: the forbidden functions guarded once in "
+    "the template (was an install and a restore per exercise in every worker, walking every "
+    "loaded module), one liveness check and one read a call, .npy headers written directly; "
+    "(4) a call that sleeps (every process asleep, no CPU time for 2 s) is stopped then: "
+    "sleep_in_call 3.8 s instead of 7.3 s; (5) the class files: written answers parsed once a "
+    "file (3.8 s -> 0.15 s after the last submission). "
+    "What remains: each grading process's start (its pytest session, the template's imports, "
+    "and grading the solutions once, which times the limits and builds the memoised "
+    "references) is about 6 s of the 47; loop_in_call waits out the 5 s floor twice (11.4 s).")
 
 
 def _grader_run(g, title, options) -> list[str]:
