@@ -532,8 +532,8 @@ def _points_plugin():
     return Plugin()
 
 
-class _Timeout(Exception):
-    pass
+class _Timeout(BaseException):
+    """A mutant ran too long (not an Exception: ``cvlib.check``'s cases cannot swallow it)."""
 
 
 def _alarm(signum, frame):
@@ -557,7 +557,7 @@ def run_tests(folder: Path, chapter: str, exercise: str | None, stop_first=True,
     if stop_first:
         args.append("-x")
     signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(timeout)
+    signal.setitimer(signal.ITIMER_REAL, timeout, 1.0)  # (then every second: each loop)
     devnull = open(os.devnull, "w")
     old = sys.stdout
     try:
@@ -566,7 +566,7 @@ def run_tests(folder: Path, chapter: str, exercise: str | None, stop_first=True,
     except _Timeout:
         plugin.results["(timeout)"] = (False, 0)
     finally:
-        signal.alarm(0)
+        signal.setitimer(signal.ITIMER_REAL, 0)
         sys.stdout = old
         devnull.close()
     return plugin.results
@@ -578,7 +578,7 @@ def run_checks(folder: Path, chapter: str, exercise: str, timeout=30):
 
     from cvlib.checks import check
     signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(timeout)
+    signal.setitimer(signal.ITIMER_REAL, timeout, 1.0)  # (then every second: each loop)
     try:
         spec = importlib.util.spec_from_file_location(f"checked_ch{chapter}",
                                                       folder / f"ch{chapter}.py")
@@ -590,7 +590,7 @@ def run_checks(folder: Path, chapter: str, exercise: str, timeout=30):
     except BaseException:  # noqa: BLE001 - an import failure is flagged too
         return True
     finally:
-        signal.alarm(0)
+        signal.setitimer(signal.ITIMER_REAL, 0)
 
 
 def _worker_init():
@@ -793,7 +793,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--chapters", default="2,3,4,5,6")
     ap.add_argument("--exercises", default="", help="comma-separated ids, e.g. 3.7,6.8")
-    ap.add_argument("--cap", type=int, default=40, help="mutants per exercise at most")
+    ap.add_argument("--cap", type=int, default=30,
+                    help="mutants per exercise at most (30, as make mutation and the table)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "tests" / "exercises" / "MUTATION.md"))
