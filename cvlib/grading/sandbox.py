@@ -294,9 +294,12 @@ class Worker:
         return protocol.read_frame(self.fds[1], self.staging.limits.max_bytes, read)
 
     def watch(self) -> idle.Watch:
-        """A look at this worker's process tree (under its namespace's init, or itself)."""
+        """A look at this worker's process tree (under its namespace's init, or itself); the
+        root's pid is read once per worker, not once per call."""
         if self.pidfd is not None:
-            return idle.Watch(idle.root_pid(self.pidfd), skip_root=True)
+            if getattr(self, "_root", None) is None:
+                self._root = idle.root_pid(self.pidfd)
+            return idle.Watch(self._root, skip_root=True)
         return idle.Watch(self.proc.pid if self.proc is not None else None, skip_root=False)
 
     def stop(self) -> str:
